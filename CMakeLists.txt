@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(irlbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(urdfdom REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Where the shipped assets live; the CLI also accepts --assets.
+set(IRL_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(sim)
+add_subdirectory(agent)
+add_subdirectory(operators)
+add_subdirectory(reports)
+add_subdirectory(runner)
+
+enable_testing()
+add_subdirectory(tests)

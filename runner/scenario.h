@@ -1,0 +1,54 @@
+// A scenario file, read and validated (see README "Scenario format").
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/world_spec.h"
+
+namespace irl::runner {
+
+inline constexpr int kScenarioSchemaVersion = 1;
+
+// One threshold of "expect": the metric (a key of result.json "metrics") must satisfy every
+// bound given. Booleans count as 0 / 1.
+struct Bound {
+  std::string metric;
+  std::optional<double> min;
+  std::optional<double> max;
+};
+
+// The smoke task: pick an object by a named part. The grasp of that part is given to the
+// agent by the scenario (stand-in until the affordance learner of issue 4 lands).
+struct PickTask {
+  std::string object_id;               // an id of world.objects
+  std::string part;                    // the part to grasp (gives the grasp stand-in)
+  std::vector<std::string> authorised; // parts where finger contact is allowed (default: {part})
+  std::vector<std::string> prohibited; // parts no finger may touch (default: all other parts)
+  double instruct_at_s = 1.0;          // when the instruction is given, simulated s
+};
+
+struct Scenario {
+  std::string file;         // the path it was read from
+  std::string source_text;  // the file's bytes
+  int schema_version = kScenarioSchemaVersion;
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 0;
+  sim::WorldSpec world;     // world.seed == seed
+  PickTask task;
+  double max_sim_time_s = 30.0;
+  std::vector<Bound> expect;
+};
+
+// Reads and validates a scenario; object models are resolved from assets_dir/objects.
+// Throws InputError naming the file, the key path and what was expected.
+Scenario ReadScenario(const std::string& path, const std::string& assets_dir);
+
+// The same from text already in memory (file is used in messages only).
+Scenario ParseScenario(const std::string& text, const std::string& file,
+                       const std::string& assets_dir);
+
+}  // namespace irl::runner

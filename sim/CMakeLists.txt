@@ -1,0 +1,15 @@
+# irl_io: the agent/simulator contract (header-only).
+add_library(irl_io INTERFACE)
+target_include_directories(irl_io INTERFACE ${CMAKE_SOURCE_DIR})
+
+# irl_sim: world assembly, physics, off-screen RGB-D rendering, ground truth, recording.
+add_library(irl_sim STATIC
+  object_model.cc
+  world_builder.cc
+  world.cc
+  renderer.cc
+  ground_truth.cc
+  recording.cc
+  hash.cc
+)
+target_link_libraries(irl_sim PUBLIC irl_io mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::OSMESA)

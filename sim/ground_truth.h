@@ -1,0 +1,42 @@
+// Ground truth, for operators and metrics only (never handed to the agent).
+// Frames: W = MuJoCo world; B = robot base (body base_link). Metres, radians.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/io/types.h"
+#include "sim/world.h"
+
+namespace irl::sim {
+
+// A contact between a finger pad and a part of an object.
+struct PadContact {
+  std::string pad;     // "left" or "right"
+  int object = -1;     // index into World::objects()
+  std::string part;
+};
+
+// Pad-object contacts in the state's current contact list (after a step).
+std::vector<PadContact> PadContacts(const World& world, const SimState& state);
+
+Eigen::Isometry3d BodyPose(const World& world, const SimState& state, int body);  // X_W_body
+Eigen::Isometry3d BaseInWorld(const World& world, const SimState& state);        // X_WB
+Eigen::Isometry3d CameraPose(const World& world, const SimState& state, int camera);  // MuJoCo camera frame in W (looks along -z)
+Eigen::Isometry3d SitePose(const World& world, const SimState& state, int site);
+Eigen::Isometry3d GeomPose(const World& world, const SimState& state, int geom);
+
+// Half-extent of a geom along a unit direction u (W): its support function.
+double GeomHalfExtent(const World& world, const SimState& state, int geom, const Eigen::Vector3d& u);
+
+// The scenario's grasp of a named part (stand-in for the learned affordance): the TCP at the
+// part's centre (height clamped so the fingers stay 3 mm above the table), the jaws closing
+// along the horizontal direction in which the part is narrowest. In B. Returns false if the
+// part is wider than the 85 mm stroke in every direction.
+bool GraspForPart(const World& world, const SimState& state, int object, const std::string& part,
+                  io::Grasp* grasp_B, double* width_m);
+
+}  // namespace irl::sim

@@ -1,0 +1,102 @@
+// The robot's sensor/actuator contract (DESIGN.md §2): plain structs that cross the
+// agent/simulator firewall. Header-only, no dependencies beyond the standard library.
+//
+// Frames: B = robot base frame (x towards the table, z up, metres); F = flange
+// (tool0); C = camera optical frame (OpenCV: +z forward, +x right, +y down).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace irl::io {
+
+inline constexpr int kArmDof = 6;
+using JointVector = std::array<double, kArmDof>;  // radians, order shoulder_pan..wrist_3
+
+// Pinhole intrinsics in pixels; no distortion. Principal point at the image centre.
+struct Intrinsics {
+  int width = 0;
+  int height = 0;
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
+};
+
+// One camera frame. rgb: row-major, row 0 at the top, 3 bytes per pixel.
+// depth: metres along the optical axis (z in C), row 0 at the top; 0 = no return.
+struct RgbdFrame {
+  std::string camera;  // "wrist" or "scene"
+  Intrinsics intrinsics;
+  std::vector<std::uint8_t> rgb;
+  std::vector<float> depth;
+  bool valid() const {
+    const auto n = static_cast<std::size_t>(intrinsics.width) * intrinsics.height;
+    return n > 0 && rgb.size() == 3 * n && depth.size() == n;
+  }
+};
+
+struct JointState {
+  JointVector position{};  // rad
+  JointVector velocity{};  // rad/s
+  double gripper_width_m = 0.0;  // distance between the finger pads, 0 .. 0.085 m
+};
+
+struct Observation {
+  double time_s = 0.0;  // simulated time
+  std::int64_t tick = 0;
+  JointState joints;
+  RgbdFrame wrist;  // empty (invalid) when the scenario disables rendering of that camera
+  RgbdFrame scene;
+};
+
+// Operator speech as the agent hears it (synthetic STT), and agent speech out.
+struct Speech {
+  std::string speaker;  // "operator:<id>" or "robot"
+  std::string text;
+  double confidence = 1.0;  // STT confidence in [0, 1]
+  double time_s = 0.0;
+};
+
+// A grasp g = (x, y, z, theta) in B: tool-centre point position (m) and the rotation of the
+// jaw-closing direction about B's z axis (rad). Top-down: the tool z axis points down.
+struct Grasp {
+  double x = 0.0, y = 0.0, z = 0.0, theta = 0.0;
+};
+
+// What the agent is told to do in a smoke scenario. Stand-in (issue 2): the scenario gives
+// the grasp of a named part directly; the learned affordance of issue 4 replaces it.
+struct Instruction {
+  std::string verb;    // e.g. "pickup"
+  std::string object;  // the object's word
+  bool has_grasp = false;
+  Grasp grasp;  // in B, valid when has_grasp
+};
+
+// What the agent hears this tick.
+struct Heard {
+  std::vector<Speech> speech;
+  std::vector<Instruction> instructions;
+};
+
+struct ArmCommand {
+  JointVector position{};         // target joint positions, rad
+  double gripper_closing = 0.0;   // 0 = fully open (85 mm), 1 = fully closed
+};
+
+// The agent's own account of a grasp it executed, from its own sensing only.
+struct GraspReport {
+  Grasp grasp;                    // the grasp it executed, in B
+  bool sensed_success = false;    // gripper width after the lift says something is held
+  double sensed_width_m = 0.0;    // gripper width after the lift
+  double time_s = 0.0;
+};
+
+struct AgentOutput {
+  ArmCommand command;
+  std::vector<Speech> speech;
+  std::vector<GraspReport> grasp_reports;  // grasps finished this tick
+  std::string phase;                       // human-readable phase, for the recording
+  bool done = false;  // the agent has finished its task (or given up)
+};
+
+}  // namespace irl::io

@@ -1,0 +1,197 @@
+#include "sim/recording.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "sim/hash.h"
+#include "sim/sim_error.h"
+
+namespace irl::sim {
+namespace {
+
+constexpr char kMagic[8] = {'I', 'R', 'L', 'R', 'E', 'C', '\0', '\n'};
+
+template <typename T>
+void Put(std::string& b, const T& v) {
+  b.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+void PutStr(std::string& b, const std::string& s) {
+  Put(b, static_cast<std::uint32_t>(s.size()));
+  b += s;
+}
+void PutDoubles(std::string& b, const std::vector<double>& v) {
+  b.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+class Reader {
+ public:
+  Reader(const std::string& b, const std::string& path) : b_(b), path_(path) {}
+  template <typename T>
+  T Get(const char* what) {
+    Need(sizeof(T), what);
+    T v;
+    std::memcpy(&v, b_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::string GetStr(const char* what) {
+    const auto n = Get<std::uint32_t>(what);
+    Need(n, what);
+    std::string s = b_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  std::vector<double> GetDoubles(std::size_t n, const char* what) {
+    Need(n * sizeof(double), what);
+    std::vector<double> v(n);
+    std::memcpy(v.data(), b_.data() + pos_, n * sizeof(double));
+    pos_ += n * sizeof(double);
+    return v;
+  }
+  std::size_t pos() const { return pos_; }
+
+ private:
+  void Need(std::size_t n, const char* what) {
+    if (n > b_.size() - pos_) {
+      throw SimError(path_ + ": recording truncated at byte " + std::to_string(pos_) + " (reading " +
+                     what + ")");
+    }
+  }
+  const std::string& b_;
+  const std::string& path_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+RecordingWriter::RecordingWriter(const World& world, const std::string& scenario_text,
+                                 const std::string& meta)
+    : nq_(world.model()->nq), nmocap_(world.model()->nmocap) {
+  buf_.append(kMagic, sizeof(kMagic));
+  Put(buf_, kRecordingVersion);
+  PutStr(buf_, world.xml());
+  PutStr(buf_, scenario_text);
+  PutStr(buf_, meta);
+  Put(buf_, static_cast<std::int32_t>(nq_));
+  Put(buf_, static_cast<std::int32_t>(nmocap_));
+  Put(buf_, static_cast<std::int32_t>(world.image_width()));
+  Put(buf_, static_cast<std::int32_t>(world.image_height()));
+}
+
+void RecordingWriter::Append(const TickRecord& r) {
+  if (static_cast<int>(r.qpos.size()) != nq_ || static_cast<int>(r.mocap_pos.size()) != 3 * nmocap_ ||
+      static_cast<int>(r.mocap_quat.size()) != 4 * nmocap_) {
+    throw SimError("RecordingWriter: tick record does not match the model's sizes");
+  }
+  buf_ += 'T';
+  Put(buf_, r.tick);
+  Put(buf_, r.time_s);
+  PutDoubles(buf_, r.qpos);
+  PutDoubles(buf_, r.mocap_pos);
+  PutDoubles(buf_, r.mocap_quat);
+  Put(buf_, r.wrist_hash);
+  Put(buf_, r.scene_hash);
+  PutStr(buf_, r.timeline);
+  ++count_;
+}
+
+std::string RecordingWriter::Finish() {
+  std::string out = buf_;
+  out += 'E';
+  Put(out, count_);
+  Put(out, Fnv1a64(out.data(), out.size()));
+  return out;
+}
+
+Recording ParseRecording(const std::string& bytes, const std::string& path) {
+  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
+    throw SimError(path + ": not an irlbench recording (bad magic number)");
+  }
+  // Checksum first: it covers everything before the last 8 bytes.
+  if (bytes.size() < sizeof(kMagic) + 4 + 8) throw SimError(path + ": recording truncated");
+  std::uint64_t stored;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  const std::uint64_t actual = Fnv1a64(bytes.data(), bytes.size() - 8);
+  Reader in(bytes, path);
+  in.Get<std::uint64_t>("magic");
+  const auto version = in.Get<std::uint32_t>("version");
+  if (version != kRecordingVersion) {
+    throw SimError(path + ": recording version " + std::to_string(version) +
+                   " is not supported (this irlbench reads version " +
+                   std::to_string(kRecordingVersion) + ")");
+  }
+  if (stored != actual) {
+    throw SimError(path + ": recording checksum mismatch (file corrupted, truncated or edited)");
+  }
+  Recording rec;
+  rec.world_xml = in.GetStr("world_xml");
+  rec.scenario_text = in.GetStr("scenario_text");
+  rec.meta = in.GetStr("meta");
+  rec.nq = in.Get<std::int32_t>("nq");
+  rec.nmocap = in.Get<std::int32_t>("nmocap");
+  rec.width = in.Get<std::int32_t>("width");
+  rec.height = in.Get<std::int32_t>("height");
+  if (rec.nq <= 0 || rec.nq > 100000 || rec.nmocap < 0 || rec.nmocap > 10000) {
+    throw SimError(path + ": recording header has implausible sizes");
+  }
+  for (;;) {
+    const char tag = in.Get<char>("tick tag");
+    if (tag == 'E') {
+      const auto n = in.Get<std::int64_t>("tick count");
+      if (n != static_cast<std::int64_t>(rec.ticks.size())) {
+        throw SimError(path + ": recording says " + std::to_string(n) + " ticks but holds " +
+                       std::to_string(rec.ticks.size()));
+      }
+      break;
+    }
+    if (tag != 'T') throw SimError(path + ": bad tick tag at byte " + std::to_string(in.pos() - 1));
+    TickRecord r;
+    r.tick = in.Get<std::int64_t>("tick");
+    r.time_s = in.Get<double>("time");
+    r.qpos = in.GetDoubles(rec.nq, "qpos");
+    r.mocap_pos = in.GetDoubles(3 * rec.nmocap, "mocap_pos");
+    r.mocap_quat = in.GetDoubles(4 * rec.nmocap, "mocap_quat");
+    r.wrist_hash = in.Get<std::uint64_t>("wrist_hash");
+    r.scene_hash = in.Get<std::uint64_t>("scene_hash");
+    r.timeline = in.GetStr("timeline");
+    rec.ticks.push_back(std::move(r));
+  }
+  return rec;
+}
+
+Recording ReadRecording(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw SimError(path + ": cannot read the recording");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return ParseRecording(s.str(), path);
+}
+
+TickRecord CaptureTick(const World& world, const SimState& state) {
+  const mjModel* m = world.model();
+  const mjData* d = state.data();
+  TickRecord r;
+  r.tick = state.tick;
+  r.time_s = d->time;
+  r.qpos.assign(d->qpos, d->qpos + m->nq);
+  r.mocap_pos.assign(d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  r.mocap_quat.assign(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  return r;
+}
+
+void RestoreTick(const World& world, SimState& state, const TickRecord& r) {
+  const mjModel* m = world.model();
+  mjData* d = state.data();
+  if (static_cast<int>(r.qpos.size()) != m->nq || static_cast<int>(r.mocap_pos.size()) != 3 * m->nmocap) {
+    throw SimError("recorded tick does not match the model");
+  }
+  std::memcpy(d->qpos, r.qpos.data(), sizeof(double) * m->nq);
+  std::memcpy(d->mocap_pos, r.mocap_pos.data(), sizeof(double) * 3 * m->nmocap);
+  std::memcpy(d->mocap_quat, r.mocap_quat.data(), sizeof(double) * 4 * m->nmocap);
+  d->time = r.time_s;
+  state.tick = r.tick;
+  RefreshKinematics(world, state);
+}
+
+}  // namespace irl::sim
