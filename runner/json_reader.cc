@@ -222,17 +222,22 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
 
 std::string NearestCandidate(const std::string& word,
                              const std::vector<std::string>& candidates) {
+  // Rank: a candidate that word begins (a truncated key such as "yaw" for "yaw_deg") first,
+  // then by edit distance; a candidate qualifies if it is close or prefix-related.
   std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  std::pair<int, std::size_t> best_rank{2, 0};
   for (const std::string& c : candidates) {
     const std::size_t d = EditDistance(word, c);
     const std::size_t max_len = std::max(word.size(), c.size());
     const std::size_t limit = std::max<std::size_t>(2, max_len / 4);
     const bool close = d <= limit && d < max_len;
-    const bool prefix = word.size() >= 2 && (c.rfind(word, 0) == 0 || word.rfind(c, 0) == 0);
-    if ((close || prefix) && d < best_d) {
+    const bool word_begins_c = word.size() >= 2 && c.rfind(word, 0) == 0;
+    const bool c_begins_word = c.size() >= 2 && word.rfind(c, 0) == 0;
+    if (!close && !word_begins_c && !c_begins_word) continue;
+    const std::pair<int, std::size_t> rank{word_begins_c ? 0 : 1, d};
+    if (rank < best_rank) {
       best = c;
-      best_d = d;
+      best_rank = rank;
     }
   }
   return best;
@@ -315,7 +320,7 @@ void JsonReader::ExpectObject(const std::vector<std::string>& allowed_keys) cons
     const std::string where = path_.empty() ? "the top level" : "`" + path_ + "`";
     const std::string hint = DidYouMean(key, allowed_keys);
     throw InputError(file_, ChildPath(key),
-                     "unknown key `" + key + "` in " + where + ";" + hint +
+                     "unknown key `" + key + "` " + (path_.empty() ? "at " : "in ") + where + ";" + hint +
                          (hint.empty() ? " " : " (") + "valid keys: " +
                          JoinQuoted(allowed_keys) + (hint.empty() ? "" : ")"));
   }
@@ -427,10 +432,13 @@ double JsonReader::Number(const NumberRange& range) const {
   return v;
 }
 
-std::int64_t JsonReader::Integer(std::int64_t lo, std::int64_t hi) const {
+std::int64_t JsonReader::Integer(std::int64_t lo, std::int64_t hi,
+                                 const std::string& range_text) const {
   if (!value_->is_number()) Fail(TypeMismatch("an integer", *value_));
-  const std::string expected = "an integer in [" + std::to_string(lo) + ", " +
-                               std::to_string(hi) + "]";
+  const std::string expected =
+      range_text.empty()
+          ? "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"
+          : range_text;
   if (value_->is_number_unsigned()) {
     const std::uint64_t v = value_->get<std::uint64_t>();
     if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) ||

@@ -112,8 +112,10 @@ class JsonReader {
   // A finite number (integers included).
   double Number() const;
   double Number(const NumberRange& range) const;
-  // An integer in [lo, hi]; a float with an integral value (7.0) is accepted.
-  std::int64_t Integer(std::int64_t lo, std::int64_t hi) const;
+  // An integer in [lo, hi]; a float with an integral value (7.0) is accepted. range_text,
+  // if given, replaces "an integer in [lo, hi]" in messages.
+  std::int64_t Integer(std::int64_t lo, std::int64_t hi,
+                       const std::string& range_text = "") const;
 
  private:
   const Json* value_;

@@ -1,6 +1,7 @@
 // A scenario file, read and validated (see README "Scenario format").
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +12,10 @@
 namespace irl::runner {
 
 inline constexpr int kScenarioSchemaVersion = 1;
+inline constexpr std::size_t kMaxScenarioObjects = 20;
+
+// The metrics "expect" may bound (DESIGN.md §6 headline keys plus run totals), in this order.
+const std::vector<std::string>& ExpectMetricNames();
 
 // One threshold of "expect": the metric (a key of result.json "metrics") must satisfy every
 // bound given. Booleans count as 0 / 1.

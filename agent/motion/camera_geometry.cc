@@ -8,8 +8,8 @@ Eigen::Vector3d PixelToCamera(double u, double v, double depth_m,
                          (v - intrinsics.cy) / intrinsics.fy * depth_m, depth_m);
 }
 
-Eigen::Vector3d PixelToBase(double u, double v, double depth_m,
-                            const io::Intrinsics& intrinsics, const Eigen::Isometry3d& X_BC) {
+Eigen::Vector3d PixelToBase(double u, double v, double depth_m, const io::Intrinsics& intrinsics,
+                            const Eigen::Isometry3d& X_BC) {
   return X_BC * PixelToCamera(u, v, depth_m, intrinsics);
 }
 

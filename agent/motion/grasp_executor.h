@@ -12,10 +12,9 @@
 // turns wrist_3 least from where it starts.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
-
-#include <Eigen/Geometry>
 
 #include "agent/motion/kinematics.h"
 #include "agent/motion/robot_model.h"
@@ -25,20 +24,20 @@
 namespace irl::agent {
 
 struct GraspExecutorOptions {
-  double table_z_B = 0.0;                  // table-top height in B, m
-  double min_tcp_above_table_m = 0.013;    // fingers reach 10 mm below the TCP
-  double pregrasp_height_m = 0.12;         // pregrasp TCP height above the grasp
+  double table_z_B = 0.0;                // table-top height in B, m
+  double min_tcp_above_table_m = 0.013;  // fingers reach 10 mm below the TCP
+  double pregrasp_height_m = 0.12;       // pregrasp TCP height above the grasp
   double lift_height_m = 0.05;
-  double close_ramp_s = 0.6;               // gripper_closing 0 -> 1
+  double close_ramp_s = 0.6;  // gripper_closing 0 -> 1
   double close_wait_s = 0.4;
-  double hold_wait_s = 0.5;                // after the lift, before judging
-  double success_min_width_m = 0.002;      // width above this = something between the pads
-  double settle_position_tol_rad = 2e-3;   // |q - q_cmd| per joint
-  double settle_velocity_tol_rad_s = 0.02; // |qdot| per joint
-  double settle_timeout_s = 3.0;           // proceed anyway after this
-  double max_ik_step_rad = 0.5;            // larger joint jump between line samples = failure
-  JointTrajectoryOptions approach;         // velocity_scale 0.5 of the URDF limits
-  CartesianLineOptions line;               // 0.05 m/s peak TCP speed
+  double hold_wait_s = 0.5;                 // after the lift, before judging
+  double success_min_width_m = 0.002;       // width above this = something between the pads
+  double settle_position_tol_rad = 2e-3;    // |q - q_cmd| per joint
+  double settle_velocity_tol_rad_s = 0.02;  // |qdot| per joint
+  double settle_timeout_s = 3.0;            // proceed anyway after this
+  double max_ik_step_rad = 0.5;             // larger joint jump between line samples = failure
+  JointTrajectoryOptions approach;          // velocity_scale 0.5 of the URDF limits
+  CartesianLineOptions line;                // 0.05 m/s peak TCP speed
   IkOptions ik;
 };
 
@@ -72,8 +71,19 @@ class GraspExecutor {
 
  private:
   enum class Stage {
-    kIdle, kSettleApproach, kApproach, kSettleDescend, kDescend, kSettleClose, kClose,
-    kCloseWait, kSettleLift, kLift, kHold, kDone, kFailed
+    kIdle,
+    kSettleApproach,
+    kApproach,
+    kSettleDescend,
+    kDescend,
+    kSettleClose,
+    kClose,
+    kCloseWait,
+    kSettleLift,
+    kLift,
+    kHold,
+    kDone,
+    kFailed
   };
 
   bool Plan(const io::JointVector& q_start);
@@ -89,8 +99,8 @@ class GraspExecutor {
   Stage stage_ = Stage::kIdle;
   double stage_start_s_ = 0.0;
   io::Grasp grasp_;
-  io::JointVector q_cmd_{};   // joint target commanded now, rad
-  double closing_ = 0.0;      // gripper command now, 0 open .. 1 closed
+  io::JointVector q_cmd_{};  // joint target commanded now, rad
+  double closing_ = 0.0;     // gripper command now, 0 open .. 1 closed
   // Plan, computed in Start().
   Eigen::Isometry3d X_B_pregrasp_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_B_grasp_ = Eigen::Isometry3d::Identity();

@@ -1,10 +1,9 @@
 #include "agent/motion/kinematics.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <Eigen/LU>
 
 namespace irl::agent {
 namespace {
@@ -155,8 +154,7 @@ IkResult SolveIk(const RobotModel& model, const Eigen::Isometry3d& X_B_target, F
     io::JointVector q0 = seed_clamped;
     if (a > 0) {
       // Growing perturbations: close to the seed first, up to about +-pi.
-      const double scale =
-          std::min(M_PI, options.perturbation_rad * (1.0 + 3.0 * a / attempts));
+      const double scale = std::min(M_PI, options.perturbation_rad * (1.0 + 3.0 * a / attempts));
       for (int i = 0; i < io::kArmDof; ++i) q0[i] += scale * unit(rng);
       q0 = model.Clamp(q0);
     }

@@ -4,10 +4,9 @@
 // Frames: B = base_link; F = flange; T = tcp; C = wrist_camera_optical. Metres, radians.
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 
 #include "agent/motion/robot_model.h"
 #include "sim/io/types.h"
@@ -19,8 +18,7 @@ enum class Frame { kFlange, kTcp, kWristCamera };
 using Jacobian6 = Eigen::Matrix<double, 6, io::kArmDof>;
 
 // X_BX: pose of `frame` in B at joint positions q (rad).
-Eigen::Isometry3d ForwardKinematics(const RobotModel& model, const io::JointVector& q,
-                                    Frame frame);
+Eigen::Isometry3d ForwardKinematics(const RobotModel& model, const io::JointVector& q, Frame frame);
 
 // Geometric Jacobian of `frame`'s origin, expressed in B: rows 0-2 linear velocity (m/s per
 // rad/s), rows 3-5 angular velocity (rad/s per rad/s).
@@ -32,14 +30,14 @@ Eigen::Matrix<double, 6, 1> PoseError(const Eigen::Isometry3d& X_B_target,
                                       const Eigen::Isometry3d& X_B_current);
 
 struct IkOptions {
-  int max_iterations = 200;               // Levenberg-Marquardt iterations per attempt
-  double position_tolerance_m = 1e-6;     // converged below both tolerances
+  int max_iterations = 200;            // Levenberg-Marquardt iterations per attempt
+  double position_tolerance_m = 1e-6;  // converged below both tolerances
   double orientation_tolerance_rad = 1e-6;
-  double initial_damping = 0.05;          // lambda; adapted per iteration
-  double max_step_rad = 0.4;              // largest joint change per iteration
-  int max_attempts = 24;                  // the seed, then perturbed seeds
-  double perturbation_rad = 0.6;          // perturbation scale of the second attempt; grows
-  std::uint64_t seed = 0;                 // seeds the perturbation stream (mt19937_64)
+  double initial_damping = 0.05;  // lambda; adapted per iteration
+  double max_step_rad = 0.4;      // largest joint change per iteration
+  int max_attempts = 24;          // the seed, then perturbed seeds
+  double perturbation_rad = 0.6;  // perturbation scale of the second attempt; grows
+  std::uint64_t seed = 0;         // seeds the perturbation stream (mt19937_64)
 };
 
 struct IkResult {

@@ -1,5 +1,8 @@
 #include "agent/motion/robot_model.h"
 
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <fstream>
 #include <limits>
@@ -7,17 +10,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
-
 namespace irl::agent {
 namespace {
 
 // URDF pose -> Isometry3d. urdfdom stores origins as a translation and a unit quaternion
 // computed from the fixed-axis rpy (R = Rz(yaw) Ry(pitch) Rx(roll)).
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                          pose.rotation.z);
+  Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
   quat.normalize();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = quat.toRotationMatrix();
@@ -51,14 +50,13 @@ std::vector<urdf::JointConstSharedPtr> JointsBetween(const urdf::ModelInterface&
 }
 
 // Composition of fixed joints only, from `from_link` down to `to_link`.
-Eigen::Isometry3d FixedTransform(const urdf::ModelInterface& model,
-                                 const std::string& from_link, const std::string& to_link,
-                                 const std::string& source) {
+Eigen::Isometry3d FixedTransform(const urdf::ModelInterface& model, const std::string& from_link,
+                                 const std::string& to_link, const std::string& source) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (const auto& joint : JointsBetween(model, from_link, to_link, source)) {
     if (joint->type != urdf::Joint::FIXED) {
-      Fail(source, "joint '" + joint->name + "' between '" + from_link + "' and '" +
-                       to_link + "' must be fixed");
+      Fail(source, "joint '" + joint->name + "' between '" + from_link + "' and '" + to_link +
+                       "' must be fixed");
     }
     X = X * ToIsometry(joint->parent_to_joint_origin_transform);
   }
@@ -75,8 +73,7 @@ RobotModel::RobotModel(const std::string& urdf_path) {
   Load(text.str(), urdf_path);
 }
 
-RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml,
-                                      const std::string& source_name) {
+RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& source_name) {
   RobotModel model;
   model.Load(urdf_xml, source_name);
   return model;
@@ -136,8 +133,7 @@ void RobotModel::Load(const std::string& urdf_xml, const std::string& source_nam
   }
   if (n != io::kArmDof) {
     Fail(source_, "expected " + std::to_string(io::kArmDof) +
-                      " actuated joints between base_link and flange, found " +
-                      std::to_string(n));
+                      " actuated joints between base_link and flange, found " + std::to_string(n));
   }
   X_last_flange_ = X_pending;
   X_FT_ = FixedTransform(*model, kFlangeLinkName, kTcpLinkName, source_);

@@ -5,10 +5,9 @@
 // X_AB = pose of frame B in frame A; metres, radians.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
-
-#include <Eigen/Geometry>
 
 #include "sim/io/types.h"
 
@@ -42,8 +41,7 @@ class RobotModel {
   explicit RobotModel(const std::string& urdf_path);
 
   // Parses URDF text; `source_name` names it in error messages.
-  static RobotModel FromUrdfString(const std::string& urdf_xml,
-                                   const std::string& source_name);
+  static RobotModel FromUrdfString(const std::string& urdf_xml, const std::string& source_name);
 
   const std::array<RevoluteJoint, io::kArmDof>& joints() const { return joints_; }
   const std::string& robot_name() const { return robot_name_; }

@@ -64,8 +64,7 @@ JointSample JointTrajectory::Sample(double t_s) const {
   return out;
 }
 
-CartesianLine::CartesianLine(const Eigen::Isometry3d& X_B_start,
-                             const Eigen::Isometry3d& X_B_end,
+CartesianLine::CartesianLine(const Eigen::Isometry3d& X_B_start, const Eigen::Isometry3d& X_B_end,
                              const CartesianLineOptions& options)
     : X_B_start_(X_B_start), X_B_end_(X_B_end) {
   if (!(options.max_linear_speed_m_s > 0.0) || !(options.max_angular_speed_rad_s > 0.0)) {
@@ -86,8 +85,7 @@ Eigen::Isometry3d CartesianLine::Sample(double t_s) const {
   const double s = MinimumJerk(t_s / duration_s_);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = quat_start_.slerp(s, quat_end_).toRotationMatrix();
-  X.translation() =
-      (1.0 - s) * X_B_start_.translation() + s * X_B_end_.translation();
+  X.translation() = (1.0 - s) * X_B_start_.translation() + s * X_B_end_.translation();
   return X;
 }
 

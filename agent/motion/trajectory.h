@@ -3,9 +3,8 @@
 // Time t in seconds from the start of the motion; joints in rad; poses X_B* in B, metres.
 #pragma once
 
-#include <limits>
-
 #include <Eigen/Geometry>
+#include <limits>
 
 #include "sim/io/types.h"
 
@@ -53,8 +52,8 @@ class JointTrajectory {
 };
 
 struct CartesianLineOptions {
-  double max_linear_speed_m_s = 0.05;   // peak TCP speed
-  double max_angular_speed_rad_s = 0.5; // peak rotation rate
+  double max_linear_speed_m_s = 0.05;    // peak TCP speed
+  double max_angular_speed_rad_s = 0.5;  // peak rotation rate
   double min_duration_s = 0.0;
 };
 

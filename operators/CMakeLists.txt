@@ -1,0 +1,5 @@
+# irl_operators: scripted virtual humans.
+add_library(irl_operators STATIC
+  scripted_operator.cc
+)
+target_link_libraries(irl_operators PUBLIC irl_io irl_sim)

@@ -1,0 +1,17 @@
+# irl_runner: scenario reading, the episode loop, replay, outputs. irlbench: the CLI.
+add_library(irl_runner STATIC
+  scenario.cc
+  object_library.cc
+  json_reader.cc
+  episode.cc
+  output_dir.cc
+  replay.cc
+)
+target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports
+  nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+
+add_executable(irlbench main.cc)
+target_link_libraries(irlbench PRIVATE irl_runner CLI11::CLI11)
+target_compile_definitions(irlbench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
+# The binary lives at build/irlbench, as the README says.
+set_target_properties(irlbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,276 @@
+#include "runner/episode.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "agent/agent.h"
+#include "operators/scripted_operator.h"
+#include "reports/expectation.h"
+#include "reports/grasp_metrics.h"
+#include "sim/ground_truth.h"
+#include "sim/hash.h"
+#include "sim/io/seed.h"
+#include "sim/recording.h"
+#include "sim/renderer.h"
+#include "sim/world.h"
+
+namespace irl::runner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Values in result.json are rounded to 1e-9 (nanometres, nanoradians): far below anything
+// measured, and the text stays short. Rounding is deterministic.
+double Round9(double v) { return std::round(v * 1e9) / 1e9; }
+
+json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json SpeechJson(const io::Speech& s) {
+  return {{"time_s", Round9(s.time_s)}, {"speaker", s.speaker}, {"text", s.text},
+          {"confidence", Round9(s.confidence)}};
+}
+
+json GraspJson(const io::Grasp& g) {
+  return {{"x", Round9(g.x)}, {"y", Round9(g.y)}, {"z", Round9(g.z)}, {"theta", Round9(g.theta)}};
+}
+
+long PeakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+// Ground truth gathered for the metric while a grasp is under way.
+struct GraspWatch {
+  bool active = false;
+  double start_object_z = 0.0;
+  std::set<std::string> parts_touched;
+};
+
+}  // namespace
+
+EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
+  const auto wall_start = Clock::now();
+  Clock::duration t_physics{}, t_render{}, t_agent{}, t_record{};
+
+  auto world = sim::World::Create(sc.world);
+  sim::SimState state(*world);
+  std::unique_ptr<sim::Renderer> renderer;
+  if (sc.world.render.wrist || sc.world.render.scene) renderer = std::make_unique<sim::Renderer>(*world);
+
+  agent::AgentConfig config;
+  config.urdf_path = options.assets_dir + "/robot/ur10e.urdf";
+  // Prior knowledge of the cell (a calibrated cell): table height and workspace centre in B.
+  const Eigen::Isometry3d X_WB = sim::BaseInWorld(*world, state);
+  const Eigen::Vector3d centre_B =
+      X_WB.inverse() * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
+  config.table_z_B = centre_B.z();
+  config.workspace_centre_B = centre_B;
+  config.seed = io::StreamSeed(sc.seed, "agent");
+  agent::Agent agent(config);
+
+  operators::ScriptedOperator op("operator_1", {sc.task.object_id, sc.task.part, sc.task.instruct_at_s});
+  const int target = world->ObjectIndex(sc.task.object_id);
+
+  std::unique_ptr<sim::RecordingWriter> rec;
+  json meta = {{"scenario", sc.name}, {"seed", sc.seed}, {"control_period_s",
+               world->model()->opt.timestep * sc.world.physics_steps_per_tick}};
+  if (options.record) rec = std::make_unique<sim::RecordingWriter>(*world, sc.source_text, meta.dump());
+
+  json transcript = json::array();
+  std::vector<io::GraspReport> reports;
+  std::vector<reports::GraspOutcome> outcomes;
+  json grasps = json::array();
+  io::Heard pending;  // what the agent hears at the next tick
+  GraspWatch watch;
+  std::string last_phase;
+  std::string end_reason = "time_limit";
+  std::uint64_t wrist_chain = sim::kFnvOffset;
+  bool agent_done = false;
+
+  const double dt_tick = world->model()->opt.timestep * sc.world.physics_steps_per_tick;
+  const auto max_ticks = static_cast<std::int64_t>(std::ceil(sc.max_sim_time_s / dt_tick - 1e-9));
+  while (state.tick < max_ticks) {
+    const double now = state.data()->time;
+    // 1. Sense.
+    auto t0 = Clock::now();
+    sim::RefreshKinematics(*world, state);
+    io::Observation obs;
+    obs.time_s = now;
+    obs.tick = state.tick;
+    obs.joints = sim::ReadJoints(*world, state);
+    if (sc.world.render.wrist) obs.wrist = renderer->Render(state, world->wrist_camera(), "wrist");
+    if (sc.world.render.scene) obs.scene = renderer->Render(state, world->scene_camera(), "scene");
+    t_render += Clock::now() - t0;
+    sim::TickRecord tick_rec;
+    if (rec) tick_rec = sim::CaptureTick(*world, state);
+    tick_rec.wrist_hash = obs.wrist.valid() ? sim::Fnv1a64(obs.wrist.rgb.data(), obs.wrist.rgb.size()) : 0;
+    tick_rec.scene_hash = obs.scene.valid() ? sim::Fnv1a64(obs.scene.rgb.data(), obs.scene.rgb.size()) : 0;
+    wrist_chain = sim::Fnv1a64(&tick_rec.wrist_hash, sizeof(tick_rec.wrist_hash), wrist_chain);
+
+    // 2. The agent hears and acts.
+    t0 = Clock::now();
+    const io::Heard heard = std::move(pending);
+    pending = io::Heard{};
+    const io::AgentOutput out = agent.Tick(obs, heard);
+    t_agent += Clock::now() - t0;
+
+    json timeline = json::object();
+    for (const io::Speech& s : heard.speech) {
+      transcript.push_back(SpeechJson(s));
+      timeline["heard"].push_back(SpeechJson(s));
+    }
+    for (const io::Speech& s : out.speech) {
+      io::Speech said = s;
+      said.speaker = "robot";
+      said.time_s = now;
+      transcript.push_back(SpeechJson(said));
+      timeline["said"].push_back(SpeechJson(said));
+    }
+    op.Hear(out.speech);
+    if (out.phase != last_phase) {
+      timeline["phase"] = out.phase;
+      last_phase = out.phase;
+    }
+
+    // 3. Operators act; ground truth is watched for the metric.
+    pending = op.Tick(now, *world, state);
+    if (!pending.instructions.empty() && target >= 0) {
+      watch.active = true;
+      watch.start_object_z = state.data()->xpos[3 * world->objects()[target].body + 2];
+      timeline["instruction"] = {{"object", sc.task.object_id}, {"part", sc.task.part},
+                                 {"grasp_B", GraspJson(op.given_grasp())},
+                                 {"part_width_m", Round9(op.part_width_m())}};
+    }
+    for (const io::GraspReport& r : out.grasp_reports) {
+      reports.push_back(r);
+      // Ground truth at the moment the agent judges its own grasp.
+      reports::GraspObservation g;
+      const int body = world->objects()[target].body;
+      const double rise = state.data()->xpos[3 * body + 2] - watch.start_object_z;
+      bool between_pads = false;
+      for (const sim::PadContact& c : sim::PadContacts(*world, state)) {
+        if (c.object == target) between_pads = true;
+      }
+      g.held = rise >= 0.025 && between_pads;
+      g.parts_touched = watch.parts_touched;
+      g.authorised.insert(sc.task.authorised.begin(), sc.task.authorised.end());
+      g.prohibited.insert(sc.task.prohibited.begin(), sc.task.prohibited.end());
+      const reports::GraspOutcome o = reports::EvaluateGrasp(g);
+      outcomes.push_back(o);
+      json gj = {{"object", sc.task.object_id}, {"model", world->spec().objects[target].model.model},
+                 {"target_part", sc.task.part}, {"grasp_B", GraspJson(r.grasp)},
+                 {"held", o.held}, {"object_rise_m", Round9(rise)},
+                 {"parts_touched", json(std::vector<std::string>(g.parts_touched.begin(), g.parts_touched.end()))},
+                 {"authorised", sc.task.authorised}, {"prohibited", sc.task.prohibited},
+                 {"authorised_contact_only", o.authorised_only},
+                 {"prohibited_contact", o.prohibited_contact},
+                 {"in_authorised_area", o.in_authorised_area},
+                 {"agent_sensed_success", r.sensed_success},
+                 {"agent_sensed_width_m", Round9(r.sensed_width_m)},
+                 {"time_s", Round9(now)}};
+      grasps.push_back(gj);
+      timeline["grasp"] = gj;
+      watch.active = false;
+    }
+    if (rec) {
+      t0 = Clock::now();
+      tick_rec.timeline = timeline.dump();
+      rec->Append(tick_rec);
+      t_record += Clock::now() - t0;
+    }
+    if (out.done) {
+      agent_done = true;
+      end_reason = "agent_done";
+      break;
+    }
+
+    // 4. Act and step the physics.
+    t0 = Clock::now();
+    sim::ApplyCommand(*world, state, out.command);
+    sim::StepTick(*world, state);
+    t_physics += Clock::now() - t0;
+    if (watch.active) {
+      for (const sim::PadContact& c : sim::PadContacts(*world, state)) {
+        if (c.object == target) watch.parts_touched.insert(c.part);
+      }
+    }
+    if (state.diverged) {
+      end_reason = "physics_diverged";
+      break;
+    }
+  }
+
+  const reports::GraspRates rates = reports::Rates(outcomes);
+  bool success = agent_done && !state.diverged && !outcomes.empty();
+  for (const auto& o : outcomes) success = success && o.in_authorised_area && !o.prohibited_contact;
+  json metrics = {
+      {"success", success},
+      {"questions_asked", 0},
+      {"questions_oracle_min", 0},
+      {"grasp_attempts", rates.attempts},
+      {"grasp_in_authorised_rate", Optional(rates.in_authorised_rate)},
+      {"prohibited_contact_rate", Optional(rates.prohibited_contact_rate)},
+      {"handover_max_error_m", nullptr},
+      {"physics_warnings", state.physics_warnings},
+      {"sim_time_s", Round9(state.data()->time)},
+      {"ticks", state.tick + (agent_done ? 1 : 0)},
+  };
+  std::vector<reports::Threshold> thresholds;
+  for (const Bound& b : sc.expect) thresholds.push_back({b.metric, b.min, b.max});
+  const auto checks = reports::CheckThresholds(metrics, thresholds);
+  bool met = true;
+  json checks_json = json::array();
+  for (const auto& c : checks) {
+    met = met && c.passed;
+    checks_json.push_back(reports::ToJson(c));
+  }
+
+  EpisodeOutput out;
+  out.thresholds_met = met;
+  out.result = {
+      {"schema_version", 1},
+      {"kind", "episode"},
+      {"scenario", {{"name", sc.name}, {"description", sc.description},
+                    {"source_fnv1a64", sim::HashHex(sim::Fnv1a64(sc.source_text.data(), sc.source_text.size()))}}},
+      {"seed", sc.seed},
+      {"outcome", met ? "passed" : "failed"},
+      {"metrics", metrics},
+      {"thresholds", checks_json},
+      {"grasps", grasps},
+      {"transcript", transcript},
+      {"episode", {{"end_reason", end_reason}, {"diverged", state.diverged},
+                   {"control_period_s", Round9(dt_tick)},
+                   {"physics_timestep_s", Round9(world->model()->opt.timestep)},
+                   {"physics_steps_per_tick", sc.world.physics_steps_per_tick},
+                   {"image_width", world->image_width()}, {"image_height", world->image_height()}}},
+      {"recording", options.record ? json{{"file", "episode.rec"}, {"ticks", rec->ticks()},
+                                         {"wrist_hash_chain", sim::HashHex(wrist_chain)}}
+                                   : json(nullptr)},
+  };
+  if (rec) {
+    const auto t0 = Clock::now();
+    out.recording = rec->Finish();
+    t_record += Clock::now() - t0;
+  }
+  const double wall = Seconds(Clock::now() - wall_start);
+  const double sim_time = state.data()->time;
+  out.timing = {{"wall_s", wall},
+                {"physics_s", Seconds(t_physics)},
+                {"render_s", Seconds(t_render)},
+                {"agent_s", Seconds(t_agent)},
+                {"record_s", Seconds(t_record)},
+                {"ticks", state.tick},
+                {"sim_time_s", sim_time},
+                {"real_time_factor", wall > 0 ? sim_time / wall : 0.0},
+                {"peak_rss_kb", PeakRssKb()}};
+  return out;
+}
+
+}  // namespace irl::runner

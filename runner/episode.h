@@ -1,0 +1,28 @@
+// One episode: the loop of DESIGN.md §1 over a scenario, in lock-step, single-threaded.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "runner/scenario.h"
+
+namespace irl::runner {
+
+struct RunOptions {
+  std::string assets_dir;  // for the agent's URDF
+  bool record = true;      // build the recording
+};
+
+struct EpisodeOutput {
+  nlohmann::json result;   // result.json (deterministic)
+  nlohmann::json timing;   // timing.json (wall clock)
+  std::string recording;   // episode.rec bytes (empty if !record)
+  bool thresholds_met = false;
+};
+
+// Runs the scenario. Throws sim::SimError on a simulator failure it cannot report as an
+// episode outcome (e.g. no GL context).
+EpisodeOutput RunEpisode(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace irl::runner

@@ -1,0 +1,17 @@
+# Agent tests (GoogleTest). Paths are relative to this file so the directory also builds
+# inside a scratch project; the URDF comes from the repository's assets/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+get_filename_component(IRL_AGENT_TEST_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/../../assets" ABSOLUTE)
+
+add_executable(agent_motion_tests
+  motion/kinematics_test.cc
+  motion/trajectory_test.cc
+  motion/camera_geometry_test.cc
+  motion/grasp_executor_test.cc
+  agent_test.cc
+)
+target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main)
+target_compile_definitions(agent_motion_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+gtest_discover_tests(agent_motion_tests DISCOVERY_TIMEOUT 60)
