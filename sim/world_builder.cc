@@ -87,7 +87,7 @@ std::string CellXml() {
   x << "    </body>\n";
   // Scene camera: fixed, sees the table and the operator. targetbody keeps it aimed.
   x << "    <body name=\"scene_target\" pos=\"0.95 0 0.95\"/>\n";
-  x << "    <camera name=\"scene\" mode=\"targetbody\" target=\"scene_target\" pos=\"0.55 -1.65 1.75\""
+  x << "    <camera name=\"scene\" mode=\"targetbody\" target=\"scene_target\" pos=\"0.35 -2.1 1.9\""
        " fovy=\"50\"/>\n";
   // Operator: a standing person across the table, facing the robot (-x). Visual only; the
   // hands are mocap bodies that later operators move (pointing, demonstrations, hand-over).

@@ -26,7 +26,7 @@
     <global offwidth="640" offheight="360"/>
     <quality offsamples="0" shadowsize="0"/>
     <map znear="0.01" zfar="2.5"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0 0 0"/>
+    <headlight ambient="0.3 0.3 0.3" diffuse="0.3 0.3 0.3" specular="0 0 0"/>
   </visual>
 
   <default>
@@ -50,7 +50,7 @@
 
   <worldbody>
     <light name="top" pos="0.7 0 2.5" dir="0 0 -1" directional="true" castshadow="false"
-           diffuse="0.6 0.6 0.6" specular="0.1 0.1 0.1"/>
+           diffuse="0.45 0.45 0.45" specular="0.1 0.1 0.1"/>
     <geom name="floor" type="plane" size="3 3 0.1" rgba="0.35 0.36 0.38 1" contype="1" conaffinity="3"/>
     <!-- pedestal: the robot base is mounted at table-top height (0.75 m) -->
     <geom name="pedestal" type="cylinder" pos="0 0 0.37" size="0.09 0.37" rgba="0.25 0.25 0.28 1"

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs irlbench's Debian 12 packages that are missing. Idempotent; runs apt-get only when
+# something is missing. Sourced or run by scripts/build.sh.
+set -euo pipefail
+
+IRL_PACKAGES=(
+  build-essential cmake pkg-config ccache git python3
+  libmujoco-dev libqhull-dev          # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
+  libosmesa6-dev                      # off-screen software GL
+  libeigen3-dev liburdfdom-dev
+  libopencv-dev libopencv-contrib-dev # imgcodecs for PNG frames; aruco for the agent
+  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
+  libtorch-dev                        # the learning target of later issues
+  time                                # /usr/bin/time -v for the benchmark's peak memory
+)
+
+missing=()
+for p in "${IRL_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "deps: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
