@@ -15,3 +15,9 @@ add_executable(agent_motion_tests
 target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main)
 target_compile_definitions(agent_motion_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
 gtest_discover_tests(agent_motion_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(agent_firewall_tests firewall_test.cc)
+target_link_libraries(agent_firewall_tests PRIVATE GTest::gtest_main)
+get_filename_component(IRL_AGENT_TEST_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+target_compile_definitions(agent_firewall_tests PRIVATE IRL_SOURCE_DIR="${IRL_AGENT_TEST_SOURCE}")
+gtest_discover_tests(agent_firewall_tests)

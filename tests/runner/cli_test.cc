@@ -1,0 +1,224 @@
+// End-to-end tests of the irlbench binary: exit codes, determinism, replay, bad input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Run {
+  int exit_code = -1;
+  std::string output;  // stdout + stderr
+};
+
+Run Irlbench(const std::string& args) {
+  const std::string cmd = std::string(IRLBENCH_BIN) + " " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("irlbench_cli_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kSmoke = std::string(IRL_SOURCE_DIR) + "/scenarios/smoke/pick_by_part.json";
+const std::string kData = IRL_TEST_DATA_DIR;
+
+// One smoke run shared by the tests below (6 s of wall time).
+class SmokeRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(TempDir("smoke_a"));
+    run_ = new Run(Irlbench("run " + kSmoke + " --out " + dir_->string() + " --render-threads 1"));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete run_;
+  }
+  static fs::path* dir_;
+  static Run* run_;
+};
+fs::path* SmokeRun::dir_ = nullptr;
+Run* SmokeRun::run_ = nullptr;
+
+TEST_F(SmokeRun, RunsAndMeetsItsThresholds) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  ASSERT_TRUE(fs::exists(*dir_ / "result.json"));
+  ASSERT_TRUE(fs::exists(*dir_ / "timing.json"));
+  ASSERT_TRUE(fs::exists(*dir_ / "episode.rec"));
+  const auto result = nlohmann::json::parse(Slurp(*dir_ / "result.json"));
+  const auto& m = result["metrics"];
+  for (const char* key : {"success", "questions_asked", "questions_oracle_min", "grasp_attempts",
+                          "grasp_in_authorised_rate", "prohibited_contact_rate",
+                          "handover_max_error_m", "physics_warnings"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["grasp_attempts"], 1);
+  EXPECT_EQ(m["grasp_in_authorised_rate"], 1.0);
+  EXPECT_EQ(m["prohibited_contact_rate"], 0.0);
+  EXPECT_EQ(m["physics_warnings"], 0);
+  EXPECT_TRUE(m["handover_max_error_m"].is_null());
+  EXPECT_EQ(result["outcome"], "passed");
+  // No wall clock in result.json: it lives in timing.json.
+  EXPECT_FALSE(result.dump().find("wall") != std::string::npos);
+}
+
+TEST_F(SmokeRun, SameSeedIsByteIdenticalWhateverTheRenderThreads) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  const fs::path b = TempDir("smoke_b");
+  const Run rb = Irlbench("run " + kSmoke + " --out " + b.string() + " --render-threads 2");
+  ASSERT_EQ(rb.exit_code, 0) << rb.output;
+  EXPECT_EQ(Slurp(*dir_ / "result.json"), Slurp(b / "result.json"));
+  EXPECT_EQ(Slurp(*dir_ / "episode.rec"), Slurp(b / "episode.rec"));
+  fs::remove_all(b);
+}
+
+TEST_F(SmokeRun, ReplayReRendersEveryTickToTheRecordedHash) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  const Run r = Irlbench("replay " + (*dir_ / "episode.rec").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("all wrist frames match"), std::string::npos) << r.output;
+}
+
+TEST_F(SmokeRun, ReplayWritesOneFrameAndARange) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  const fs::path frames = TempDir("frames");
+  Run r = Irlbench("replay " + (*dir_ / "episode.rec").string() + " --frame 120 --out " + frames.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"wrist_rgb_000120.png", "wrist_depth_mm_000120.png", "scene_rgb_000120.png"}) {
+    EXPECT_TRUE(fs::exists(frames / f)) << f;
+    EXPECT_GT(fs::file_size(frames / f), 1000u) << f;
+  }
+  // 16-bit PNG: IHDR bit depth byte (offset 24) is 16.
+  const std::string depth = Slurp(frames / "wrist_depth_mm_000120.png");
+  ASSERT_GT(depth.size(), 25u);
+  EXPECT_EQ(static_cast<unsigned char>(depth[24]), 16);
+  r = Irlbench("replay " + (*dir_ / "episode.rec").string() + " --from 10 --to 12 --out " + frames.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int t = 10; t <= 12; ++t) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "wrist_rgb_%06d.png", t);
+    EXPECT_TRUE(fs::exists(frames / name)) << name;
+  }
+  fs::remove_all(frames);
+}
+
+TEST_F(SmokeRun, ReplayRejectsTamperedAndOutOfRange) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  std::string bytes = Slurp(*dir_ / "episode.rec");
+  bytes[bytes.size() - 100] ^= 0x5a;
+  const fs::path bad = TempDir("tampered.rec");
+  { std::ofstream(bad, std::ios::binary) << bytes; }
+  Run r = Irlbench("replay " + bad.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checksum"), std::string::npos) << r.output;
+  fs::remove(bad);
+  r = Irlbench("replay " + (*dir_ / "episode.rec").string() + " --frame 999999");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("outside the recording"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpListsSubcommands) {
+  const Run r = Irlbench("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* s : {"run", "validate", "replay"}) EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  for (const char* s : {"run", "validate", "replay"}) {
+    EXPECT_EQ(Irlbench(std::string(s) + " --help").exit_code, 0) << s;
+  }
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(Irlbench("").exit_code, 2);
+  EXPECT_EQ(Irlbench("frobnicate").exit_code, 2);
+  EXPECT_EQ(Irlbench("run").exit_code, 2);  // missing scenario and --out
+}
+
+TEST(Cli, ValidateAcceptsTheSmokeScenario) {
+  const Run r = Irlbench("validate " + kSmoke);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// One bad file per error class: exit 2, the key path in the message, nothing written.
+struct BadCase {
+  const char* file;
+  const char* key;
+};
+
+class BadScenario : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScenario, ExitsTwoNamesTheKeyAndWritesNothing) {
+  const BadCase c = GetParam();
+  const fs::path out = TempDir(std::string("bad_") + c.file);
+  const std::string path = kData + "/scenarios/" + c.file;
+  for (const std::string verb : {"run", "validate"}) {
+    const std::string args = verb == "run" ? "run " + path + " --out " + out.string() : "validate " + path;
+    const Run r = Irlbench("--assets " + kData + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.file), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << "expected key " << c.key << " in: " << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out)) << "a bad scenario left an output folder";
+  for (const auto& e : fs::directory_iterator(out.parent_path())) {
+    EXPECT_EQ(e.path().filename().string().find("." + out.filename().string() + ".partial"), std::string::npos);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ErrorClasses, BadScenario,
+    ::testing::Values(BadCase{"bad_syntax.json", "line "}, BadCase{"bad_unknown_key_nested.json", "world.objects[0].pose.yaw"},
+                      BadCase{"bad_wrong_type.json", "seed"}, BadCase{"bad_missing_task.json", "task"},
+                      BadCase{"bad_pose_x.json", "world.objects[0].pose.x"},
+                      BadCase{"bad_unknown_model.json", "world.objects[0].model"},
+                      BadCase{"bad_schema_version.json", "schema_version"},
+                      BadCase{"bad_duplicate_key.json", "world.objects[0].pose.x: key `x` is written twice"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      std::string n = info.param.file;
+      n = n.substr(0, n.find('.'));
+      return n;
+    });
+
+TEST(Cli, MissingScenarioFileExitsTwo) {
+  const Run r = Irlbench("run /nonexistent/scenario.json --out /tmp/irlbench_never_written");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/scenario.json"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists("/tmp/irlbench_never_written"));
+}
+
+TEST(Cli, FailedThresholdExitsOne) {
+  // Grasping the prohibited shaft: the run completes, and its thresholds fail.
+  const fs::path out = TempDir("prohibited");
+  const Run r = Irlbench("run " + kData + "/scenarios/e2e_grasp_prohibited_shaft.json --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto result = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(result["outcome"], "failed");
+  EXPECT_EQ(result["metrics"]["prohibited_contact_rate"], 1.0);
+  EXPECT_NE(r.output.find("prohibited_contact_rate = 1 > max 0"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
+}  // namespace
