@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -15,14 +16,14 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct Run {
+struct CmdResult {
   int exit_code = -1;
   std::string output;  // stdout + stderr
 };
 
-Run Irlbench(const std::string& args) {
+CmdResult Irlbench(const std::string& args) {
   const std::string cmd = std::string(IRLBENCH_BIN) + " " + args + " 2>&1";
-  Run r;
+  CmdResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf{};
@@ -40,7 +41,8 @@ std::string Slurp(const fs::path& p) {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("irlbench_cli_test_" + name);
+  // Unique per process: CTest runs each test case as its own process, in parallel.
+  const fs::path d = fs::temp_directory_path() / ("irlbench_cli_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
 }
@@ -53,7 +55,7 @@ class SmokeRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new fs::path(TempDir("smoke_a"));
-    run_ = new Run(Irlbench("run " + kSmoke + " --out " + dir_->string() + " --render-threads 1"));
+    run_ = new CmdResult(Irlbench("run " + kSmoke + " --out " + dir_->string() + " --render-threads 1"));
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
@@ -61,10 +63,10 @@ class SmokeRun : public ::testing::Test {
     delete run_;
   }
   static fs::path* dir_;
-  static Run* run_;
+  static CmdResult* run_;
 };
 fs::path* SmokeRun::dir_ = nullptr;
-Run* SmokeRun::run_ = nullptr;
+CmdResult* SmokeRun::run_ = nullptr;
 
 TEST_F(SmokeRun, RunsAndMeetsItsThresholds) {
   ASSERT_EQ(run_->exit_code, 0) << run_->output;
@@ -91,7 +93,7 @@ TEST_F(SmokeRun, RunsAndMeetsItsThresholds) {
 TEST_F(SmokeRun, SameSeedIsByteIdenticalWhateverTheRenderThreads) {
   ASSERT_EQ(run_->exit_code, 0) << run_->output;
   const fs::path b = TempDir("smoke_b");
-  const Run rb = Irlbench("run " + kSmoke + " --out " + b.string() + " --render-threads 2");
+  const CmdResult rb = Irlbench("run " + kSmoke + " --out " + b.string() + " --render-threads 2");
   ASSERT_EQ(rb.exit_code, 0) << rb.output;
   EXPECT_EQ(Slurp(*dir_ / "result.json"), Slurp(b / "result.json"));
   EXPECT_EQ(Slurp(*dir_ / "episode.rec"), Slurp(b / "episode.rec"));
@@ -100,7 +102,7 @@ TEST_F(SmokeRun, SameSeedIsByteIdenticalWhateverTheRenderThreads) {
 
 TEST_F(SmokeRun, ReplayReRendersEveryTickToTheRecordedHash) {
   ASSERT_EQ(run_->exit_code, 0) << run_->output;
-  const Run r = Irlbench("replay " + (*dir_ / "episode.rec").string());
+  const CmdResult r = Irlbench("replay " + (*dir_ / "episode.rec").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("all wrist frames match"), std::string::npos) << r.output;
 }
@@ -108,7 +110,7 @@ TEST_F(SmokeRun, ReplayReRendersEveryTickToTheRecordedHash) {
 TEST_F(SmokeRun, ReplayWritesOneFrameAndARange) {
   ASSERT_EQ(run_->exit_code, 0) << run_->output;
   const fs::path frames = TempDir("frames");
-  Run r = Irlbench("replay " + (*dir_ / "episode.rec").string() + " --frame 120 --out " + frames.string());
+  CmdResult r = Irlbench("replay " + (*dir_ / "episode.rec").string() + " --frame 120 --out " + frames.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"wrist_rgb_000120.png", "wrist_depth_mm_000120.png", "scene_rgb_000120.png"}) {
     EXPECT_TRUE(fs::exists(frames / f)) << f;
@@ -134,7 +136,7 @@ TEST_F(SmokeRun, ReplayRejectsTamperedAndOutOfRange) {
   bytes[bytes.size() - 100] ^= 0x5a;
   const fs::path bad = TempDir("tampered.rec");
   { std::ofstream(bad, std::ios::binary) << bytes; }
-  Run r = Irlbench("replay " + bad.string());
+  CmdResult r = Irlbench("replay " + bad.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("checksum"), std::string::npos) << r.output;
   fs::remove(bad);
@@ -144,7 +146,7 @@ TEST_F(SmokeRun, ReplayRejectsTamperedAndOutOfRange) {
 }
 
 TEST(Cli, HelpListsSubcommands) {
-  const Run r = Irlbench("--help");
+  const CmdResult r = Irlbench("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* s : {"run", "validate", "replay"}) EXPECT_NE(r.output.find(s), std::string::npos) << s;
   for (const char* s : {"run", "validate", "replay"}) {
@@ -159,7 +161,7 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, ValidateAcceptsTheSmokeScenario) {
-  const Run r = Irlbench("validate " + kSmoke);
+  const CmdResult r = Irlbench("validate " + kSmoke);
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
@@ -177,7 +179,7 @@ TEST_P(BadScenario, ExitsTwoNamesTheKeyAndWritesNothing) {
   const std::string path = kData + "/scenarios/" + c.file;
   for (const std::string verb : {"run", "validate"}) {
     const std::string args = verb == "run" ? "run " + path + " --out " + out.string() : "validate " + path;
-    const Run r = Irlbench("--assets " + kData + " " + args);
+    const CmdResult r = Irlbench("--assets " + kData + " " + args);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(c.file), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(c.key), std::string::npos) << "expected key " << c.key << " in: " << r.output;
@@ -203,7 +205,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(Cli, MissingScenarioFileExitsTwo) {
-  const Run r = Irlbench("run /nonexistent/scenario.json --out /tmp/irlbench_never_written");
+  const CmdResult r = Irlbench("run /nonexistent/scenario.json --out /tmp/irlbench_never_written");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/scenario.json"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists("/tmp/irlbench_never_written"));
@@ -212,7 +214,7 @@ TEST(Cli, MissingScenarioFileExitsTwo) {
 TEST(Cli, FailedThresholdExitsOne) {
   // Grasping the prohibited shaft: the run completes, and its thresholds fail.
   const fs::path out = TempDir("prohibited");
-  const Run r = Irlbench("run " + kData + "/scenarios/e2e_grasp_prohibited_shaft.json --out " + out.string());
+  const CmdResult r = Irlbench("run " + kData + "/scenarios/e2e_grasp_prohibited_shaft.json --out " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const auto result = nlohmann::json::parse(Slurp(out / "result.json"));
   EXPECT_EQ(result["outcome"], "failed");

@@ -74,7 +74,7 @@ TEST(World, MissingRobotFileThrows) {
 
 TEST(World, MujocoCompileErrorBecomesSimError) {
   try {
-    World::FromXml("<mujoco><worldbody><geom type=\"box\"/></worldbody></mujoco>", WorldSpec{});
+    World::FromXml("<mujoco><worldbody><geom type=\"box\" size=\"0.1 0.1 0.1\"/></worldbody></mujoco>", WorldSpec{});
     FAIL() << "a model without the robot was accepted";
   } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("shoulder_pan_joint"), std::string::npos) << e.what();
@@ -85,7 +85,7 @@ TEST(World, MujocoCompileErrorBecomesSimError) {
 TEST(World, GraspForPartPicksTheNarrowDirection) {
   WorldSpec spec = BaseSpec();
   spec.objects = {Box("a", 0.0, 0.0)};
-  spec.objects[0].yaw_deg = 90.0;  // 40 mm along W x after the yaw... box half-sizes (0.02, 0.03)
+  spec.objects[0].yaw_deg = 90.0;  // the box is 40 mm along its x, 60 mm along its y
   auto world = World::Create(spec);
   SimState state(*world);
   RefreshKinematics(*world, state);
