@@ -15,3 +15,9 @@ target_link_libraries(irlbench PRIVATE irl_runner CLI11::CLI11)
 target_compile_definitions(irlbench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
 # The binary lives at build/irlbench, as the README says.
 set_target_properties(irlbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The benchmark of scripts/bench.sh (not a test).
+add_executable(irlbench_bench bench_main.cc)
+target_link_libraries(irlbench_bench PRIVATE irl_runner)
+target_compile_definitions(irlbench_bench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
+set_target_properties(irlbench_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -93,6 +93,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
   std::string end_reason = "time_limit";
   std::uint64_t wrist_chain = sim::kFnvOffset;
   bool agent_done = false;
+  io::RgbdFrame wrist_frame, scene_frame;
 
   const double dt_tick = world->model()->opt.timestep * sc.world.physics_steps_per_tick;
   const auto max_ticks = static_cast<std::int64_t>(std::ceil(sc.max_sim_time_s / dt_tick - 1e-9));
@@ -105,8 +106,14 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
     obs.time_s = now;
     obs.tick = state.tick;
     obs.joints = sim::ReadJoints(*world, state);
-    if (sc.world.render.wrist) obs.wrist = renderer->Render(state, world->wrist_camera(), "wrist");
-    if (sc.world.render.scene) obs.scene = renderer->Render(state, world->scene_camera(), "scene");
+    if (sc.world.render.wrist) {
+      renderer->RenderInto(state, world->wrist_camera(), "wrist", &wrist_frame);
+      obs.wrist = std::move(wrist_frame);
+    }
+    if (sc.world.render.scene) {
+      renderer->RenderInto(state, world->scene_camera(), "scene", &scene_frame);
+      obs.scene = std::move(scene_frame);
+    }
     t_render += Clock::now() - t0;
     sim::TickRecord tick_rec;
     if (rec) tick_rec = sim::CaptureTick(*world, state);
@@ -185,6 +192,9 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       rec->Append(tick_rec);
       t_record += Clock::now() - t0;
     }
+    // Hand the frame buffers back for the next tick (no allocation per frame).
+    wrist_frame = std::move(obs.wrist);
+    scene_frame = std::move(obs.scene);
     if (out.done) {
       agent_done = true;
       end_reason = "agent_done";

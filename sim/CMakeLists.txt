@@ -13,3 +13,5 @@ add_library(irl_sim STATIC
   hash.cc
 )
 target_link_libraries(irl_sim PUBLIC irl_io mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
+# The per-pixel flip and depth conversion are the renderer's only work beyond MuJoCo's own.
+set_source_files_properties(renderer.cc PROPERTIES COMPILE_OPTIONS "-O3")

@@ -82,26 +82,36 @@ void Renderer::RenderRaw(const SimState& state, int camera_id, unsigned char* rg
 }
 
 io::RgbdFrame Renderer::Render(const SimState& state, int camera_id, const char* camera_name) {
+  io::RgbdFrame f;
+  RenderInto(state, camera_id, camera_name, &f);
+  return f;
+}
+
+void Renderer::RenderInto(const SimState& state, int camera_id, const char* camera_name,
+                          io::RgbdFrame* frame) {
   RenderRaw(state, camera_id, impl_->rgb.data(), impl_->depth.data());
   const int w = world_.image_width(), h = world_.image_height();
-  io::RgbdFrame f;
+  io::RgbdFrame& f = *frame;
   f.camera = camera_name;
   f.intrinsics = world_.CameraIntrinsics(camera_id);
   f.rgb.resize(impl_->rgb.size());
   f.depth.resize(impl_->depth.size());
+  // z = zn zf / (zf - d (zf - zn)), in float: its 24-bit mantissa is ~0.1 um at 1 m.
+  const float a = static_cast<float>(impl_->znear * impl_->zfar);
+  const float b = static_cast<float>(impl_->zfar);
+  const float c = static_cast<float>(impl_->zfar - impl_->znear);
   const std::size_t row_rgb = static_cast<std::size_t>(w) * 3;
   for (int r = 0; r < h; ++r) {
     const int src = h - 1 - r;  // glReadPixels: row 0 is the bottom row
     std::memcpy(&f.rgb[r * row_rgb], &impl_->rgb[src * row_rgb], row_rgb);
     const float* din = &impl_->depth[static_cast<std::size_t>(src) * w];
     float* dout = &f.depth[static_cast<std::size_t>(r) * w];
-    for (int c = 0; c < w; ++c) {
-      const double d = din[c];
-      dout[c] = d >= 1.0 ? 0.0f
-                         : static_cast<float>(DepthBufferToMetres(d, impl_->znear, impl_->zfar));
+    for (int col = 0; col < w; ++col) {
+      const float d = din[col];
+      const float z = a / (b - d * c);
+      dout[col] = d < 1.0f ? z : 0.0f;  // branch-free, so the loop vectorises
     }
   }
-  return f;
 }
 
 }  // namespace irl::sim

@@ -21,6 +21,8 @@ class Renderer {
   // (call RefreshKinematics after stepping). RGB uint8 and metric depth along the optical
   // axis (m), row 0 at the top; depth 0 where nothing was hit within the far plane.
   io::RgbdFrame Render(const SimState& state, int camera_id, const char* camera_name);
+  // The same into an existing frame, reusing its buffers (no allocation after the first).
+  void RenderInto(const SimState& state, int camera_id, const char* camera_name, io::RgbdFrame* frame);
 
   // Raw access for the benchmark: mjr_render + mjr_readPixels only, bottom-up rows.
   void RenderRaw(const SimState& state, int camera_id, unsigned char* rgb, float* depth);
