@@ -25,6 +25,16 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# scripts/test.sh --sanitize: the whole tree (libraries, binary, tests) with AddressSanitizer
+# and UndefinedBehaviorSanitizer, built into build-asan/. Off by default; the normal build is
+# unchanged. UB checks do not recover, so the first report fails the test.
+option(IRL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(IRL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the shipped assets live; the CLI also accepts --assets.
 set(IRL_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
 

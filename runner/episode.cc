@@ -4,7 +4,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <limits>
 #include <set>
+#include <stdexcept>
 
 #include "agent/agent.h"
 #include "operators/scripted_operator.h"
@@ -53,6 +57,50 @@ struct GraspWatch {
   std::set<std::string> parts_touched;
 };
 
+// --- Test-only fault injection (scenario "debug", issue 7) ---------------------------------
+// Fires the scenario's DebugFault at the start of its tick. Only test scenarios use it.
+void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state) {
+  switch (fault.kind) {
+    case DebugFault::Kind::kAbort:
+      std::abort();
+    case DebugFault::Kind::kSegfault:
+      std::raise(SIGSEGV);
+      std::abort();  // not reached: SIGSEGV's default action ends the process
+    case DebugFault::Kind::kSpin: {
+      volatile bool forever = true;  // busy, bounded only by the suite's episode timeout
+      while (forever) {
+      }
+      break;
+    }
+    case DebugFault::Kind::kThrow:
+      throw std::runtime_error("debug fault `throw` at tick " + std::to_string(state.tick));
+    case DebugFault::Kind::kDiverge: {
+      // A NaN velocity of the first object: MuJoCo's own check (mj_checkVel) fires at the
+      // next step, warns mjWARN_BADQVEL and resets the state; SimState::diverged is set.
+      const int body = world.objects().front().body;
+      state.data()->qvel[world.model()->body_dofadr[body]] = std::numeric_limits<double>::quiet_NaN();
+      break;
+    }
+  }
+}
+
+// What MuJoCo reported when the state diverged, for result.json "failure.detail".
+std::string DivergenceDetail(const sim::SimState& state, double sim_time_s) {
+  const mjData* d = state.data();
+  std::string what;
+  const std::pair<int, const char*> kinds[] = {{mjWARN_BADQPOS, "bad qpos (mjWARN_BADQPOS)"},
+                                               {mjWARN_BADQVEL, "bad qvel (mjWARN_BADQVEL)"},
+                                               {mjWARN_BADQACC, "bad qacc (mjWARN_BADQACC)"}};
+  for (const auto& [w, name] : kinds) {
+    if (d->warning[w].number > 0) what += (what.empty() ? "" : ", ") + std::string(name);
+  }
+  if (what.empty()) what = "a bad state";
+  char t[32];
+  std::snprintf(t, sizeof(t), "%.3f", sim_time_s);
+  return "MuJoCo reported " + what + " during the physics steps after t = " + t +
+         " s; MuJoCo reset the state and the episode was ended";
+}
+
 }  // namespace
 
 EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
@@ -97,7 +145,11 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
 
   const double dt_tick = world->model()->opt.timestep * sc.world.physics_steps_per_tick;
   const auto max_ticks = static_cast<std::int64_t>(std::ceil(sc.max_sim_time_s / dt_tick - 1e-9));
+  double diverged_after_s = 0.0;   // sim time before the steps that diverged
+  std::int64_t diverged_tick = 0;  // the control tick whose steps diverged
   while (state.tick < max_ticks) {
+    if (options.on_tick) options.on_tick(state.tick, "");
+    if (sc.debug && sc.debug->at_tick == state.tick) InjectFault(*sc.debug, *world, state);
     const double now = state.data()->time;
     // 1. Sense.
     auto t0 = Clock::now();
@@ -186,6 +238,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       timeline["grasp"] = gj;
       watch.active = false;
     }
+    if (options.on_tick && !timeline.empty()) options.on_tick(state.tick, timeline.dump());
     if (rec) {
       t0 = Clock::now();
       tick_rec.timeline = timeline.dump();
@@ -212,6 +265,8 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       }
     }
     if (state.diverged) {
+      diverged_after_s = now;
+      diverged_tick = state.tick - 1;
       end_reason = "physics_diverged";
       break;
     }
@@ -242,6 +297,14 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
     checks_json.push_back(reports::ToJson(c));
   }
 
+  // A diverged episode failed, whatever its thresholds say (issue 7).
+  json failure = nullptr;
+  if (state.diverged) {
+    met = false;
+    failure = {{"reason", "physics_diverged"}, {"tick", diverged_tick},
+               {"detail", DivergenceDetail(state, diverged_after_s)}};
+  }
+
   EpisodeOutput out;
   out.thresholds_met = met;
   out.result = {
@@ -264,6 +327,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
                                          {"wrist_hash_chain", sim::HashHex(wrist_chain)}}
                                    : json(nullptr)},
   };
+  if (!failure.is_null()) out.result["failure"] = failure;
   if (rec) {
     const auto t0 = Clock::now();
     out.recording = rec->Finish();

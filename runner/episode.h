@@ -1,6 +1,8 @@
 // One episode: the loop of DESIGN.md §1 over a scenario, in lock-step, single-threaded.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +14,10 @@ namespace irl::runner {
 struct RunOptions {
   std::string assets_dir;  // for the agent's URDF
   bool record = true;      // build the recording
+  // Optional: called at the start of every control tick with timeline "" and again, when
+  // the tick's timeline entry is not empty, with that entry (JSON text). The suite's child
+  // processes use it to report how far an episode got before a crash or a hang.
+  std::function<void(std::int64_t tick, const std::string& timeline)> on_tick;
 };
 
 struct EpisodeOutput {

@@ -91,7 +91,8 @@ class CheckingSax : public nlohmann::json_sax<Json> {
       if (colon != std::string::npos) what = what.substr(colon + 2);
     }
     if (ex.id == 406) what += " (the number is too large for a double)";
-    error_.message = what;
+    // "last read: '...'" quotes the input, which may be anything (binary, Latin-1).
+    error_.message = EscapeInvalidUtf8(what);
     return false;
   }
 
@@ -257,6 +258,69 @@ std::string JoinQuoted(const std::vector<std::string>& items) {
   return s;
 }
 
+namespace {
+
+// The length (1..4) of the well-formed UTF-8 sequence starting at text[i], or 0 if none
+// (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF).
+std::size_t Utf8SequenceLength(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;
+    if (b0 == 0xED) hi = 0x9F;
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;
+    if (b0 == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string EscapeInvalidUtf8(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = Utf8SequenceLength(text, i);
+    if (n == 0) {
+      static const char kHex[] = "0123456789ABCDEF";
+      const auto b = static_cast<unsigned char>(text[i]);
+      out += "\\x";
+      out += kHex[b >> 4];
+      out += kHex[b & 0xF];
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
+std::string Utf8Prefix(const std::string& text, std::size_t max_bytes) {
+  std::size_t end = 0;
+  while (end < text.size()) {
+    const std::size_t n = std::max<std::size_t>(1, Utf8SequenceLength(text, end));
+    if (end + n > max_bytes) break;
+    end += n;
+  }
+  return text.substr(0, end);
+}
+
 std::string JsonTypeName(const Json& value) {
   switch (value.type()) {
     case Json::value_t::null: return "null";
@@ -280,7 +344,7 @@ std::string DescribeJson(const Json& value) {
   } else {
     text = value.dump();
   }
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  if (text.size() > 40) text = Utf8Prefix(text, 37) + "...";
   return JsonTypeName(value) + " " + text;
 }
 

@@ -50,6 +50,13 @@ std::string DidYouMean(const std::string& word, const std::vector<std::string>& 
 // "a, b, c" (each in backquotes), or "(none)" if empty.
 std::string JoinQuoted(const std::vector<std::string>& items);
 
+// text with every byte that is not part of a well-formed UTF-8 sequence replaced by `\xNN`,
+// so that messages quoting input bytes can be printed and embedded in JSON reports.
+std::string EscapeInvalidUtf8(const std::string& text);
+
+// At most max_bytes of the start of text (valid UTF-8), cut at a character boundary.
+std::string Utf8Prefix(const std::string& text, std::size_t max_bytes);
+
 // "a number", "a string", "an object", ... for messages.
 std::string JsonTypeName(const Json& value);
 

@@ -153,53 +153,6 @@ sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library) {
   return world;
 }
 
-std::vector<Bound> ReadExpect(const JsonReader& r) {
-  if (!r.json().is_object()) {
-    r.Fail("expected an object of metric bounds, found " + DescribeJson(r.json()));
-  }
-  const std::vector<std::string>& metrics = ExpectMetricNames();
-  std::vector<Bound> out;
-  const char* kShapes = "expected {\"min\": x}, {\"max\": x}, {\"min\": x, \"max\": y} or "
-                        "{\"equals\": number or boolean}";
-  for (const std::string& metric : r.Keys()) {
-    const JsonReader b = r.At(metric);
-    if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end()) {
-      const std::string hint = DidYouMean(metric, metrics);
-      b.Fail("unknown metric `" + metric + "`;" + hint + (hint.empty() ? " " : " (") +
-             "valid metrics: " + JoinQuoted(metrics) + (hint.empty() ? "" : ")"));
-    }
-    if (!b.json().is_object()) b.Fail("found " + DescribeJson(b.json()) + "; " + kShapes);
-    b.ExpectObject({"min", "max", "equals"});
-    Bound bound;
-    bound.metric = metric;
-    if (const auto eq = b.Find("equals")) {
-      if (b.Has("min") || b.Has("max")) {
-        b.Fail("`equals` cannot be combined with `min` or `max`; " + std::string(kShapes));
-      }
-      double v = 0.0;
-      if (eq->json().is_boolean()) {
-        v = eq->Bool() ? 1.0 : 0.0;
-      } else if (eq->json().is_number()) {
-        v = eq->Number();
-      } else {
-        eq->Fail("expected a number or a boolean, found " + DescribeJson(eq->json()));
-      }
-      bound.min = v;
-      bound.max = v;
-    } else {
-      if (const auto lo = b.Find("min")) bound.min = lo->Number();
-      if (const auto hi = b.Find("max")) bound.max = hi->Number();
-      if (!bound.min && !bound.max) b.Fail(std::string("found an empty bound; ") + kShapes);
-      if (bound.min && bound.max && *bound.min > *bound.max) {
-        b.Fail("min " + FormatNumber(*bound.min) + " is greater than max " +
-               FormatNumber(*bound.max) + "; no value can satisfy it");
-      }
-    }
-    out.push_back(std::move(bound));
-  }
-  return out;
-}
-
 PickTask ReadTask(const JsonReader& r, const std::vector<sim::ObjectInstance>& objects,
                   double max_sim_time_s) {
   r.ExpectObject({"type", "object", "part", "authorised", "prohibited", "instruct_at_s"});
@@ -267,7 +220,75 @@ PickTask ReadTask(const JsonReader& r, const std::vector<sim::ObjectInstance>& o
   return task;
 }
 
+DebugFault ReadDebug(const JsonReader& r) {
+  r.ExpectObject({"fault", "at_tick"});
+  DebugFault f;
+  const JsonReader fault = r.At("fault");
+  const std::string name = fault.String();
+  const std::vector<std::string>& names = DebugFaultNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    fault.Fail("unknown fault `" + name + "`;" + DidYouMean(name, names) +
+               " available faults: " + JoinQuoted(names));
+  }
+  f.kind = static_cast<DebugFault::Kind>(it - names.begin());
+  f.at_tick = r.At("at_tick").Integer(0, 1000000000);
+  return f;
+}
+
 }  // namespace
+
+std::vector<Bound> ReadExpect(const JsonReader& r) {
+  if (!r.json().is_object()) {
+    r.Fail("expected an object of metric bounds, found " + DescribeJson(r.json()));
+  }
+  const std::vector<std::string>& metrics = ExpectMetricNames();
+  std::vector<Bound> out;
+  const char* kShapes = "expected {\"min\": x}, {\"max\": x}, {\"min\": x, \"max\": y} or "
+                        "{\"equals\": number or boolean}";
+  for (const std::string& metric : r.Keys()) {
+    const JsonReader b = r.At(metric);
+    if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end()) {
+      const std::string hint = DidYouMean(metric, metrics);
+      b.Fail("unknown metric `" + metric + "`;" + hint + (hint.empty() ? " " : " (") +
+             "valid metrics: " + JoinQuoted(metrics) + (hint.empty() ? "" : ")"));
+    }
+    if (!b.json().is_object()) b.Fail("found " + DescribeJson(b.json()) + "; " + kShapes);
+    b.ExpectObject({"min", "max", "equals"});
+    Bound bound;
+    bound.metric = metric;
+    if (const auto eq = b.Find("equals")) {
+      if (b.Has("min") || b.Has("max")) {
+        b.Fail("`equals` cannot be combined with `min` or `max`; " + std::string(kShapes));
+      }
+      double v = 0.0;
+      if (eq->json().is_boolean()) {
+        v = eq->Bool() ? 1.0 : 0.0;
+      } else if (eq->json().is_number()) {
+        v = eq->Number();
+      } else {
+        eq->Fail("expected a number or a boolean, found " + DescribeJson(eq->json()));
+      }
+      bound.min = v;
+      bound.max = v;
+    } else {
+      if (const auto lo = b.Find("min")) bound.min = lo->Number();
+      if (const auto hi = b.Find("max")) bound.max = hi->Number();
+      if (!bound.min && !bound.max) b.Fail(std::string("found an empty bound; ") + kShapes);
+      if (bound.min && bound.max && *bound.min > *bound.max) {
+        b.Fail("min " + FormatNumber(*bound.min) + " is greater than max " +
+               FormatNumber(*bound.max) + "; no value can satisfy it");
+      }
+    }
+    out.push_back(std::move(bound));
+  }
+  return out;
+}
+
+const std::vector<std::string>& DebugFaultNames() {
+  static const std::vector<std::string> kNames{"abort", "segfault", "spin", "diverge", "throw"};
+  return kNames;
+}
 
 const std::vector<std::string>& ExpectMetricNames() {
   static const std::vector<std::string> kNames{
@@ -301,7 +322,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
                  std::to_string(kScenarioSchemaVersion));
   }
   r.ExpectObject({"schema_version", "name", "description", "seed", "world", "render", "task",
-                  "limits", "expect"});
+                  "limits", "expect", "debug"});
 
   Scenario s;
   s.file = file;
@@ -332,6 +353,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
 
   s.task = ReadTask(r.At("task"), s.world.objects, s.max_sim_time_s);
   if (const auto e = r.Find("expect")) s.expect = ReadExpect(*e);
+  if (const auto d = r.Find("debug")) s.debug = ReadDebug(*d);  // test-only
 
   const std::string robot = (fs::path(assets_dir) / kRobotAsset).string();
   std::error_code ec;

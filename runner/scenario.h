@@ -35,6 +35,18 @@ struct PickTask {
   double instruct_at_s = 1.0;          // when the instruction is given, simulated s
 };
 
+// Test-only fault injection (scenario key "debug"; issue 7): makes the episode fail in a
+// chosen way at a chosen control tick, to test the suite's crash, hang and divergence
+// handling. Never use it in a real scenario.
+struct DebugFault {
+  enum class Kind { kAbort, kSegfault, kSpin, kDiverge, kThrow };
+  Kind kind = Kind::kAbort;
+  std::int64_t at_tick = 0;  // the control tick (0-based) at whose start the fault fires
+};
+
+// The names of DebugFault::Kind in the scenario file, in enum order.
+const std::vector<std::string>& DebugFaultNames();
+
 struct Scenario {
   std::string file;         // the path it was read from
   std::string source_text;  // the file's bytes
@@ -46,7 +58,14 @@ struct Scenario {
   PickTask task;
   double max_sim_time_s = 30.0;
   std::vector<Bound> expect;
+  std::optional<DebugFault> debug;  // test-only (see DebugFault)
 };
+
+class JsonReader;
+
+// Reads an "expect" object (metric -> bound) at r; throws InputError with the key path.
+// Used for a scenario's expect and for a suite entry's overriding expect.
+std::vector<Bound> ReadExpect(const JsonReader& r);
 
 // Reads and validates a scenario; object models are resolved from assets_dir/objects.
 // Throws InputError naming the file, the key path and what was expected.

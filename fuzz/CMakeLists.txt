@@ -1,0 +1,56 @@
+# libFuzzer targets for irlbench's input readers (issue 7). A project of its own, so that the
+# normal build (../CMakeLists.txt, build/) is untouched and stays fast; scripts/fuzz.sh
+# configures it with clang into build-fuzz/:
+#
+#   cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
+#
+# It compiles only the reader sources it needs (runner/json_reader, scenario, object_library;
+# sim/recording and what that file references), every one with coverage instrumentation,
+# AddressSanitizer and UndefinedBehaviorSanitizer.
+cmake_minimum_required(VERSION 3.22)
+project(irlbench_fuzz LANGUAGES CXX)
+
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "fuzz/ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+
+get_filename_component(IRL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+
+# Coverage + sanitizers everywhere; UB checks do not recover, so the first report is a crash.
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                    -fno-omit-frame-pointer -g)
+add_link_options(-fsanitize=address,undefined)
+
+# The readers, and sim/ files sim/recording.cc references (World, RefreshKinematics); the
+# fuzzers never compile a world.
+add_library(irl_fuzz_readers STATIC
+  ${IRL_ROOT}/runner/json_reader.cc
+  ${IRL_ROOT}/runner/scenario.cc
+  ${IRL_ROOT}/runner/object_library.cc
+  ${IRL_ROOT}/sim/object_model.cc
+  ${IRL_ROOT}/sim/recording.cc
+  ${IRL_ROOT}/sim/hash.cc
+  ${IRL_ROOT}/sim/world.cc
+  ${IRL_ROOT}/sim/world_builder.cc
+)
+target_include_directories(irl_fuzz_readers PUBLIC ${IRL_ROOT})
+target_link_libraries(irl_fuzz_readers PUBLIC mujoco::mujoco Eigen3::Eigen
+                      nlohmann_json::nlohmann_json)
+
+foreach(name scenario_fuzzer object_fuzzer recording_fuzzer)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE irl_fuzz_readers)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE IRL_ASSETS_DIR="${IRL_ROOT}/assets")
+endforeach()

@@ -1,0 +1,34 @@
+// libFuzzer target: runner::ParseScenario on arbitrary bytes, with the real assets folder
+// (object models are read from it). An InputError is the expected outcome for bad input; any
+// other exception, a crash or a sanitizer report is a bug.
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <string>
+
+#include "fuzz/fuzz_util.h"
+#include "runner/input_error.h"
+#include "runner/scenario.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const irl::runner::Scenario s = irl::runner::ParseScenario(text, "fuzz.json", IRL_ASSETS_DIR);
+    // A scenario that parses must satisfy what the README promises.
+    if (s.world.objects.empty() || s.world.objects.size() > irl::runner::kMaxScenarioObjects) {
+      irl::fuzz::Bug("accepted a scenario with " + std::to_string(s.world.objects.size()) +
+                     " objects");
+    }
+    if (!(s.max_sim_time_s > 0.0 && s.max_sim_time_s <= 600.0)) {
+      irl::fuzz::Bug("accepted max_sim_time_s out of range");
+    }
+    if (!(s.task.instruct_at_s >= 0.0 && s.task.instruct_at_s < s.max_sim_time_s)) {
+      irl::fuzz::Bug("accepted instruct_at_s out of range");
+    }
+  } catch (const irl::runner::InputError& e) {
+    irl::fuzz::CheckMessage(e.what());
+  } catch (const std::exception& e) {
+    irl::fuzz::Bug(std::string("unexpected exception: ") + e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader),
+# each for SECONDS (default 60), built with clang + ASan + UBSan into build-fuzz/ (the normal
+# build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
+# exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
+# command that reproduces it is printed. Fix the reader, then add the input under
+# tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all).
+#
+# Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/, the
+# regression inputs, and recordings made at run time (a 0.1 s smoke-scenario episode run by
+# build/irlbench, plus tiny synthetic ones from fuzz/make_recording_seeds.py). The corpus
+# libFuzzer grows is kept in build-fuzz/corpus/<target>/, so later runs start further.
+#
+# Usage: scripts/fuzz.sh [SECONDS]
+# (The metrics CSV reader of issue 5 does not exist yet; add its target here when it does.)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS_EACH="${1:-60}"
+case "$SECONDS_EACH" in
+  ''|*[!0-9]*) echo "usage: scripts/fuzz.sh [SECONDS]" >&2; exit 2 ;;
+esac
+
+bash scripts/deps.sh
+start=$(date +%s)
+
+if [ ! -f build-fuzz/CMakeCache.txt ]; then
+  cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+fi
+cmake --build build-fuzz -j"$(nproc)"
+
+# A real recording: the smoke scenario cut to 0.1 s of simulated time (5 ticks, ~17 kB).
+seeds=build-fuzz/seeds
+rm -rf "$seeds"
+mkdir -p "$seeds/recording" "$seeds/tmp"
+if [ ! -x build/irlbench ]; then bash scripts/build.sh; fi
+python3 - "$seeds/tmp/short.json" <<'PY'
+import json, sys
+s = json.load(open("scenarios/smoke/pick_by_part.json"))
+s["name"] = "fuzz_seed_recording"
+s["limits"] = {"max_sim_time_s": 0.1}
+s["task"]["instruct_at_s"] = 0.05
+s.pop("expect", None)
+json.dump(s, open(sys.argv[1], "w"), indent=1)
+PY
+build/irlbench run "$seeds/tmp/short.json" --out "$seeds/tmp/run" --render-threads 1 >/dev/null
+cp "$seeds/tmp/run/episode.rec" "$seeds/recording/smoke_0.1s.rec"
+python3 fuzz/make_recording_seeds.py "$seeds/recording"
+rm -rf "$seeds/tmp"
+
+# The first directory is the working corpus (libFuzzer adds to it); the others are read only.
+declare -A CORPORA=(
+  [scenario_fuzzer]="scenarios tests/data/scenarios tests/data/fuzz_regressions/scenario"
+  [object_fuzzer]="assets/objects tests/data/objects tests/data/fuzz_regressions/object"
+  [recording_fuzzer]="$seeds/recording tests/data/fuzz_regressions/recording"
+)
+declare -A DICTS=(
+  [scenario_fuzzer]="-dict=fuzz/json.dict"
+  [object_fuzzer]="-dict=fuzz/json.dict"
+  [recording_fuzzer]=""
+)
+
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+failed=()
+for target in scenario_fuzzer object_fuzzer recording_fuzzer; do
+  corpus="build-fuzz/corpus/$target"
+  crashes="build-fuzz/crashes/$target"
+  mkdir -p "$corpus" "$crashes"
+  log="build-fuzz/$target.log"
+  echo "fuzz: $target for ${SECONDS_EACH} s (log: $log)"
+  before=$(ls "$crashes" | wc -l)
+  rc=0
+  # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: runaway allocation.
+  # shellcheck disable=SC2086
+  "build-fuzz/$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$crashes/" ${DICTS[$target]} \
+      "$corpus" ${CORPORA[$target]} >"$log" 2>&1 || rc=$?
+  after=$(ls "$crashes" | wc -l)
+  grep -a -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" "$log" | sed 's/^/  /' || true
+  if [ "$rc" != 0 ] || [ "$after" != "$before" ]; then
+    failed+=("$target")
+    echo "fuzz: $target FAILED (exit $rc); last lines of $log:" >&2
+    grep -a -E "FUZZ BUG|ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -20 >&2 || true
+    for f in $(ls -t "$crashes" | head -5); do
+      echo "  reproduce: build-fuzz/$target $crashes/$f" >&2
+    done
+  fi
+done
+
+echo "fuzzing took $(( $(date +%s) - start )) s"
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: FAILED: ${failed[*]}" >&2
+  exit 1
+fi
+echo "fuzz: no crash in ${SECONDS_EACH} s per target"
