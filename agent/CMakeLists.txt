@@ -6,6 +6,21 @@ add_library(irl_agent STATIC
   motion/trajectory.cc
   motion/camera_geometry.cc
   motion/grasp_executor.cc
+  bt/node.cc
+  bt/control_node.cc
+  bt/sequence.cc
+  bt/fallback.cc
+  bt/parallel.cc
+  bt/decorators.cc
+  bt/leaves.cc
+  bt/tree.cc
+  bt/node_registry.cc
+  bt/serialization.cc
+  language/lexicon.cc
+  language/utterance_parser.cc
+  memory/working_memory.cc
+  memory/episodic_memory.cc
 )
-target_link_libraries(irl_agent PUBLIC irl_io Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS})
+target_link_libraries(irl_agent PUBLIC irl_io Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
+  nlohmann_json::nlohmann_json)
 target_include_directories(irl_agent PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -21,3 +21,22 @@ target_link_libraries(agent_firewall_tests PRIVATE GTest::gtest_main)
 get_filename_component(IRL_AGENT_TEST_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 target_compile_definitions(agent_firewall_tests PRIVATE IRL_SOURCE_DIR="${IRL_AGENT_TEST_SOURCE}")
 gtest_discover_tests(agent_firewall_tests)
+
+add_executable(agent_bt_tests
+  bt/sequence_test.cc
+  bt/fallback_test.cc
+  bt/parallel_test.cc
+  bt/decorators_test.cc
+  bt/leaves_test.cc
+  bt/tree_test.cc
+  bt/serialization_test.cc
+)
+target_link_libraries(agent_bt_tests PRIVATE irl_agent GTest::gtest_main)
+gtest_discover_tests(agent_bt_tests)
+
+add_executable(agent_language_memory_tests
+  language/utterance_parser_test.cc
+  memory/memory_test.cc
+)
+target_link_libraries(agent_language_memory_tests PRIVATE irl_agent GTest::gtest_main)
+gtest_discover_tests(agent_language_memory_tests)

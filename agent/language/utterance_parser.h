@@ -1,0 +1,70 @@
+// Semantic analysis of operator speech (thesis 6.2.1, 3.1): a recognised utterance (text +
+// STT confidence) becomes an intent with grounded-to-be symbols. Assumes simple sentences,
+// as the thesis does: verbs, nouns and prepositions carry the meaning.
+//
+//   "give screwdriver", "can you hand me the screwdriver please" -> command give(screwdriver)
+//   "the goal is screwdriver in hand"                            -> goal In(screwdriver, hand)
+//   "pickup screwdriver", "pick up the screwdriver"              -> command pickup(screwdriver)
+//   "putin hand", "put it in my hand"                            -> command putin(hand)
+//   "yes" / "no" / "why" / "what" / "how"                        -> answers and questions
+//   a word outside the domain vocabulary, or a confidence below the threshold -> repeat
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "agent/language/lexicon.h"
+#include "sim/io/types.h"
+
+namespace irl::agent::language {
+
+enum class Intent {
+  kCommand,        // a verb: a task request or a procedure step (the IRL process decides)
+  kGoalStatement,  // "the goal is <object> <relation> <location>"
+  kYes,
+  kNo,
+  kWhy,
+  kWhat,
+  kHow,
+  kInformation,    // nouns only: "the screwdriver", "right", "by the head"
+  kRepeat,         // not understood: ask the operator to repeat
+};
+
+const char* IntentName(Intent intent);
+
+struct ParsedUtterance {
+  Intent intent = Intent::kRepeat;
+  std::string verb;                  // lemma: give, pickup, putin, look, stop
+  std::vector<std::string> objects;  // object lemmas in order
+  std::string relation;              // preposition lemma: in, on
+  std::string location;              // hand, table
+  std::string side;                  // left, right (a hand side or a dominant hand)
+  std::string part;                  // an object part: "by the handle" -> handle
+  std::vector<std::string> unknown_words;
+  std::string repeat_reason;         // why kRepeat was chosen
+  std::string text;                  // the utterance as heard
+  double confidence = 1.0;
+};
+
+struct ParserOptions {
+  double min_confidence = 0.6;  // below this the agent asks to repeat (STT confidence)
+};
+
+class UtteranceParser {
+ public:
+  explicit UtteranceParser(Lexicon lexicon, ParserOptions options = {});
+  ParsedUtterance Parse(const io::Speech& speech) const;
+  ParsedUtterance Parse(const std::string& text, double confidence = 1.0) const;
+  const Lexicon& lexicon() const { return lexicon_; }
+
+ private:
+  Lexicon lexicon_;
+  ParserOptions options_;
+};
+
+// Object parts and locations among the nouns of the workshop lexicon.
+bool IsPartWord(const std::string& lemma);
+bool IsLocationWord(const std::string& lemma);
+bool IsSideWord(const std::string& lemma);
+
+}  // namespace irl::agent::language
