@@ -33,6 +33,9 @@ if(IRL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # For code that must behave differently under ASan, e.g. no RLIMIT_AS limit (ASan reserves
+  # terabytes of address space for its shadow memory).
+  add_compile_definitions(IRL_SANITIZE=1)
 endif()
 
 # Where the shipped assets live; the CLI also accepts --assets.

@@ -2,5 +2,9 @@
 add_library(irl_reports STATIC
   grasp_metrics.cc
   expectation.cc
+  svg_plot.cc
+  html_report.cc
+  replay_html.cc
+  junit.cc
 )
 target_link_libraries(irl_reports PUBLIC nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kCharWidthPx = 6.2;  // average glyph width at 11 px, for layout only
 constexpr int kMaxCategoryChars = 22;
+constexpr std::size_t kMaxLegendChars = 40;
 
 // Pixel coordinates with one decimal: enough for a screen, short, deterministic.
 std::string Px(double v) {
@@ -36,9 +37,15 @@ struct Frame {
   double Y(double y) const { return bottom - (y - y0) / (y1 - y0) * (bottom - top); }
 };
 
-void Range(double* lo, double* hi) {
-  if (!(*hi > *lo)) {
-    const double pad = std::fabs(*lo) > 0 ? std::fabs(*lo) * 0.5 : 1.0;
+// Makes [lo, hi] non-empty. A bound the caller fixed (an option) stays; the other moves.
+void Range(double* lo, double* hi, bool lo_fixed = false, bool hi_fixed = false) {
+  if (*hi > *lo) return;
+  const double pad = std::fabs(*lo) > 0 ? std::fabs(*lo) * 0.5 : 1.0;
+  if (lo_fixed && !hi_fixed) {
+    *hi = *lo + pad;
+  } else if (hi_fixed && !lo_fixed) {
+    *lo = *hi - pad;
+  } else {
     *lo -= pad;
     *hi += pad;
   }
@@ -114,13 +121,16 @@ struct LegendItem {
   bool dashed = false;
 };
 
-// A legend box in the plot area's top-right (or bottom-right) corner.
-std::string Legend(const Frame& f, const std::vector<LegendItem>& items, bool bottom) {
+enum class Corner { kTopRight, kBottomRight, kTopLeft };
+
+// A legend box in a corner of the plot area.
+std::string Legend(const Frame& f, const std::vector<LegendItem>& items, Corner corner) {
   if (items.empty()) return "";
   std::size_t longest = 0;
-  for (const auto& i : items) longest = std::max(longest, std::min<std::size_t>(i.name.size(), 28));
+  for (const auto& i : items) longest = std::max(longest, std::min<std::size_t>(i.name.size(), kMaxLegendChars));
   const double w = 30 + longest * kCharWidthPx, h = 6 + 15.0 * items.size();
-  const double x = f.right - w - 6, y = bottom ? f.bottom - h - 6 : f.top + 6;
+  const double x = corner == Corner::kTopLeft ? f.left + 6 : f.right - w - 6;
+  const double y = corner == Corner::kBottomRight ? f.bottom - h - 6 : f.top + 6;
   std::string s = "<g class=\"legend\"><rect x=\"" + Px(x) + "\" y=\"" + Px(y) + "\" width=\"" + Px(w) +
                   "\" height=\"" + Px(h) + "\" fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#cccccc\"/>";
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -128,7 +138,7 @@ std::string Legend(const Frame& f, const std::vector<LegendItem>& items, bool bo
     s += "<line x1=\"" + Px(x + 6) + "\" y1=\"" + Px(ly - 4) + "\" x2=\"" + Px(x + 22) + "\" y2=\"" + Px(ly - 4) +
          "\" stroke=\"" + items[i].colour + "\" stroke-width=\"3\"" +
          (items[i].dashed ? " stroke-dasharray=\"4 3\"" : "") + "/>";
-    s += "<text x=\"" + Px(x + 26) + "\" y=\"" + Px(ly) + "\">" + Escape(Shorten(items[i].name, 28)) + "</text>";
+    s += "<text x=\"" + Px(x + 26) + "\" y=\"" + Px(ly) + "\">" + Escape(Shorten(items[i].name, kMaxLegendChars)) + "</text>";
   }
   return s + "</g>";
 }
@@ -150,8 +160,8 @@ std::string LineOrRoc(const std::vector<Series>& series, const PlotOptions& o, c
   if (x0 > x1) return NoData(o, kind);
   x0 = o.x_min.value_or(x0), x1 = o.x_max.value_or(x1);
   y0 = o.y_min.value_or(y0), y1 = o.y_max.value_or(y1);
-  Range(&x0, &x1);
-  Range(&y0, &y1);
+  Range(&x0, &x1, o.x_min.has_value(), o.x_max.has_value());
+  Range(&y0, &y1, o.y_min.has_value(), o.y_max.has_value());
   const std::vector<double> xt = NiceTicks(x0, x1), yt = NiceTicks(y0, y1);
   // Widen data-driven ranges to the outer ticks so the axes end on a labelled value.
   if (!o.x_min && !xt.empty()) x0 = std::min(x0, xt.front());
@@ -183,7 +193,7 @@ std::string LineOrRoc(const std::vector<Series>& series, const PlotOptions& o, c
     if (!series[i].name.empty()) legend.push_back({series[i].name, colour});
   }
   if (diagonal) legend.push_back({"chance", "#999999", true});
-  s += Legend(f, legend, diagonal);
+  s += Legend(f, legend, diagonal ? Corner::kBottomRight : Corner::kTopRight);
   return s + "</svg>";
 }
 
@@ -227,16 +237,19 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
   if (hi < lo) std::swap(lo, hi);
   if (hi == lo) return {lo};
   const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const int e = static_cast<int>(std::floor(std::log10(raw)));
+  const double mag = std::pow(10.0, e);
   const double r = raw / mag;
-  const double step = (r < 1.5 ? 1 : r < 3 ? 2 : r < 7 ? 5 : 10) * mag;
-  const double first = std::floor(lo / step + 1e-9) * step;
-  for (int i = 0; i < 100; ++i) {
-    double t = first + i * step;
-    if (std::fabs(t) < step * 1e-9) t = 0.0;
-    // Round away binary noise (0.30000000000000004 -> 0.3) deterministically.
-    t = std::round(t / step * 1e6) / 1e6 * step;
-    ticks.push_back(t);
+  const int m = r < 1.5 ? 1 : r < 3 ? 2 : r < 7 ? 5 : 10;
+  const double step = m * mag;
+  // Tick k is k * m * 10^e, computed as an integer over an exact power of ten so that it is
+  // the double nearest the decimal value (0.6, not 0.6000000000000001).
+  const double p10 = std::pow(10.0, std::abs(e));
+  auto tick = [&](long long k) { return e >= 0 ? static_cast<double>(k * m) * p10 : static_cast<double>(k * m) / p10; };
+  long long k = static_cast<long long>(std::floor(lo / step + 1e-9));
+  for (int i = 0; i < 100; ++i, ++k) {
+    const double t = tick(k);
+    ticks.push_back(t == 0.0 ? 0.0 : t);
     if (t >= hi - step * 1e-9) break;
   }
   return ticks;
@@ -276,8 +289,8 @@ std::string Histogram(const std::vector<double>& edges, const std::vector<Histog
   }
   double x0 = o.x_min.value_or(edges.front()), x1 = o.x_max.value_or(edges.back());
   double y0 = o.y_min.value_or(0.0), y1 = o.y_max.value_or(top > 0 ? top : 1.0);
-  Range(&x0, &x1);
-  Range(&y0, &y1);
+  Range(&x0, &x1, o.x_min.has_value(), o.x_max.has_value());
+  Range(&y0, &y1, true, o.y_max.has_value());
   const std::vector<double> yt = NiceTicks(y0, y1);
   if (!o.y_max && !yt.empty()) y1 = std::max(y1, yt.back());
   Frame f = MakeFrame(o, 40);
@@ -302,7 +315,7 @@ std::string Histogram(const std::vector<double>& edges, const std::vector<Histog
     s += "</g>";
     if (!series[k].name.empty()) legend.push_back({series[k].name, colour});
   }
-  s += Legend(f, legend, false);
+  s += Legend(f, legend, Corner::kTopRight);
   return s + "</svg>";
 }
 
@@ -342,7 +355,7 @@ std::string ReliabilityDiagram(const std::vector<ReliabilityBin>& bins, PlotOpti
   }
   s += "</g>";
   s += Legend(f, {{"accuracy per bin", colour}, {"gap to calibration", "#D55E00"}, {"perfect calibration", "#999999", true}},
-              false);
+              Corner::kTopLeft);
   return s + "</svg>";
 }
 
@@ -359,7 +372,7 @@ std::string BarChart(const std::vector<std::string>& categories, const std::vect
   }
   if (!any) hi = 1;
   double y0 = o.y_min.value_or(lo), y1 = o.y_max.value_or(hi);
-  Range(&y0, &y1);
+  Range(&y0, &y1, o.y_min.has_value(), o.y_max.has_value());
   const std::vector<double> yt = NiceTicks(y0, y1);
   if (!o.y_max && !yt.empty()) y1 = std::max(y1, yt.back());
   if (!o.y_min && !yt.empty()) y0 = std::min(y0, yt.front());
@@ -373,13 +386,14 @@ std::string BarChart(const std::vector<std::string>& categories, const std::vect
   f.x0 = 0, f.x1 = static_cast<double>(categories.size()), f.y0 = y0, f.y1 = y1;
   std::string s = Open(o, kind) + Axes(f, o, {}, yt);
   const double group_w = (f.right - f.left) / categories.size();
-  const double bar_w = group_w * 0.8 / series.size();
+  const double bar_w = std::min(group_w * 0.8 / series.size(), 48.0);
+  const double group_pad = (group_w - bar_w * series.size()) / 2;
   const double zero = f.Y(std::clamp(0.0, y0, y1));
   for (std::size_t k = 0; k < series.size(); ++k) {
     const std::string colour = series[k].colour.empty() ? PaletteColour(static_cast<int>(k)) : series[k].colour;
     s += "<g class=\"series\" data-name=\"" + Escape(series[k].name) + "\">";
     for (std::size_t i = 0; i < categories.size(); ++i) {
-      const double x = f.left + group_w * (i + 0.1) + bar_w * k;
+      const double x = f.left + group_w * i + group_pad + bar_w * k;
       const std::optional<double> v = i < series[k].values.size() ? series[k].values[i] : std::nullopt;
       if (!v || !Finite(*v)) {
         s += "<text class=\"na\" x=\"" + Px(x + bar_w / 2) + "\" y=\"" + Px(zero - 4) +
@@ -392,6 +406,11 @@ std::string BarChart(const std::vector<std::string>& categories, const std::vect
            "\" height=\"" + Px(h) + "\" fill=\"" + colour + "\"><title>" +
            Escape(categories[i] + (series[k].name.empty() ? "" : " / " + series[k].name) + ": " + Num(*v)) +
            "</title></rect>";
+      if (bar_w >= 14) {  // the value above (or, when negative, below) its bar
+        const double ly = *v >= 0 ? top - 3 : top + h + 11;
+        s += "<text class=\"value\" x=\"" + Px(x + bar_w / 2) + "\" y=\"" + Px(ly) +
+             "\" text-anchor=\"middle\" font-size=\"9\" fill=\"#333333\">" + Escape(Num(*v, 3)) + "</text>";
+      }
       if (h < 1.0) {  // a zero value stays visible as a tick on the axis
         s += "<line x1=\"" + Px(x) + "\" y1=\"" + Px(zero) + "\" x2=\"" + Px(x + bar_w - 1) + "\" y2=\"" +
              Px(zero) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"/>";

@@ -6,6 +6,9 @@ add_library(irl_runner STATIC
   episode.cc
   output_dir.cc
   replay.cc
+  suite.cc
+  suite_runner.cc
+  suite_result.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -1,16 +1,27 @@
 // irlbench: the command line. Exit codes: 0 ran and met its thresholds; 1 ran and a
 // threshold failed (or a replay found a mismatch); 2 bad input or usage.
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "reports/html_report.h"
+#include "reports/replay_html.h"
 #include "runner/episode.h"
 #include "runner/input_error.h"
 #include "runner/output_dir.h"
 #include "runner/replay.h"
+#include "runner/json_reader.h"
 #include "runner/scenario.h"
+#include "runner/suite.h"
+#include "runner/suite_runner.h"
 #include "sim/sim_error.h"
 
 #ifndef IRL_ASSETS_DIR
@@ -33,19 +44,94 @@ void SetRenderThreads(int n) {
   if (n > 0) setenv("LP_NUM_THREADS", std::to_string(n).c_str(), 1);
 }
 
+// --- run --progress-lines (used by `irlbench suite` for its child processes) -------------
+// Progress goes to stderr as "irlbench-progress tick N" (every 50 ticks, on SIGUSR1 and when
+// the process crashes) and "irlbench-progress event N {timeline entry}", so that the suite
+// can say how far a crashed or hung episode got.
+std::atomic<long long> g_current_tick{-1};
+
+void WriteTickLine() {
+  char buf[64] = "irlbench-progress tick ";
+  std::size_t n = sizeof("irlbench-progress tick ") - 1;
+  long long t = g_current_tick.load();
+  char digits[24];
+  std::size_t k = 0;
+  if (t < 0) t = 0;
+  do {
+    digits[k++] = static_cast<char>('0' + t % 10);
+    t /= 10;
+  } while (t > 0 && k < sizeof(digits));
+  while (k > 0) buf[n++] = digits[--k];
+  buf[n++] = '\n';
+  (void)!write(STDERR_FILENO, buf, n);  // async-signal-safe
+}
+
+void OnCrashSignal(int sig) {
+  WriteTickLine();
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+void OnReportSignal(int) { WriteTickLine(); }
+
+void InstallProgressReporting(irl::runner::RunOptions* opt) {
+  for (int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL}) signal(sig, OnCrashSignal);
+  signal(SIGUSR1, OnReportSignal);
+  opt->on_tick = [](std::int64_t tick, const std::string& timeline) {
+    g_current_tick.store(tick);
+    if (!timeline.empty()) {
+      std::fprintf(stderr, "irlbench-progress event %lld %s\n", static_cast<long long>(tick), timeline.c_str());
+    } else if (tick % 50 == 0) {
+      WriteTickLine();
+    }
+  };
+}
+
+// The replay page of a run (replay.html + replay_frames/) in its output folder, from the
+// episode.rec just written there. Returns the page's link for report.html.
+std::string WriteRunReplayPage(const std::string& dir, const std::string& title, const nlohmann::json& result) {
+  irl::runner::ReplayOptions opt;
+  const auto failure = result.find("failure");
+  if (failure != result.end() && failure->is_object() && failure->contains("tick") && (*failure)["tick"].is_number_integer()) {
+    opt.html_extra_ticks.push_back((*failure)["tick"].get<std::int64_t>());
+  }
+  opt.recording_path = dir + "/episode.rec";
+  opt.recording_label = "episode.rec";
+  opt.html_page = dir + "/replay.html";
+  opt.html_title = title;
+  opt.report_href = "report.html";
+  const irl::runner::ReplayReport r = irl::runner::Replay(opt);
+  if (!r.mismatched_ticks.empty()) {
+    std::cerr << "warning: MISMATCH: re-rendering the recording just written differs from the run at "
+              << r.mismatched_ticks.size() << " tick(s), first at tick " << r.mismatched_ticks.front()
+              << " (rendering is not deterministic on this machine; see replay.html)\n";
+  }
+  return "replay.html";
+}
+
 int CmdRun(const std::string& file, const std::string& out, const std::string& assets,
-           int render_threads, bool record) {
+           int render_threads, bool record, const std::string& expect_json, bool progress_lines,
+           bool replay_page) {
   using irl::runner::InputError;
   irl::runner::Scenario sc = irl::runner::ReadScenario(file, assets);
+  if (!expect_json.empty()) {  // a suite entry's thresholds replace the scenario's own
+    const irl::runner::Json root = irl::runner::ParseJsonText(expect_json, "--expect-json");
+    sc.expect = irl::runner::ReadExpect(irl::runner::JsonReader(root, "--expect-json", "expect"));
+  }
   SetRenderThreads(render_threads);
   irl::runner::RunOptions opt;
   opt.assets_dir = assets;
   opt.record = record;
+  if (progress_lines) InstallProgressReporting(&opt);
   const irl::runner::EpisodeOutput ep = irl::runner::RunEpisode(sc, opt);
   irl::runner::OutputDir dir(out);
   dir.Write("result.json", ep.result.dump(2) + "\n");
   dir.Write("timing.json", ep.timing.dump(2) + "\n");
   if (record) dir.Write("episode.rec", ep.recording);
+  // A failed episode (or any, with --replay-html) gets its replay page; report.html links it.
+  std::string replay_href;
+  if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result);
+  dir.Write("report.html", irl::reports::EpisodeReportHtml(ep.result, replay_href));
   dir.Commit();
   const auto& m = ep.result["metrics"];
   std::cout << "scenario " << sc.name << ": " << (ep.thresholds_met ? "passed" : "FAILED")
@@ -57,7 +143,9 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
     std::cout << "  [" << (t["passed"].get<bool>() ? "ok" : "FAIL") << "] "
               << t["message"].get<std::string>() << "\n";
   }
-  std::cout << "result: " << out << "/result.json\n";
+  std::cout << "result: " << out << "/result.json, report: " << out << "/report.html";
+  if (!replay_href.empty()) std::cout << ", replay: " << out << "/" << replay_href;
+  std::cout << "\n";
   return ep.thresholds_met ? kExitOk : kExitThreshold;
 }
 
@@ -69,11 +157,16 @@ int CmdValidate(const std::string& file, const std::string& assets) {
 }
 
 int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int64_t from,
-              int64_t to, int render_threads, bool print_timeline) {
+              int64_t to, int render_threads, bool print_timeline, bool events,
+              const std::string& html, int html_every) {
   SetRenderThreads(render_threads);
   irl::runner::ReplayOptions opt;
   opt.recording_path = rec;
   opt.out_dir = out;
+  opt.html_page = html;
+  opt.html_every = html_every;
+  // --events alone lists the timeline without re-rendering (fast); anything else renders.
+  opt.verify = !(events && !print_timeline && frame < 0 && out.empty() && html.empty());
   if (frame >= 0) {
     opt.from = frame;
     opt.to = frame;
@@ -82,15 +175,44 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
     if (to >= 0) opt.to = to;
   }
   const irl::runner::ReplayReport r = irl::runner::Replay(opt);
-  const int64_t first = opt.from.value_or(0);
+  const int64_t first = r.first_tick;
+  if (frame >= 0 && !r.timeline.empty()) {
+    char t[32];
+    std::snprintf(t, sizeof(t), "%.2f", r.times_s.front());
+    std::cout << "tick " << frame << " (t = " << t << " s): " << r.timeline.front() << "\n";
+    const auto what = irl::reports::DescribeTimelineEntry(nlohmann::json::parse(r.timeline.front(), nullptr, false));
+    if (what.empty()) std::cout << "  nothing happened at this tick\n";
+    for (const std::string& w : what) std::cout << "  " << w << "\n";
+  }
   if (print_timeline) {
     for (std::size_t i = 0; i < r.timeline.size(); ++i) {
       if (r.timeline[i] != "{}") std::cout << "tick " << first + static_cast<int64_t>(i) << " " << r.timeline[i] << "\n";
     }
   }
+  if (events) {
+    int n = 0;
+    for (std::size_t i = 0; i < r.timeline.size(); ++i) {
+      if (r.timeline[i] == "{}") continue;
+      char head[64];
+      std::snprintf(head, sizeof(head), "tick %6lld  t = %7.2f s  ", static_cast<long long>(first + static_cast<int64_t>(i)),
+                    r.times_s[i]);
+      std::cout << head << irl::reports::DescribeTimelineEntryLine(r.timeline[i]) << "\n";
+      ++n;
+    }
+    std::cout << n << " event tick(s) in ticks " << first << ".." << first + static_cast<int64_t>(r.timeline.size()) - 1
+              << " of " << r.ticks_in_recording << "\n";
+  }
+  if (!opt.verify) {
+    std::cout << "frames were not re-rendered (--events alone); replay without --events, or with --html or --out,"
+                 " to check the wrist hashes\n";
+    return kExitOk;
+  }
   std::cout << "replayed " << r.ticks_checked << " of " << r.ticks_in_recording << " ticks";
-  if (!out.empty()) std::cout << ", " << r.files_written.size() << " files in " << out;
+  if (!out.empty()) std::cout << ", " << r.files_written.size() - (html.empty() ? 0 : 1) << " files in " << out;
   std::cout << "\n";
+  if (!html.empty()) {
+    std::cout << "replay page: " << html << " (" << r.html_frames << " frames in its _frames folder)\n";
+  }
   if (!r.mismatched_ticks.empty()) {
     std::cout << "MISMATCH: the re-rendered wrist frame differs from the recording at "
               << r.mismatched_ticks.size() << " tick(s), first at tick " << r.mismatched_ticks.front()
@@ -99,6 +221,34 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
   }
   std::cout << "all wrist frames match the recorded hashes\n";
   return kExitOk;
+}
+
+std::string SelfExe() {
+  std::vector<char> buf(4096);
+  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  if (n <= 0) throw std::runtime_error("cannot read /proc/self/exe to start episode processes");
+  return std::string(buf.data(), static_cast<std::size_t>(n));
+}
+
+int CmdSuite(const std::string& file, irl::runner::SuiteRunOptions opt, const std::string& shard,
+             bool list) {
+  // Everything is validated before anything runs or is written.
+  if (!shard.empty()) opt.shard = irl::runner::ParseShard(shard);
+  const irl::runner::Suite suite = irl::runner::ReadSuite(file, opt.assets_dir);
+  if (list) {
+    std::cout << file << ": valid suite '" << suite.name << "', " << suite.entries.size()
+              << " entries (content fnv1a64 " << suite.content_fnv1a64 << ")\n";
+    for (std::size_t i = 0; i < suite.entries.size(); ++i) {
+      if (opt.shard && !irl::runner::InShard(i, *opt.shard)) continue;
+      const auto& e = suite.entries[i];
+      std::cout << "  [" << i << "] " << e.name << "  " << e.scenario
+                << (e.expect ? "  (expect replaced)" : "") << "\n";
+    }
+    return kExitOk;
+  }
+  opt.self_exe = SelfExe();
+  opt.suite_arg = file;
+  return irl::runner::RunSuite(suite, opt);
 }
 
 }  // namespace
@@ -115,8 +265,47 @@ int main(int argc, char** argv) {
   bool no_record = false;
   run->add_option("scenario", run_file, "scenario file (JSON)")->required();
   run->add_option("--out", run_out, "output folder (replaced atomically)")->required();
-  run->add_option("--render-threads", render_threads, "llvmpipe threads (LP_NUM_THREADS); results do not depend on it");
+  run->add_option("--render-threads", render_threads, "llvmpipe threads (LP_NUM_THREADS); results do not depend on it")
+      ->check(CLI::Range(0, 256));
   run->add_flag("--no-record", no_record, "do not write episode.rec");
+  bool replay_page = false;
+  run->add_flag("--replay-html", replay_page,
+                "also write replay.html for a passed episode (a failed one always gets it)");
+  // Hidden, for `irlbench suite`'s child processes.
+  std::string expect_json;
+  bool progress_lines = false;
+  run->add_option("--expect-json", expect_json, "thresholds replacing the scenario's expect (JSON)")->group("");
+  run->add_flag("--progress-lines", progress_lines, "report ticks on stderr for the suite")->group("");
+
+  auto* suite = app.add_subcommand(
+      "suite", "run a suite: one child process per episode; writes episodes/, result.json, junit.xml, timing.json");
+  suite->fallthrough();  // --assets after the subcommand too
+  std::string suite_file, shard;
+  irl::runner::SuiteRunOptions suite_opt;
+  suite->add_option("suite", suite_file, "suite file (JSON)")->required();
+  suite->add_option("--out", suite_opt.out_dir, "output folder")->required();
+  suite->add_option("--jobs", suite_opt.jobs, "episodes at once (results do not depend on it)")
+      ->check(CLI::Range(1, 256))->capture_default_str();
+  suite->add_option("--shard", shard, "run the K-th of N slices (entries i with i % N == K-1), e.g. 1/2");
+  suite->add_flag("--resume", suite_opt.resume, "keep complete episodes already in --out, run the others");
+  suite->add_option("--episode-timeout", suite_opt.episode_timeout_s, "wall-clock limit per episode, s")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  suite->add_option("--episode-memory-mb", suite_opt.episode_memory_mb,
+                    "address-space limit per episode process, MB (0: none)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  suite->add_option("--render-threads", suite_opt.render_threads,
+                    "llvmpipe threads per episode (default: cores / jobs)");
+  suite->add_flag("--quiet", suite_opt.quiet, "no progress output");
+  bool suite_list = false;
+  suite->add_flag("--list", suite_list, "validate the suite and its scenarios, list the entries (of the shard); run nothing");
+
+  auto* merge = app.add_subcommand("merge", "combine the outputs of `suite --shard K/N` runs into one suite result");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool merge_quiet = false;
+  merge->add_option("shards", merge_dirs, "shard output folders")->required();
+  merge->add_option("--out", merge_out, "output folder")->required();
+  merge->add_flag("--quiet", merge_quiet, "less output");
 
   auto* validate = app.add_subcommand("validate", "check a scenario file without running it");
   std::string validate_file;
@@ -127,12 +316,28 @@ int main(int argc, char** argv) {
   int64_t frame = -1, from = -1, to = -1;
   bool timeline = false;
   replay->add_option("recording", rec_file, "episode.rec")->required();
-  auto* frame_opt = replay->add_option("--frame", frame, "one control tick");
-  replay->add_option("--from", from, "first tick of a range")->excludes(frame_opt);
-  replay->add_option("--to", to, "last tick of a range (inclusive)")->excludes(frame_opt);
+  // Ticks are >= 0; -1 (the default) means "not given", so a negative value must not pass.
+  // (Non-numbers are rejected by CLI11's conversion.)
+  const CLI::Validator tick_check(
+      [](std::string& v) -> std::string {
+        return !v.empty() && v[0] == '-' ? "found " + v + "; expected a tick number >= 0" : "";
+      },
+      "TICK>=0");
+  auto* frame_opt = replay->add_option("--frame", frame, "one control tick: prints its timeline entry and checks its wrist hash")->check(tick_check);
+  replay->add_option("--from", from, "first tick of a range")->excludes(frame_opt)->check(tick_check);
+  replay->add_option("--to", to, "last tick of a range (inclusive)")->excludes(frame_opt)->check(tick_check);
   replay->add_option("--out", rec_out, "folder for wrist_rgb / wrist_depth_mm (16-bit PNG, mm) / scene_rgb PNGs");
-  replay->add_option("--render-threads", render_threads, "llvmpipe threads");
+  replay->add_option("--render-threads", render_threads, "llvmpipe threads")->check(CLI::Range(0, 256));
   replay->add_flag("--timeline", timeline, "print the timeline entries of the replayed ticks");
+  bool events = false;
+  std::string replay_html;
+  int html_every = 5;
+  replay->add_flag("--events", events,
+                   "list the ticks where something happened (one line each); alone, re-renders nothing");
+  replay->add_option("--html", replay_html,
+                     "write a replay page PAGE (a slider over frames); its PNG frames go to <PAGE minus .html>_frames/");
+  replay->add_option("--html-every", html_every, "frames on the page: every K-th tick, plus every event tick")
+      ->check(CLI::Range(1, 1000000))->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -145,9 +350,19 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
-    if (*run) return CmdRun(run_file, run_out, assets, render_threads, !no_record);
+    if (*run) {
+      return CmdRun(run_file, run_out, assets, render_threads, !no_record, expect_json, progress_lines,
+                    replay_page);
+    }
+    if (*suite) {
+      suite_opt.assets_dir = assets;
+      return CmdSuite(suite_file, suite_opt, shard, suite_list);
+    }
+    if (*merge) return irl::runner::MergeShards(merge_dirs, merge_out, merge_quiet);
     if (*validate) return CmdValidate(validate_file, assets);
-    if (*replay) return CmdReplay(rec_file, rec_out, frame, from, to, render_threads, timeline);
+    if (*replay) {
+      return CmdReplay(rec_file, rec_out, frame, from, to, render_threads, timeline, events, replay_html, html_every);
+    }
   } catch (const irl::runner::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,12 +1,18 @@
 #include "runner/replay.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "reports/replay_html.h"
 #include "runner/input_error.h"
 #include "runner/output_dir.h"
 #include "sim/hash.h"
@@ -53,6 +59,48 @@ void WriteFrames(const io::RgbdFrame& f, std::int64_t tick, const std::string& d
   report->files_written.push_back(depth_name);
 }
 
+// Depth as a colour map (near = red, far = blue, no return = black), BGR for imencode.
+cv::Mat DepthColour(const io::RgbdFrame& f) {
+  const int w = f.intrinsics.width, h = f.intrinsics.height;
+  cv::Mat v(h, w, CV_8UC1);
+  cv::Mat none(h, w, CV_8UC1);
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      const double d = f.depth[static_cast<std::size_t>(r) * w + c];
+      const double u = (kReplayDepthFarM - d) / (kReplayDepthFarM - kReplayDepthNearM);
+      v.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(std::lround(255.0 * (u < 0 ? 0 : u > 1 ? 1 : u)));
+      none.at<std::uint8_t>(r, c) = d > 0 ? 0 : 255;
+    }
+  }
+  cv::Mat colour;
+  cv::applyColorMap(v, colour, cv::COLORMAP_TURBO);
+  colour.setTo(cv::Scalar(0, 0, 0), none);
+  return colour;
+}
+
+// The colour bar of DepthColour: 256 x 12 px, near (left) to far (right).
+cv::Mat DepthColourBar() {
+  cv::Mat v(12, 256, CV_8UC1);
+  for (int r = 0; r < v.rows; ++r) {
+    for (int c = 0; c < v.cols; ++c) v.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(255 - c);
+  }
+  cv::Mat colour;
+  cv::applyColorMap(v, colour, cv::COLORMAP_TURBO);
+  return colour;
+}
+
+std::string WritePng(const cv::Mat& m, const std::string& dir, const std::string& name) {
+  WriteFileAtomic(dir + "/" + name, EncodePng(m, name));
+  return name;
+}
+
+cv::Mat Bgr(const io::RgbdFrame& f) {
+  cv::Mat rgb(f.intrinsics.height, f.intrinsics.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
 }  // namespace
 
 ReplayReport Replay(const ReplayOptions& options) {
@@ -60,7 +108,11 @@ ReplayReport Replay(const ReplayOptions& options) {
   try {
     rec = sim::ReadRecording(options.recording_path);
   } catch (const sim::SimError& e) {
-    throw InputError(options.recording_path, "", e.what());
+    // The message already begins with the path; InputError adds it again.
+    std::string message = e.what();
+    const std::string prefix = options.recording_path + ": ";
+    if (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
+    throw InputError(options.recording_path, "", message);
   }
   ReplayReport report;
   report.ticks_in_recording = static_cast<std::int64_t>(rec.ticks.size());
@@ -91,6 +143,33 @@ ReplayReport Replay(const ReplayOptions& options) {
     std::filesystem::create_directories(options.out_dir, ec);
     if (ec) throw InputError(options.out_dir, "--out", "cannot create the folder: " + ec.message());
   }
+  report.first_tick = from;
+  if (!options.verify && options.out_dir.empty() && options.html_page.empty()) {
+    // Listing only (--events): nothing is re-rendered, so nothing is checked.
+    for (std::int64_t t = from; t <= to; ++t) {
+      report.timeline.push_back(rec.ticks[t].timeline);
+      report.times_s.push_back(rec.ticks[t].time_s);
+    }
+    return report;
+  }
+  // The replay page's frames folder: PAGE minus its extension, plus "_frames".
+  const bool html = !options.html_page.empty();
+  std::string frames_dir, frames_href;
+  if (html) {
+    if (options.html_every < 1) throw InputError(options.html_page, "--html-every", "must be >= 1");
+    const std::filesystem::path page(options.html_page);
+    frames_href = page.stem().string() + "_frames";
+    frames_dir = (page.parent_path() / frames_href).string();
+    std::error_code ec;
+    std::filesystem::create_directories(frames_dir, ec);
+    if (ec) throw InputError(frames_dir, "--html", "cannot create the frames folder: " + ec.message());
+  }
+  reports::ReplayPageData page;
+  const std::set<std::int64_t> extra(options.html_extra_ticks.begin(), options.html_extra_ticks.end());
+  for (std::int64_t t = 0; html && t < from; ++t) {  // the phase the range starts in
+    const nlohmann::json j = nlohmann::json::parse(rec.ticks[t].timeline, nullptr, false);
+    if (j.is_object() && j.contains("phase") && j["phase"].is_string()) page.initial_phase = j["phase"].get<std::string>();
+  }
   sim::SimState state(*world);
   sim::Renderer renderer(*world);
   for (std::int64_t t = from; t <= to; ++t) {
@@ -98,14 +177,50 @@ ReplayReport Replay(const ReplayOptions& options) {
     sim::RestoreTick(*world, state, r);
     const io::RgbdFrame wrist = renderer.Render(state, world->wrist_camera(), "wrist");
     const std::uint64_t h = sim::Fnv1a64(wrist.rgb.data(), wrist.rgb.size());
-    if (r.wrist_hash != 0 && h != r.wrist_hash) report.mismatched_ticks.push_back(t);
+    const bool mismatch = r.wrist_hash != 0 && h != r.wrist_hash;
+    if (mismatch) report.mismatched_ticks.push_back(t);
     ++report.ticks_checked;
     report.timeline.push_back(r.timeline);
+    report.times_s.push_back(r.time_s);
+    const bool page_frame = html && ((t - from) % options.html_every == 0 || r.timeline != "{}" || mismatch || t == to ||
+                                   extra.count(t) > 0);
+    std::optional<io::RgbdFrame> scene;
+    if (!options.out_dir.empty() || page_frame) scene = renderer.Render(state, world->scene_camera(), "scene");
     if (!options.out_dir.empty()) {
       WriteFrames(wrist, t, options.out_dir, &report, true);
-      const io::RgbdFrame scene = renderer.Render(state, world->scene_camera(), "scene");
-      WriteFrames(scene, t, options.out_dir, &report, false);
+      WriteFrames(*scene, t, options.out_dir, &report, false);
     }
+    if (html) page.ticks.push_back({t, r.time_s, r.timeline});
+    if (page_frame) {
+      reports::ReplayFrameFiles f;
+      f.tick = t;
+      f.wrist_rgb = frames_href + "/" + WritePng(Bgr(wrist), frames_dir, TickName("wrist_rgb", t));
+      f.wrist_depth = frames_href + "/" + WritePng(DepthColour(wrist), frames_dir, TickName("wrist_depth", t));
+      f.scene_rgb = frames_href + "/" + WritePng(Bgr(*scene), frames_dir, TickName("scene_rgb", t));
+      f.hash_recorded = r.wrist_hash != 0;
+      f.hash_matches = !mismatch;
+      page.frames.push_back(f);
+    }
+  }
+  if (html) {
+    page.depth_colorbar = frames_href + "/" + WritePng(DepthColourBar(), frames_dir, "depth_colorbar.png");
+    page.depth_near_m = kReplayDepthNearM;
+    page.depth_far_m = kReplayDepthFarM;
+    page.title = options.html_title;
+    if (page.title.empty()) {
+      const nlohmann::json meta = nlohmann::json::parse(rec.meta, nullptr, false);
+      page.title = meta.is_object() && meta.contains("scenario") && meta["scenario"].is_string()
+                       ? meta["scenario"].get<std::string>()
+                       : std::filesystem::path(options.recording_path).filename().string();
+    }
+    page.recording_path = options.recording_label.empty() ? options.recording_path : options.recording_label;
+    page.report_href = options.report_href;
+    page.ticks_in_recording = report.ticks_in_recording;
+    page.ticks_checked = report.ticks_checked;
+    page.mismatched_ticks = report.mismatched_ticks;
+    report.html_frames = static_cast<int>(page.frames.size());
+    WriteFileAtomic(options.html_page, reports::ReplayPageHtml(page));
+    report.files_written.push_back(options.html_page);
   }
   return report;
 }

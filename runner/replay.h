@@ -1,5 +1,6 @@
 // Replay of a recording: re-renders ticks from the recorded state, checks each wrist frame
-// against the hash recorded while running, and writes frames as PNG files.
+// against the hash recorded while running, writes frames as PNG files and, optionally, a
+// replay page (a slider over frames with the timeline beside each frame).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,18 @@ struct ReplayOptions {
   std::optional<std::int64_t> from;  // first tick (inclusive); default 0
   std::optional<std::int64_t> to;    // last tick (inclusive); default last
   std::string out_dir;               // where PNGs go; empty = verify only
+  // false: read the timeline only (--events alone); nothing is re-rendered or checked.
+  bool verify = true;
+  // Write a replay page here (HTML); its frames go to the folder <page minus .html>_frames/
+  // next to it (wrist RGB, wrist depth as a colour map, scene RGB). Empty = no page.
+  std::string html_page;
+  // Frames on the page: every html_every-th tick of the range, plus every tick whose
+  // timeline entry is not "{}", every mismatched tick and the range's last tick.
+  int html_every = 5;
+  std::vector<std::int64_t> html_extra_ticks;  // more ticks with frames (e.g. the failure's)
+  std::string html_title;   // page title; empty = the scenario name from the recording
+  std::string report_href;  // link from the page back to the report; empty = none
+  std::string recording_label;  // the recording's name on the page; empty = recording_path
 };
 
 struct ReplayReport {
@@ -21,8 +34,15 @@ struct ReplayReport {
   std::int64_t ticks_checked = 0;
   std::vector<std::int64_t> mismatched_ticks;  // wrist hash differs from the recording
   std::vector<std::string> files_written;
-  std::vector<std::string> timeline;           // timeline entries of the checked ticks
+  std::vector<std::string> timeline;           // timeline entries of the replayed ticks
+  std::vector<double> times_s;                 // their simulated times
+  std::int64_t first_tick = 0;                 // the tick of timeline[0]
+  int html_frames = 0;                         // frames on the replay page
 };
+
+// The depth range of the replay page's colour map (metres along the optical axis).
+inline constexpr double kReplayDepthNearM = 0.1;
+inline constexpr double kReplayDepthFarM = 1.0;
 
 // Throws InputError for a missing/corrupt recording or a tick out of range.
 ReplayReport Replay(const ReplayOptions& options);

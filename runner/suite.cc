@@ -140,11 +140,12 @@ class SuiteReader {
       const Scenario sc = ReadScenario(entry.scenario_path, assets_);
       entry.scenario_fnv1a64 =
           sim::HashHex(sim::Fnv1a64(sc.source_text.data(), sc.source_text.size()));
+      entry.bounds = sc.expect;
     } catch (const InputError& err) {
       scenario.Fail("scenario `" + written + "` is not usable: " + err.what());
     }
     if (const auto expect = e.Find("expect")) {
-      ReadExpect(*expect);  // validates; the child re-reads the same text
+      entry.bounds = ReadExpect(*expect);  // validates; the child re-reads the same text
       entry.expect = expect->json();
     }
     out_->entries.push_back(std::move(entry));

@@ -24,6 +24,7 @@ struct SuiteEntry {
   std::string scenario_path;  // the path to open (relative to the working directory or absolute)
   std::string scenario_fnv1a64;       // hash of the scenario file's bytes (as result.json has it)
   std::optional<Json> expect;         // the entry's "expect" object, if given (replaces the scenario's)
+  std::vector<Bound> bounds;          // the thresholds the episode is checked against (either)
   std::string defined_in;             // the suite file that lists it
   std::string key_path;               // e.g. "entries[2]" in defined_in
 };

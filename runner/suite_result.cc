@@ -23,6 +23,13 @@ OJson ReadJsonObject(const fs::path& path) {
   return j;
 }
 
+reports::JunitCase NewCase(const std::string& classname, const std::string& name) {
+  reports::JunitCase c;
+  c.classname = classname;
+  c.name = name;
+  return c;
+}
+
 std::string StringOr(const OJson& j, const char* key, const std::string& fallback) {
   const auto it = j.find(key);
   return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
@@ -85,11 +92,12 @@ SuiteResult BuildSuiteResult(const SuiteListing& listing, const std::string& epi
       }
       if (outcome == "passed") {
         ++r.passed;
-        if (thresholds.empty()) junit.cases.push_back({classname, "episode"});
+        if (thresholds.empty()) junit.cases.push_back(NewCase(classname, "episode"));
       } else {
         ++r.failed;
-        if (failed_here == 0) {  // failed for another reason, e.g. physics divergence
-          JunitCase c{classname, "episode"};
+        // The episode's own failure (e.g. physics divergence), or failed without a reason.
+        if (result.contains("failure") || failed_here == 0) {
+          JunitCase c = NewCase(classname, "episode");
           c.status = JunitCase::Status::kFailure;
           c.type = "episode";
           const OJson failure = result.value("failure", OJson::object());
@@ -111,10 +119,11 @@ SuiteResult BuildSuiteResult(const SuiteListing& listing, const std::string& epi
                  {"reason", "no complete episode output (result.json or error.json) in episodes/" + e.name}};
       }
       entry["outcome"] = "error";
-      entry["error"] = error;
+      entry["error"] = StringOr(error, "reason", "episode error");
+      entry["error_detail"] = error;
       entry["metrics"] = nullptr;
       entry["thresholds"] = OJson::array();
-      JunitCase c{classname, "episode"};
+      JunitCase c = NewCase(classname, "episode");
       c.status = JunitCase::Status::kError;
       c.type = StringOr(error, "type", "error");
       c.message = StringOr(error, "reason", "episode error");
@@ -127,11 +136,12 @@ SuiteResult BuildSuiteResult(const SuiteListing& listing, const std::string& epi
   OJson result = {
       {"schema_version", kSuiteResultSchemaVersion},
       {"kind", "suite"},
-      {"suite", {{"name", listing.name}, {"description", listing.description}}},
+      {"name", listing.name},
+      {"description", listing.description},
       {"outcome", r.all_passed() ? "passed" : "failed"},
       {"totals", {{"episodes", r.episodes}, {"passed", r.passed}, {"failed", r.failed},
-                  {"errored", r.errored},
-                  {"thresholds", {{"total", r.thresholds_total}, {"failed", r.thresholds_failed}}}}},
+                  {"errored", r.errored}, {"thresholds", r.thresholds_total},
+                  {"thresholds_failed", r.thresholds_failed}}},
       {"entries", entries},
   };
   r.result_json = result.dump(2) + "\n";

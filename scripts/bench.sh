@@ -17,4 +17,14 @@ t = json.load(open(sys.argv[1]))
 print("smoke episode timing.json: wall %.2f s (physics %.2f, render %.2f, agent %.2f), %d ticks, %.2f x real time"
       % (t["wall_s"], t["physics_s"], t["render_s"], t["agent_s"], t["ticks"], t["real_time_factor"]))
 PY
+# Suite throughput: --jobs 2 vs --jobs 1 on the CI suite (target >= 1.8x), results identical.
+for j in 1 2; do
+  start=$(date +%s.%N)
+  ./build/irlbench suite ci/suite.json --out "$out/suite_j$j" --jobs "$j" --quiet > /dev/null 2>&1 || true
+  end=$(date +%s.%N)
+  python3 -c "print($end - $start)" > "$out/wall_j$j"
+done
+w1=$(cat "$out/wall_j1"); w2=$(cat "$out/wall_j2")
+same=$(cmp -s "$out/suite_j1/result.json" "$out/suite_j2/result.json" && echo identical || echo DIFFERENT)
+python3 -c "print('suite ci/suite.json: --jobs 1 %.1f s, --jobs 2 %.1f s, speed-up %.2fx (target >= 1.8), result.json %s' % ($w1, $w2, $w1 / $w2, '$same'))"
 rm -rf "$out"

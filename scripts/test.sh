@@ -2,6 +2,19 @@
 # Sets up, builds and runs the tests (CTest). Idempotent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--sanitize" ]; then  # ASan + UBSan build of everything into build-asan/
+  shift
+  bash scripts/deps.sh
+  start=$(date +%s)
+  [ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIRL_SANITIZE=ON
+  cmake --build build-asan -j"$(nproc)"
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
+  echo "sanitizer build + tests took $(( $(date +%s) - start )) s"
+  exit 0
+fi
 bash scripts/build.sh
 start=$(date +%s)
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"

@@ -1,8 +1,11 @@
 #include "sim/recording.h"
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "sim/hash.h"
 #include "sim/sim_error.h"
@@ -21,6 +24,7 @@ void PutStr(std::string& b, const std::string& s) {
   b += s;
 }
 void PutDoubles(std::string& b, const std::vector<double>& v) {
+  if (v.empty()) return;
   b.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
 }
 
@@ -45,6 +49,7 @@ class Reader {
   std::vector<double> GetDoubles(std::size_t n, const char* what) {
     Need(n * sizeof(double), what);
     std::vector<double> v(n);
+    if (n == 0) return v;  // v.data() may be null: memcpy(nullptr, ..., 0) is undefined
     std::memcpy(v.data(), b_.data() + pos_, n * sizeof(double));
     pos_ += n * sizeof(double);
     return v;
@@ -143,6 +148,13 @@ Recording ParseRecording(const std::string& bytes, const std::string& path) {
         throw SimError(path + ": recording says " + std::to_string(n) + " ticks but holds " +
                        std::to_string(rec.ticks.size()));
       }
+      // The trailer ends where the checksum begins: no bytes between, no overlap with it.
+      if (in.pos() != bytes.size() - 8) {
+        throw SimError(path + ": recording has " +
+                       (in.pos() < bytes.size() - 8
+                            ? std::to_string(bytes.size() - 8 - in.pos()) + " stray bytes after its end marker"
+                            : std::string("no room for its checksum after the end marker")));
+      }
       break;
     }
     if (tag != 'T') throw SimError(path + ": bad tick tag at byte " + std::to_string(in.pos() - 1));
@@ -161,8 +173,14 @@ Recording ParseRecording(const std::string& bytes, const std::string& path) {
 }
 
 Recording ReadRecording(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw SimError(path + ": no such file");
+  if (std::filesystem::is_directory(status)) {
+    throw SimError(path + ": is a directory; expected a recording (episode.rec)");
+  }
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw SimError(path + ": cannot read the recording");
+  if (!f) throw SimError(path + ": cannot be opened for reading (permissions?)");
   std::ostringstream s;
   s << f.rdbuf();
   return ParseRecording(s.str(), path);
@@ -183,12 +201,13 @@ TickRecord CaptureTick(const World& world, const SimState& state) {
 void RestoreTick(const World& world, SimState& state, const TickRecord& r) {
   const mjModel* m = world.model();
   mjData* d = state.data();
-  if (static_cast<int>(r.qpos.size()) != m->nq || static_cast<int>(r.mocap_pos.size()) != 3 * m->nmocap) {
+  if (static_cast<int>(r.qpos.size()) != m->nq || static_cast<int>(r.mocap_pos.size()) != 3 * m->nmocap ||
+      static_cast<int>(r.mocap_quat.size()) != 4 * m->nmocap) {
     throw SimError("recorded tick does not match the model");
   }
-  std::memcpy(d->qpos, r.qpos.data(), sizeof(double) * m->nq);
-  std::memcpy(d->mocap_pos, r.mocap_pos.data(), sizeof(double) * 3 * m->nmocap);
-  std::memcpy(d->mocap_quat, r.mocap_quat.data(), sizeof(double) * 4 * m->nmocap);
+  std::copy(r.qpos.begin(), r.qpos.end(), d->qpos);
+  std::copy(r.mocap_pos.begin(), r.mocap_pos.end(), d->mocap_pos);
+  std::copy(r.mocap_quat.begin(), r.mocap_quat.end(), d->mocap_quat);
   d->time = r.time_s;
   state.tick = r.tick;
   RefreshKinematics(world, state);

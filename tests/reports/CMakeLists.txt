@@ -1,3 +1,40 @@
 add_executable(reports_tests grasp_metrics_test.cc expectation_test.cc)
 target_link_libraries(reports_tests PRIVATE irl_reports GTest::gtest_main)
 gtest_discover_tests(reports_tests)
+
+# The JUnit writer of suites (reports/junit.h).
+add_executable(reports_junit_tests junit_test.cc)
+target_link_libraries(reports_junit_tests PRIVATE irl_reports GTest::gtest_main)
+gtest_discover_tests(reports_junit_tests)
+
+# report.html, the replay page and the SVG plots (reports/html_report, replay_html, svg_plot).
+add_executable(reports_html_tests svg_plot_test.cc html_report_test.cc)
+target_link_libraries(reports_html_tests PRIVATE irl_reports GTest::gtest_main)
+target_compile_definitions(reports_html_tests PRIVATE IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(reports_html_tests)
+
+# Renders report pages from result.json files (for the browser test and by hand).
+add_executable(render_report_fixture render_report_fixture.cc)
+target_link_libraries(render_report_fixture PRIVATE irl_reports)
+
+# Debian's python3 (python3-jsonschema is installed for it), not whatever python3 is first on PATH.
+find_program(IRL_SYSTEM_PYTHON3 python3 HINTS /usr/bin)
+
+# result.json of every scenario (run for real) and the crafted fixtures match
+# reports/schema/result.schema.json; broken results are rejected.
+add_test(NAME reports_result_schema
+  COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py
+    --schema ${CMAKE_SOURCE_DIR}/reports/schema/result.schema.json
+    --irlbench $<TARGET_FILE:irlbench>
+    --scenarios ${CMAKE_SOURCE_DIR}/scenarios
+    --also-run ${CMAKE_SOURCE_DIR}/tests/data/scenarios/e2e_grasp_prohibited_shaft.json
+    --fixtures ${CMAKE_CURRENT_SOURCE_DIR}/../data/reports
+    --work ${CMAKE_CURRENT_BINARY_DIR}/schema_results)
+set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 900)
+
+# report.html and the replay page in headless chromium (DOM + screenshot); skipped (77) only
+# when chromium is missing and CI is not set.
+add_test(NAME reports_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.sh $<TARGET_FILE:irlbench>
+    $<TARGET_FILE:render_report_fixture> ${CMAKE_SOURCE_DIR} ${IRL_SYSTEM_PYTHON3})
+set_tests_properties(reports_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Validates result.json files against reports/schema/result.schema.json.
 
-Runs every scenario under SCENARIOS_DIR with `irlbench run` (each writes result.json and
-report.html), validates each result, the crafted fixtures in tests/data/reports/ (a failed
+Runs every scenario under SCENARIOS_DIR (and each --also-run scenario) with `irlbench run`
+(each writes result.json and report.html), validates each result, the crafted fixtures in tests/data/reports/ (a failed
 episode with trust/cells data, a suite result) and any extra result.json given with --extra,
 and checks that the schema rejects broken results (so a schema that accepts anything fails).
 
@@ -57,6 +57,7 @@ def main():
     ap.add_argument("--fixtures", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--extra", action="append", default=[], help="more result.json files")
+    ap.add_argument("--also-run", action="append", default=[], help="more scenario files to run")
     args = ap.parse_args()
 
     schema = load(args.schema)
@@ -82,6 +83,7 @@ def main():
             if f.endswith(".json"):
                 scenarios.append(os.path.join(root, f))
     scenarios.sort()
+    scenarios += args.also_run
     if not scenarios:
         failures.append(f"no scenario under {args.scenarios}")
     os.makedirs(args.work, exist_ok=True)

@@ -30,3 +30,40 @@ target_link_libraries(runner_episode_tests PRIVATE irl_runner GTest::gtest_main)
 target_compile_definitions(runner_episode_tests PRIVATE
   IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_episode_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The inputs the libFuzzer targets of fuzz/ found (tests/data/fuzz_regressions/), replayed
+# through their parsers.
+add_executable(runner_fuzz_regression_tests fuzz_regression_test.cc)
+target_link_libraries(runner_fuzz_regression_tests PRIVATE irl_runner GTest::gtest_main)
+target_compile_definitions(runner_fuzz_regression_tests PRIVATE
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+gtest_discover_tests(runner_fuzz_regression_tests)
+
+# Bad input through the binary, one test per class of issue 7: exit 2, the file (and key or
+# line) named, nothing written.
+add_executable(runner_bad_input_tests bad_input_test.cc)
+target_link_libraries(runner_bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(runner_bad_input_tests irlbench)
+target_compile_definitions(runner_bad_input_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(runner_bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# `irlbench suite` / `merge` end to end (tests/data/suites/, fast scenarios without rendering):
+# bad suite files, --jobs and shard + merge equality, crash/hang isolation, resume, SIGTERM,
+# JUnit (xmllint from libxml2-utils).
+add_executable(runner_suite_tests suite_test.cc)
+target_link_libraries(runner_suite_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(runner_suite_tests irlbench)
+target_compile_definitions(runner_suite_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(runner_suite_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The GNU parallel path (scripts/suite_parallel.sh, 2 shards) equals the unsharded run.
+add_test(NAME suite_parallel_two_shards
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_parallel_test.sh $<TARGET_FILE:irlbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(suite_parallel_two_shards PROPERTIES TIMEOUT 300)

@@ -1,0 +1,198 @@
+#include "reports/html_report.h"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "reports/replay_html.h"
+
+namespace irl::reports {
+namespace {
+
+using nlohmann::json;
+
+json Fixture(const std::string& name) {
+  std::ifstream in(std::string(IRL_TEST_DATA_DIR) + "/reports/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str());
+}
+
+bool Has(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+int Count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + what.size())) ++n;
+  return n;
+}
+
+// Self-contained: no script, no external resource (the SVG namespace URI is not a fetch).
+void ExpectSelfContained(const std::string& html) {
+  EXPECT_FALSE(Has(html, "<script")) << "report pages need no script";
+  EXPECT_FALSE(Has(html, "src=\"http"));
+  EXPECT_FALSE(Has(html, "href=\"http"));
+  EXPECT_FALSE(Has(html, "<link"));
+  EXPECT_FALSE(Has(html, "@import"));
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_TRUE(Has(html, "</html>"));
+}
+
+TEST(EpisodeReport, FailedEpisodeShowsWhyTablesPlotsAndTheReplayLink) {
+  const std::string h = EpisodeReportHtml(Fixture("episode_failed_fixture.json"), "replay.html");
+  ExpectSelfContained(h);
+  for (const char* id : {"table id=\"thresholds\"", "table id=\"metrics\"", "table id=\"questions\"",
+                         "table id=\"grasps\"", "table id=\"transcript\"", "table id=\"episode\"",
+                         "table id=\"cells\"", "table id=\"trust\"", "svg id=\"plot-grasps\"",
+                         "svg id=\"plot-questions\"", "svg id=\"plot-cells\"", "svg id=\"plot-roc\"",
+                         "svg id=\"plot-tau-trustnet\"", "svg id=\"plot-reliability-trustnet\"",
+                         "id=\"failure\"", "id=\"outcome\" class=\"badge failed\""}) {
+    EXPECT_TRUE(Has(h, id)) << id;
+  }
+  EXPECT_TRUE(Has(h, "<a id=\"replay-link\" href=\"replay.html\">"));
+  EXPECT_TRUE(Has(h, "threshold_failed</strong> at control tick <a href=\"replay.html#f-000710\">710</a>"));
+  // Each grasp links to its frame on the replay page (time / control period = tick).
+  EXPECT_TRUE(Has(h, "<a href=\"replay.html#f-000494\">frame</a>"));
+  EXPECT_TRUE(Has(h, "<a href=\"replay.html#f-000710\">frame</a>"));
+  // Text is escaped, never interpreted.
+  EXPECT_TRUE(Has(h, "&lt;b&gt;escaped&lt;/b&gt;"));
+  EXPECT_FALSE(Has(h, "<b>escaped</b>"));
+  EXPECT_TRUE(Has(h, "pick_by_part_&lt;fixture&gt;"));
+  EXPECT_TRUE(Has(h, "Where should I grasp the cup? &lt;&amp;&gt;"));
+  // Grasp rows: three attempts, two not in the authorised area; prohibited contact flagged.
+  EXPECT_EQ(Count(h, "<tr class=\"fail\"><td class=\"num\">"), 2);
+  EXPECT_TRUE(Has(h, "<td class=\"bad\">yes</td>"));  // prohibited contact = yes is bad
+  // Questions by type vs oracle.
+  EXPECT_TRUE(Has(h, "<td>missing_affordance</td><td class=\"num\">2</td><td class=\"num\">1</td>"));
+  // Boolean thresholds read as booleans.
+  EXPECT_TRUE(Has(h, "<td>= true</td>"));
+  EXPECT_EQ(h, EpisodeReportHtml(Fixture("episode_failed_fixture.json"), "replay.html"));
+}
+
+TEST(EpisodeReport, PassedEpisodeWithoutReplayHasNoFailureBoxNorLink) {
+  json r = Fixture("episode_failed_fixture.json");
+  r["outcome"] = "passed";
+  r.erase("failure");
+  r.erase("trust");
+  r.erase("cells");
+  const std::string h = EpisodeReportHtml(r, "");
+  ExpectSelfContained(h);
+  EXPECT_FALSE(Has(h, "id=\"failure\""));
+  EXPECT_FALSE(Has(h, "replay-link"));
+  EXPECT_FALSE(Has(h, "plot-roc"));
+  EXPECT_FALSE(Has(h, "table id=\"cells\""));
+  EXPECT_TRUE(Has(h, "class=\"badge passed\""));
+}
+
+TEST(EpisodeReport, TrustAndCellsInsideMetricsAreFoundToo) {
+  json r = Fixture("episode_failed_fixture.json");
+  r["metrics"]["trust"] = r["trust"];
+  r["metrics"]["cells"] = r["cells"];
+  r.erase("trust");
+  r.erase("cells");
+  const std::string h = EpisodeReportHtml(r, "");
+  EXPECT_TRUE(Has(h, "svg id=\"plot-roc\""));
+  EXPECT_TRUE(Has(h, "svg id=\"plot-cells\""));
+}
+
+TEST(EpisodeReport, MalformedResultsDoNotThrow) {
+  for (const json& r : {json(nullptr), json::array({1, 2}), json("text"), json::object(),
+                        json{{"metrics", "oops"}, {"grasps", 3}, {"thresholds", {{{"metric", 1}}}},
+                             {"transcript", {1, "a"}}, {"trust", {{"m", {{"roc", "bad"}}}}}}}) {
+    std::string h;
+    EXPECT_NO_THROW(h = EpisodeReportHtml(r, "")) << r.dump();
+    EXPECT_TRUE(Has(h, "table id=\"thresholds\"")) << r.dump();
+    EXPECT_TRUE(Has(h, "n/a"));
+  }
+}
+
+TEST(SuiteReport, EntriesTotalsFailedThresholdsAndLinks) {
+  const json suite = Fixture("suite_result_fixture.json");
+  const json failed = Fixture("episode_failed_fixture.json");
+  const std::string h = SuiteReportHtml(
+      suite, {{"pick_cup_<handle>", failed}}, [](const std::string& n) { return "episodes/" + n + "/report.html"; },
+      [](const std::string& n) { return "episodes/" + n + "/replay.html"; });
+  ExpectSelfContained(h);
+  for (const char* id : {"table id=\"totals\"", "table id=\"entries\"", "table id=\"failed-thresholds\"",
+                         "svg id=\"plot-thresholds\"", "svg id=\"plot-grasp-rate\"",
+                         "id=\"outcome\" class=\"badge failed\""}) {
+    EXPECT_TRUE(Has(h, id)) << id;
+  }
+  EXPECT_TRUE(Has(h, "href=\"episodes/pick_cup_&lt;handle&gt;/report.html\""));
+  EXPECT_TRUE(Has(h, "href=\"episodes/pick_cup_&lt;handle&gt;/replay.html\">replay</a>"));
+  EXPECT_FALSE(Has(h, "episodes/pick_by_part/replay.html"));  // passed: no replay link
+  EXPECT_TRUE(Has(h, "unknown model &quot;hammer&quot;"));
+  EXPECT_TRUE(Has(h, "class=\"badge error\">ERROR"));
+  EXPECT_EQ(Count(h, "<tr class=\"fail\"><td>pick_cup_&lt;handle&gt;</td>"), 2);  // failed thresholds
+  EXPECT_TRUE(Has(h, "pad contact on prohibited part"));  // the failure detail of the episode
+}
+
+TEST(SuiteReport, OutcomeFromTotals) {
+  json suite = Fixture("suite_result_fixture.json");
+  suite["totals"]["failed"] = 0;
+  suite["totals"]["errored"] = 0;
+  EXPECT_TRUE(Has(SuiteReportHtml(suite, {}, nullptr), "id=\"outcome\" class=\"badge passed\""));
+  suite["totals"]["errored"] = 1;
+  EXPECT_TRUE(Has(SuiteReportHtml(suite, {}, nullptr), "id=\"outcome\" class=\"badge error\""));
+  EXPECT_NO_THROW(SuiteReportHtml(json::object(), {}, nullptr));
+}
+
+TEST(TimelineEvents, DescribesEachKindOfEntry) {
+  EXPECT_TRUE(DescribeTimelineEntry(json::object()).empty());
+  EXPECT_EQ(DescribeTimelineEntryLine("{}"), "");
+  const json e = {{"phase", "grasp:lift"},
+                  {"heard", {{{"speaker", "operator:op"}, {"text", "pick it"}, {"confidence", 0.9}}}},
+                  {"said", {{{"speaker", "robot"}, {"text", "OK"}}}},
+                  {"grasp", {{"object", "cup_1"}, {"target_part", "handle"}, {"held", true},
+                             {"in_authorised_area", false}, {"prohibited_contact", true},
+                             {"parts_touched", {"body", "handle"}}}},
+                  {"failure", {{"reason", "physics_diverged"}, {"detail", "bad qvel"}}},
+                  {"question", {{"type", "missing_affordance"}}}};
+  const auto d = DescribeTimelineEntry(e);
+  ASSERT_EQ(d.size(), 6u);
+  EXPECT_EQ(d[0], "FAILURE physics_diverged: bad qvel");
+  EXPECT_EQ(d[1], "agent heard operator:op (confidence 0.9): \"pick it\"");
+  EXPECT_EQ(d[2], "grasp of cup_1 (target handle): held, NOT in authorised area, PROHIBITED contact; touched [body, handle]");
+  EXPECT_EQ(d[3], "robot said: \"OK\"");
+  EXPECT_EQ(d[4], "phase -> grasp:lift");
+  EXPECT_EQ(d[5], "question: {\"type\":\"missing_affordance\"}");
+  EXPECT_EQ(DescribeTimelineEntryLine("not json"), "unparsed: \"not json\"");
+}
+
+TEST(ReplayPage, FramesEventsAndMismatchesAreShown) {
+  ReplayPageData d;
+  d.title = "smoke <1>";
+  d.recording_path = "episode.rec";
+  d.report_href = "report.html";
+  d.ticks_in_recording = 4;
+  d.ticks_checked = 4;
+  d.mismatched_ticks = {2};
+  d.ticks = {{0, 0.0, "{\"phase\":\"observe\"}"}, {1, 0.02, "{\"said\":[{\"speaker\":\"robot\",\"text\":\"hi\"}]}"},
+             {2, 0.04, "{}"}, {3, 0.06, "{\"phase\":\"done\"}"}};
+  d.frames = {{0, "f/w0.png", "f/d0.png", "f/s0.png", true, true},
+              {2, "f/w2.png", "f/d2.png", "f/s2.png", true, false},
+              {3, "f/w3.png", "", "f/s3.png", false, false}};
+  const std::string h = ReplayPageHtml(d);
+  EXPECT_TRUE(Has(h, "id=\"hash-check\" class=\"mismatch\""));
+  EXPECT_TRUE(Has(h, "at 1 of 4 ticks (2)"));
+  EXPECT_EQ(Count(h, "<section class=\"frame"), 3);
+  EXPECT_TRUE(Has(h, "<section class=\"frame mismatch\" id=\"f-000002\""));
+  EXPECT_TRUE(Has(h, "wrist hash MISMATCH"));
+  EXPECT_TRUE(Has(h, "no recorded wrist hash"));
+  // Tick 1 has no frame: its entry is shown at the next frame, and listed (without a link).
+  EXPECT_TRUE(Has(h, "Since the previous frame:"));
+  EXPECT_TRUE(Has(h, "<tr><td class=\"num\">1</td>"));
+  EXPECT_TRUE(Has(h, "<a href=\"#f-000003\">3</a>"));
+  EXPECT_TRUE(Has(h, "table id=\"events\""));
+  EXPECT_TRUE(Has(h, "svg xmlns=\"http://www.w3.org/2000/svg\" id=\"phase-strip\""));
+  EXPECT_TRUE(Has(h, "input id=\"slider\""));
+  EXPECT_TRUE(Has(h, "smoke &lt;1&gt;"));
+  EXPECT_EQ(Count(h, "<img src=\"f/"), 8);
+  EXPECT_FALSE(Has(h, "src=\"http"));
+  d.mismatched_ticks.clear();
+  EXPECT_TRUE(Has(ReplayPageHtml(d), "id=\"hash-check\" class=\"ok\""));
+}
+
+}  // namespace
+}  // namespace irl::reports
