@@ -176,7 +176,7 @@ Suite ReadSuite(const std::string& path, const std::string& assets_dir) {
 ShardSpec ParseShard(const std::string& text) {
   const auto fail = [&text]() {
     throw InputError("--shard", "",
-                     "found `" + text + "`; expected K/N with 1 <= K <= N <= 10000, e.g. 1/2");
+                     "found `" + EscapeInvalidUtf8(text) + "`; expected K/N with 1 <= K <= N <= 10000, e.g. 1/2");
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size()) fail();

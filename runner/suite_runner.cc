@@ -274,8 +274,13 @@ class Scheduler {
       // The child: its own process group (killed as one), the memory limit, its logs.
       setpgid(0, 0);
       prctl(PR_SET_PDEATHSIG, SIGKILL);  // the suite process killed: no orphan episodes
+#if !defined(IRL_SANITIZE) && !defined(__SANITIZE_ADDRESS__)
+      // (AddressSanitizer reserves terabytes of address space: no limit in that build.)
       struct rlimit rl {mem, mem};
       setrlimit(RLIMIT_AS, &rl);
+#else
+      (void)mem;
+#endif
       signal(SIGINT, SIG_DFL);
       signal(SIGTERM, SIG_DFL);
       sigset_t none;

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader),
+# Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader,
+# suite reader),
 # each for SECONDS (default 60), built with clang + ASan + UBSan into build-fuzz/ (the normal
 # build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
 # command that reproduces it is printed. Fix the reader, then add the input under
 # tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all).
 #
-# Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/, the
-# regression inputs, and recordings made at run time (a 0.1 s smoke-scenario episode run by
+# Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/,
+# tests/data/suites/, the regression inputs, and recordings made at run time (a 0.1 s smoke-scenario episode run by
 # build/irlbench, plus tiny synthetic ones from fuzz/make_recording_seeds.py). The corpus
 # libFuzzer grows is kept in build-fuzz/corpus/<target>/, so later runs start further.
 #
@@ -52,17 +53,22 @@ declare -A CORPORA=(
   [scenario_fuzzer]="scenarios tests/data/scenarios tests/data/fuzz_regressions/scenario"
   [object_fuzzer]="assets/objects tests/data/objects tests/data/fuzz_regressions/object"
   [recording_fuzzer]="$seeds/recording tests/data/fuzz_regressions/recording"
+  [suite_fuzzer]="tests/data/suites"
 )
 declare -A DICTS=(
   [scenario_fuzzer]="-dict=fuzz/json.dict"
   [object_fuzzer]="-dict=fuzz/json.dict"
   [recording_fuzzer]=""
+  [suite_fuzzer]="-dict=fuzz/json.dict"
 )
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# suite_fuzzer writes each input to a scratch folder under TMPDIR: keep it inside build-fuzz/.
+export TMPDIR="$PWD/build-fuzz/tmp"
+mkdir -p "$TMPDIR"
 failed=()
-for target in scenario_fuzzer object_fuzzer recording_fuzzer; do
+for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer; do
   corpus="build-fuzz/corpus/$target"
   crashes="build-fuzz/crashes/$target"
   mkdir -p "$corpus" "$crashes"

@@ -8,7 +8,9 @@ if [ "${1:-}" = "--sanitize" ]; then  # ASan + UBSan build of everything into bu
   start=$(date +%s)
   [ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIRL_SANITIZE=ON
   cmake --build build-asan -j"$(nproc)"
-  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1"
+  # handle_segv=0: the crash-isolation tests need a deliberate SIGSEGV to kill the child by
+  # signal, as it does without the sanitizer.
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:handle_segv=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
@@ -18,4 +20,11 @@ fi
 bash scripts/build.sh
 start=$(date +%s)
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
-echo "tests took $(( $(date +%s) - start )) s"
+echo "unit and end-to-end tests took $(( $(date +%s) - start )) s"
+# The CI regression suite (ci/suite.json), two episodes at a time; its wall time is printed.
+suite_start=$(date +%s)
+suite_rc=0
+./build/irlbench suite ci/suite.json --out build/ci-suite --jobs 2 || suite_rc=$?
+echo "regression suite ci/suite.json (--jobs 2) took $(( $(date +%s) - suite_start )) s;" \
+     "report: build/ci-suite/report.html, junit: build/ci-suite/junit.xml"
+exit "$suite_rc"

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <string>
+
+#include "sim/hash.h"
 #include "sim/recording.h"
 #include "sim/sim_error.h"
 #include "sim/world.h"
@@ -69,6 +73,24 @@ TEST_F(RecordingTest, BadMagicIsDetected) {
     FAIL();
   } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("magic"), std::string::npos);
+  }
+}
+
+// A file whose checksum is right but whose end marker is not followed by exactly the checksum
+// (bytes inserted after it, or the marker's tick count overlapping the checksum): rejected.
+std::string WithChecksum(std::string body) {
+  const std::uint64_t h = Fnv1a64(body.data(), body.size());
+  body.append(reinterpret_cast<const char*>(&h), sizeof(h));
+  return body;
+}
+
+TEST_F(RecordingTest, StrayBytesAfterTheEndMarkerAreRejected) {
+  const std::string body = bytes_.substr(0, bytes_.size() - 8) + std::string(5, '\0');
+  try {
+    ParseRecording(WithChecksum(body), "stray.rec");
+    FAIL() << "stray bytes accepted";
+  } catch (const SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("5 stray bytes after its end marker"), std::string::npos) << e.what();
   }
 }
 
