@@ -27,4 +27,19 @@ suite_rc=0
 ./build/irlbench suite ci/suite.json --out build/ci-suite --jobs 2 || suite_rc=$?
 echo "regression suite ci/suite.json (--jobs 2) took $(( $(date +%s) - suite_start )) s;" \
      "report: build/ci-suite/report.html, junit: build/ci-suite/junit.xml"
+# The suite's own result.json and every episode result in it against the published schema.
+/usr/bin/python3 - build/ci-suite <<'PY'
+import glob, json, sys
+import jsonschema
+schema = json.load(open("reports/schema/result.schema.json"))
+validator = jsonschema.Draft202012Validator(schema)
+files = [sys.argv[1] + "/result.json"] + sorted(glob.glob(sys.argv[1] + "/episodes/*/result.json"))
+bad = 0
+for f in files:
+    for e in validator.iter_errors(json.load(open(f))):
+        bad += 1
+        print("schema: %s: %s: %s" % (f, "/".join(map(str, e.absolute_path)), e.message))
+print("schema: %d result file(s) of the CI suite checked, %d error(s)" % (len(files), bad))
+sys.exit(1 if bad else 0)
+PY
 exit "$suite_rc"

@@ -63,8 +63,13 @@ std::unique_ptr<const World> World::Create(const WorldSpec& spec) {
   std::unique_ptr<World> w(new World());
   w->spec_ = spec;
   w->xml_ = BuildWorldXml(spec);
-  w->model_ = CompileXml(w->xml_);
-  w->ResolveIds();
+  try {
+    w->model_ = CompileXml(w->xml_);
+    w->ResolveIds();
+  } catch (const SimError& e) {
+    // Name the asset the user can fix; MuJoCo's line numbers are those of the assembled cell.
+    throw SimError(spec.robot_mjcf_path + " (assembled with the cell and the scenario's objects): " + e.what());
+  }
   return w;
 }
 

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include "sim/ground_truth.h"
 #include "sim/sim_error.h"
 #include "sim/world.h"
@@ -96,6 +99,30 @@ TEST(World, GraspForPartPicksTheNarrowDirection) {
   // Rotated by 90°, the box's narrow (x) axis lies along W y: jaws close along ±y.
   EXPECT_NEAR(std::abs(std::sin(g.theta)), 1.0, 1e-6);
   EXPECT_FALSE(GraspForPart(*world, state, 0, "no_such_part", &g, &width));
+}
+
+}  // namespace
+}  // namespace irl::sim
+
+namespace irl::sim {
+namespace {
+
+TEST(World, BrokenRobotFileIsNamedInTheError) {
+  const std::string path = ::testing::TempDir() + "/irlbench_broken_robot.xml";
+  {
+    std::ofstream f(path);
+    f << "<mujoco><worldbody><body name=\"base_link\"><geom type=\"box\" size=\"1 1\"/></body>"
+         "<!-- CELL --></worldbody></mujoco>";
+  }
+  WorldSpec spec = BaseSpec();
+  spec.robot_mjcf_path = path;
+  try {
+    World::Create(spec);
+    FAIL() << "a broken robot file was accepted";
+  } catch (const SimError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace
