@@ -21,32 +21,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/runner/irlbench_process.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct CmdResult {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
-
-CmdResult Irlbench(const std::string& args) {
-  const std::string cmd = std::string(IRLBENCH_BIN) + " " + args + " 2>&1";
-  CmdResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using irl::runner::test_support::CmdResult;
+using irl::runner::test_support::Irlbench;
+using irl::runner::test_support::Slurp;
 
 void WriteBytes(const fs::path& p, const std::string& bytes) {
   std::ofstream f(p, std::ios::binary);
