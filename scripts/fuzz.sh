@@ -75,12 +75,15 @@ for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer; do
   log="build-fuzz/$target.log"
   echo "fuzz: $target for ${SECONDS_EACH} s (log: $log)"
   before=$(ls "$crashes" | wc -l)
+  # Seed folders that exist (git keeps no empty folder: a kind with no regression yet has none).
+  seed_dirs=""
+  for d in ${CORPORA[$target]}; do [ -d "$d" ] && seed_dirs="$seed_dirs $d"; done
   rc=0
   # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: runaway allocation.
   # shellcheck disable=SC2086
   "build-fuzz/$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$crashes/" ${DICTS[$target]} \
-      "$corpus" ${CORPORA[$target]} >"$log" 2>&1 || rc=$?
+      "$corpus" $seed_dirs >"$log" 2>&1 || rc=$?
   after=$(ls "$crashes" | wc -l)
   grep -a -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" "$log" | sed 's/^/  /' || true
   if [ "$rc" != 0 ] || [ "$after" != "$before" ]; then
