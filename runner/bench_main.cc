@@ -1,5 +1,6 @@
 // irlbench_bench: irlbench's stepping and rendering against raw MuJoCo on the same compiled
 // scene (the smoke scenario's). Prints one JSON object. Wall-clock figures: not a test.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -54,17 +55,25 @@ int main(int argc, char** argv) {
   const int w = world->image_width(), h = world->image_height();
   std::vector<unsigned char> rgb(static_cast<std::size_t>(w) * h * 3);
   std::vector<float> depth(static_cast<std::size_t>(w) * h);
+  // Paired repeats (raw then irlbench, back to back): the median of the paired ratios is
+  // robust to the drift of a shared virtual machine; best-of-repeats rates are printed too.
+  const int render_repeats = 9;
   double raw_r = 1e9, irl_r = 1e9;
-  for (int r = 0; r < repeats; ++r) {
+  std::vector<double> ratios;
+  irl::io::RgbdFrame f;
+  for (int r = 0; r < render_repeats; ++r) {
     auto t0 = Clock::now();
     for (int i = 0; i < frames; ++i) renderer.RenderRaw(s, world->wrist_camera(), rgb.data(), depth.data());
-    raw_r = std::min(raw_r, Seconds(Clock::now() - t0));
+    const double raw = Seconds(Clock::now() - t0);
     t0 = Clock::now();
-    irl::io::RgbdFrame f;
     for (int i = 0; i < frames; ++i) renderer.RenderInto(s, world->wrist_camera(), "wrist", &f);
+    const double irl = Seconds(Clock::now() - t0);
     if (!f.valid()) return 3;
-    irl_r = std::min(irl_r, Seconds(Clock::now() - t0));
+    raw_r = std::min(raw_r, raw);
+    irl_r = std::min(irl_r, irl);
+    ratios.push_back(irl / raw);
   }
+  std::sort(ratios.begin(), ratios.end());
 
   nlohmann::json out = {
       {"scene", scenario},
@@ -75,7 +84,9 @@ int main(int argc, char** argv) {
       {"render", {{"frames", frames}, {"width", w}, {"height", h},
                   {"raw_fps", frames / raw_r},
                   {"irlbench_fps", frames / irl_r},
-                  {"time_ratio_irlbench_over_raw", irl_r / raw_r}}},
+                  {"time_ratio_irlbench_over_raw", ratios[ratios.size() / 2]},
+                  {"time_ratio_min", ratios.front()},
+                  {"time_ratio_max", ratios.back()}}},
   };
   std::cout << out.dump(2) << "\n";
   return 0;

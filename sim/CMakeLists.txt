@@ -14,4 +14,5 @@ add_library(irl_sim STATIC
 )
 target_link_libraries(irl_sim PUBLIC irl_io mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
 # The per-pixel flip and depth conversion are the renderer's only work beyond MuJoCo's own.
-set_source_files_properties(renderer.cc PROPERTIES COMPILE_OPTIONS "-O3")
+# -fno-trapping-math lets the depth loop vectorise (IEEE division is exact either way).
+set_source_files_properties(renderer.cc PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")

@@ -104,12 +104,13 @@ void Renderer::RenderInto(const SimState& state, int camera_id, const char* came
   for (int r = 0; r < h; ++r) {
     const int src = h - 1 - r;  // glReadPixels: row 0 is the bottom row
     std::memcpy(&f.rgb[r * row_rgb], &impl_->rgb[src * row_rgb], row_rgb);
-    const float* din = &impl_->depth[static_cast<std::size_t>(src) * w];
-    float* dout = &f.depth[static_cast<std::size_t>(r) * w];
+    const float* __restrict din = &impl_->depth[static_cast<std::size_t>(src) * w];
+    float* __restrict dout = &f.depth[static_cast<std::size_t>(r) * w];
     for (int col = 0; col < w; ++col) {
       const float d = din[col];
-      const float z = a / (b - d * c);
-      dout[col] = d < 1.0f ? z : 0.0f;  // branch-free, so the loop vectorises
+      // Branch-free (a select would be control flow under -ftrapping-math and keep the loop
+      // scalar): d is in [0, 1], so z is finite, and d = 1 (nothing hit) maps to 0.
+      dout[col] = (a / (b - d * c)) * static_cast<float>(d < 1.0f);
     }
   }
 }
