@@ -59,6 +59,40 @@ std::unique_ptr<Node> ControlNode::RemoveChild(std::size_t index) {
   return out;
 }
 
+Status ControlNode::TickInOrderWithMemory(std::size_t* current, Status decisive, double now_s) {
+  const Status exhausted = decisive == Status::kFailure ? Status::kSuccess : Status::kFailure;
+  while (*current < child_count()) {
+    const Status s = mutable_child(*current).Tick(now_s);  // never idle
+    if (s == Status::kRunning) return Status::kRunning;
+    if (s == decisive) {
+      HaltChildren(0, now_s);
+      *current = 0;
+      return decisive;
+    }
+    ++*current;
+  }
+  HaltChildren(0, now_s);
+  *current = 0;
+  return exhausted;
+}
+
+Status ControlNode::TickInOrderReactive(Status decisive, double now_s) {
+  const Status exhausted = decisive == Status::kFailure ? Status::kSuccess : Status::kFailure;
+  for (std::size_t i = 0; i < child_count(); ++i) {
+    const Status s = mutable_child(i).Tick(now_s);  // never idle
+    if (s == Status::kRunning) {
+      HaltChildren(i + 1, now_s);
+      return Status::kRunning;
+    }
+    if (s == decisive) {
+      HaltChildren(0, now_s);
+      return decisive;
+    }
+  }
+  HaltChildren(0, now_s);
+  return exhausted;
+}
+
 void ControlNode::HaltChildren(std::size_t first, double now_s) {
   for (std::size_t i = first; i < children_.size(); ++i) children_[i]->Halt(now_s);
 }

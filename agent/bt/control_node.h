@@ -48,6 +48,16 @@ class ControlNode : public Node {
 
   Node& mutable_child(std::size_t i) { return *children_[i]; }
 
+  // The one tick of Sequence and Fallback, which are duals: children are ticked in order
+  // until one returns `decisive` (failure for a sequence, success for a fallback), which the
+  // node returns after halting its children; a running child makes the node running; when
+  // every child returned the other status, the node returns that.
+  // With memory: ticking resumes at *current (the running child); it is reset to 0 when the
+  // node completes.
+  Status TickInOrderWithMemory(std::size_t* current, Status decisive, double now_s);
+  // Reactive: every tick starts at the first child; a running child halts those after it.
+  Status TickInOrderReactive(Status decisive, double now_s);
+
  private:
   void CheckEditable(const char* what) const;
 
