@@ -20,6 +20,8 @@ add_library(irl_agent STATIC
   language/utterance_parser.cc
   memory/working_memory.cc
   memory/episodic_memory.cc
+  perception/proto_object_detector.cc
+  perception/proto_object_tracker.cc
 )
 target_link_libraries(irl_agent PUBLIC irl_io Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json)
