@@ -529,4 +529,17 @@ std::int64_t JsonReader::Integer(std::int64_t lo, std::int64_t hi,
   return static_cast<std::int64_t>(d);
 }
 
+void JsonReader::ExpectVersionedRoot(const std::string& what, std::int64_t version) const {
+  if (!json().is_object()) {
+    Fail("the top level is " + JsonTypeName(json()) + "; expected a JSON object (" + what + ")");
+  }
+  const JsonReader v_reader = At("schema_version");
+  const std::int64_t v = v_reader.Integer(std::numeric_limits<std::int64_t>::min(),
+                                          std::numeric_limits<std::int64_t>::max());
+  if (v != version) {
+    v_reader.Fail("unsupported schema_version " + std::to_string(v) + "; this irlbench reads " +
+                  std::to_string(version));
+  }
+}
+
 }  // namespace irl::runner

@@ -124,6 +124,12 @@ class JsonReader {
   std::int64_t Integer(std::int64_t lo, std::int64_t hi,
                        const std::string& range_text = "") const;
 
+  // --- Files -----------------------------------------------------------------------------
+  // The top level of every irlbench input file: a JSON object (`what` names it in the
+  // message: "a scenario") whose schema_version, checked first because a newer file's
+  // unknown keys are better explained by it, equals `version`.
+  void ExpectVersionedRoot(const std::string& what, std::int64_t version) const;
+
  private:
   const Json* value_;
   std::string file_;

@@ -146,16 +146,7 @@ sim::ObjectModel ParseObjectModel(const std::string& text, const std::string& fi
                                   const std::string& expected_model) {
   const Json root = ParseJsonText(text, file);
   const JsonReader r(root, file, "");
-  if (!root.is_object()) {
-    r.Fail("the top level is " + JsonTypeName(root) + "; expected a JSON object (an object model)");
-  }
-  const JsonReader version = r.At("schema_version");
-  const std::int64_t v = version.Integer(std::numeric_limits<std::int64_t>::min(),
-                                         std::numeric_limits<std::int64_t>::max());
-  if (v != kObjectSchemaVersion) {
-    version.Fail("unsupported schema_version " + std::to_string(v) + "; this irlbench reads " +
-                 std::to_string(kObjectSchemaVersion));
-  }
+  r.ExpectVersionedRoot("an object model", kObjectSchemaVersion);
   r.ExpectObject({"schema_version", "model", "description", "friction", "default_grasp_part",
                   "parts"});
 

@@ -310,24 +310,14 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
                        const std::string& assets_dir) {
   const Json root = ParseJsonText(text, file);
   const JsonReader r(root, file, "");
-  if (!root.is_object()) {
-    r.Fail("the top level is " + JsonTypeName(root) + "; expected a JSON object (a scenario)");
-  }
-  // The version first: a newer file's unknown keys are better explained by it.
-  const JsonReader version = r.At("schema_version");
-  const std::int64_t v = version.Integer(std::numeric_limits<std::int64_t>::min(),
-                                         std::numeric_limits<std::int64_t>::max());
-  if (v != kScenarioSchemaVersion) {
-    version.Fail("unsupported schema_version " + std::to_string(v) + "; this irlbench reads " +
-                 std::to_string(kScenarioSchemaVersion));
-  }
+  r.ExpectVersionedRoot("a scenario", kScenarioSchemaVersion);
   r.ExpectObject({"schema_version", "name", "description", "seed", "world", "render", "task",
                   "limits", "expect", "debug"});
 
   Scenario s;
   s.file = file;
   s.source_text = text;
-  s.schema_version = static_cast<int>(v);
+  s.schema_version = kScenarioSchemaVersion;  // checked by ExpectVersionedRoot
   s.name = r.At("name").NonEmptyString();
   if (const auto d = r.Find("description")) s.description = d->String();
   s.seed = static_cast<std::uint64_t>(

@@ -56,16 +56,7 @@ class SuiteReader {
     const Json root = ParseJsonText(text, path);
     const JsonReader r(root, path, "");
     const bool top = chain_ids->size() == 1;
-    if (!root.is_object()) {
-      r.Fail("the top level is " + JsonTypeName(root) + "; expected a JSON object (a suite)");
-    }
-    const JsonReader version = r.At("schema_version");
-    const std::int64_t v = version.Integer(std::numeric_limits<std::int64_t>::min(),
-                                           std::numeric_limits<std::int64_t>::max());
-    if (v != kSuiteSchemaVersion) {
-      version.Fail("unsupported schema_version " + std::to_string(v) + "; this irlbench reads " +
-                   std::to_string(kSuiteSchemaVersion));
-    }
+    r.ExpectVersionedRoot("a suite", kSuiteSchemaVersion);
     r.ExpectObject({"schema_version", "name", "description", "entries", "include"});
     const std::string name = r.At("name").Identifier();
     std::string description;
