@@ -1,6 +1,7 @@
 # irl_reports: metrics (defined once), threshold checks, report writers.
 add_library(irl_reports STATIC
   grasp_metrics.cc
+  trust_metrics.cc
   expectation.cc
   svg_plot.cc
   html_report.cc
