@@ -3,6 +3,7 @@ add_library(irl_runner STATIC
   scenario.cc
   object_library.cc
   json_reader.cc
+  metrics_csv.cc
   episode.cc
   output_dir.cc
   replay.cc

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -14,8 +15,10 @@
 
 #include "reports/html_report.h"
 #include "reports/replay_html.h"
+#include "reports/trust_metrics.h"
 #include "runner/episode.h"
 #include "runner/input_error.h"
+#include "runner/metrics_csv.h"
 #include "runner/output_dir.h"
 #include "runner/replay.h"
 #include "runner/json_reader.h"
@@ -223,6 +226,22 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
   return kExitOk;
 }
 
+// `irlbench metrics FILE.csv`: failure-prediction metrics of decisions (tau, wrong), one JSON
+// object on stdout. Options and the CSV are validated before anything is printed.
+int CmdMetrics(const std::string& file, const irl::reports::TrustMetricsOptions& opt) {
+  using irl::runner::InputError;
+  if (!std::isfinite(opt.threshold)) {
+    throw InputError("--threshold", "", "must be a finite number, got " + irl::runner::FormatNumber(opt.threshold));
+  }
+  if (!(opt.beta >= 0.0 && opt.beta <= 1.0)) {
+    throw InputError("--beta", "", "must be a false-positive rate in [0, 1], got " + irl::runner::FormatNumber(opt.beta));
+  }
+  const std::vector<irl::reports::TrustDecision> decisions = irl::runner::ReadMetricsCsv(file);
+  const nlohmann::json j = irl::reports::TrustMetricsJson(irl::reports::ComputeTrustMetrics(decisions, opt));
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
 std::string SelfExe() {
   std::vector<char> buf(4096);
   const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
@@ -339,6 +358,20 @@ int main(int argc, char** argv) {
   replay->add_option("--html-every", html_every, "frames on the page: every K-th tick, plus every event tick")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
 
+  auto* metrics = app.add_subcommand(
+      "metrics", "failure-prediction metrics (ROC, AUROC, AURC, NPV, ECE, ...) of a CSV of decisions tau,wrong; "
+                 "prints one JSON object");
+  std::string metrics_file;
+  irl::reports::TrustMetricsOptions metrics_opt;
+  metrics->add_option("csv", metrics_file, "CSV with a header and the columns tau (higher = riskier), wrong (0/1)")
+      ->required();
+  metrics->add_option("--threshold", metrics_opt.threshold, "t of the contingency table: ask iff tau >= t")
+      ->capture_default_str();
+  metrics->add_option("--beta", metrics_opt.beta, "false-positive-rate budget of TPR@beta-FPR and GS-beta, in [0, 1]")
+      ->capture_default_str();
+  metrics->add_option("--bins", metrics_opt.bins, "equal-width calibration bins over [0, 1] (ECE, MCE)")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -360,6 +393,7 @@ int main(int argc, char** argv) {
     }
     if (*merge) return irl::runner::MergeShards(merge_dirs, merge_out, merge_quiet);
     if (*validate) return CmdValidate(validate_file, assets);
+    if (*metrics) return CmdMetrics(metrics_file, metrics_opt);
     if (*replay) {
       return CmdReplay(rec_file, rec_out, frame, from, to, render_threads, timeline, events, replay_html, html_every);
     }

@@ -14,6 +14,12 @@ target_compile_definitions(runner_scenario_tests PRIVATE
 )
 gtest_discover_tests(runner_scenario_tests)
 
+# The decisions CSV of `irlbench metrics` (runner/metrics_csv.cc; fixtures in tests/data/metrics/).
+add_executable(runner_metrics_csv_tests metrics_csv_test.cc)
+target_link_libraries(runner_metrics_csv_tests PRIVATE irl_runner GTest::gtest_main)
+target_compile_definitions(runner_metrics_csv_tests PRIVATE IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(runner_metrics_csv_tests)
+
 # End-to-end tests of the binary.
 add_executable(runner_cli_tests cli_test.cc)
 target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
