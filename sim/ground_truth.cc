@@ -62,6 +62,16 @@ Eigen::Isometry3d CameraPose(const World& world, const SimState& state, int came
   return Pose(state.data()->cam_xpos + 3 * camera, state.data()->cam_xmat + 9 * camera);
 }
 
+Eigen::Isometry3d OpticalCameraPoseInBase(const World& world, const SimState& state, int camera) {
+  Eigen::Isometry3d X_WC = CameraPose(world, state, camera);
+  X_WC.linear() = X_WC.linear() * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  return BaseInWorld(world, state).inverse() * X_WC;
+}
+
+Eigen::Isometry3d SceneCameraPoseInBase(const World& world, const SimState& state) {
+  return OpticalCameraPoseInBase(world, state, world.scene_camera());
+}
+
 Eigen::Isometry3d SitePose(const World& world, const SimState& state, int site) {
   return Pose(state.data()->site_xpos + 3 * site, state.data()->site_xmat + 9 * site);
 }

@@ -26,6 +26,12 @@ std::vector<PadContact> PadContacts(const World& world, const SimState& state);
 Eigen::Isometry3d BodyPose(const World& world, const SimState& state, int body);  // X_W_body
 Eigen::Isometry3d BaseInWorld(const World& world, const SimState& state);        // X_WB
 Eigen::Isometry3d CameraPose(const World& world, const SimState& state, int camera);  // MuJoCo camera frame in W (looks along -z)
+// The scene camera's pose in B in the OpenCV optical convention (+z forward, +x right,
+// +y down), X_BS: what the runner hands the agent as the scene camera's calibration.
+// (MuJoCo's camera frame looks along -z with +y up: X_WS = CameraPose * diag(1, -1, -1).)
+Eigen::Isometry3d SceneCameraPoseInBase(const World& world, const SimState& state);
+// The same for any camera (X_B_camera, optical convention).
+Eigen::Isometry3d OpticalCameraPoseInBase(const World& world, const SimState& state, int camera);
 Eigen::Isometry3d SitePose(const World& world, const SimState& state, int site);
 Eigen::Isometry3d GeomPose(const World& world, const SimState& state, int geom);
 

@@ -215,6 +215,53 @@ void RefreshKinematics(const World& world, SimState& state) {
   mj_camlight(m, d);
 }
 
+int MocapIndex(const World& world, const std::string& body) {
+  const mjModel* m = world.model();
+  const int id = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  return id < 0 ? -1 : m->body_mocapid[id];
+}
+
+namespace {
+
+int RequireMocap(const World& world, const std::string& body) {
+  const int i = MocapIndex(world, body);
+  if (i < 0) throw SimError("model has no mocap body named '" + body + "'");
+  return i;
+}
+
+}  // namespace
+
+void SetMocapPose(const World& world, SimState& state, const std::string& body,
+                  const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W) {
+  const int i = RequireMocap(world, body);
+  const Eigen::Quaterniond q = q_W.normalized();
+  mjData* d = state.data();
+  for (int k = 0; k < 3; ++k) d->mocap_pos[3 * i + k] = p_W[k];
+  d->mocap_quat[4 * i + 0] = q.w();
+  d->mocap_quat[4 * i + 1] = q.x();
+  d->mocap_quat[4 * i + 2] = q.y();
+  d->mocap_quat[4 * i + 3] = q.z();
+}
+
+Eigen::Isometry3d GetMocapPose(const World& world, const SimState& state, const std::string& body) {
+  const int i = RequireMocap(world, body);
+  const mjData* d = state.data();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(d->mocap_pos[3 * i], d->mocap_pos[3 * i + 1], d->mocap_pos[3 * i + 2]);
+  X.linear() = Eigen::Quaterniond(d->mocap_quat[4 * i], d->mocap_quat[4 * i + 1], d->mocap_quat[4 * i + 2],
+                                  d->mocap_quat[4 * i + 3]).normalized().toRotationMatrix();
+  return X;
+}
+
+void ParkMocap(const World& world, SimState& state, const std::string& body) {
+  RequireMocap(world, body);
+  const mjModel* m = world.model();
+  const int id = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  SetMocapPose(world, state, body, Eigen::Vector3d(m->body_pos[3 * id], m->body_pos[3 * id + 1], m->body_pos[3 * id + 2]),
+               Eigen::Quaterniond(m->body_quat[4 * id], m->body_quat[4 * id + 1], m->body_quat[4 * id + 2],
+                                  m->body_quat[4 * id + 3]));
+}
+
 io::JointState ReadJoints(const World& world, const SimState& state) {
   const mjData* d = state.data();
   io::JointState js;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
 #include "sim/io/types.h"
@@ -117,6 +118,23 @@ void StepTick(const World& world, SimState& state);
 // Updates positions of bodies, geoms, cameras and lights from qpos and mocap (no dynamics):
 // what rendering and ground truth read. Replay calls it on recorded states.
 void RefreshKinematics(const World& world, SimState& state);
+
+// Mocap bodies (operator hands, identity tags "tag:<operator>", fingertip markers
+// "marker:thumb" / "marker:index"): index into mjData.mocap_pos, or -1 if `body` is not a
+// mocap body of the model.
+int MocapIndex(const World& world, const std::string& body);
+
+// Sets a mocap body's pose in W (position in metres; q_W is normalised). Takes effect in
+// geom and camera poses after RefreshKinematics (or the next step). Throws SimError if
+// `body` is not a mocap body.
+void SetMocapPose(const World& world, SimState& state, const std::string& body,
+                  const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W);
+
+// The pose last set (X_W_body from mocap_pos / mocap_quat). Throws SimError like SetMocapPose.
+Eigen::Isometry3d GetMocapPose(const World& world, const SimState& state, const std::string& body);
+
+// Puts a mocap body back where the model has it at the start (props: parked out of view).
+void ParkMocap(const World& world, SimState& state, const std::string& body);
 
 // The robot's own proprioception (what a real UR + 2F-85 report).
 io::JointState ReadJoints(const World& world, const SimState& state);

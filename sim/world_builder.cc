@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/sim_error.h"
@@ -131,7 +133,83 @@ std::string ObjectXml(const ObjectInstance& obj) {
   return x.str();
 }
 
+// The tag textures: <assets>/tags/ next to <assets>/robot/<robot MJCF>. Absolute, so the
+// assembled MJCF (compiled from MuJoCo's VFS, and stored in recordings) finds them.
+std::filesystem::path TagTextureDir(const WorldSpec& spec) {
+  namespace fs = std::filesystem;
+  return (fs::absolute(fs::path(spec.robot_mjcf_path)).parent_path().parent_path() / "tags").lexically_normal();
+}
+
+std::string TagTextureName(int aruco_id) { return "aruco_4x4_50_" + std::to_string(aruco_id); }
+
+// Textures and materials of the props (an extra <asset> section before the worldbody).
+std::string PropAssetXml(const WorldSpec& spec) {
+  std::ostringstream x;
+  x << "  <asset>\n";
+  // Matte materials: no specular highlight to wash out the markers' colours.
+  x << "    <material name=\"" << kThumbMarkerBody << "\" rgba=\"0.95 0.1 0.85 1\" specular=\"0\""
+       " shininess=\"0\"/>\n";
+  x << "    <material name=\"" << kIndexMarkerBody << "\" rgba=\"0.05 0.85 0.85 1\" specular=\"0\""
+       " shininess=\"0\"/>\n";
+  std::set<int> done;
+  for (const TagSpec& tag : spec.tags) {
+    if (!done.insert(tag.aruco_id).second) continue;
+    const std::string name = TagTextureName(tag.aruco_id);
+    const std::filesystem::path file = TagTextureDir(spec) / (name + ".png");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+      throw SimError(file.string() + ": tag texture not found (tag of operator '" + tag.operator_id +
+                     "'; scripts/make_tags.sh writes assets/tags/)");
+    }
+    x << "    <texture name=\"" << name << "\" type=\"2d\" file=\"" << file.string() << "\"/>\n";
+    x << "    <material name=\"" << name << "\" texture=\"" << name
+      << "\" rgba=\"1 1 1 1\" specular=\"0\" shininess=\"0\"/>\n";
+  }
+  x << "  </asset>\n";
+  return x.str();
+}
+
+// Props: identity tags and fingertip markers, mocap bodies parked below the floor.
+std::string PropXml(const WorldSpec& spec) {
+  std::ostringstream x;
+  double park_x = 0.0;
+  for (const TagSpec& tag : spec.tags) {
+    x << "    <body name=\"" << TagBodyName(tag.operator_id) << "\" mocap=\"true\" pos=\""
+      << Vec({park_x, 0.0, kParkedZ}) << "\">\n"
+      << "      <geom name=\"" << TagBodyName(tag.operator_id) << "\" type=\"box\" size=\""
+      << Vec({kTagSide / 2, kTagSide / 2, kTagThickness / 2}) << "\" material=\""
+      << TagTextureName(tag.aruco_id) << "\" contype=\"0\" conaffinity=\"0\"/>\n"
+      << "    </body>\n";
+    park_x += 0.2;
+  }
+  for (const char* marker : {kThumbMarkerBody, kIndexMarkerBody}) {
+    x << "    <body name=\"" << marker << "\" mocap=\"true\" pos=\"" << Vec({park_x, 0.0, kParkedZ})
+      << "\">\n"
+      << "      <geom name=\"" << marker << "\" type=\"sphere\" size=\"" << Num(kFingertipMarkerRadius)
+      << "\" material=\"" << marker << "\" contype=\"0\" conaffinity=\"0\"/>\n"
+      << "    </body>\n";
+    park_x += 0.2;
+  }
+  return x.str();
+}
+
+void CheckTags(const WorldSpec& spec) {
+  std::set<std::string> ids;
+  for (const TagSpec& tag : spec.tags) {
+    if (tag.operator_id.empty()) throw SimError("tag with an empty operator id");
+    if (!ids.insert(tag.operator_id).second) {
+      throw SimError("two tags for operator '" + tag.operator_id + "'");
+    }
+    if (tag.aruco_id < 0 || tag.aruco_id > kMaxTagId) {
+      throw SimError("tag of operator '" + tag.operator_id + "': ArUco id " + std::to_string(tag.aruco_id) +
+                     " outside 0.." + std::to_string(kMaxTagId) + " (the textures in assets/tags/)");
+    }
+  }
+}
+
 }  // namespace
+
+std::string TagBodyName(const std::string& operator_id) { return "tag:" + operator_id; }
 
 std::string ObjectBodyName(const std::string& object_id) { return "obj:" + object_id; }
 
@@ -150,9 +228,15 @@ std::string BuildWorldXml(const WorldSpec& spec) {
     throw SimError(spec.robot_mjcf_path + ": no '" + std::string(kCellMarker) +
                    "' marker in the worldbody");
   }
+  CheckTags(spec);
   std::string cell = CellXml();
   for (const ObjectInstance& obj : spec.objects) cell += ObjectXml(obj);
+  // Props last: the ids of the cell's and the objects' elements do not depend on them.
+  cell += PropXml(spec);
   xml.replace(at, sizeof(kCellMarker) - 1, cell);
+  const auto wb = xml.find("<worldbody>");
+  if (wb == std::string::npos) throw SimError(spec.robot_mjcf_path + ": no <worldbody>");
+  xml.insert(wb, PropAssetXml(spec) + "\n  ");
   return xml;
 }
 

@@ -26,6 +26,27 @@ struct ObjectInstance {
   double yaw_deg = 0.0; // rotation of O about K's z axis, deg
 };
 
+// An operator's identity tag (thesis 6.2.3): an ArUco DICT_4X4_50 marker the operator shows
+// the wrist camera. The prop is the mocap body TagBodyName(operator_id), "tag:<operator_id>".
+struct TagSpec {
+  std::string operator_id;
+  int aruco_id = 0;  // 0 .. kMaxTagId (the textures in assets/tags/)
+};
+
+// Physical props (metres). Tags: a square plate kTagSide wide whose +z face carries the
+// marker (black square kTagMarkerSide, white quiet border around it), kTagThickness thick;
+// the body frame is at the plate's centre. Fingertip markers: spheres of radius
+// kFingertipMarkerRadius centred on their body. All props are visual only (no contacts)
+// and start parked at kParkedZ below the floor, where no camera sees them.
+inline constexpr double kTagSide = 0.08;
+inline constexpr double kTagMarkerSide = 0.06;
+inline constexpr double kTagThickness = 0.004;
+inline constexpr int kMaxTagId = 9;
+inline constexpr double kFingertipMarkerRadius = 0.007;
+inline constexpr double kParkedZ = -1.0;
+inline constexpr char kThumbMarkerBody[] = "marker:thumb";  // magenta sphere
+inline constexpr char kIndexMarkerBody[] = "marker:index";  // cyan sphere
+
 struct RenderSpec {
   bool wrist = true;  // render the wrist RGB-D camera every tick
   bool scene = true;  // render the scene camera every tick
@@ -34,6 +55,7 @@ struct RenderSpec {
 struct WorldSpec {
   std::string robot_mjcf_path;        // assets/robot/ur10e_2f85.xml
   std::vector<ObjectInstance> objects;
+  std::vector<TagSpec> tags;          // one prop per entry; operator ids must be unique
   io::JointVector initial_joints{0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0};
   int physics_steps_per_tick = 10;    // 10 x 2 ms = 20 ms control period (50 Hz)
   RenderSpec render;
