@@ -22,6 +22,9 @@ add_library(irl_agent STATIC
   memory/episodic_memory.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
+  perception/tag_detector.cc
+  perception/fingertip_detector.cc
+  perception/hand_detector.cc
 )
 target_link_libraries(irl_agent PUBLIC irl_io Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json)

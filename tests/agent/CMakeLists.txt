@@ -42,7 +42,12 @@ target_link_libraries(agent_language_memory_tests PRIVATE irl_agent GTest::gtest
 gtest_discover_tests(agent_language_memory_tests)
 
 # Perception on rendered frames: the test links the simulator to make its input.
-add_executable(agent_perception_tests perception/proto_object_test.cc)
+add_executable(agent_perception_tests
+  perception/proto_object_test.cc
+  perception/tag_detector_test.cc
+  perception/fingertip_detector_test.cc
+  perception/hand_detector_test.cc
+)
 target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner GTest::gtest_main)
 target_compile_definitions(agent_perception_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
 gtest_discover_tests(agent_perception_tests DISCOVERY_TIMEOUT 60)
