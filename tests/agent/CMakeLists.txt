@@ -51,3 +51,4 @@ add_executable(agent_perception_tests
 target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner GTest::gtest_main)
 target_compile_definitions(agent_perception_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
 gtest_discover_tests(agent_perception_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(learning)

@@ -1,0 +1,337 @@
+// learning_bench: figures for scripts/bench.sh (wall time, not a test).
+//
+//   learning_bench [--encoder FILE]             training time (1600 tuples) and per-image inference
+//                                               + grasp time on a synthetic wrist depth frame
+//   learning_bench --ablation [--encoder FILE] [--objects N] [--threads T]
+//       the thesis 4.3.3-II protocol on the top-view footprints of the object library
+//       (assets/objects/*.json: boxes, cylinders, spheres, capsules seen from above): for each object
+//       and each part as the authorised area (the other part prohibited), one demonstration at yaw 0,
+//       then the argmax on 36 unseen poses (yaw 5, 15, ..., 355 deg, random offsets); a pose counts
+//       when the argmax lies on the authorised part. Modes: pretrained frozen encoder (default),
+//       pretrained + fine-tuned, no pretraining (random init, trained end to end), and the
+//       unweighted loss (table 4.4). The footprints use the library's part geometry as ground truth,
+//       which only a benchmark may read.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/learning/affordance_learner.h"
+#include "agent/learning/synthetic_shapes.h"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace irl::agent::learning;
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// A synthetic wrist frame: camera 0.55 m above the table looking straight down (z_C = -z_B,
+// x_C = -y_B), a hammer-like object of two boxes (15 mm and 20 mm tall) at the image centre.
+struct Scene {
+  irl::io::RgbdFrame frame;
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+};
+
+Scene MakeScene(double yaw) {
+  Scene s;
+  auto& k = s.frame.intrinsics;
+  k.width = 640;
+  k.height = 360;
+  k.fy = 180.0 / std::tan(21.0 * M_PI / 180.0);
+  k.fx = k.fy;
+  k.cx = 319.5;
+  k.cy = 179.5;
+  Eigen::Matrix3d R;
+  R << 0, -1, 0, -1, 0, 0, 0, 0, -1;  // columns: x_C, y_C, z_C in B
+  s.X_BC.linear() = R;
+  s.X_BC.translation() = Eigen::Vector3d(0.75, 0.0, 0.55);
+  s.frame.rgb.assign(3 * k.width * k.height, 128);
+  s.frame.depth.assign(k.width * k.height, 0.0f);
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      const Eigen::Vector3d ray = s.X_BC.linear() * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+      double depth = 0.55;  // table plane z = 0
+      for (double h : {0.02, 0.015}) {
+        const double t = (h - 0.55) / ray.z();
+        const Eigen::Vector3d p = s.X_BC.translation() + t * ray;
+        const double dx = p.x() - 0.75, dy = p.y();
+        const double ox = c * dx + sn * dy, oy = -sn * dx + c * dy;
+        const bool in = h == 0.02 ? (std::abs(ox - 0.05) < 0.01 && std::abs(oy) < 0.03)
+                                  : (std::abs(ox + 0.01) < 0.06 && std::abs(oy) < 0.008);
+        if (in) {
+          depth = 0.55 - h;
+          break;
+        }
+      }
+      s.frame.depth[v * k.width + u] = static_cast<float>(depth);
+    }
+  return s;
+}
+
+TrainingExample HammerExample(double yaw) {
+  PlacedShape h = HammerShape(36, 6, 20, 7, 1, true);
+  h.position = {31.5, 31.5};
+  h.yaw_rad = yaw;
+  return Rasterize(h, 64, 0.0035);
+}
+
+int Timing(const std::string& encoder, int threads) {
+  TrainOptions o;
+  o.encoder_file = encoder;
+  o.threads = threads;
+  o.seed = 7;
+  const std::vector<TrainingExample> demos = {HammerExample(0.3)};
+  TrainReport rep;
+  const double t0 = Now();
+  AffordanceModel model = AffordanceModel::Train(demos, o, &rep);
+  const double train_s = Now() - t0;
+  std::printf("learning: train one model, %d tuples x %d epochs (%d steps, %d/%d trainable params, %d thread): "
+              "%.2f s (target <= 10 s); loss %.4f -> %.4f\n",
+              o.tuples, o.epochs, rep.steps, rep.trainable_parameters, rep.total_parameters, threads, train_s,
+              rep.first_epoch_loss, rep.last_epoch_loss);
+  TrainOptions scratch = o;
+  scratch.use_pretrained = false;
+  const double t1 = Now();
+  AffordanceModel::Train(demos, scratch, &rep);
+  std::printf("learning: train without pretrained encoder (end to end, %d params): %.2f s\n",
+              rep.trainable_parameters, Now() - t1);
+  const std::string bytes = model.Save();
+  std::printf("learning: saved model %zu bytes\n", bytes.size());
+
+  // Per image: shape from depth + predict + argmax/PCA + conversion to B.
+  const int images = 40;
+  std::vector<Scene> scenes;
+  for (int i = 0; i < images; ++i) scenes.push_back(MakeScene(0.15 * i));
+  ShapeOptions so;
+  GraspHeightOptions ho;
+  double sum_shape = 0, sum_predict = 0, sum_grasp = 0, worst = 0;
+  for (const Scene& s : scenes) {
+    const double a = Now();
+    const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, so);
+    const double b = Now();
+    const GraspMap map = model.Predict(shape);
+    const double c = Now();
+    const GraspPixel gp = GraspFromMap(shape, map);
+    const irl::io::Grasp g = ToBaseGrasp(gp, s.frame, s.X_BC, ho);
+    const double d = Now();
+    (void)g;
+    sum_shape += b - a;
+    sum_predict += c - b;
+    sum_grasp += d - c;
+    worst = std::max(worst, d - a);
+  }
+  std::printf("learning: per image (640x360 depth, %d images): shape %.2f ms + predict %.2f ms + grasp %.2f ms "
+              "= %.2f ms mean, %.2f ms worst (target <= 50 ms)\n",
+              images, 1e3 * sum_shape / images, 1e3 * sum_predict / images, 1e3 * sum_grasp / images,
+              1e3 * (sum_shape + sum_predict + sum_grasp) / images, 1e3 * worst);
+  const ShapeImage shape = ShapeFromDepth(scenes[0].frame, scenes[0].X_BC, so);
+  const double e = Now();
+  model.PredictMcDropout(shape, 20, 1);
+  std::printf("learning: MC dropout predict, T = 20 passes: %.2f ms\n", 1e3 * (Now() - e));
+  return 0;
+}
+
+// --- ablation on library footprints -------------------------------------------------------------
+
+struct Part {
+  std::string name;
+  std::vector<Primitive> primitives;  // footprint, crop pixels, object frame (y flipped: image y down)
+};
+struct Object {
+  std::string model;
+  std::vector<Part> parts;
+};
+
+std::vector<Object> LoadLibrary(const fs::path& dir, double mpp) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<Object> out;
+  for (const fs::path& f : files) {
+    std::ifstream in(f);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    Object o;
+    o.model = j.at("model");
+    for (const auto& p : j.at("parts")) {
+      Part part;
+      part.name = p.at("name");
+      const std::string shape = p.at("shape");
+      const auto size = p.at("size");
+      const double x = p.at("pos")[0].get<double>() / mpp, y = -p.at("pos")[1].get<double>() / mpp;
+      const bool lying = p.contains("euler_deg") && std::abs(p["euler_deg"][1].get<double>()) > 45;
+      Primitive prim;
+      prim.centre = {x, y};
+      if (shape == "box") {
+        prim.half = {size[0].get<double>() / mpp, size[1].get<double>() / mpp};
+        part.primitives.push_back(prim);
+      } else if (shape == "sphere" || (shape == "cylinder" && !lying)) {
+        prim.kind = Primitive::Kind::kDisc;
+        prim.half = {size[0].get<double>() / mpp, size[0].get<double>() / mpp};
+        part.primitives.push_back(prim);
+      } else if (shape == "cylinder" || shape == "capsule") {  // lying along x
+        prim.half = {size[1].get<double>() / mpp, size[0].get<double>() / mpp};
+        part.primitives.push_back(prim);
+        if (shape == "capsule")
+          for (double sgn : {-1.0, 1.0}) {
+            Primitive cap;
+            cap.kind = Primitive::Kind::kDisc;
+            cap.centre = {x + sgn * size[1].get<double>() / mpp, y};
+            cap.half = {size[0].get<double>() / mpp, size[0].get<double>() / mpp};
+            part.primitives.push_back(cap);
+          }
+      } else {
+        throw std::runtime_error(f.string() + ": unsupported part shape " + shape);
+      }
+      o.parts.push_back(part);
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+Eigen::Vector2d Centroid(const Object& o) {  // of the footprint primitives' centres, area-weighted
+  Eigen::Vector2d c(0, 0);
+  double a = 0;
+  for (const Part& p : o.parts)
+    for (const Primitive& q : p.primitives) {
+      const double area = q.kind == Primitive::Kind::kDisc ? M_PI * q.half.x() * q.half.x() : 4 * q.half.x() * q.half.y();
+      c += area * q.centre;
+      a += area;
+    }
+  return c / a;
+}
+
+PlacedShape Place(const Object& o, double yaw, Eigen::Vector2d offset) {
+  PlacedShape s;
+  const Eigen::Vector2d c = Centroid(o);
+  for (const Part& p : o.parts)
+    for (Primitive q : p.primitives) {
+      q.centre -= c;
+      s.primitives.push_back(q);
+    }
+  s.position = Eigen::Vector2d(31.5, 31.5) + offset;
+  s.yaw_rad = yaw;
+  return s;
+}
+
+int PartAt(const Object& o, const PlacedShape& placed, int col, int row) {
+  const double c = std::cos(placed.yaw_rad), s = std::sin(placed.yaw_rad);
+  const Eigen::Vector2d d(col - placed.position.x(), row - placed.position.y());
+  const Eigen::Vector2d q = Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y()) + Centroid(o);
+  int hit = -1;
+  for (std::size_t i = 0; i < o.parts.size(); ++i)
+    for (const Primitive& p : o.parts[i].primitives)
+      if (Inside(p, q)) hit = static_cast<int>(i);  // later parts are drawn on top
+  return hit;
+}
+
+int Ablation(const std::string& encoder, int max_objects, int threads) {
+  const double mpp = 0.0035;  // ShapeOptions' default crop pitch at 0.55 m (stride 3, fx 469)
+  std::vector<Object> lib = LoadLibrary(fs::path(IRL_ASSETS_DIR) / "objects", mpp);
+  if (max_objects > 0 && static_cast<int>(lib.size()) > max_objects) lib.resize(max_objects);
+  struct Mode {
+    const char* name;
+    bool pretrained, finetune, weighted;
+  };
+  const Mode modes[] = {{"pretrained, frozen encoder", true, false, true},
+                        {"pretrained, fine-tuned encoder", true, true, true},
+                        {"no pretraining (random init, end to end)", false, true, true},
+                        {"pretrained frozen, unweighted L2", true, false, false}};
+  std::map<std::string, std::pair<int, int>> totals;
+  std::map<std::string, double> times;
+  for (const Object& o : lib) {
+    for (std::size_t auth = 0; auth < o.parts.size(); ++auth) {
+      // One demonstration at yaw 0: a gesture across the authorised part (thumb and index on
+      // either side of it), a prohibited one across each other part.
+      const PlacedShape demo_pose = Place(o, 0.0, {0, 0});
+      TrainingExample ex = Rasterize(demo_pose, 64, mpp);
+      std::vector<FingertipGesture> gestures;
+      const Eigen::Vector2d c = Centroid(o);
+      for (std::size_t i = 0; i < o.parts.size(); ++i) {
+        const Primitive& p = o.parts[i].primitives.front();
+        const Eigen::Vector2d at = demo_pose.position + p.centre - c;
+        FingertipGesture g;
+        g.thumb_px = at + Eigen::Vector2d(0, p.half.y() + 2);
+        g.index_px = at - Eigen::Vector2d(0, p.half.y() + 2);
+        g.authorised = i == auth;
+        gestures.push_back(g);
+      }
+      ex.labels = MakeLabelMap(ex.shape, gestures);
+      std::printf("  %-14s %-8s:", o.model.c_str(), o.parts[auth].name.c_str());
+      for (const Mode& m : modes) {
+        TrainOptions opt;
+        opt.encoder_file = encoder;
+        opt.use_pretrained = m.pretrained;
+        opt.finetune_encoder = m.finetune;
+        opt.weighted = m.weighted;
+        opt.threads = threads;
+        opt.seed = 11;
+        const double t0 = Now();
+        AffordanceModel model = AffordanceModel::Train({ex}, opt);
+        times[m.name] += Now() - t0;
+        std::mt19937_64 rng(1234);
+        int ok = 0;
+        const int poses = 36;
+        for (int k = 0; k < poses; ++k) {
+          const double yaw = (5.0 + 10.0 * k) * M_PI / 180.0;
+          const Eigen::Vector2d off(std::uniform_real_distribution<double>(-4, 4)(rng),
+                                    std::uniform_real_distribution<double>(-4, 4)(rng));
+          const PlacedShape pose = Place(o, yaw, off);
+          const TrainingExample test = Rasterize(pose, 64, mpp);
+          const GraspPixel g = GraspFromMap(test.shape, model.Predict(test.shape));
+          ok += g.valid && PartAt(o, pose, g.col, g.row) == static_cast<int>(auth);
+        }
+        totals[m.name].first += ok;
+        totals[m.name].second += poses;
+        std::printf("  %2d/%d", ok, poses);
+        std::fflush(stdout);
+      }
+      std::printf("\n");
+    }
+  }
+  std::printf("learning ablation (%zu objects, argmax on the authorised part over 36 unseen poses each):\n",
+              lib.size());
+  for (const Mode& m : modes) {
+    const auto& t = totals[m.name];
+    std::printf("  %-44s %5.1f %% (%d/%d), training %.1f s total\n", m.name, 100.0 * t.first / t.second, t.first,
+                t.second, times[m.name]);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string encoder = std::string(IRL_ASSETS_DIR) + "/learning/encoder.pt";
+  bool ablation = false;
+  int objects = 0, threads = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--ablation") ablation = true;
+    else if (a == "--encoder" && i + 1 < argc) encoder = argv[++i];
+    else if (a == "--objects" && i + 1 < argc) objects = std::atoi(argv[++i]);
+    else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else {
+      std::cerr << "usage: learning_bench [--ablation [--objects N]] [--encoder FILE] [--threads T]\n";
+      return 2;
+    }
+  }
+  try {
+    return ablation ? Ablation(encoder, objects, threads) : Timing(encoder, threads);
+  } catch (const std::exception& e) {
+    std::cerr << "learning_bench: " << e.what() << "\n";
+    return 1;
+  }
+}
