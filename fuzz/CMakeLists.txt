@@ -5,8 +5,8 @@
 #   cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
 #
 # It compiles only the reader sources it needs (runner/json_reader, scenario, object_library,
-# suite; sim/recording and what that file references), every one with coverage instrumentation,
-# AddressSanitizer and UndefinedBehaviorSanitizer.
+# suite, metrics_csv; reports/trust_metrics; sim/recording and what that file references), every
+# one with coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
 cmake_minimum_required(VERSION 3.22)
 project(irlbench_fuzz LANGUAGES CXX)
 
@@ -39,6 +39,8 @@ add_library(irl_fuzz_readers STATIC
   ${IRL_ROOT}/runner/scenario.cc
   ${IRL_ROOT}/runner/object_library.cc
   ${IRL_ROOT}/runner/suite.cc
+  ${IRL_ROOT}/runner/metrics_csv.cc
+  ${IRL_ROOT}/reports/trust_metrics.cc
   ${IRL_ROOT}/sim/object_model.cc
   ${IRL_ROOT}/sim/recording.cc
   ${IRL_ROOT}/sim/hash.cc
@@ -49,7 +51,7 @@ target_include_directories(irl_fuzz_readers PUBLIC ${IRL_ROOT})
 target_link_libraries(irl_fuzz_readers PUBLIC mujoco::mujoco Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
 
-foreach(name scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer)
+foreach(name scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE irl_fuzz_readers)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)

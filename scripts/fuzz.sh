@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader,
-# suite reader),
+# suite reader, metrics CSV reader with the trust metrics of what it accepts),
 # each for SECONDS (default 60), built with clang + ASan + UBSan into build-fuzz/ (the normal
 # build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
 # command that reproduces it is printed. Fix the reader, then add the input under
-# tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all).
+# tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all);
+# for the metrics CSV reader, add it as a tests/data/metrics/bad_*.csv or good_*.csv case of
+# tests/runner/metrics_csv_test.cc instead.
 #
 # Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/,
-# tests/data/suites/, the regression inputs, and recordings made at run time (a 0.1 s smoke-scenario episode run by
-# build/irlbench, plus tiny synthetic ones from fuzz/make_recording_seeds.py). The corpus
+# tests/data/suites/, tests/data/metrics/, the regression inputs, and recordings made at run
+# time (a 0.1 s smoke-scenario episode run by build/irlbench, plus tiny synthetic ones from fuzz/make_recording_seeds.py). The corpus
 # libFuzzer grows is kept in build-fuzz/corpus/<target>/, so later runs start further.
 #
 # Usage: scripts/fuzz.sh [SECONDS]
-# (The metrics CSV reader of issue 5 does not exist yet; add its target here when it does.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH="${1:-60}"
@@ -54,12 +55,14 @@ declare -A CORPORA=(
   [object_fuzzer]="assets/objects tests/data/objects tests/data/fuzz_regressions/object"
   [recording_fuzzer]="$seeds/recording tests/data/fuzz_regressions/recording"
   [suite_fuzzer]="tests/data/suites"
+  [metrics_csv_fuzzer]="tests/data/metrics"
 )
 declare -A DICTS=(
   [scenario_fuzzer]="-dict=fuzz/json.dict"
   [object_fuzzer]="-dict=fuzz/json.dict"
   [recording_fuzzer]=""
   [suite_fuzzer]="-dict=fuzz/json.dict"
+  [metrics_csv_fuzzer]="-dict=fuzz/csv.dict"
 )
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
@@ -68,7 +71,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export TMPDIR="$PWD/build-fuzz/tmp"
 mkdir -p "$TMPDIR"
 failed=()
-for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer; do
+for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer; do
   corpus="build-fuzz/corpus/$target"
   crashes="build-fuzz/crashes/$target"
   mkdir -p "$corpus" "$crashes"
