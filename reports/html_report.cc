@@ -434,14 +434,33 @@ std::string Slug(const std::string& s) {
 
 std::string TrustSection(const json& trust) {
   if (!trust.is_object() || trust.empty()) return "";
+  // Columns: every scalar of a method, and the scalars of an object of scalars one level down
+  // as "object.key" (`irlbench metrics`' at_threshold: "at_threshold.npv").
   std::set<std::string> keys;
+  auto scalars_only = [](const json& o) {
+    if (!o.is_object() || o.empty()) return false;
+    for (auto it = o.begin(); it != o.end(); ++it) {
+      if (it.value().is_structured()) return false;
+    }
+    return true;
+  };
   for (auto m = trust.begin(); m != trust.end(); ++m) {
     if (!m.value().is_object()) continue;
     for (auto it = m.value().begin(); it != m.value().end(); ++it) {
-      if (!it.value().is_structured()) keys.insert(it.key());
+      if (!it.value().is_structured()) {
+        keys.insert(it.key());
+      } else if (scalars_only(it.value())) {
+        for (auto sub = it.value().begin(); sub != it.value().end(); ++sub) keys.insert(it.key() + "." + sub.key());
+      }
     }
   }
-  std::string s = "<section id=\"s-trust\"><h2>Trust: failure prediction per method</h2>\n<table id=\"trust\"><thead><tr><th>method</th>";
+  auto value_of = [](const json& method, const std::string& key) -> const json& {
+    const json& direct = At(method, key);
+    const auto dot = key.find('.');
+    if (!direct.is_null() || dot == std::string::npos) return direct;
+    return At(At(method, key.substr(0, dot)), key.substr(dot + 1));
+  };
+  std::string s = "<section id=\"s-trust\"><h2>Trust: failure prediction per method</h2>\n<div class=\"wide\"><table id=\"trust\"><thead><tr><th>method</th>";
   for (const auto& k : keys) s += "<th><code>" + E(k) + "</code></th>";
   s += "</tr></thead><tbody>\n";
   std::vector<svg::Series> curves;
@@ -449,7 +468,7 @@ std::string TrustSection(const json& trust) {
   for (auto m = trust.begin(); m != trust.end(); ++m) {
     const json& method = m.value();
     s += "<tr><td>" + E(m.key()) + "</td>";
-    for (const auto& k : keys) s += Cell(At(method, k));
+    for (const auto& k : keys) s += Cell(value_of(method, k));
     s += "</tr>\n";
     const auto pts = RocPoints(At(method, "roc"));
     if (!pts.empty()) {
@@ -495,7 +514,7 @@ std::string TrustSection(const json& trust) {
       plots += plot;
     }
   }
-  s += "</tbody></table>\n<div class=\"plots\">";
+  s += "</tbody></table></div>\n<div class=\"plots\">";
   if (!curves.empty()) {
     svg::PlotOptions o;
     o.title = "ROC: ask when \xCF\x84 \xE2\x89\xA5 threshold (positive = wrong)";

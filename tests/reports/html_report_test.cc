@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "reports/replay_html.h"
+#include "reports/trust_metrics.h"
 
 namespace irl::reports {
 namespace {
@@ -94,6 +95,33 @@ TEST(EpisodeReport, TrustAndCellsInsideMetricsAreFoundToo) {
   const std::string h = EpisodeReportHtml(r, "");
   EXPECT_TRUE(Has(h, "svg id=\"plot-roc\""));
   EXPECT_TRUE(Has(h, "svg id=\"plot-cells\""));
+}
+
+// What `irlbench metrics` (TrustMetricsJson) emits is what the report plots: ROC, tau histogram
+// and reliability per method, and the contingency table at t as columns.
+TEST(EpisodeReport, DrawsTheTrustMetricsLibraryOutput) {
+  const std::vector<double> tau = {.05, .15, .35, .45, .55, .65, .85, .95};
+  const std::vector<int> wrong = {0, 0, 1, 0, 0, 1, 0, 1};
+  std::vector<TrustDecision> d;
+  for (std::size_t i = 0; i < tau.size(); ++i) d.push_back({tau[i], wrong[i] != 0});
+  TrustMetricsOptions o;
+  o.bins = 4;
+  json r = Fixture("episode_failed_fixture.json");
+  r.erase("trust");
+  r["metrics"]["trust"] = {{"TrustNet", TrustMetricsJson(ComputeTrustMetrics(d, o))},
+                           {"one class", TrustMetricsJson(ComputeTrustMetrics({{.2, false}, {.4, false}}, o))}};
+  const std::string h = EpisodeReportHtml(r, "");
+  ExpectSelfContained(h);
+  for (const char* id : {"table id=\"trust\"", "svg id=\"plot-roc\"", "svg id=\"plot-tau-trustnet\"",
+                         "svg id=\"plot-reliability-trustnet\"", "svg id=\"plot-tau-one-class\"",
+                         "<th><code>at_threshold.npv</code></th>", "<th><code>gs_at_beta_fpr</code></th>",
+                         "TrustNet (AUROC 0.733)"}) {
+    EXPECT_TRUE(Has(h, id)) << id;
+  }
+  // The one-class method has no ROC: one curve only, and its undefined metrics read n/a.
+  EXPECT_FALSE(Has(h, "one class (AUROC"));
+  EXPECT_TRUE(Has(h, "<td class=\"na\">n/a</td>"));
+  EXPECT_EQ(Count(h, "<tr><td>TrustNet</td>"), 1);
 }
 
 TEST(EpisodeReport, MalformedResultsDoNotThrow) {

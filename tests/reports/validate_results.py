@@ -3,7 +3,9 @@
 
 Runs every scenario under SCENARIOS_DIR (and each --also-run scenario) with `irlbench run`
 (each writes result.json and report.html), validates each result, the crafted fixtures in tests/data/reports/ (a failed
-episode with trust/cells data, a suite result) and any extra result.json given with --extra,
+episode with trust/cells data, a suite result), that fixture episode with the output of
+`irlbench metrics` on each tests/data/metrics/good_*.csv as its trust data, and any extra
+result.json given with --extra,
 and checks that the schema rejects broken results (so a schema that accepts anything fails).
 
 Usage: validate_results.py --schema S --irlbench BIN --scenarios DIR --fixtures DIR --work DIR
@@ -107,10 +109,24 @@ def main():
     for f in args.extra:
         check(f"extra {f}", load(f))
 
-    # 3. The schema must reject broken results.
     episode = load(os.path.join(args.fixtures, "episode_failed_fixture.json"))
     suite = load(os.path.join(args.fixtures, "suite_result_fixture.json"))
 
+    # 2b. What `irlbench metrics` prints for each decisions fixture is a valid trust method.
+    metrics_dir = os.path.join(args.fixtures, os.pardir, "metrics")
+    for f in sorted(os.listdir(metrics_dir)) if os.path.isdir(metrics_dir) else []:
+        if not (f.startswith("good_") and f.endswith(".csv")):
+            continue
+        p = subprocess.run([args.irlbench, "metrics", os.path.join(metrics_dir, f), "--bins", "4"],
+                           capture_output=True, text=True)
+        if p.returncode != 0:
+            failures.append(f"irlbench metrics {f} exited {p.returncode}\n{p.stderr.strip()}")
+            continue
+        doc = copy.deepcopy(episode)
+        doc["metrics"]["trust"] = {"method": json.loads(p.stdout)}
+        check(f"fixture episode with metrics.trust from irlbench metrics {f}", doc)
+
+    # 3. The schema must reject broken results.
     def broken(label, doc, edit):
         d = copy.deepcopy(doc)
         edit(d)
@@ -132,6 +148,11 @@ def main():
     broken("failure without reason", episode, lambda d: d["failure"].pop("reason"))
     broken("grasp held not boolean", episode, lambda d: d["grasps"][0].update(held="yes"))
     broken("bad hash chain", episode, lambda d: d["recording"].update(wrist_hash_chain="xyz"))
+    broken("trust auroc above 1", episode, lambda d: d["trust"]["trustnet"].update(auroc=1.5))
+    broken("trust at_threshold tp negative", episode,
+           lambda d: d["trust"]["trustnet"].update(at_threshold={"tp": -1, "npv": 0.5}))
+    broken("trust roc point outside [0, 1]", episode, lambda d: d["trust"]["mc_dropout"]["roc"].append([1.2, 1]))
+    broken("trust ece as a string", episode, lambda d: d["trust"]["trustnet"].update(ece="0.1"))
     broken("suite without totals", suite, lambda d: d.pop("totals"))
     broken("suite entry outcome unknown", suite, lambda d: d["entries"][0].update(outcome="skipped"))
     broken("suite errored entry without error", suite, lambda d: d["entries"][2].pop("error"))
