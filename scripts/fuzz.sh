@@ -11,8 +11,9 @@
 #
 # Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/,
 # tests/data/suites/, tests/data/metrics/, the regression inputs, and recordings made at run
-# time (a 0.1 s smoke-scenario episode run by build/irlbench, plus tiny synthetic ones from fuzz/make_recording_seeds.py). The corpus
-# libFuzzer grows is kept in build-fuzz/corpus/<target>/, so later runs start further.
+# time (a 0.1 s smoke-scenario episode run by build/irlbench, plus tiny synthetic ones from
+# fuzz/make_recording_seeds.py). The corpus libFuzzer grows is kept in
+# build-fuzz/corpus/<target>/, so later runs start further.
 #
 # Usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
