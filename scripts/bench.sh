@@ -28,3 +28,9 @@ w1=$(cat "$out/wall_j1"); w2=$(cat "$out/wall_j2")
 same=$(cmp -s "$out/suite_j1/result.json" "$out/suite_j2/result.json" && echo identical || echo DIFFERENT)
 python3 -c "print('suite ci/suite.json: --jobs 1 %.1f s, --jobs 2 %.1f s, speed-up %.2fx (target >= 1.8), result.json %s' % ($w1, $w2, $w1 / $w2, '$same'))"
 rm -rf "$out"
+# Affordance learning (agent/learning/, thesis 4.3), one intra-op thread: training time of one model
+# on 1600 augmented tuples (target <= 10 s), shape + inference + grasp per 640x360 image (target
+# <= 50 ms); then the pretrained-encoder ablation on 3 library footprints (all objects:
+# ./build/agent/learning/learning_bench --ablation).
+./build/agent/learning/learning_bench
+./build/agent/learning/learning_bench --ablation --objects 3 | tail -5

@@ -41,16 +41,28 @@ struct Layer {
 };
 constexpr Layer kEncoder[] = {{"e1", 1, 8, 2}, {"e2", 8, 16, 2}, {"e3", 16, 32, 2}, {"e4", 32, 32, 1}};
 constexpr Layer kHead[] = {{"h1", 32, 16, 1}, {"h2", 16, 8, 1}, {"h3", 8, 8, 1}, {"h4", 9, 1, 1}};
-constexpr char kModelMagic[] = "IRLAFFORDANCE\n";  // + u32 version + u32 input size + archive
+constexpr char kModelMagic[] = "IRLAFFORDANCE\n";  // + u32 version, input size, dropout, length + archive
 constexpr std::uint32_t kModelVersion = 1;
 
 struct Params {
   std::vector<torch::Tensor> w, b;  // encoder layers then head layers
 };
 
+bool& Configured() {
+  static bool configured = false;
+  return configured;
+}
+
 void Configure(int threads) {
   at::set_num_threads(std::max(1, threads));
   at::globalContext().setDeterministicAlgorithms(true, /*warn_only=*/false);
+  Configured() = true;
+}
+
+// Inference in a process that never trained (a model loaded from the agent state) also runs on
+// one thread, so predictions do not depend on the machine's core count.
+void EnsureConfigured() {
+  if (!Configured()) Configure(1);
 }
 
 at::Generator MakeGenerator(std::uint64_t seed) { return at::make_generator<at::CPUGeneratorImpl>(seed); }
@@ -233,6 +245,7 @@ double WeightedL2(const std::vector<float>& pred, const std::vector<std::int8_t>
 struct AffordanceModel::Impl {
   Params params;
   int input_size = 64;
+  double dropout = 0.4;  // the training's rate, reused by MC dropout
 };
 
 AffordanceModel::AffordanceModel() = default;
@@ -259,6 +272,7 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
 
   auto impl = std::make_shared<Impl>();
   impl->input_size = examples.front().shape.size;
+  impl->dropout = o.dropout;
   impl->params = InitParams(gen);
   Params& p = impl->params;
   if (o.use_pretrained) {
@@ -328,6 +342,7 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
 
 GraspMap AffordanceModel::Predict(const ShapeImage& shape) const {
   if (!impl_) throw std::logic_error("AffordanceModel::Predict: untrained model");
+  EnsureConfigured();
   if (shape.size != impl_->input_size || shape.pixels.size() != static_cast<std::size_t>(shape.size) * shape.size)
     throw std::invalid_argument("AffordanceModel::Predict: shape size " + std::to_string(shape.size) +
                                 " != model input size " + std::to_string(impl_->input_size));
@@ -343,6 +358,7 @@ GraspMap AffordanceModel::Predict(const ShapeImage& shape) const {
 UncertainGraspMap AffordanceModel::PredictMcDropout(const ShapeImage& shape, int passes, std::uint64_t seed) const {
   if (!impl_) throw std::logic_error("AffordanceModel::PredictMcDropout: untrained model");
   if (passes < 1) throw std::invalid_argument("AffordanceModel::PredictMcDropout: passes must be >= 1");
+  EnsureConfigured();
   if (shape.size != impl_->input_size || shape.pixels.size() != static_cast<std::size_t>(shape.size) * shape.size)
     throw std::invalid_argument("AffordanceModel::PredictMcDropout: wrong shape size");
   torch::NoGradGuard no_grad;
@@ -350,7 +366,7 @@ UncertainGraspMap AffordanceModel::PredictMcDropout(const ShapeImage& shape, int
   const torch::Tensor x = ShapeTensor(shape);
   const torch::Tensor f = Encode(impl_->params, x).expand({passes, -1, -1, -1}).contiguous();
   const torch::Tensor xs = x.expand({passes, -1, -1, -1}).contiguous();
-  const torch::Tensor g = Head(impl_->params, Dropout(f, 0.4, gen), xs);  // [T,1,n,n]
+  const torch::Tensor g = Head(impl_->params, Dropout(f, impl_->dropout, gen), xs);  // [T,1,n,n]
   const torch::Tensor mean = g.mean(0).contiguous();
   const torch::Tensor sd = g.std(0, /*unbiased=*/false).contiguous();
   UncertainGraspMap out;
@@ -369,33 +385,39 @@ std::string AffordanceModel::Save() const {
   const std::string archive = ArchiveBytes(impl_->params, false);
   put32(kModelVersion);
   put32(static_cast<std::uint32_t>(impl_->input_size));
+  put32(static_cast<std::uint32_t>(std::lround(impl_->dropout * 1e6)));  // dropout rate, millionths
   put32(static_cast<std::uint32_t>(archive.size()));
   return out + archive;
 }
 
 AffordanceModel AffordanceModel::Load(const std::string& bytes) {
   const std::size_t magic = sizeof(kModelMagic) - 1;
-  if (bytes.size() < magic + 12 || bytes.compare(0, magic, kModelMagic) != 0)
+  constexpr std::size_t kHeader = 16;  // version, input size, dropout, archive length (u32 LE)
+  if (bytes.size() < magic + kHeader || bytes.compare(0, magic, kModelMagic) != 0)
     throw std::runtime_error("AffordanceModel::Load: not an affordance model (bad magic or truncated header)");
   auto get32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
     return v;
   };
-  const std::uint32_t version = get32(magic), size = get32(magic + 4), length = get32(magic + 8);
+  const std::uint32_t version = get32(magic), size = get32(magic + 4), dropout = get32(magic + 8),
+                      length = get32(magic + 12);
   if (version != kModelVersion)
     throw std::runtime_error("AffordanceModel::Load: unsupported model version " + std::to_string(version) +
                              " (expected " + std::to_string(kModelVersion) + ")");
   if (size == 0 || size % 8 != 0 || size > 1024)
     throw std::runtime_error("AffordanceModel::Load: bad input size " + std::to_string(size));
-  if (bytes.size() != magic + 12 + length)
+  if (dropout >= 1000000u) throw std::runtime_error("AffordanceModel::Load: bad dropout rate");
+  if (bytes.size() != magic + kHeader + length)
     throw std::runtime_error("AffordanceModel::Load: truncated or padded model (" + std::to_string(bytes.size()) +
-                             " bytes, header says " + std::to_string(magic + 12 + length) + ")");
+                             " bytes, header says " + std::to_string(magic + kHeader + length) + ")");
+  EnsureConfigured();
   at::Generator gen = MakeGenerator(0);
   auto impl = std::make_shared<Impl>();
   impl->input_size = static_cast<int>(size);
+  impl->dropout = dropout * 1e-6;
   impl->params = InitParams(gen);
-  ReadArchive(bytes.substr(magic + 12), 0, static_cast<int>(impl->params.w.size()), impl->params,
+  ReadArchive(bytes.substr(magic + kHeader), 0, static_cast<int>(impl->params.w.size()), impl->params,
               "AffordanceModel::Load");
   return AffordanceModel(impl);
 }

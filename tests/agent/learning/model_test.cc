@@ -115,6 +115,7 @@ TEST(AffordanceModel, SaveLoadRoundTripAndBadBytes) {
   const ShapeImage probe = Rasterize(Hammer(0, 1.0), 64).shape;
   EXPECT_EQ(a.Predict(probe).values, b.Predict(probe).values);
   EXPECT_EQ(b.Save(), bytes);
+  EXPECT_EQ(a.PredictMcDropout(probe, 4, 3).stddev, b.PredictMcDropout(probe, 4, 3).stddev);  // same rate
 
   auto expect_error = [](const std::string& bad, const std::string& what) {
     try {
