@@ -6,6 +6,7 @@ add_library(irl_agent STATIC
   motion/trajectory.cc
   motion/camera_geometry.cc
   motion/grasp_executor.cc
+  motion/motor_controller.cc
   bt/node.cc
   bt/control_node.cc
   bt/sequence.cc
@@ -20,6 +21,17 @@ add_library(irl_agent STATIC
   language/utterance_parser.cc
   memory/working_memory.cc
   memory/episodic_memory.cc
+  memory/json_check.cc
+  memory/semantic_memory.cc
+  memory/procedural_memory.cc
+  memory/perceptual_memory.cc
+  knowledge/goal.cc
+  knowledge/object_appearance.cc
+  irl/impasse.cc
+  irl/skill_library.cc
+  irl/explainer.cc
+  irl/perception_io.cc
+  irl/irl_agent.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
   perception/tag_detector.cc

@@ -1,5 +1,6 @@
 # irl_operators: scripted virtual humans.
 add_library(irl_operators STATIC
   scripted_operator.cc
+  operator_crew.cc
 )
 target_link_libraries(irl_operators PUBLIC irl_io irl_sim)

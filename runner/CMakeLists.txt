@@ -5,11 +5,16 @@ add_library(irl_runner STATIC
   json_reader.cc
   metrics_csv.cc
   episode.cc
+  episode_support.cc
+  interaction_reader.cc
+  interaction_episode.cc
+  question_oracle.cc
   output_dir.cc
   replay.cc
   suite.cc
   suite_runner.cc
   suite_result.cc
+  grasp_trial.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})
@@ -25,3 +30,9 @@ add_executable(irlbench_bench bench_main.cc)
 target_link_libraries(irlbench_bench PRIVATE irl_runner)
 target_compile_definitions(irlbench_bench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
 set_target_properties(irlbench_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# One counterfactual grasp trial's wall time (runner/grasp_trial.h), for scripts/bench.sh.
+add_executable(irlbench_trial_bench grasp_trial_bench_main.cc)
+target_link_libraries(irlbench_trial_bench PRIVATE irl_runner)
+target_compile_definitions(irlbench_trial_bench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
+set_target_properties(irlbench_trial_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

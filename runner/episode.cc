@@ -1,5 +1,8 @@
 #include "runner/episode.h"
 
+#include "runner/episode_support.h"
+#include "runner/interaction_episode.h"
+
 #include <sys/resource.h>
 
 #include <chrono>
@@ -24,31 +27,8 @@
 namespace irl::runner {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = EpisodeClock;
 using nlohmann::json;
-
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-// Values in result.json are rounded to 1e-9 (nanometres, nanoradians): far below anything
-// measured, and the text stays short. Rounding is deterministic.
-double Round9(double v) { return std::round(v * 1e9) / 1e9; }
-
-json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-json SpeechJson(const io::Speech& s) {
-  return {{"time_s", Round9(s.time_s)}, {"speaker", s.speaker}, {"text", s.text},
-          {"confidence", Round9(s.confidence)}};
-}
-
-json GraspJson(const io::Grasp& g) {
-  return {{"x", Round9(g.x)}, {"y", Round9(g.y)}, {"z", Round9(g.z)}, {"theta", Round9(g.theta)}};
-}
-
-long PeakRssKb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
-}
 
 // Ground truth gathered for the metric while a grasp is under way.
 struct GraspWatch {
@@ -57,53 +37,10 @@ struct GraspWatch {
   std::set<std::string> parts_touched;
 };
 
-// --- Test-only fault injection (scenario "debug", issue 7) ---------------------------------
-// Fires the scenario's DebugFault at the start of its tick. Only test scenarios use it.
-void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state) {
-  switch (fault.kind) {
-    case DebugFault::Kind::kAbort:
-      std::abort();
-    case DebugFault::Kind::kSegfault:
-      std::raise(SIGSEGV);
-      std::abort();  // not reached: SIGSEGV's default action ends the process
-    case DebugFault::Kind::kSpin: {
-      volatile bool forever = true;  // busy, bounded only by the suite's episode timeout
-      while (forever) {
-      }
-      break;
-    }
-    case DebugFault::Kind::kThrow:
-      throw std::runtime_error("debug fault `throw` at tick " + std::to_string(state.tick));
-    case DebugFault::Kind::kDiverge: {
-      // A NaN velocity of the first object: MuJoCo's own check (mj_checkVel) fires at the
-      // next step, warns mjWARN_BADQVEL and resets the state; SimState::diverged is set.
-      const int body = world.objects().front().body;
-      state.data()->qvel[world.model()->body_dofadr[body]] = std::numeric_limits<double>::quiet_NaN();
-      break;
-    }
-  }
-}
-
-// What MuJoCo reported when the state diverged, for result.json "failure.detail".
-std::string DivergenceDetail(const sim::SimState& state, double sim_time_s) {
-  const mjData* d = state.data();
-  std::string what;
-  const std::pair<int, const char*> kinds[] = {{mjWARN_BADQPOS, "bad qpos (mjWARN_BADQPOS)"},
-                                               {mjWARN_BADQVEL, "bad qvel (mjWARN_BADQVEL)"},
-                                               {mjWARN_BADQACC, "bad qacc (mjWARN_BADQACC)"}};
-  for (const auto& [w, name] : kinds) {
-    if (d->warning[w].number > 0) what += (what.empty() ? "" : ", ") + std::string(name);
-  }
-  if (what.empty()) what = "a bad state";
-  char t[32];
-  std::snprintf(t, sizeof(t), "%.3f", sim_time_s);
-  return "MuJoCo reported " + what + " during the physics steps after t = " + t +
-         " s; MuJoCo reset the state and the episode was ended";
-}
-
 }  // namespace
 
 EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
+  if (sc.interaction) return RunInteractionEpisode(sc, options);
   const auto wall_start = Clock::now();
   Clock::duration t_physics{}, t_render{}, t_agent{}, t_record{};
 
@@ -280,22 +217,15 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       {"questions_asked", 0},
       {"questions_oracle_min", 0},
       {"grasp_attempts", rates.attempts},
-      {"grasp_in_authorised_rate", Optional(rates.in_authorised_rate)},
-      {"prohibited_contact_rate", Optional(rates.prohibited_contact_rate)},
+      {"grasp_in_authorised_rate", OptionalJson(rates.in_authorised_rate)},
+      {"prohibited_contact_rate", OptionalJson(rates.prohibited_contact_rate)},
       {"handover_max_error_m", nullptr},
       {"physics_warnings", state.physics_warnings},
       {"sim_time_s", Round9(state.data()->time)},
       {"ticks", state.tick + (agent_done ? 1 : 0)},
   };
-  std::vector<reports::Threshold> thresholds;
-  for (const Bound& b : sc.expect) thresholds.push_back({b.metric, b.min, b.max});
-  const auto checks = reports::CheckThresholds(metrics, thresholds);
-  bool met = true;
-  json checks_json = json::array();
-  for (const auto& c : checks) {
-    met = met && c.passed;
-    checks_json.push_back(reports::ToJson(c));
-  }
+  json checks_json;
+  bool met = CheckExpect(sc, metrics, &checks_json);
 
   // A diverged episode failed, whatever its thresholds say (issue 7).
   json failure = nullptr;

@@ -18,17 +18,24 @@ struct RunOptions {
   // the tick's timeline entry is not empty, with that entry (JSON text). The suite's child
   // processes use it to report how far an episode got before a crash or a hang.
   std::function<void(std::int64_t tick, const std::string& timeline)> on_tick;
+  // Interaction scenarios: the agent state to start from (`--agent-state`, already parsed;
+  // null = the scenario's prior knowledge only), and its file name for messages.
+  nlohmann::json agent_state = nullptr;
+  std::string agent_state_file;
 };
 
 struct EpisodeOutput {
   nlohmann::json result;   // result.json (deterministic)
   nlohmann::json timing;   // timing.json (wall clock)
   std::string recording;   // episode.rec bytes (empty if !record)
+  nlohmann::json agent_state = nullptr;  // interaction scenarios: the agent's memories at the end
   bool thresholds_met = false;
 };
 
 // Runs the scenario. Throws sim::SimError on a simulator failure it cannot report as an
 // episode outcome (e.g. no GL context).
+// Interaction scenarios dispatch to RunInteractionEpisode (interaction_episode.h).
+// Throws InputError if options.agent_state is malformed.
 EpisodeOutput RunEpisode(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace irl::runner

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "runner/input_error.h"
+#include "runner/interaction_reader.h"
 #include "runner/json_reader.h"
 #include "runner/object_library.h"
 
@@ -28,6 +29,7 @@ const NumberRange kMaxSimTimeRange{0.0, 600.0, /*lo_open=*/true, false};  // s
 constexpr int kElbowJointIndex = 2;
 constexpr const char* kRobotAsset = "robot/ur10e_2f85.xml";
 constexpr const char* kPickByPart = "pick_by_part";
+constexpr const char* kInteraction = "interaction";
 
 // A length in metres for messages, to 0.1 mm.
 std::string Metres(double v) {
@@ -73,7 +75,8 @@ std::vector<std::string> ReadPartList(const JsonReader& r, const sim::ObjectMode
   return out;
 }
 
-std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLibrary& library) {
+std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLibrary& library,
+                                             std::map<std::string, std::string>* words) {
   if (!r.json().is_array()) r.Fail("expected an array of objects, found " + DescribeJson(r.json()));
   const std::size_t n = r.json().size();
   if (n == 0) r.Fail("found no objects; expected at least 1 object");
@@ -86,7 +89,7 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
   const std::vector<JsonReader> entries = r.Elements(1, kMaxScenarioObjects);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const JsonReader& e = entries[i];
-    e.ExpectObject({"id", "model", "pose"});
+    e.ExpectObject({"id", "model", "pose", "word"});
     sim::ObjectInstance obj;
     const JsonReader id_reader = e.At("id");
     obj.id = id_reader.Identifier();
@@ -115,6 +118,11 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
     obj.x = ReadWorkspaceCoordinate(pose.At("x"), "x");
     obj.y = ReadWorkspaceCoordinate(pose.At("y"), "y");
     if (const auto yaw = pose.Find("yaw_deg")) obj.yaw_deg = yaw->Number(kYawRange);
+    if (words) (*words)[obj.id] = obj.model.model;
+    if (const auto word = e.Find("word")) {
+      const std::string w = word->Identifier();
+      if (words) (*words)[obj.id] = w;
+    }
     objects.push_back(std::move(obj));
   }
 
@@ -136,10 +144,11 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
   return objects;
 }
 
-sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library) {
+sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library,
+                         std::map<std::string, std::string>* words) {
   r.ExpectObject({"objects", "initial_joints_deg", "physics_steps_per_tick"});
   sim::WorldSpec world;
-  world.objects = ReadObjects(r.At("objects"), library);
+  world.objects = ReadObjects(r.At("objects"), library, words);
   if (const auto joints = r.Find("initial_joints_deg")) {
     const std::vector<JsonReader> q = joints->Elements(io::kArmDof, io::kArmDof);
     for (int i = 0; i < io::kArmDof; ++i) {
@@ -159,7 +168,7 @@ PickTask ReadTask(const JsonReader& r, const std::vector<sim::ObjectInstance>& o
   const JsonReader type = r.At("type");
   const std::string type_name = type.String();
   if (type_name != kPickByPart) {
-    const std::vector<std::string> types{kPickByPart};
+    const std::vector<std::string> types{kPickByPart, kInteraction};
     type.Fail("unknown task type `" + type_name + "`;" + DidYouMean(type_name, types) +
               " available types: " + JoinQuoted(types));
   }
@@ -312,7 +321,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   const JsonReader r(root, file, "");
   r.ExpectVersionedRoot("a scenario", kScenarioSchemaVersion);
   r.ExpectObject({"schema_version", "name", "description", "seed", "world", "render", "task",
-                  "limits", "expect", "debug"});
+                  "agent", "operators", "script", "limits", "expect", "debug"});
 
   Scenario s;
   s.file = file;
@@ -332,16 +341,37 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   }
 
   const ObjectLibrary library((fs::path(assets_dir) / "objects").string());
-  s.world = ReadWorld(r.At("world"), library);
+  std::map<std::string, std::string> words;
+  s.world = ReadWorld(r.At("world"), library, &words);
   s.world.seed = s.seed;
 
   if (const auto render = r.Find("render")) {
-    render->ExpectObject({"wrist", "scene"});
+    render->ExpectObject({"wrist", "scene", "every_ticks", "scene_every_ticks"});
     if (const auto w = render->Find("wrist")) s.world.render.wrist = w->Bool();
     if (const auto sc = render->Find("scene")) s.world.render.scene = sc->Bool();
+    if (const auto k = render->Find("every_ticks")) s.render_every_ticks = static_cast<int>(k->Integer(1, 50));
+    s.scene_every_ticks = s.render_every_ticks;
+    if (const auto k = render->Find("scene_every_ticks")) s.scene_every_ticks = static_cast<int>(k->Integer(1, 50));
   }
 
-  s.task = ReadTask(r.At("task"), s.world.objects, s.max_sim_time_s);
+  const JsonReader task = r.At("task");
+  const bool interaction = task.json().is_object() && task.json().contains("type") &&
+                           task.json()["type"].is_string() && task.json()["type"] == kInteraction;
+  if (interaction) {
+    task.ExpectObject({"type"});
+    s.task_type = kInteraction;
+    s.interaction = ReadInteraction(r, s.world.objects, words);
+    for (const operators::OperatorSpec& op : s.interaction->operators) {
+      s.world.tags.push_back({op.id, op.tag_id});
+    }
+  } else {
+    for (const char* key : {"agent", "operators", "script"}) {
+      if (const auto k = r.Find(key)) {
+        k->Fail(std::string("`") + key + "` belongs to a scenario whose task.type is `interaction`");
+      }
+    }
+    s.task = ReadTask(task, s.world.objects, s.max_sim_time_s);
+  }
   if (const auto e = r.Find("expect")) s.expect = ReadExpect(*e);
   if (const auto d = r.Find("debug")) s.debug = ReadDebug(*d);  // test-only
 

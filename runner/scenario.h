@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "operators/interaction_spec.h"
 #include "sim/world_spec.h"
 
 namespace irl::runner {
@@ -55,7 +56,13 @@ struct Scenario {
   std::string description;
   std::uint64_t seed = 0;
   sim::WorldSpec world;     // world.seed == seed
-  PickTask task;
+  std::string task_type = "pick_by_part";  // or "interaction"
+  PickTask task;                           // pick_by_part
+  std::optional<operators::InteractionSpec> interaction;  // interaction: people and script
+  // Interaction scenarios: the wrist camera renders every k-th control tick (50 / k frames
+  // per s), the scene camera every scene_every_ticks-th (a fixed camera can run slower).
+  int render_every_ticks = 1;
+  int scene_every_ticks = 1;
   double max_sim_time_s = 30.0;
   std::vector<Bound> expect;
   std::optional<DebugFault> debug;  // test-only (see DebugFault)

@@ -54,7 +54,7 @@ Lexicon Lexicon::Workshop() {
   l.Add("by", P::kPreposition, "by");
   // Answers and questions.
   for (const char* w : {"yes", "yeah", "yep", "correct", "ok", "okay", "sure"}) l.Add(w, P::kYes, "yes");
-  for (const char* w : {"no", "nope", "wrong"}) l.Add(w, P::kNo, "no");
+  for (const char* w : {"no", "nope", "wrong", "not"}) l.Add(w, P::kNo, "no");
   for (const char* w : {"why", "what", "how"}) l.Add(w, P::kQuestion, w);
   l.Add("goal", P::kGoalMarker, "goal");
   for (const char* w : {"the", "a", "an", "me", "my", "to", "is", "it", "please", "can", "you", "could",

@@ -88,6 +88,7 @@ std::vector<ProtoObject> DetectProtoObjects(const io::RgbdFrame& frame, const Ei
     o.elongation = std::sqrt(l1 / l2);
     // Extent along the axes: the spread of the points projected on them.
     double lo1 = 1e9, hi1 = -1e9, lo2 = 1e9, hi2 = -1e9;
+    double m2 = 0.0, m3 = 0.0;  // central moments along the major axis, m^2 and m^3 (sums)
     const Eigen::Vector2d minor(-major.y(), major.x());
     for (int v = o.bbox_px[1]; v <= o.bbox_px[3]; ++v) {
       for (int u = o.bbox_px[0]; u <= o.bbox_px[2]; ++u) {
@@ -97,9 +98,19 @@ std::vector<ProtoObject> DetectProtoObjects(const io::RgbdFrame& frame, const Ei
         hi1 = std::max(hi1, q.dot(major));
         lo2 = std::min(lo2, q.dot(minor));
         hi2 = std::max(hi2, q.dot(minor));
+        const double s = q.dot(major);
+        m2 += s * s;
+        m3 += s * s * s;
       }
     }
     o.extent_m = Eigen::Vector2d(hi1 - lo1, hi2 - lo2);
+    m2 /= a.count;
+    m3 /= a.count;
+    // Orient the axis towards the longer tail: the sign of the third moment along it.
+    const double skew = m2 > 0 ? m3 / std::pow(m2, 1.5) : 0.0;
+    const Eigen::Vector2d heading = skew >= 0 ? major : Eigen::Vector2d(-major);
+    o.heading_rad = std::atan2(heading.y(), heading.x());
+    o.axis_skew = std::abs(skew);
     out.push_back(o);
   }
   return out;

@@ -24,6 +24,11 @@ struct ProtoObject {
   Eigen::Vector2d extent_m{0, 0};    // along the major and minor horizontal axes
   double yaw_rad = 0.0;              // direction of the major axis in B's x-y plane, (-pi/2, pi/2]
   double elongation = 1.0;           // sqrt of the ratio of the principal variances (>= 1)
+  // The major axis oriented towards the footprint's longer tail (positive third moment),
+  // in (-pi, pi]: an object frame that survives a half turn of the object. axis_skew = |third
+  // standardised moment| along it; near 0 (a symmetric footprint) the heading is unreliable.
+  double heading_rad = 0.0;
+  double axis_skew = 0.0;
   std::array<double, 3> mean_rgb{0, 0, 0};  // 0..255
   std::array<int, 4> bbox_px{0, 0, 0, 0};   // u0, v0, u1, v1 (inclusive)
 };

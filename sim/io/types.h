@@ -50,10 +50,28 @@ struct Observation {
 };
 
 // Operator speech as the agent hears it (synthetic STT), and agent speech out.
+//
+// Robot speech carries its dialogue act, as a robot's dialogue manager would show it on the
+// cell's screen next to the spoken text: "say" (plain statement), "ask" (a question; then
+// `question` is its impasse type and `about` what it asks about), "greet" (the robot has
+// identified the person in front of it), "explain" (an answer to why / what / how), "done"
+// (a request is finished: achieved or abandoned, `about` says which). Operator speech
+// leaves act, question and about empty: the agent has only the text.
 struct Speech {
   std::string speaker;  // "operator:<id>" or "robot"
   std::string text;
   double confidence = 1.0;  // STT confidence in [0, 1]
+  double time_s = 0.0;
+  std::string act;       // robot speech: say | ask | greet | explain | done
+  std::string question;  // robot questions: the impasse type (see agent/irl/impasse.h)
+  std::string about;     // robot questions and done: the symbol concerned, e.g. "screwdriver"
+};
+
+// A keyboard entry typed by the operator at the cell's terminal (thesis table 6.4, step 8:
+// name and dominant hand of a new person). Exact text, no STT noise.
+struct KeyboardEntry {
+  std::string field;  // "name" or "dominant_hand"
+  std::string value;
   double time_s = 0.0;
 };
 
@@ -76,7 +94,12 @@ struct Instruction {
 struct Heard {
   std::vector<Speech> speech;
   std::vector<Instruction> instructions;
+  std::vector<KeyboardEntry> keyboard;
 };
+
+// Hand-over convention shared by the robot and the people of the cell: an object is handed
+// over with the tool-centre point this far above the centre of the receiving hand (m).
+inline constexpr double kHandoverAboveHandM = 0.08;
 
 struct ArmCommand {
   JointVector position{};         // target joint positions, rad
@@ -96,6 +119,9 @@ struct AgentOutput {
   std::vector<Speech> speech;
   std::vector<GraspReport> grasp_reports;  // grasps finished this tick
   std::string phase;                       // human-readable phase, for the recording
+  // The agent's trace for the recording timeline: one JSON object per entry (behaviour-tree
+  // status changes, memory writes, learning events). Not read by operators or metrics.
+  std::vector<std::string> trace;
   bool done = false;  // the agent has finished its task (or given up)
 };
 

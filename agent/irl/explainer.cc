@@ -1,0 +1,93 @@
+#include "agent/irl/explainer.h"
+
+namespace irl::agent::irl {
+namespace {
+
+bool Contains(const std::vector<std::string>& path, const std::string& prefix) {
+  for (const auto& n : path) {
+    if (n.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
+std::string Step(const std::string& step, const std::string& hand) {
+  if (step.rfind("pickup(", 0) == 0) return "pick up the " + step.substr(7, step.size() - 8);
+  if (step.rfind("putin(hand", 0) == 0) return "put it in " + hand;
+  if (step.rfind("putin(", 0) == 0) return "put it in the " + step.substr(6, step.size() - 7);
+  return step;
+}
+
+std::string Hand(const ExplanationInput& in) {
+  return in.dominant_hand.empty() ? std::string("your hand") : "your " + in.dominant_hand + " hand";
+}
+
+std::string Waiting(const ExplanationInput& in) {
+  const std::string& q = in.pending_question;
+  if (q == "unknown_human") return "I am waiting for your name and dominant hand.";
+  if (q == "unknown_goal") return "I am waiting for you to tell me the goal of " + in.pending_about + ".";
+  if (q == "unknown_object") return "I am waiting for you to point at the " + in.pending_about + ".";
+  if (q == "unknown_procedure_step") return "I am waiting for the next step of " + in.pending_about + ".";
+  if (q == "missing_affordance") return "I am waiting for you to show me where to take the " + in.pending_about + ".";
+  return "I am waiting for your answer.";
+}
+
+}  // namespace
+
+std::string Gerund(const std::vector<std::string>& path, const std::string& object) {
+  if (path.empty()) return "";
+  const std::string& leaf = path.back();
+  if (leaf == "grasp") return "picking up the " + object;
+  if (leaf == "move_to") return "bringing the " + object + " to your hand";
+  if (leaf == "release") return "handing the " + object + " over";
+  if (leaf == "retreat") return "moving back to look at the table";
+  return "";
+}
+
+std::string ExplainWhat(const ExplanationInput& in) {
+  if (!in.pending_question.empty()) return Waiting(in);
+  if (in.request_text.empty()) return "I am waiting for a request.";
+  std::string g = Gerund(in.running_path, in.object);
+  std::string s = g.empty() ? "I am working on \"" + in.request_text + "\"." : "I am " + g + ".";
+  // What comes next in the procedure.
+  if (Contains(in.running_path, "pickup(") && in.procedure.size() > 1) {
+    for (std::size_t i = 0; i + 1 < in.procedure.size(); ++i) {
+      if (in.procedure[i].rfind("pickup(", 0) == 0) {
+        s += " Then I will " + Step(in.procedure[i + 1], Hand(in)) + ".";
+        break;
+      }
+    }
+  }
+  return s;
+}
+
+std::string ExplainWhy(const ExplanationInput& in) {
+  if (!in.pending_question.empty()) return Waiting(in) + " I need it to go on.";
+  if (in.request_text.empty()) return "Nobody has asked me anything yet.";
+  std::string who = in.person_name.empty() ? std::string("you") : in.person_name;
+  const std::string g = Gerund(in.running_path, in.object);
+  std::string s = (g.empty() ? "I am working on \"" + in.request_text + "\"" : "I am " + g) + " because " + who +
+                  " asked me to " + in.request_text;
+  if (!in.goal.empty()) s += ": the goal is " + in.goal;
+  s += ".";
+  if (Contains(in.running_path, "pickup(") && !in.preference_owner.empty()) {
+    s += " I take it";
+    if (!in.preference_part.empty()) s += " by the " + in.preference_part;
+    s += " because " + in.preference_owner + " showed me so";
+    s += ", then I will put it in " + (in.person_name.empty() ? std::string("the") : in.person_name + "'s") +
+         " " + (in.dominant_hand.empty() ? std::string("") : in.dominant_hand + " ") + "hand.";
+  }
+  return s;
+}
+
+std::string ExplainHow(const ExplanationInput& in) {
+  if (in.task.empty()) return "I have no task now.";
+  if (in.procedure.empty()) return "I do not know yet how to " + in.task + ".";
+  std::string s = "To " + in.task + (in.object.empty() ? "" : " the " + in.object) + " I ";
+  for (std::size_t i = 0; i < in.procedure.size(); ++i) {
+    if (i) s += i + 1 == in.procedure.size() ? ", then I " : ", ";
+    s += Step(in.procedure[i], Hand(in));
+  }
+  return s + ".";
+}
+
+}  // namespace irl::agent::irl

@@ -1,0 +1,184 @@
+// The Interactive Robot Learning agent (thesis chapters 3 and 6, figures 3.7-3.8): it
+// identifies the person in front of it by their ArUco tag, understands requests by speech,
+// runs them as behaviour trees built from its procedural memory, and, when a condition of
+// the tree fails for lack of knowledge (an impasse), asks for exactly that knowledge,
+// learns it (semantic, procedural, perceptual memory) and resumes.
+//
+// It knows only what a real robot would: its URDF, its cameras' intrinsics and poses
+// (hand-eye, the calibrated scene camera), what it senses (io::Observation) and hears
+// (io::Heard), and its prior knowledge (table 6.2: pickup and putin as trees, the people
+// in its database). Frames: B = robot base (metres, radians).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <utility>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "agent/agent.h"
+#include "agent/bt/observer.h"
+#include "agent/bt/tree.h"
+#include "agent/irl/impasse.h"
+#include "agent/irl/skill_context.h"
+#include "agent/irl/skill_library.h"
+#include "agent/knowledge/human.h"
+#include "agent/language/utterance_parser.h"
+#include "agent/memory/episodic_memory.h"
+#include "agent/memory/perceptual_memory.h"
+#include "agent/memory/procedural_memory.h"
+#include "agent/memory/semantic_memory.h"
+#include "agent/memory/working_memory.h"
+#include "agent/motion/motor_controller.h"
+#include "agent/perception/proto_object_detector.h"
+#include "sim/io/types.h"
+
+namespace irl::agent::irl {
+
+struct IrlAgentConfig {
+  AgentConfig body;                                   // URDF, table, workspace, seed
+  Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();  // scene camera (optical frame) in B
+  language::ParserOptions parser;
+  std::vector<knowledge::Human> known_humans;         // prior knowledge: the database of people
+  double answer_timeout_s = 20.0;                     // a question unanswered this long is asked again
+};
+
+// What the agent perceived this tick (from its own detectors).
+struct Percepts {
+  std::vector<int> tag_ids;                   // ArUco ids seen by the wrist camera
+  std::optional<Eigen::Vector3d> thumb_B;     // fingertip markers, sphere centres
+  std::optional<Eigen::Vector3d> index_B;
+  std::optional<Eigen::Vector3d> left_hand_B;   // the person's hands (scene camera)
+  std::optional<Eigen::Vector3d> right_hand_B;
+};
+
+// An object of the scene as the agent knows it: a proto-object and the word it recognised.
+struct SceneObject {
+  perception::ProtoObject proto;
+  std::string word;      // "" if not recognised
+  double distance = 0;   // appearance distance to the recognised word's model
+};
+
+class IrlAgent : public SkillContext {
+ public:
+  explicit IrlAgent(const IrlAgentConfig& config);
+  ~IrlAgent() override;
+
+  io::AgentOutput Tick(const io::Observation& obs, const io::Heard& heard);
+
+  // The agent state (memories) as JSON, and back. LoadState throws std::invalid_argument
+  // "<json pointer>: <what>" on a malformed state and leaves the agent unchanged.
+  nlohmann::json SaveState() const;
+  void LoadState(const nlohmann::json& state);
+
+  // For result.json: what was learned this episode (table 6.3 as data), the skills as
+  // behaviour-tree JSON, the memories' sizes.
+  nlohmann::json KnowledgeReport() const;
+  nlohmann::json SkillTrees() const;
+
+  // The explanation of the current behaviour (what / why / how), as the agent would say it.
+  std::string Explain(language::Intent intent) const;
+
+  // SkillContext.
+  bool CheckCondition(const std::string& type, const nlohmann::json& params, double now_s) override;
+  bt::Status RunAction(const std::string& type, const nlohmann::json& params, double now_s,
+                       bool first) override;
+  void HaltAction(const std::string& type, double now_s) override;
+
+  const memory::SemanticMemory& semantic() const { return semantic_; }
+  const memory::ProceduralMemory& procedural() const { return procedural_; }
+  const memory::PerceptualMemory& perceptual() const { return perceptual_; }
+  const memory::WorkingMemory& working() const { return working_; }
+  const memory::EpisodicMemory& episodic() const { return episodic_; }
+  const std::vector<SceneObject>& scene() const { return scene_; }
+
+ private:
+  struct Pending {
+    ImpasseType type = ImpasseType::kUnclearSpeech;
+    std::string about;
+    double asked_s = 0.0;
+    // Keyboard answers (unknown human).
+    std::string name, dominant_hand;
+    // Demonstrations under way (missing affordance).
+    std::vector<memory::AffordanceDemo> demos;
+    std::string part_word;  // "by the head": the part named with the authorised demonstration
+  };
+
+  void Sense(const io::Observation& obs);
+  void Identify(const io::Observation& obs, io::AgentOutput& out);
+  void Listen(const io::Heard& heard, double now, io::AgentOutput& out);
+  void HandleAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
+  void Act(const io::Observation& obs, io::AgentOutput& out);
+  void StartRequest(const Request& r, double now, io::AgentOutput& out);
+  void RebuildTree();
+  void Ask(ImpasseType type, const std::string& about, double now, io::AgentOutput& out);
+  void Say(const std::string& text, const std::string& act, double now, io::AgentOutput& out,
+           const std::string& about = "");
+  void Trace(nlohmann::json entry);
+  void FinishRequest(bool achieved, const std::string& text, double now, io::AgentOutput& out);
+  std::optional<Impasse> FindImpasse() const;
+  const knowledge::Human* CurrentHuman() const;
+  std::string CurrentHumanKey() const;
+  const SceneObject* FindInScene(const std::string& word) const;
+  std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
+  std::string HandWord() const;  // "your right hand"
+  bool AtObservation() const;
+  int EntityFor(memory::EntityKind kind, const std::string& name);
+  std::string Learned(double now) const;  // "human_1 at 12.300 s"
+
+  IrlAgentConfig config_;
+  std::unique_ptr<RobotModel> model_;
+  std::unique_ptr<MotorController> motor_;
+  io::JointVector q_observation_{};
+  language::UtteranceParser parser_;
+  memory::SemanticMemory semantic_;
+  memory::ProceduralMemory procedural_;
+  memory::PerceptualMemory perceptual_;
+  memory::WorkingMemory working_;
+  memory::EpisodicMemory episodic_;
+
+  // Perception.
+  Percepts percepts_;
+  std::vector<SceneObject> scene_;
+  bool scene_fresh_ = false;       // refreshed at the observation pose since the last motion
+  double last_scene_s_ = -1.0;     // when the scene model was last refreshed
+  std::string last_motion_ = "";   // label of the last motor program started
+  bool started_ = false;
+
+  // Interaction.
+  int current_tag_ = -1;           // the person in front of the robot (-1: nobody identified)
+  std::optional<Pending> pending_;
+  std::deque<Request> queue_;
+  std::optional<Request> request_;
+  std::unique_ptr<bt::NodeRegistry> registry_;
+  std::unique_ptr<bt::Tree> tree_;
+  bt::StatusRecorder recorder_;
+  std::size_t recorder_seen_ = 0;
+  std::vector<std::string> trace_;  // entries for this tick's output
+  std::string last_request_text_;   // "give screwdriver", for explanations
+  io::Observation last_obs_;
+
+  // Actions in progress.
+  std::string held_object_;        // the object in the gripper ("" if none)
+  std::string delivered_to_;       // where the last released object went ("" after a pickup)
+  std::string last_grasp_part_;    // the part word of the affordance used by the last grasp
+  std::string last_grasp_human_;
+
+  int action_stage_ = 0;           // progress inside a multi-tick action
+  Eigen::Vector3d target_B_{0, 0, 0};  // MoveTo target (TCP), m
+  std::vector<io::GraspReport> grasp_reports_;  // finished this tick
+  std::map<std::string, int> asks_;             // questions per impasse item, this request
+  // The part word said with a person's authorised demonstration ("by the head").
+  std::map<std::pair<std::string, std::string>, std::string> part_words_;
+
+  // Learned this episode (for the report).
+  nlohmann::json learned_ = nlohmann::json::array();
+};
+
+}  // namespace irl::agent::irl

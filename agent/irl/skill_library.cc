@@ -1,0 +1,204 @@
+#include "agent/irl/skill_library.h"
+
+#include <stdexcept>
+
+#include "agent/bt/leaves.h"
+#include "agent/knowledge/goal.h"
+
+namespace irl::agent::irl {
+using nlohmann::json;
+
+namespace {
+
+json Leaf(const std::string& type, const std::string& name, json params = json::object()) {
+  return {{"type", type}, {"name", name}, {"parameters", params}};
+}
+
+json Control(const std::string& type, const std::string& name, json children) {
+  return {{"type", type}, {"name", name}, {"parameters", json::object()}, {"children", children}};
+}
+
+json HumanBranch(const std::string& human) {
+  return Control("Sequence", human,
+                 {Leaf("IsHuman", "is:" + human, {{"human", human}}),
+                  Leaf("HasAffordance", "knows_grasp", {{"human", human}, {"object", "?obj"}}),
+                  Leaf("Grasp", "grasp", {{"human", human}, {"object", "?obj"}})});
+}
+
+}  // namespace
+
+const std::vector<LeafType>& LeafTypes() {
+  static const std::vector<LeafType> types = {
+      {"KnowsHuman", false, {"impasse"}},
+      {"KnowsGoal", false, {"task", "impasse"}},
+      {"KnowsObject", false, {"object", "impasse"}},
+      {"GoalHolds", false, {"goal", "task", "impasse"}},
+      {"IsHolding", false, {"object"}},
+      {"IsHoldingSomething", false, {}},
+      {"SeesObject", false, {"object"}},
+      {"IsHuman", false, {"human"}},
+      {"HasAffordance", false, {"human", "object", "impasse"}},
+      {"Delivered", false, {"location"}},
+      {"Grasp", true, {"human", "object"}},
+      {"MoveTo", true, {"location"}},
+      {"OpenGripper", true, {}},
+      {"Retreat", true, {}},
+  };
+  return types;
+}
+
+bt::NodeRegistry MakeRegistry(SkillContext& ctx) {
+  bt::NodeRegistry registry;
+  for (const LeafType& leaf : LeafTypes()) {
+    const std::string type = leaf.type;
+    const std::vector<std::string> keys = leaf.keys;
+    auto check = [keys](const json& params) {
+      for (auto it = params.begin(); it != params.end(); ++it) {
+        bool ok = false;
+        for (const auto& k : keys) ok = ok || it.key() == k;
+        if (!ok) throw bt::ParameterError(it.key(), "unknown parameter");
+        if (!it->is_string()) throw bt::ParameterError(it.key(), "expected a string");
+      }
+    };
+    if (leaf.action) {
+      registry.Register(type, [&ctx, type, check](const std::string& name, const json& params) {
+        check(params);
+        bt::Action::Callbacks cb;
+        cb.on_start = [&ctx, type, params](double now) { return ctx.RunAction(type, params, now, true); };
+        cb.on_running = [&ctx, type, params](double now) { return ctx.RunAction(type, params, now, false); };
+        cb.on_halted = [&ctx, type](double now) { ctx.HaltAction(type, now); };
+        return std::make_unique<bt::Action>(name, cb, type, params);
+      });
+    } else {
+      registry.Register(type, [&ctx, type, check](const std::string& name, const json& params) {
+        check(params);
+        return std::make_unique<bt::Condition>(
+            name, [&ctx, type, params](double now) { return ctx.CheckCondition(type, params, now); }, type,
+            params);
+      });
+    }
+  }
+  return registry;
+}
+
+json PickupTemplate() {
+  json by_preference = Control(
+      "Fallback", "grasp_by_preference",
+      {Control("Sequence", "default",
+               {Leaf("HasAffordance", "knows_grasp",
+                     {{"human", "?human"}, {"object", "?obj"}, {"impasse", "missing_affordance"}}),
+                Leaf("Grasp", "grasp", {{"human", "?human"}, {"object", "?obj"}})})});
+  return Control("Fallback", "pickup(?obj)",
+                 {Leaf("IsHolding", "holding", {{"object", "?obj"}}),
+                  Control("Sequence", "do",
+                          {Leaf("SeesObject", "sees", {{"object", "?obj"}}), by_preference,
+                           Leaf("IsHolding", "post:holding", {{"object", "?obj"}})})});
+}
+
+json PutinTemplate() {
+  return Control("Fallback", "putin(?loc)",
+                 {Leaf("Delivered", "delivered", {{"location", "?loc"}}),
+                  Control("Sequence", "do",
+                          {Leaf("IsHoldingSomething", "holding"),
+                           Leaf("KnowsHuman", "knows_receiver", {{"impasse", "unknown_human"}}),
+                           Leaf("MoveTo", "move_to", {{"location", "?loc"}}), Leaf("OpenGripper", "release"),
+                           Leaf("Retreat", "retreat"), Leaf("Delivered", "post:delivered", {{"location", "?loc"}})})});
+}
+
+bool AddHumanBranch(json* pickup, const std::string& human_key) {
+  json& do_seq = (*pickup)["children"][1];
+  for (json& c : do_seq["children"]) {
+    if (c["name"] != "grasp_by_preference") continue;
+    json& branches = c["children"];
+    for (const json& b : branches) {
+      if (b["name"] == human_key) return false;
+    }
+    branches.insert(branches.end() - 1, HumanBranch(human_key));
+    return true;
+  }
+  throw std::invalid_argument("pickup template has no grasp_by_preference fallback");
+}
+
+json BindVariables(const json& tree, const std::map<std::string, std::string>& bindings) {
+  if (tree.is_string()) {
+    std::string s = tree.get<std::string>();
+    // Longest variable names first, so "?obj" never eats part of a longer name.
+    for (auto it = bindings.rbegin(); it != bindings.rend(); ++it) {
+      std::size_t pos = 0;
+      while ((pos = s.find(it->first, pos)) != std::string::npos) {
+        s.replace(pos, it->first.size(), it->second);
+        pos += it->second.size();
+      }
+    }
+    return s;
+  }
+  if (tree.is_array() || tree.is_object()) {
+    json out = tree;
+    for (auto it = out.begin(); it != out.end(); ++it) *it = BindVariables(*it, bindings);
+    return out;
+  }
+  return tree;
+}
+
+bool IsLocationSymbol(const std::string& symbol) { return symbol == "hand" || symbol == "table"; }
+
+std::string ToString(const Request& r) {
+  std::string s = r.task + "(";
+  for (std::size_t i = 0; i < r.args.size(); ++i) s += (i ? ", " : "") + r.args[i];
+  return s + ")";
+}
+
+json ExpandSkill(const std::string& name, const std::vector<std::string>& args,
+                 const memory::ProceduralMemory& procedures, const memory::SemanticMemory& semantic,
+                 const std::string& human_key) {
+  const memory::SkillRecord* skill = procedures.Find(name);
+  if (!skill) throw std::invalid_argument("unknown skill \"" + name + "\"");
+  std::map<std::string, std::string> bindings{{"?human", human_key}};
+  for (std::size_t i = 0; i < skill->params.size() && i < args.size(); ++i) bindings[skill->params[i]] = args[i];
+  if (skill->prior) return BindVariables(skill->tree, bindings);
+  json steps = json::array();
+  for (const knowledge::SkillStep& step : skill->steps) {
+    std::vector<std::string> step_args;
+    for (const auto& a : step.args) step_args.push_back(bindings.count(a) ? bindings.at(a) : a);
+    steps.push_back(ExpandSkill(step.skill, step_args, procedures, semantic, human_key));
+  }
+  Request r{name, args, human_key};
+  const auto goal = semantic.TaskGoal(name);
+  json achieve = json::array();
+  if (goal) {
+    achieve.push_back(Leaf("GoalHolds", "goal_holds", {{"goal", knowledge::ToString(knowledge::Bind(*goal, bindings))}}));
+  }
+  achieve.push_back(Control("Sequence", "procedure", steps));
+  return Control("Fallback", ToString(r), achieve);
+}
+
+json RequestTree(const Request& request, const memory::ProceduralMemory& procedures,
+                 const memory::SemanticMemory& semantic) {
+  const memory::SkillRecord* skill = procedures.Find(request.task);
+  json children = json::array();
+  children.push_back(Leaf("KnowsHuman", "knows_human", {{"impasse", "unknown_human"}}));
+  const bool learned = !skill || !skill->prior;
+  if (learned) {
+    children.push_back(Leaf("KnowsGoal", "knows_goal", {{"task", request.task}, {"impasse", "unknown_goal"}}));
+  }
+  for (const std::string& a : request.args) {
+    if (IsLocationSymbol(a)) continue;
+    children.push_back(Leaf("KnowsObject", "knows:" + a, {{"object", a}, {"impasse", "unknown_object"}}));
+  }
+  const auto goal = semantic.TaskGoal(request.task);
+  if (skill) {
+    children.push_back(ExpandSkill(request.task, request.args, procedures, semantic, request.human_key));
+  }
+  if (learned && goal) {
+    std::map<std::string, std::string> bindings;
+    const std::vector<std::string> params = skill ? skill->params : std::vector<std::string>{"?obj"};
+    for (std::size_t i = 0; i < params.size() && i < request.args.size(); ++i) bindings[params[i]] = request.args[i];
+    children.push_back(Leaf("GoalHolds", "goal_reached",
+                            {{"goal", knowledge::ToString(knowledge::Bind(*goal, bindings))},
+                             {"task", request.task},
+                             {"impasse", "unknown_procedure_step"}}));
+  }
+  return Control("Sequence", "request:" + ToString(request), children);
+}
+
+}  // namespace irl::agent::irl

@@ -1,0 +1,130 @@
+#include "agent/memory/perceptual_memory.h"
+
+#include <cmath>
+
+#include "agent/memory/json_check.h"
+
+namespace irl::agent::memory {
+namespace jc = json_check;
+using nlohmann::json;
+
+std::optional<Eigen::Vector2d> AffordanceModel::GraspPoint_O() const {
+  Eigen::Vector2d sum(0, 0);
+  int n = 0;
+  for (const AffordanceDemo& d : demos) {
+    if (!d.authorised) continue;
+    sum += d.midpoint_O;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return Eigen::Vector2d(sum / n);
+}
+
+void PerceptualMemory::LearnAppearance(const std::string& object, const knowledge::ObjectAppearance& a) {
+  appearances_[object] = a;
+}
+
+const knowledge::ObjectAppearance* PerceptualMemory::Appearance(const std::string& object) const {
+  const auto it = appearances_.find(object);
+  return it == appearances_.end() ? nullptr : &it->second;
+}
+
+void PerceptualMemory::SetAffordance(const std::string& human_key, const std::string& object,
+                                     AffordanceModel model) {
+  affordances_[{human_key, object}] = std::move(model);
+}
+
+const AffordanceModel* PerceptualMemory::Affordance(const std::string& human_key,
+                                                    const std::string& object) const {
+  const auto it = affordances_.find({human_key, object});
+  return it == affordances_.end() ? nullptr : &it->second;
+}
+
+namespace {
+json Vec(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+Eigen::VectorXd ReadVec(const json& j, const std::string& key, int n, const std::string& p) {
+  const json& a = jc::Array(jc::Member(j, key, p), p + "/" + key);
+  if (static_cast<int>(a.size()) != n) jc::Fail(p + "/" + key, "expected " + std::to_string(n) + " numbers");
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) {
+    if (!a[i].is_number() || !std::isfinite(a[i].get<double>())) {
+      jc::Fail(p + "/" + key + "/" + std::to_string(i), "expected a finite number");
+    }
+    v[i] = a[i].get<double>();
+  }
+  return v;
+}
+}  // namespace
+
+json PerceptualMemory::ToJson() const {
+  json objects = json::object();
+  for (const auto& [name, a] : appearances_) {
+    objects[name] = {{"mean_rgb", {a.mean_rgb[0], a.mean_rgb[1], a.mean_rgb[2]}}, {"height_m", a.height_m},
+                     {"length_m", a.length_m}, {"width_m", a.width_m}};
+  }
+  json affordances = json::array();
+  for (const auto& [key, m] : affordances_) {
+    json demos = json::array();
+    for (const AffordanceDemo& d : m.demos) {
+      demos.push_back({{"authorised", d.authorised}, {"thumb_B", Vec(d.thumb_B)}, {"index_B", Vec(d.index_B)},
+                       {"midpoint_O", Vec(d.midpoint_O)}, {"height_m", d.height_m},
+                       {"closing_O", d.closing_O}, {"time_s", d.time_s}});
+    }
+    affordances.push_back({{"human", key.first}, {"object", key.second}, {"method", m.method},
+                           {"demos", demos}, {"learned_from", m.learned_from}});
+  }
+  return {{"objects", objects}, {"affordances", affordances}};
+}
+
+PerceptualMemory PerceptualMemory::FromJson(const json& j) {
+  jc::Keys(j, {"objects", "affordances"}, "");
+  PerceptualMemory m;
+  const json& objects = jc::Object(jc::Member(j, "objects", ""), "/objects");
+  for (auto it = objects.begin(); it != objects.end(); ++it) {
+    const std::string p = "/objects/" + it.key();
+    jc::Keys(*it, {"mean_rgb", "height_m", "length_m", "width_m"}, p);
+    knowledge::ObjectAppearance a;
+    const Eigen::VectorXd rgb = ReadVec(*it, "mean_rgb", 3, p);
+    for (int c = 0; c < 3; ++c) a.mean_rgb[c] = rgb[c];
+    a.height_m = jc::Number(*it, "height_m", p);
+    a.length_m = jc::Number(*it, "length_m", p);
+    a.width_m = jc::Number(*it, "width_m", p);
+    m.appearances_[it.key()] = a;
+  }
+  const json& affs = jc::Array(jc::Member(j, "affordances", ""), "/affordances");
+  for (std::size_t i = 0; i < affs.size(); ++i) {
+    const std::string p = "/affordances/" + std::to_string(i);
+    jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from"}, p);
+    AffordanceModel model;
+    const std::string human = jc::String(affs[i], "human", p);
+    const std::string object = jc::String(affs[i], "object", p);
+    model.method = jc::String(affs[i], "method", p);
+    if (model.method != "demonstrated_point") jc::Fail(p + "/method", "expected \"demonstrated_point\"");
+    model.learned_from = jc::String(affs[i], "learned_from", p);
+    const json& demos = jc::Array(jc::Member(affs[i], "demos", p), p + "/demos");
+    for (std::size_t k = 0; k < demos.size(); ++k) {
+      const std::string q = p + "/demos/" + std::to_string(k);
+      jc::Keys(demos[k], {"authorised", "thumb_B", "index_B", "midpoint_O", "height_m", "closing_O", "time_s"}, q);
+      AffordanceDemo d;
+      d.authorised = jc::Boolean(demos[k], "authorised", q);
+      d.thumb_B = ReadVec(demos[k], "thumb_B", 3, q);
+      d.index_B = ReadVec(demos[k], "index_B", 3, q);
+      d.midpoint_O = ReadVec(demos[k], "midpoint_O", 2, q);
+      d.height_m = jc::Number(demos[k], "height_m", q);
+      d.closing_O = jc::Number(demos[k], "closing_O", q);
+      d.time_s = jc::Number(demos[k], "time_s", q);
+      model.demos.push_back(d);
+    }
+    if (!model.GraspPoint_O()) jc::Fail(p + "/demos", "expected at least one authorised demonstration");
+    if (m.affordances_.count({human, object})) jc::Fail(p, "duplicate (human, object) pair");
+    m.affordances_[{human, object}] = model;
+  }
+  return m;
+}
+
+}  // namespace irl::agent::memory

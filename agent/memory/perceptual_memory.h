@@ -1,0 +1,67 @@
+// Perceptual memory (thesis 3.2.5): recognisers of learned objects (appearance features
+// from one pointing demonstration) and per-(person, object) grasp-affordance models.
+//
+// Affordance model here: STAND-IN for the learned affordance network of issue 4, named as
+// such ("demonstrated_point"): it keeps the demonstrated grasp point in the object's own
+// frame (along / across its oriented major axis, from its centroid) and re-applies it to the
+// object where it lies now. It asks for, and uses, exactly the demonstration the network
+// would be trained on.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "agent/knowledge/object_appearance.h"
+
+namespace irl::agent::memory {
+
+// One fingertip demonstration on an object: the thumb and index markers in B (m) at the
+// time of the demonstration, and their midpoint in the object frame O (x along the
+// oriented major axis, y across, origin at the centroid; m). The fingertips pinch the part
+// the way the jaws should: the line thumb -> index is the closing direction.
+struct AffordanceDemo {
+  bool authorised = true;  // false: a prohibited area
+  Eigen::Vector3d thumb_B{0, 0, 0};
+  Eigen::Vector3d index_B{0, 0, 0};
+  Eigen::Vector2d midpoint_O{0, 0};
+  double height_m = 0.0;   // midpoint height above the table, m
+  double closing_O = 0.0;  // direction thumb -> index about z, in O (rad): the jaws' closing line
+  double time_s = 0.0;
+};
+
+struct AffordanceModel {
+  std::string method = "demonstrated_point";  // stand-in (see above)
+  std::vector<AffordanceDemo> demos;
+  // The grasp the model gives in O: the mean of the authorised midpoints.
+  std::optional<Eigen::Vector2d> GraspPoint_O() const;
+  std::string learned_from;
+};
+
+class PerceptualMemory {
+ public:
+  void LearnAppearance(const std::string& object, const knowledge::ObjectAppearance& a);
+  const knowledge::ObjectAppearance* Appearance(const std::string& object) const;
+  const std::map<std::string, knowledge::ObjectAppearance>& appearances() const { return appearances_; }
+
+  void SetAffordance(const std::string& human_key, const std::string& object, AffordanceModel model);
+  const AffordanceModel* Affordance(const std::string& human_key, const std::string& object) const;
+  const std::map<std::pair<std::string, std::string>, AffordanceModel>& affordances() const {
+    return affordances_;
+  }
+
+  nlohmann::json ToJson() const;
+  // Throws std::invalid_argument("<json path>: <what>") on a malformed document.
+  static PerceptualMemory FromJson(const nlohmann::json& j);
+
+ private:
+  std::map<std::string, knowledge::ObjectAppearance> appearances_;
+  std::map<std::pair<std::string, std::string>, AffordanceModel> affordances_;
+};
+
+}  // namespace irl::agent::memory

@@ -1,0 +1,73 @@
+#include "agent/memory/procedural_memory.h"
+
+#include "agent/memory/json_check.h"
+
+namespace irl::agent::memory {
+namespace jc = json_check;
+using nlohmann::json;
+
+void ProceduralMemory::Add(SkillRecord record) {
+  const std::string name = record.name;
+  skills_[name] = std::move(record);
+}
+
+const SkillRecord* ProceduralMemory::Find(const std::string& name) const {
+  const auto it = skills_.find(name);
+  return it == skills_.end() ? nullptr : &it->second;
+}
+
+SkillRecord* ProceduralMemory::FindMutable(const std::string& name) {
+  const auto it = skills_.find(name);
+  return it == skills_.end() ? nullptr : &it->second;
+}
+
+json ProceduralMemory::ToJson() const {
+  json out = json::array();
+  for (const auto& [name, s] : skills_) {
+    json steps = json::array();
+    for (const auto& st : s.steps) steps.push_back({{"skill", st.skill}, {"args", st.args}});
+    out.push_back({{"name", s.name}, {"params", s.params}, {"prior", s.prior}, {"steps", steps},
+                   {"tree", s.tree}, {"learned_from", s.learned_from}});
+  }
+  return out;
+}
+
+namespace {
+std::vector<std::string> Strings(const json& a, const std::string& p) {
+  jc::Array(a, p);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].is_string()) jc::Fail(p + "/" + std::to_string(i), "expected a string");
+    out.push_back(a[i].get<std::string>());
+  }
+  return out;
+}
+}  // namespace
+
+ProceduralMemory ProceduralMemory::FromJson(const json& j) {
+  ProceduralMemory m;
+  jc::Array(j, "");
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string p = "/" + std::to_string(i);
+    jc::Keys(j[i], {"name", "params", "prior", "steps", "tree", "learned_from"}, p);
+    SkillRecord s;
+    s.name = jc::String(j[i], "name", p);
+    if (s.name.empty()) jc::Fail(p + "/name", "expected a skill name");
+    if (m.skills_.count(s.name)) jc::Fail(p + "/name", "duplicate skill \"" + s.name + "\"");
+    s.params = Strings(jc::Member(j[i], "params", p), p + "/params");
+    s.prior = jc::Boolean(j[i], "prior", p);
+    const json& steps = jc::Array(jc::Member(j[i], "steps", p), p + "/steps");
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const std::string q = p + "/steps/" + std::to_string(k);
+      jc::Keys(steps[k], {"skill", "args"}, q);
+      s.steps.push_back({jc::String(steps[k], "skill", q), Strings(jc::Member(steps[k], "args", q), q + "/args")});
+    }
+    s.tree = jc::Member(j[i], "tree", p);
+    if (!s.tree.is_object() && !s.tree.is_null()) jc::Fail(p + "/tree", "expected a behaviour tree or null");
+    s.learned_from = jc::String(j[i], "learned_from", p);
+    m.skills_[s.name] = s;
+  }
+  return m;
+}
+
+}  // namespace irl::agent::memory

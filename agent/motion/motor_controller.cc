@@ -1,0 +1,116 @@
+#include "agent/motion/motor_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/motion/kinematics.h"
+
+namespace irl::agent {
+
+MotorController::MotorController(const RobotModel& model, GraspExecutorOptions grasp_options,
+                                 MotorOptions options)
+    : model_(model), options_(options), grasp_(model, std::move(grasp_options)) {}
+
+void MotorController::Hold(const io::Observation& obs) {
+  command_.position = model_.Clamp(obs.joints.position);
+  command_.gripper_closing = 0.0;
+  program_ = Program::kIdle;
+  label_ = "idle";
+}
+
+void MotorController::MoveJoints(const io::JointVector& q_target, const io::Observation& obs,
+                                 const std::string& label) {
+  trajectory_ = JointTrajectory(command_.position, model_.Clamp(q_target), model_.VelocityLimits(),
+                                options_.joint_move);
+  program_ = Program::kJoints;
+  label_ = label;
+  start_s_ = obs.time_s;
+  failed_ = false;
+  failure_.clear();
+}
+
+bool MotorController::MoveTcp(const Eigen::Isometry3d& X_BT, const io::Observation& obs,
+                              const std::string& label) {
+  const IkResult ik = SolveIk(model_, X_BT, Frame::kTcp, command_.position, options_.ik);
+  if (!ik.converged) {
+    failed_ = true;
+    failure_ = label + ": the target pose is out of reach";
+    return false;
+  }
+  MoveJoints(ik.q, obs, label);
+  return true;
+}
+
+void MotorController::Grasp(const io::Grasp& grasp, const io::Observation& obs) {
+  grasp_report_.reset();
+  failed_ = false;
+  failure_.clear();
+  grasp_.Start(grasp, obs, command_.position);
+  program_ = Program::kGrasp;
+  label_ = "grasp";
+  start_s_ = obs.time_s;
+}
+
+void MotorController::Gripper(double closing, const io::Observation& obs) {
+  gripper_from_ = command_.gripper_closing;
+  gripper_to_ = std::clamp(closing, 0.0, 1.0);
+  program_ = Program::kGripper;
+  label_ = closing > 0.5 ? "close_gripper" : "open_gripper";
+  start_s_ = obs.time_s;
+  failed_ = false;
+  failure_.clear();
+}
+
+bool MotorController::Settled(const io::Observation& obs) const {
+  for (int i = 0; i < io::kArmDof; ++i) {
+    if (std::abs(obs.joints.position[i] - command_.position[i]) >= options_.settle_position_tol_rad ||
+        std::abs(obs.joints.velocity[i]) >= options_.settle_velocity_tol_rad_s) {
+      return false;
+    }
+  }
+  return true;
+}
+
+io::ArmCommand MotorController::Tick(const io::Observation& obs) {
+  const double t = obs.time_s - start_s_;
+  switch (program_) {
+    case Program::kIdle:
+      break;
+    case Program::kJoints:
+      command_.position = trajectory_.Sample(t).position;
+      if (t >= trajectory_.duration_s() &&
+          (Settled(obs) || t >= trajectory_.duration_s() + options_.settle_timeout_s)) {
+        program_ = Program::kIdle;
+      }
+      break;
+    case Program::kGrasp:
+      command_ = grasp_.Tick(obs);
+      if (grasp_.Done()) {
+        grasp_report_ = grasp_.Report();
+        if (!grasp_report_ || !grasp_.failure_reason().empty()) {
+          failed_ = !grasp_.failure_reason().empty();
+          failure_ = grasp_.failure_reason();
+        }
+        program_ = Program::kIdle;
+      }
+      break;
+    case Program::kGripper: {
+      const double a = options_.gripper_ramp_s > 0 ? std::min(1.0, t / options_.gripper_ramp_s) : 1.0;
+      command_.gripper_closing = gripper_from_ + (gripper_to_ - gripper_from_) * a;
+      if (t >= options_.gripper_ramp_s + options_.gripper_wait_s) program_ = Program::kIdle;
+      break;
+    }
+  }
+  return command_;
+}
+
+std::string MotorController::Phase() const {
+  if (program_ == Program::kGrasp) return "grasp:" + grasp_.Phase();
+  return program_ == Program::kIdle ? "idle" : label_;
+}
+
+Eigen::Isometry3d MotorController::CommandedTcp() const {
+  return ForwardKinematics(model_, command_.position, Frame::kTcp);
+}
+
+}  // namespace irl::agent

@@ -1,0 +1,72 @@
+// The agent's motor programs, one at a time, driven by simulated time: a joint move
+// (minimum-jerk trajectory, then wait until the arm has settled), a TCP move (damped
+// least-squares IK for the target pose, then a joint move), the top-down grasp
+// (GraspExecutor) and a gripper ramp. Between programs the last command is held.
+// Frames: B = robot base; X_BT = tool-centre-point pose (metres, radians).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "agent/motion/grasp_executor.h"
+#include "agent/motion/robot_model.h"
+#include "agent/motion/trajectory.h"
+#include "sim/io/types.h"
+
+namespace irl::agent {
+
+struct MotorOptions {
+  JointTrajectoryOptions joint_move;     // free-space moves
+  double settle_position_tol_rad = 3e-3;
+  double settle_velocity_tol_rad_s = 0.03;
+  double settle_timeout_s = 2.0;         // a move is done after this even if not settled
+  double gripper_ramp_s = 0.5;           // open / close ramps
+  double gripper_wait_s = 0.3;           // after a ramp
+  IkOptions ik;
+};
+
+class MotorController {
+ public:
+  MotorController(const RobotModel& model, GraspExecutorOptions grasp_options, MotorOptions options = {});
+
+  // Holds the measured joints with the gripper open (call once, on the first tick).
+  void Hold(const io::Observation& obs);
+  void MoveJoints(const io::JointVector& q_target, const io::Observation& obs, const std::string& label);
+  // False (nothing started) if the IK does not converge within the joint limits.
+  bool MoveTcp(const Eigen::Isometry3d& X_BT, const io::Observation& obs, const std::string& label);
+  void Grasp(const io::Grasp& grasp, const io::Observation& obs);
+  void Gripper(double closing, const io::Observation& obs);  // 0 open .. 1 closed
+
+  io::ArmCommand Tick(const io::Observation& obs);
+  bool Busy() const { return program_ != Program::kIdle; }
+  // The last finished program failed (IK, grasp planning).
+  bool failed() const { return failed_; }
+  const std::string& failure() const { return failure_; }
+  // The report of the last finished grasp; reset when a grasp starts.
+  const std::optional<io::GraspReport>& grasp_report() const { return grasp_report_; }
+  std::string Phase() const;
+  const io::ArmCommand& command() const { return command_; }
+  // The TCP pose at the joint target now commanded.
+  Eigen::Isometry3d CommandedTcp() const;
+
+ private:
+  enum class Program { kIdle, kJoints, kGrasp, kGripper };
+  bool Settled(const io::Observation& obs) const;
+
+  const RobotModel& model_;
+  MotorOptions options_;
+  GraspExecutor grasp_;
+  Program program_ = Program::kIdle;
+  std::string label_ = "idle";
+  double start_s_ = 0.0;
+  JointTrajectory trajectory_;
+  double gripper_from_ = 0.0, gripper_to_ = 0.0;
+  io::ArmCommand command_;
+  bool failed_ = false;
+  std::string failure_;
+  std::optional<io::GraspReport> grasp_report_;
+};
+
+}  // namespace irl::agent

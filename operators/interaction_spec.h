@@ -1,0 +1,68 @@
+// The people of an interaction scenario and their script (DESIGN.md §5), as plain data read
+// from the scenario file (runner/interaction_reader.cc).
+//
+// Each operator has an identity (ArUco tag, name, dominant hand), preferences per object
+// model (authorised and prohibited parts: where they want it taken), what they teach when
+// asked (the goal and the steps of a task, as phrases with {object}), and their speech as
+// the robot's STT hears it (seeded word substitutions and drops, a confidence range).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace irl::operators {
+
+struct SpeechNoise {
+  double substitution_prob = 0.0;  // per word: replaced by a word outside the vocabulary
+  double drop_prob = 0.0;          // per word: lost
+  double confidence_min = 0.9;     // STT confidence, uniform in [min, max]
+  double confidence_max = 1.0;
+};
+
+struct ObjectPreference {
+  std::vector<std::string> authorised;  // parts where they want it taken
+  std::vector<std::string> prohibited;  // parts no finger may touch
+};
+
+struct TaskTeaching {
+  std::string goal;                // "the goal is {object} in hand"
+  std::vector<std::string> steps;  // "pickup {object}", "putin hand"
+};
+
+struct OperatorSpec {
+  std::string id;            // "h1"
+  int tag_id = 0;            // ArUco DICT_4X4_50 id
+  std::string name;          // "Alice" (typed when asked)
+  std::string dominant_hand; // "left" | "right"
+  std::map<std::string, ObjectPreference> preferences;  // by object model
+  std::map<std::string, TaskTeaching> teaching;         // by task word
+  SpeechNoise speech;
+  double reaction_s = 1.0;   // delay before answering, simulated s
+};
+
+struct ScriptStep {
+  // kReturn: the person puts an object they took back on the table where it first was.
+  enum class Kind { kArrive, kSay, kLeave, kReturn };
+  std::string operator_id;
+  Kind kind = Kind::kSay;
+  std::string text;          // kSay: the words; kReturn: the object's word
+  double delay_s = 1.0;      // after the previous step completed (or started, if concurrent)
+  bool concurrent = false;   // start after the previous step *started* (e.g. "why" during a task)
+};
+
+// A person the agent knows before the episode (table 6.2: "H1 is known and right-handed").
+struct KnownHuman {
+  int tag_id = 0;
+  std::string name;
+  std::string dominant_hand;
+};
+
+struct InteractionSpec {
+  std::vector<OperatorSpec> operators;
+  std::vector<ScriptStep> script;
+  std::vector<KnownHuman> known_humans;
+  std::map<std::string, std::string> object_words;  // object id -> the word people use for it
+};
+
+}  // namespace irl::operators

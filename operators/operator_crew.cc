@@ -1,0 +1,444 @@
+#include "operators/operator_crew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/ground_truth.h"
+#include "sim/io/seed.h"
+#include "sim/world_builder.h"
+#include "sim/world_spec.h"
+
+namespace irl::operators {
+namespace {
+
+// Where a person holds things (W, metres). The person stands across the table at x = 1.6
+// facing -x, so their right hand is at +y.
+constexpr double kHandReadyX = 1.02;
+constexpr double kHandReadyY = 0.22;
+constexpr double kHandReadyZ = sim::kTableTopZ + 0.22;
+constexpr double kHandReachM = 0.12;       // a released object this close to a hand is taken
+constexpr double kPointAboveM = 0.035;     // index tip above the pointed object's centre
+constexpr double kTagAboveTableM = 0.30;   // tag plate height when shown to the wrist camera
+constexpr double kHoldBeforeSpeakingS = 0.8;
+constexpr double kHoldAfterSpeakingS = 0.6;
+
+// Words outside the robot's vocabulary that STT noise substitutes.
+const char* const kNoiseWords[] = {"crew", "drive", "gift", "wench", "french", "scroll", "hammock", "river"};
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) {
+    s.replace(pos, from.size(), to);
+  }
+  return s;
+}
+
+}  // namespace
+
+OperatorCrew::OperatorCrew(InteractionSpec spec, std::uint64_t seed)
+    : spec_(std::move(spec)),
+      seed_(seed),
+      speech_rng_(io::StreamSeed(seed, "operators.speech")),
+      motion_rng_(io::StreamSeed(seed, "operators.motion")) {}
+
+const OperatorSpec* OperatorCrew::Find(const std::string& id) const {
+  for (const OperatorSpec& o : spec_.operators) {
+    if (o.id == id) return &o;
+  }
+  return nullptr;
+}
+
+Eigen::Vector3d OperatorCrew::Jitter(double sigma_m) {
+  std::normal_distribution<double> n(0.0, sigma_m);
+  const double x = n(motion_rng_), y = n(motion_rng_), z = n(motion_rng_);
+  return {x, y, 0.3 * z};
+}
+
+std::string OperatorCrew::Fill(const std::string& phrase) const {
+  return Replace(phrase, "{object}", request_object_word_);
+}
+
+io::Speech OperatorCrew::Noisy(const std::string& text, double now_s) {
+  const OperatorSpec* op = Find(current_);
+  const SpeechNoise noise = op ? op->speech : SpeechNoise{};
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::istringstream words(text);
+  std::string w, heard;
+  while (words >> w) {
+    const double r = u(speech_rng_);
+    if (r < noise.drop_prob) continue;
+    if (r < noise.drop_prob + noise.substitution_prob) {
+      w = kNoiseWords[static_cast<std::size_t>(u(speech_rng_) * std::size(kNoiseWords)) % std::size(kNoiseWords)];
+    }
+    heard += (heard.empty() ? "" : " ") + w;
+  }
+  io::Speech s;
+  s.speaker = "operator:" + current_;
+  s.text = heard;
+  s.confidence = noise.confidence_min + (noise.confidence_max - noise.confidence_min) * u(speech_rng_);
+  s.time_s = now_s;
+  return s;
+}
+
+void OperatorCrew::Say(const std::string& text, double at_s) {
+  Act a;
+  a.at_s = at_s;
+  a.kind = Act::Kind::kSay;
+  a.text = text;
+  acts_.push_back(a);
+}
+
+int OperatorCrew::ObjectIndexForWord(const sim::World& world, const std::string& word) const {
+  for (std::size_t i = 0; i < world.objects().size(); ++i) {
+    if (taken_.size() > i && taken_[i]) continue;
+    const std::string& id = world.objects()[i].id;
+    const auto it = spec_.object_words.find(id);
+    const std::string w = it != spec_.object_words.end() ? it->second : world.spec().objects[i].model.model;
+    if (w == word) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string OperatorCrew::ModelOf(const sim::World& world, int object) const {
+  return world.spec().objects.at(object).model.model;
+}
+
+bool OperatorCrew::PinchPoints(const sim::World& world, const sim::SimState& state, int object,
+                               const std::string& part, Eigen::Vector3d* thumb_W, Eigen::Vector3d* index_W) {
+  const sim::ObjectIds& ids = world.objects().at(object);
+  const auto it = std::find(ids.part_names.begin(), ids.part_names.end(), part);
+  if (it == ids.part_names.end()) return false;
+  const int geom = ids.part_geoms[it - ids.part_names.begin()];
+  const Eigen::Vector3d centre_W = sim::GeomPose(world, state, geom).translation();
+  // A person pinches a part across its narrowest side; among near-equal sides (a round
+  // part) they pinch where their fingers stay farthest from the object's other parts.
+  struct Candidate {
+    double width, clearance;
+    Eigen::Vector3d dir;
+  };
+  std::vector<Candidate> candidates;
+  double narrowest = 1e9;
+  for (int k = 0; k < 72; ++k) {
+    const double th = k * M_PI / 72.0;
+    const Eigen::Vector3d dir(std::cos(th), std::sin(th), 0.0);
+    const double w = 2.0 * sim::GeomHalfExtent(world, state, geom, dir);
+    double clearance = 1e9;
+    for (int side : {-1, 1}) {
+      const Eigen::Vector3d tip = centre_W + side * (0.5 * w + sim::kFingertipMarkerRadius) * dir;
+      for (std::size_t g = 0; g < ids.part_geoms.size(); ++g) {
+        if (ids.part_geoms[g] == geom) continue;
+        clearance = std::min(clearance, (sim::GeomPose(world, state, ids.part_geoms[g]).translation() - tip).norm());
+      }
+    }
+    candidates.push_back({w, clearance, dir});
+    narrowest = std::min(narrowest, w);
+  }
+  const Candidate* best = nullptr;
+  for (const Candidate& c : candidates) {
+    if (c.width > narrowest + 0.002) continue;
+    if (!best || c.clearance > best->clearance + 1e-9) best = &c;
+  }
+  const double half = 0.5 * best->width + sim::kFingertipMarkerRadius + 0.002;
+  Eigen::Vector3d centre = centre_W;
+  centre.z() = std::max(centre.z(), sim::kTableTopZ + 0.013);
+  *thumb_W = centre - half * best->dir + Jitter(0.0015);
+  *index_W = centre + half * best->dir + Jitter(0.0015);
+  const double z_min = sim::kTableTopZ + sim::kFingertipMarkerRadius + 0.001;
+  thumb_W->z() = std::max(thumb_W->z(), z_min);
+  index_W->z() = std::max(index_W->z(), z_min);
+  return true;
+}
+
+void OperatorCrew::ShowTag(const sim::World& world, sim::SimState& state, bool show) {
+  if (current_.empty()) return;
+  const std::string body = sim::TagBodyName(current_);
+  if (sim::MocapIndex(world, body) < 0) return;
+  if (show) {
+    const Eigen::Vector3d p(sim::kWorkspaceCentreX + 0.02, sim::kWorkspaceCentreY,
+                            sim::kTableTopZ + kTagAboveTableM);
+    sim::SetMocapPose(world, state, body, p + Jitter(0.003), Eigen::Quaterniond::Identity());
+  } else {
+    sim::ParkMocap(world, state, body);
+  }
+  tag_shown_ = show;
+}
+
+void OperatorCrew::HandsReady(const sim::World& world, sim::SimState& state) {
+  for (const char* side : {"left", "right"}) {
+    const std::string body = std::string("operator_") + side + "_hand";
+    if (sim::MocapIndex(world, body) < 0) continue;
+    const double y = std::string(side) == "right" ? kHandReadyY : -kHandReadyY;
+    sim::SetMocapPose(world, state, body, Eigen::Vector3d(kHandReadyX, y, kHandReadyZ),
+                      Eigen::Quaterniond::Identity());
+  }
+}
+
+void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimState& state) {
+  const ScriptStep& s = spec_.script[step_];
+  step_active_ = true;
+  step_started_s_ = now_s;
+  switch (s.kind) {
+    case ScriptStep::Kind::kArrive:
+      current_ = s.operator_id;
+      HandsReady(world, state);
+      ShowTag(world, state, true);
+      break;
+    case ScriptStep::Kind::kSay: {
+      current_ = s.operator_id;
+      const io::Speech heard = Noisy(s.text, now_s);
+      out_speech_.push_back(heard);
+      io::Speech said = heard;
+      said.text = s.text;
+      spoken_.push_back(said);
+      last_said_ = s.text;
+      // A request names its object: the last word the robot's vocabulary would ground.
+      std::istringstream words(s.text);
+      std::string w;
+      bool is_question = s.text == "why" || s.text == "what" || s.text == "how" ||
+                         s.text.rfind("why ", 0) == 0 || s.text.rfind("what ", 0) == 0 ||
+                         s.text.rfind("how ", 0) == 0;
+      if (!is_question) {
+        while (words >> w) {
+          if (ObjectIndexForWord(world, w) >= 0) request_object_word_ = w;
+        }
+        requests_.push_back({current_, s.text, now_s, false, "", 0.0});
+      }
+      break;
+    }
+    case ScriptStep::Kind::kReturn: {
+      for (std::size_t i = 0; i < world.objects().size(); ++i) {
+        const auto it = spec_.object_words.find(world.objects()[i].id);
+        if (i >= taken_.size() || !taken_[i] || it == spec_.object_words.end() || it->second != s.text) continue;
+        const sim::ObjectInstance& inst = world.spec().objects[i];
+        const double yaw = inst.yaw_deg * M_PI / 180.0;
+        mjData* d = state.data();
+        const int adr = world.objects()[i].qpos_adr;
+        const double pose[7] = {sim::kWorkspaceCentreX + inst.x, sim::kWorkspaceCentreY + inst.y, sim::kTableTopZ + 0.001,
+                                std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
+        for (int k = 0; k < 7; ++k) d->qpos[adr + k] = pose[k];
+        const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[world.objects()[i].body]];
+        for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+        taken_[i] = false;
+        break;
+      }
+      Advance(now_s);
+      break;
+    }
+    case ScriptStep::Kind::kLeave:
+      ShowTag(world, state, false);
+      current_.clear();
+      Advance(now_s);
+      break;
+  }
+}
+
+void OperatorCrew::Advance(double now_s) {
+  step_active_ = false;
+  step_completed_s_ = now_s;
+  ++step_;
+  while (step_ < spec_.script.size() && concurrent_said_.count(step_)) ++step_;
+}
+
+void OperatorCrew::OnRobotSpeech(const io::Speech& s, double now_s, const sim::World& world,
+                                 const sim::SimState& state) {
+  if (step_active_ && step_ < spec_.script.size()) {
+    const ScriptStep& st = spec_.script[step_];
+    bool completes = false;
+    if (st.kind == ScriptStep::Kind::kArrive && s.act == "greet") completes = true;
+    if (st.kind == ScriptStep::Kind::kSay) {
+      const bool question = st.text == "why" || st.text == "what" || st.text == "how" ||
+                            st.text.rfind("why ", 0) == 0 || st.text.rfind("what ", 0) == 0 ||
+                            st.text.rfind("how ", 0) == 0;
+      completes = question ? s.act == "explain" : s.act == "done";
+    }
+    if (completes) Advance(now_s);
+  }
+  if (s.act == "greet" && tag_shown_) acts_.push_back({now_s + 0.3, Act::Kind::kParkTag});
+  if (s.act == "done") {
+    for (auto it = requests_.rbegin(); it != requests_.rend(); ++it) {
+      if (!it->finished) {
+        it->finished = true;
+        it->robot_outcome = s.text;
+        it->finished_s = now_s;
+        break;
+      }
+    }
+  }
+  if (s.act == "ask") Answer(s, now_s, world, state);
+}
+
+void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& world, const sim::SimState& state) {
+  const OperatorSpec* op = Find(current_);
+  if (!op) return;
+  const double t = now_s + op->reaction_s;
+  const std::string& type = q.question;
+  if (type == "unclear_speech") {
+    if (!last_said_.empty()) Say(last_said_, t);
+  } else if (type == "unknown_human") {
+    if (!tag_shown_) acts_.push_back({t, Act::Kind::kShowTag});
+    acts_.push_back({t, Act::Kind::kType, "name=" + op->name});
+    acts_.push_back({t + 0.5, Act::Kind::kType, "dominant_hand=" + op->dominant_hand});
+  } else if (type == "unknown_goal") {
+    const auto it = op->teaching.find(q.about);
+    if (it != op->teaching.end()) Say(Fill(it->second.goal), t);
+  } else if (type == "unknown_procedure_step") {
+    const auto it = op->teaching.find(q.about);
+    if (it != op->teaching.end()) {
+      std::size_t& k = steps_told_[op->id + ":" + q.about];
+      if (k < it->second.steps.size()) Say(Fill(it->second.steps[k++]), t);
+    }
+  } else if (type == "unknown_object") {
+    const int obj = ObjectIndexForWord(world, q.about);
+    if (obj < 0) return;
+    const Eigen::Vector3d c = sim::BodyPose(world, state, world.objects()[obj].body).translation();
+    Act point;
+    point.at_s = t;
+    point.kind = Act::Kind::kPlaceMarkers;
+    point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + kPointAboveM) + Jitter(0.004);
+    point.thumb_visible = false;
+    acts_.push_back(point);
+    Say("this is the " + q.about, t + kHoldBeforeSpeakingS);
+    acts_.push_back({t + kHoldBeforeSpeakingS + kHoldAfterSpeakingS, Act::Kind::kParkMarkers});
+  } else if (type == "missing_affordance" || type == "uncertain_prediction") {
+    const int obj = ObjectIndexForWord(world, q.about);
+    if (obj < 0) return;
+    const auto pref = op->preferences.find(ModelOf(world, obj));
+    if (pref == op->preferences.end() || pref->second.authorised.empty()) return;
+    double at = t;
+    const auto demo = [&](const std::string& part, const std::string& phrase) {
+      Act place;
+      place.at_s = at;
+      place.kind = Act::Kind::kPlaceMarkers;
+      PinchPoints(world, state, obj, part, &place.thumb_W, &place.index_W);
+      acts_.push_back(place);
+      Say(phrase, at + kHoldBeforeSpeakingS);
+      acts_.push_back({at + kHoldBeforeSpeakingS + kHoldAfterSpeakingS, Act::Kind::kParkMarkers});
+      at += kHoldBeforeSpeakingS + kHoldAfterSpeakingS + 0.4;
+    };
+    demo(pref->second.authorised.front(), "take it here by the " + pref->second.authorised.front());
+    if (!pref->second.prohibited.empty()) demo(pref->second.prohibited.front(), "not here");
+    Say("ok that is it", at);
+  }
+}
+
+void OperatorCrew::WatchHandover(double now_s, const sim::World& world, sim::SimState& state) {
+  const std::size_t n = world.objects().size();
+  if (pad_contact_.size() != n) {
+    pad_contact_.assign(n, 0);
+    taken_.assign(n, false);
+  }
+  std::vector<int> touched(n, 0);
+  for (const sim::PadContact& c : sim::PadContacts(world, state)) {
+    if (c.object >= 0 && static_cast<std::size_t>(c.object) < n) touched[c.object] = 1;
+  }
+  const OperatorSpec* op = Find(current_);
+  const Eigen::Vector3d tcp = sim::SitePose(world, state, world.tcp_site()).translation();
+  for (std::size_t i = 0; i < n && op; ++i) {
+    if (taken_[i] || !pad_contact_[i] || touched[i]) continue;
+    // Released this tick: is it within reach of a hand?
+    const Eigen::Vector3d p = sim::BodyPose(world, state, world.objects()[i].body).translation();
+    double best = 1e9;
+    std::string hand;
+    Eigen::Vector3d palm[2];
+    const char* sides[2] = {"left", "right"};
+    for (int k = 0; k < 2; ++k) {
+      const std::string body = std::string("operator_") + sides[k] + "_hand";
+      palm[k] = sim::GetMocapPose(world, state, body).translation() + Eigen::Vector3d(0, 0, io::kHandoverAboveHandM);
+      const double d = (p - palm[k]).norm();
+      if (d < best) {
+        best = d;
+        hand = sides[k];
+      }
+    }
+    if (best > kHandReachM + 0.05) continue;
+    const int intended = op->dominant_hand == "left" ? 0 : 1;
+    Handover h;
+    h.time_s = now_s;
+    h.operator_id = op->id;
+    h.object_id = world.objects()[i].id;
+    h.hand = hand;
+    h.intended_hand = op->dominant_hand;
+    h.error_m = (tcp - palm[intended]).norm();
+    h.other_hand_error_m = (tcp - palm[1 - intended]).norm();
+    handovers_.push_back(h);
+    // The person takes it: out of the cell, on a shelf behind them.
+    taken_[i] = true;
+    mjData* d = state.data();
+    const int adr = world.objects()[i].qpos_adr;
+    const double shelf[7] = {2.6 + 0.25 * taken_count_, 1.5, 0.3, 1, 0, 0, 0};
+    for (int k = 0; k < 7; ++k) d->qpos[adr + k] = shelf[k];
+    const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[world.objects()[i].body]];
+    for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+    ++taken_count_;
+  }
+  pad_contact_ = touched;
+}
+
+io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimState& state,
+                             const std::vector<io::Speech>& robot_speech) {
+  out_speech_.clear();
+  out_keys_.clear();
+  for (const io::Speech& s : robot_speech) OnRobotSpeech(s, now_s, world, state);
+  // The script.
+  if (!step_active_ && step_ < spec_.script.size()) {
+    const ScriptStep& s = spec_.script[step_];
+    const double ref = s.concurrent ? step_started_s_ : step_completed_s_;
+    if (now_s >= ref + s.delay_s) StartStep(now_s, world, state);
+  } else if (step_active_ && step_ + 1 < spec_.script.size() && spec_.script[step_ + 1].concurrent) {
+    // A concurrent step ("why" while the robot works) runs beside the active one.
+    const ScriptStep& next = spec_.script[step_ + 1];
+    if (now_s >= step_started_s_ + next.delay_s && !concurrent_said_.count(step_ + 1)) {
+      concurrent_said_.insert(step_ + 1);
+      const io::Speech heard = Noisy(next.text, now_s);
+      out_speech_.push_back(heard);
+      io::Speech said = heard;
+      said.text = next.text;
+      spoken_.push_back(said);
+    }
+  }
+  // Scheduled acts.
+  std::stable_sort(acts_.begin(), acts_.end(), [](const Act& a, const Act& b) { return a.at_s < b.at_s; });
+  std::size_t done = 0;
+  for (; done < acts_.size() && acts_[done].at_s <= now_s; ++done) {
+    const Act& a = acts_[done];
+    switch (a.kind) {
+      case Act::Kind::kSay: {
+        const io::Speech heard = Noisy(a.text, now_s);
+        out_speech_.push_back(heard);
+        io::Speech said = heard;
+        said.text = a.text;
+        spoken_.push_back(said);
+        last_said_ = a.text;
+        break;
+      }
+      case Act::Kind::kType: {
+        const std::size_t eq = a.text.find('=');
+        out_keys_.push_back({a.text.substr(0, eq), a.text.substr(eq + 1), now_s});
+        break;
+      }
+      case Act::Kind::kPlaceMarkers:
+        if (a.thumb_visible) sim::SetMocapPose(world, state, sim::kThumbMarkerBody, a.thumb_W, Eigen::Quaterniond::Identity());
+        else sim::ParkMocap(world, state, sim::kThumbMarkerBody);
+        sim::SetMocapPose(world, state, sim::kIndexMarkerBody, a.index_W, Eigen::Quaterniond::Identity());
+        break;
+      case Act::Kind::kParkMarkers:
+        sim::ParkMocap(world, state, sim::kThumbMarkerBody);
+        sim::ParkMocap(world, state, sim::kIndexMarkerBody);
+        break;
+      case Act::Kind::kShowTag:
+        ShowTag(world, state, true);
+        break;
+      case Act::Kind::kParkTag:
+        ShowTag(world, state, false);
+        break;
+    }
+  }
+  acts_.erase(acts_.begin(), acts_.begin() + static_cast<std::ptrdiff_t>(done));
+  WatchHandover(now_s, world, state);
+  io::Heard heard;
+  heard.speech = out_speech_;
+  heard.keyboard = out_keys_;
+  return heard;
+}
+
+}  // namespace irl::operators

@@ -1,0 +1,129 @@
+// The virtual people of an interaction scenario (DESIGN.md §1 "operators.Tick"): they run
+// the script (arrive and show their tag, speak requests, ask "why", leave) and answer the
+// robot's questions by type, physically where a real person would:
+//
+//   unknown_human          -> type name and dominant hand at the keyboard
+//   unknown_goal           -> say their goal phrase for the task ("the goal is {object} in hand")
+//   unknown_procedure_step -> say their next step phrase ("pickup {object}", "putin hand")
+//   unknown_object         -> hold the index fingertip marker above the object, say "this is the {word}"
+//   missing_affordance /   -> pinch the authorised part with the thumb and index markers and say
+//   uncertain_prediction      "take it here by the {part}", then the prohibited part and "not here",
+//                             then "ok that is it"
+//   unclear_speech         -> repeat what they last said
+//
+// They hold their hands ready in front of them; an object released by the gripper within
+// reach of a hand is taken (removed from the cell) and the hand-over is recorded. Operators
+// may read ground truth (a person knows what they mean and where the object is); the
+// agent never does. Oracle operators: they never make mistakes. Randomness (speech noise,
+// marker jitter) comes from seeded streams.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "operators/interaction_spec.h"
+#include "sim/io/types.h"
+#include "sim/world.h"
+
+namespace irl::operators {
+
+// A hand-over the crew observed: the robot released `object_id` and a person took it.
+struct Handover {
+  double time_s = 0.0;
+  std::string operator_id;      // who took it (the person in front of the robot)
+  std::string object_id;
+  std::string hand;             // "left" | "right": the hand nearer to the released object
+  std::string intended_hand;    // the person's dominant hand
+  double error_m = 0.0;         // |TCP - hand-over point of the intended hand| at release
+  double other_hand_error_m = 0.0;
+};
+
+// A request an operator made (a "say" step that the robot should carry out).
+struct RequestRecord {
+  std::string operator_id;
+  std::string text;
+  double said_s = 0.0;
+  bool finished = false;        // the robot said it was done (achieved or not)
+  std::string robot_outcome;    // the robot's "done" text
+  double finished_s = 0.0;
+};
+
+class OperatorCrew {
+ public:
+  OperatorCrew(InteractionSpec spec, std::uint64_t seed);
+
+  // Called once per control tick after the agent, with what the robot said; moves props and
+  // returns what the agent hears next tick.
+  io::Heard Tick(double now_s, const sim::World& world, sim::SimState& state,
+                 const std::vector<io::Speech>& robot_speech);
+
+  // The operator in front of the robot ("" if nobody).
+  const std::string& current() const { return current_; }
+  const OperatorSpec* Find(const std::string& id) const;
+  const std::vector<Handover>& handovers() const { return handovers_; }
+  const std::vector<RequestRecord>& requests() const { return requests_; }
+  bool script_done() const { return step_ >= spec_.script.size() && !step_active_; }
+  // What the operators said (as spoken, before STT noise) with the times: the transcript
+  // side that the agent does not hear exactly.
+  const std::vector<io::Speech>& spoken() const { return spoken_; }
+
+ private:
+  // A timed physical or spoken act of the person in front (answers, demonstrations).
+  struct Act {
+    double at_s = 0.0;
+    enum class Kind { kSay, kType, kPlaceMarkers, kParkMarkers, kShowTag, kParkTag } kind = Kind::kSay;
+    std::string text;           // kSay; kType: field=value
+    Eigen::Vector3d thumb_W{0, 0, 0}, index_W{0, 0, 0};
+    bool thumb_visible = true;  // kPlaceMarkers: the thumb is parked (pointing)
+  };
+
+  void Advance(double now_s);  // the active step completed
+  void StartStep(double now_s, const sim::World& world, sim::SimState& state);
+  void OnRobotSpeech(const io::Speech& s, double now_s, const sim::World& world, const sim::SimState& state);
+  void Answer(const io::Speech& q, double now_s, const sim::World& world, const sim::SimState& state);
+  void Say(const std::string& text, double at_s);
+  io::Speech Noisy(const std::string& text, double now_s);
+  void ShowTag(const sim::World& world, sim::SimState& state, bool show);
+  void HandsReady(const sim::World& world, sim::SimState& state);
+  void WatchHandover(double now_s, const sim::World& world, sim::SimState& state);
+  int ObjectIndexForWord(const sim::World& world, const std::string& word) const;
+  std::string ModelOf(const sim::World& world, int object) const;
+  // Thumb and index positions (W) pinching `part` of object `object` across its narrowest side.
+  bool PinchPoints(const sim::World& world, const sim::SimState& state, int object, const std::string& part,
+                   Eigen::Vector3d* thumb_W, Eigen::Vector3d* index_W);
+  Eigen::Vector3d Jitter(double sigma_m);
+  std::string Fill(const std::string& phrase) const;  // {object} -> the current request's object word
+
+  InteractionSpec spec_;
+  std::uint64_t seed_;
+  std::mt19937_64 speech_rng_;
+  std::mt19937_64 motion_rng_;
+  std::size_t step_ = 0;         // next script step
+  bool step_active_ = false;     // the step started and has not completed
+  double step_started_s_ = 0.0;
+  double step_completed_s_ = 0.0;
+  std::string current_;          // operator in front
+  bool tag_shown_ = false;
+  std::vector<Act> acts_;        // scheduled, in time order
+  std::vector<io::Speech> out_speech_;
+  std::vector<io::KeyboardEntry> out_keys_;
+  std::string last_said_;        // for repeats
+  std::string request_object_word_;  // the object of the current request ("screwdriver")
+  std::map<std::string, std::size_t> steps_told_;  // per operator:task, steps already told
+  std::vector<Handover> handovers_;
+  std::vector<RequestRecord> requests_;
+  std::vector<io::Speech> spoken_;
+  std::vector<int> pad_contact_;  // per object: touched by a pad at the previous tick
+  std::vector<bool> taken_;       // per object: a person took it
+  int taken_count_ = 0;
+  std::set<std::size_t> concurrent_said_;  // concurrent steps already spoken
+};
+
+}  // namespace irl::operators

@@ -1,0 +1,98 @@
+#include "runner/episode_support.h"
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+
+#include "reports/expectation.h"
+
+namespace irl::runner {
+using nlohmann::json;
+
+double Seconds(EpisodeClock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+double Round9(double v) { return std::round(v * 1e9) / 1e9; }
+
+json OptionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json SpeechJson(const io::Speech& s) {
+  json j = {{"time_s", Round9(s.time_s)}, {"speaker", s.speaker}, {"text", s.text},
+            {"confidence", Round9(s.confidence)}};
+  if (!s.act.empty()) j["act"] = s.act;
+  if (!s.question.empty()) j["question"] = s.question;
+  if (!s.about.empty()) j["about"] = s.about;
+  return j;
+}
+
+json GraspJson(const io::Grasp& g) {
+  return {{"x", Round9(g.x)}, {"y", Round9(g.y)}, {"z", Round9(g.z)}, {"theta", Round9(g.theta)}};
+}
+
+long PeakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+bool CheckExpect(const Scenario& sc, const json& metrics, json* checks_json) {
+  std::vector<reports::Threshold> thresholds;
+  for (const Bound& b : sc.expect) thresholds.push_back({b.metric, b.min, b.max});
+  bool met = true;
+  *checks_json = json::array();
+  for (const auto& c : reports::CheckThresholds(metrics, thresholds)) {
+    met = met && c.passed;
+    checks_json->push_back(reports::ToJson(c));
+  }
+  return met;
+}
+
+// --- Test-only fault injection (scenario "debug", issue 7) ---------------------------------
+// Fires the scenario's DebugFault at the start of its tick. Only test scenarios use it.
+void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state) {
+  switch (fault.kind) {
+    case DebugFault::Kind::kAbort:
+      std::abort();
+    case DebugFault::Kind::kSegfault:
+      std::raise(SIGSEGV);
+      std::abort();  // not reached: SIGSEGV's default action ends the process
+    case DebugFault::Kind::kSpin: {
+      volatile bool forever = true;  // busy, bounded only by the suite's episode timeout
+      while (forever) {
+      }
+      break;
+    }
+    case DebugFault::Kind::kThrow:
+      throw std::runtime_error("debug fault `throw` at tick " + std::to_string(state.tick));
+    case DebugFault::Kind::kDiverge: {
+      // A NaN velocity of the first object: MuJoCo's own check (mj_checkVel) fires at the
+      // next step, warns mjWARN_BADQVEL and resets the state; SimState::diverged is set.
+      const int body = world.objects().front().body;
+      state.data()->qvel[world.model()->body_dofadr[body]] = std::numeric_limits<double>::quiet_NaN();
+      break;
+    }
+  }
+}
+
+// What MuJoCo reported when the state diverged, for result.json "failure.detail".
+std::string DivergenceDetail(const sim::SimState& state, double sim_time_s) {
+  const mjData* d = state.data();
+  std::string what;
+  const std::pair<int, const char*> kinds[] = {{mjWARN_BADQPOS, "bad qpos (mjWARN_BADQPOS)"},
+                                               {mjWARN_BADQVEL, "bad qvel (mjWARN_BADQVEL)"},
+                                               {mjWARN_BADQACC, "bad qacc (mjWARN_BADQACC)"}};
+  for (const auto& [w, name] : kinds) {
+    if (d->warning[w].number > 0) what += (what.empty() ? "" : ", ") + std::string(name);
+  }
+  if (what.empty()) what = "a bad state";
+  char t[32];
+  std::snprintf(t, sizeof(t), "%.3f", sim_time_s);
+  return "MuJoCo reported " + what + " during the physics steps after t = " + t +
+         " s; MuJoCo reset the state and the episode was ended";
+}
+
+}  // namespace irl::runner

@@ -1,0 +1,38 @@
+// What the two episode loops (pick_by_part: episode.cc; interaction: interaction_episode.cc)
+// share: JSON of speech and grasps, rounding, test-only fault injection, divergence
+// messages, threshold checks and timing.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "runner/scenario.h"
+#include "sim/io/types.h"
+#include "sim/world.h"
+
+namespace irl::runner {
+
+using EpisodeClock = std::chrono::steady_clock;
+double Seconds(EpisodeClock::duration d);
+
+// Values in result.json are rounded to 1e-9 (nanometres, nanoradians): far below anything
+// measured, and the text stays short. Rounding is deterministic.
+double Round9(double v);
+nlohmann::json OptionalJson(const std::optional<double>& v);
+nlohmann::json SpeechJson(const io::Speech& s);
+nlohmann::json GraspJson(const io::Grasp& g);
+long PeakRssKb();
+
+// Test-only fault injection (scenario "debug", issue 7): fires at the start of its tick.
+void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state);
+// What MuJoCo reported when the state diverged, for result.json "failure.detail".
+std::string DivergenceDetail(const sim::SimState& state, double sim_time_s);
+
+// The scenario's thresholds on `metrics`: the checks as JSON and whether all passed.
+bool CheckExpect(const Scenario& sc, const nlohmann::json& metrics, nlohmann::json* checks_json);
+
+}  // namespace irl::runner

@@ -1,0 +1,186 @@
+#include "runner/interaction_reader.h"
+
+#include <algorithm>
+#include <set>
+
+#include "runner/object_library.h"
+
+namespace irl::runner {
+namespace {
+
+const NumberRange kProbability{0.0, 1.0, false, false};
+const NumberRange kReactionRange{0.0, 30.0, false, false};  // s
+const NumberRange kDelayRange{0.0, 300.0, false, false};    // s
+
+std::string ReadHand(const JsonReader& r) {
+  const std::string h = r.String();
+  if (h != "left" && h != "right") r.Fail("found `" + h + "`; expected \"left\" or \"right\"");
+  return h;
+}
+
+int ReadTag(const JsonReader& r) {
+  return static_cast<int>(r.Integer(0, sim::kMaxTagId, "an ArUco DICT_4X4_50 id in 0.." + std::to_string(sim::kMaxTagId)));
+}
+
+std::vector<std::string> ReadParts(const JsonReader& r, const sim::ObjectModel& model, std::size_t min_size) {
+  std::vector<std::string> out;
+  const std::vector<std::string> names = PartNames(model);
+  for (const JsonReader& e : r.Elements(min_size, kMaxPartsPerObject)) {
+    const std::string p = e.String();
+    if (std::find(names.begin(), names.end(), p) == names.end()) {
+      e.Fail("model `" + model.model + "` has no part `" + p + "`;" + DidYouMean(p, names) + " its parts are " +
+             JoinQuoted(names));
+    }
+    if (std::find(out.begin(), out.end(), p) != out.end()) e.Fail("part `" + p + "` is listed twice");
+    out.push_back(p);
+  }
+  return out;
+}
+
+operators::OperatorSpec ReadOperator(const JsonReader& r, const std::vector<sim::ObjectInstance>& objects) {
+  r.ExpectObject({"id", "tag", "name", "dominant_hand", "preferences", "teaching", "speech", "reaction_s"});
+  operators::OperatorSpec op;
+  op.id = r.At("id").Identifier();
+  op.tag_id = ReadTag(r.At("tag"));
+  op.name = r.At("name").NonEmptyString();
+  op.dominant_hand = ReadHand(r.At("dominant_hand"));
+  if (const auto prefs = r.Find("preferences")) {
+    if (!prefs->json().is_object()) prefs->Fail("expected an object: object model -> {authorised, prohibited}");
+    for (const std::string& model : prefs->Keys()) {
+      const JsonReader p = prefs->At(model);
+      const sim::ObjectModel* m = nullptr;
+      std::vector<std::string> models;
+      for (const auto& o : objects) {
+        models.push_back(o.model.model);
+        if (o.model.model == model) m = &o.model;
+      }
+      if (!m) {
+        p.Fail("no object of model `" + model + "` is in world.objects;" + DidYouMean(model, models) +
+               " models in the world: " + JoinQuoted(models));
+      }
+      p.ExpectObject({"authorised", "prohibited"});
+      operators::ObjectPreference pref;
+      pref.authorised = ReadParts(p.At("authorised"), *m, 1);
+      if (const auto pr = p.Find("prohibited")) pref.prohibited = ReadParts(*pr, *m, 0);
+      for (const auto& a : pref.authorised) {
+        if (std::find(pref.prohibited.begin(), pref.prohibited.end(), a) != pref.prohibited.end()) {
+          p.At("prohibited").Fail("part `" + a + "` is both authorised and prohibited");
+        }
+      }
+      op.preferences[model] = pref;
+    }
+  }
+  if (const auto teach = r.Find("teaching")) {
+    if (!teach->json().is_object()) teach->Fail("expected an object: task word -> {goal, steps}");
+    for (const std::string& task : teach->Keys()) {
+      const JsonReader t = teach->At(task);
+      t.ExpectObject({"goal", "steps"});
+      operators::TaskTeaching tt;
+      tt.goal = t.At("goal").NonEmptyString();
+      for (const JsonReader& s : t.At("steps").Elements(1, 10)) tt.steps.push_back(s.NonEmptyString());
+      op.teaching[task] = tt;
+    }
+  }
+  if (const auto sp = r.Find("speech")) {
+    sp->ExpectObject({"substitution_prob", "drop_prob", "confidence"});
+    if (const auto v = sp->Find("substitution_prob")) op.speech.substitution_prob = v->Number(kProbability);
+    if (const auto v = sp->Find("drop_prob")) op.speech.drop_prob = v->Number(kProbability);
+    if (op.speech.substitution_prob + op.speech.drop_prob > 1.0) {
+      sp->Fail("substitution_prob + drop_prob must be at most 1");
+    }
+    if (const auto c = sp->Find("confidence")) {
+      const std::vector<double> lohi = c->Numbers(2, kProbability);
+      if (lohi[0] > lohi[1]) c->Fail("expected [min, max] with min <= max");
+      op.speech.confidence_min = lohi[0];
+      op.speech.confidence_max = lohi[1];
+    }
+  }
+  if (const auto rs = r.Find("reaction_s")) op.reaction_s = rs->Number(kReactionRange);
+  return op;
+}
+
+}  // namespace
+
+operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::vector<sim::ObjectInstance>& objects,
+                                           const std::map<std::string, std::string>& words) {
+  operators::InteractionSpec spec;
+  spec.object_words = words;
+  // Two objects people would call by the same word could not be told apart by speech.
+  std::map<std::string, std::string> by_word;
+  for (const auto& [id, w] : words) {
+    if (by_word.count(w)) {
+      root.At("world").Fail("objects `" + by_word[w] + "` and `" + id + "` are both called `" + w +
+                            "`; give one of them another `word`");
+    }
+    by_word[w] = id;
+  }
+  if (const auto agent = root.Find("agent")) {
+    agent->ExpectObject({"known_humans"});
+    if (const auto kh = agent->Find("known_humans")) {
+      std::set<int> tags;
+      for (const JsonReader& h : kh->Elements(0, kMaxOperators)) {
+        h.ExpectObject({"tag", "name", "dominant_hand"});
+        operators::KnownHuman k;
+        k.tag_id = ReadTag(h.At("tag"));
+        if (!tags.insert(k.tag_id).second) h.At("tag").Fail("tag " + std::to_string(k.tag_id) + " is listed twice");
+        k.name = h.At("name").NonEmptyString();
+        k.dominant_hand = ReadHand(h.At("dominant_hand"));
+        spec.known_humans.push_back(k);
+      }
+    }
+  }
+  std::set<std::string> ids;
+  std::set<int> tags;
+  for (const JsonReader& o : root.At("operators").Elements(1, kMaxOperators)) {
+    operators::OperatorSpec op = ReadOperator(o, objects);
+    if (!ids.insert(op.id).second) o.At("id").Fail("duplicate operator id `" + op.id + "`");
+    if (!tags.insert(op.tag_id).second) o.At("tag").Fail("tag " + std::to_string(op.tag_id) + " is used by two operators");
+    spec.operators.push_back(op);
+  }
+  std::vector<std::string> id_list(ids.begin(), ids.end());
+  const std::vector<JsonReader> steps = root.At("script").Elements(1, kMaxScriptSteps);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const JsonReader& s = steps[i];
+    s.ExpectObject({"operator", "arrive", "say", "leave", "return", "delay_s", "concurrent"});
+    operators::ScriptStep st;
+    const JsonReader who = s.At("operator");
+    st.operator_id = who.String();
+    if (!ids.count(st.operator_id)) {
+      who.Fail("unknown operator `" + st.operator_id + "`;" + DidYouMean(st.operator_id, id_list) +
+               " operators: " + JoinQuoted(id_list));
+    }
+    const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return");
+    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`");
+    if (const auto a = s.Find("arrive")) {
+      if (!a->Bool()) a->Fail("expected true");
+      st.kind = operators::ScriptStep::Kind::kArrive;
+    } else if (const auto l = s.Find("leave")) {
+      if (!l->Bool()) l->Fail("expected true");
+      st.kind = operators::ScriptStep::Kind::kLeave;
+    } else if (const auto ret = s.Find("return")) {
+      st.kind = operators::ScriptStep::Kind::kReturn;
+      st.text = ret->String();
+      bool known = false;
+      std::vector<std::string> ws;
+      for (const auto& [id, w] : words) {
+        known = known || w == st.text;
+        ws.push_back(w);
+      }
+      if (!known) ret->Fail("no object is called `" + st.text + "`;" + DidYouMean(st.text, ws) + " words: " + JoinQuoted(ws));
+    } else {
+      st.kind = operators::ScriptStep::Kind::kSay;
+      st.text = s.At("say").NonEmptyString();
+    }
+    if (const auto d = s.Find("delay_s")) st.delay_s = d->Number(kDelayRange);
+    if (const auto c = s.Find("concurrent")) {
+      st.concurrent = c->Bool();
+      if (st.concurrent && (i == 0 || st.kind != operators::ScriptStep::Kind::kSay)) {
+        c->Fail("only a `say` step after another step can be concurrent");
+      }
+    }
+    spec.script.push_back(st);
+  }
+  return spec;
+}
+
+}  // namespace irl::runner
