@@ -34,3 +34,6 @@ rm -rf "$out"
 # ./build/agent/learning/learning_bench --ablation).
 ./build/agent/learning/learning_bench
 ./build/agent/learning/learning_bench --ablation --objects 3 | tail -5
+# Counterfactual grasp trial (runner/grasp_trial.h, issue 5 labels of declined decisions): wall time
+# of one trial of the screwdriver's handle on a copy of the state, no rendering.
+./build/irlbench_trial_bench

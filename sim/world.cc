@@ -159,10 +159,14 @@ SimState::~SimState() {
 std::unique_ptr<SimState> SimState::Clone(const World& world) const {
   std::unique_ptr<SimState> copy(new SimState());
   copy->data_ = mj_makeData(world.model());
+  if (!copy->data_) throw SimError("MuJoCo could not allocate mjData");
   mj_copyData(copy->data_, world.model(), data_);
   copy->tick = tick;
   copy->physics_warnings = physics_warnings;
   copy->diverged = diverged;
+  // MuJoCo's warning counters are copied with mjData: without this the copy's first step
+  // would count every earlier warning again.
+  copy->warning_sum = warning_sum;
   return copy;
 }
 

@@ -86,7 +86,9 @@ class SimState {
   ~SimState();
   SimState(const SimState&) = delete;
   SimState& operator=(const SimState&) = delete;
-  // A full copy (mj_copyData): counterfactual execution on a copy of the state.
+  // A full copy (mj_copyData, counters included): counterfactual execution on a copy of the
+  // state. `world` must be the World this state was made for. Stepping the copy gives
+  // bit-identically what stepping this state would; this state is not touched.
   std::unique_ptr<SimState> Clone(const World& world) const;
 
   mjData* data() { return data_; }

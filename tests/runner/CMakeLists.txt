@@ -73,3 +73,12 @@ gtest_discover_tests(runner_suite_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_test(NAME suite_parallel_two_shards
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_parallel_test.sh $<TARGET_FILE:irlbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(suite_parallel_two_shards PROPERTIES TIMEOUT 300)
+
+# Grasp trials and counterfactual grasp outcomes (runner/grasp_trial.h) on the library
+# screwdriver: held / authorised / prohibited labels, the copy leaves the state bit-identical,
+# interleaved counterfactuals do not disturb an episode (one wrist render at the end).
+add_executable(runner_grasp_trial_tests grasp_trial_test.cc)
+target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_main)
+target_compile_definitions(runner_grasp_trial_tests PRIVATE
+  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
