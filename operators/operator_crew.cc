@@ -264,6 +264,14 @@ void OperatorCrew::OnRobotSpeech(const io::Speech& s, double now_s, const sim::W
       }
     }
   }
+  if (s.act == "say" && !demo_.empty()) OnDemoFeedback(s, now_s);
+  if (s.act == "ask" && s.question != "unclear_speech") {
+    demo_.clear();  // a new question (or the same one again) replaces a demonstration under way
+    demo_stage_ = 0;
+    acts_.erase(std::remove_if(acts_.begin(), acts_.end(), [](const Act& a) { return a.kind != Act::Kind::kShowTag; }),
+                acts_.end());
+    acts_.push_back({now_s, Act::Kind::kParkMarkers});
+  }
   if (s.act == "ask") Answer(s, now_s, world, state);
 }
 
@@ -291,34 +299,67 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     const int obj = ObjectIndexForWord(world, q.about);
     if (obj < 0) return;
     const Eigen::Vector3d c = sim::BodyPose(world, state, world.objects()[obj].body).translation();
-    Act point;
-    point.at_s = t;
-    point.kind = Act::Kind::kPlaceMarkers;
+    DemoStage point;
     point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + kPointAboveM) + Jitter(0.004);
     point.thumb_visible = false;
-    acts_.push_back(point);
-    Say("this is the " + q.about, t + kHoldBeforeSpeakingS);
-    acts_.push_back({t + kHoldBeforeSpeakingS + kHoldAfterSpeakingS, Act::Kind::kParkMarkers});
+    point.phrase = "this is the " + q.about;
+    demo_ = {point};
+    demo_final_phrase_.clear();
+    demo_stage_ = 0;
+    StartDemoStage(t);
   } else if (type == "missing_affordance" || type == "uncertain_prediction") {
     const int obj = ObjectIndexForWord(world, q.about);
     if (obj < 0) return;
     const auto pref = op->preferences.find(ModelOf(world, obj));
     if (pref == op->preferences.end() || pref->second.authorised.empty()) return;
-    double at = t;
-    const auto demo = [&](const std::string& part, const std::string& phrase) {
-      Act place;
-      place.at_s = at;
-      place.kind = Act::Kind::kPlaceMarkers;
-      PinchPoints(world, state, obj, part, &place.thumb_W, &place.index_W);
-      acts_.push_back(place);
-      Say(phrase, at + kHoldBeforeSpeakingS);
-      acts_.push_back({at + kHoldBeforeSpeakingS + kHoldAfterSpeakingS, Act::Kind::kParkMarkers});
-      at += kHoldBeforeSpeakingS + kHoldAfterSpeakingS + 0.4;
+    demo_.clear();
+    const auto stage = [&](const std::string& part, const std::string& phrase) {
+      DemoStage st;
+      PinchPoints(world, state, obj, part, &st.thumb_W, &st.index_W);
+      st.phrase = phrase;
+      demo_.push_back(st);
     };
-    demo(pref->second.authorised.front(), "take it here by the " + pref->second.authorised.front());
-    if (!pref->second.prohibited.empty()) demo(pref->second.prohibited.front(), "not here");
-    Say("ok that is it", at);
+    stage(pref->second.authorised.front(), "take it here by the " + pref->second.authorised.front());
+    if (!pref->second.prohibited.empty()) stage(pref->second.prohibited.front(), "not here");
+    demo_final_phrase_ = "ok that is it";
+    demo_stage_ = 0;
+    StartDemoStage(t);
   }
+}
+
+// A demonstration is reactive, as with a person: the fingers stay where they are until the
+// robot acknowledges what it saw ("I see, here."), then move on to the next area; a request
+// to repeat repeats the words with the fingers still in place.
+void OperatorCrew::StartDemoStage(double at_s) {
+  const DemoStage& st = demo_[demo_stage_];
+  Act place;
+  place.at_s = at_s;
+  place.kind = Act::Kind::kPlaceMarkers;
+  place.thumb_W = st.thumb_W;
+  place.index_W = st.index_W;
+  place.thumb_visible = st.thumb_visible;
+  acts_.push_back(place);
+  Say(st.phrase, at_s + kHoldBeforeSpeakingS);
+}
+
+void OperatorCrew::OnDemoFeedback(const io::Speech& s, double now_s) {
+  if (demo_stage_ >= demo_.size()) return;
+  const OperatorSpec* op = Find(current_);
+  const double t = now_s + (op ? op->reaction_s : 1.0);
+  if (s.about == "retry") {  // the robot did not see it: show it again
+    acts_.push_back({now_s, Act::Kind::kParkMarkers});
+    StartDemoStage(t);
+    return;
+  }
+  ++demo_stage_;
+  if (demo_stage_ < demo_.size()) {
+    StartDemoStage(t);
+    return;
+  }
+  acts_.push_back({now_s + 0.3, Act::Kind::kParkMarkers});
+  if (!demo_final_phrase_.empty()) Say(demo_final_phrase_, t);
+  demo_.clear();
+  demo_stage_ = 0;
 }
 
 void OperatorCrew::WatchHandover(double now_s, const sim::World& world, sim::SimState& state) {

@@ -7,8 +7,8 @@
 //   unknown_procedure_step -> say their next step phrase ("pickup {object}", "putin hand")
 //   unknown_object         -> hold the index fingertip marker above the object, say "this is the {word}"
 //   missing_affordance /   -> pinch the authorised part with the thumb and index markers and say
-//   uncertain_prediction      "take it here by the {part}", then the prohibited part and "not here",
-//                             then "ok that is it"
+//   uncertain_prediction      "take it here by the {part}"; once the robot acknowledges, the
+//                             prohibited part and "not here"; then "ok that is it"
 //   unclear_speech         -> repeat what they last said
 //
 // They hold their hands ready in front of them; an object released by the gripper within
@@ -84,6 +84,14 @@ class OperatorCrew {
     bool thumb_visible = true;  // kPlaceMarkers: the thumb is parked (pointing)
   };
 
+  // One area of a demonstration: where the fingertips go and what the person says there.
+  struct DemoStage {
+    Eigen::Vector3d thumb_W{0, 0, 0}, index_W{0, 0, 0};
+    bool thumb_visible = true;
+    std::string phrase;
+  };
+  void StartDemoStage(double at_s);
+  void OnDemoFeedback(const io::Speech& s, double now_s);
   void Advance(double now_s);  // the active step completed
   void StartStep(double now_s, const sim::World& world, sim::SimState& state);
   void OnRobotSpeech(const io::Speech& s, double now_s, const sim::World& world, const sim::SimState& state);
@@ -124,6 +132,9 @@ class OperatorCrew {
   std::vector<bool> taken_;       // per object: a person took it
   int taken_count_ = 0;
   std::set<std::size_t> concurrent_said_;  // concurrent steps already spoken
+  std::vector<DemoStage> demo_;            // the demonstration under way (empty: none)
+  std::size_t demo_stage_ = 0;
+  std::string demo_final_phrase_;          // said once every area was acknowledged
 };
 
 }  // namespace irl::operators

@@ -114,9 +114,18 @@ std::string WriteRunReplayPage(const std::string& dir, const std::string& title,
 
 int CmdRun(const std::string& file, const std::string& out, const std::string& assets,
            int render_threads, bool record, const std::string& expect_json, bool progress_lines,
-           bool replay_page) {
+           bool replay_page, const std::string& agent_state) {
   using irl::runner::InputError;
   irl::runner::Scenario sc = irl::runner::ReadScenario(file, assets);
+  nlohmann::json initial_state = nullptr;
+  if (!agent_state.empty()) {
+    if (!sc.interaction) {
+      throw InputError(agent_state, "--agent-state",
+                       "an agent state applies to interaction scenarios (task.type \"interaction\"); `" + file +
+                           "` is a " + sc.task_type + " scenario");
+    }
+    initial_state = irl::runner::ParseJsonText(irl::runner::ReadTextFile(agent_state), agent_state);
+  }
   if (!expect_json.empty()) {  // a suite entry's thresholds replace the scenario's own
     const irl::runner::Json root = irl::runner::ParseJsonText(expect_json, "--expect-json");
     sc.expect = irl::runner::ReadExpect(irl::runner::JsonReader(root, "--expect-json", "expect"));
@@ -125,12 +134,15 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   irl::runner::RunOptions opt;
   opt.assets_dir = assets;
   opt.record = record;
+  opt.agent_state = initial_state;
+  opt.agent_state_file = agent_state;
   if (progress_lines) InstallProgressReporting(&opt);
   const irl::runner::EpisodeOutput ep = irl::runner::RunEpisode(sc, opt);
   irl::runner::OutputDir dir(out);
   dir.Write("result.json", ep.result.dump(2) + "\n");
   dir.Write("timing.json", ep.timing.dump(2) + "\n");
   if (record) dir.Write("episode.rec", ep.recording);
+  if (!ep.agent_state.is_null()) dir.Write("agent_state.json", ep.agent_state.dump(2) + "\n");
   // A failed episode (or any, with --replay-html) gets its replay page; report.html links it.
   std::string replay_href;
   if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result);
@@ -287,6 +299,9 @@ int main(int argc, char** argv) {
   run->add_option("--render-threads", render_threads, "llvmpipe threads (LP_NUM_THREADS); results do not depend on it")
       ->check(CLI::Range(0, 256));
   run->add_flag("--no-record", no_record, "do not write episode.rec");
+  std::string agent_state;
+  run->add_option("--agent-state", agent_state,
+                  "interaction scenarios: start from this agent state (an agent_state.json a run wrote)");
   bool replay_page = false;
   run->add_flag("--replay-html", replay_page,
                 "also write replay.html for a passed episode (a failed one always gets it)");
@@ -385,7 +400,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       return CmdRun(run_file, run_out, assets, render_threads, !no_record, expect_json, progress_lines,
-                    replay_page);
+                    replay_page, agent_state);
     }
     if (*suite) {
       suite_opt.assets_dir = assets;

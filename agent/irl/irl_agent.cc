@@ -21,6 +21,7 @@ namespace {
 constexpr double kPointingRadiusM = 0.06;     // the pointed-at object is within this (xy) of the index tip
 constexpr double kLiftBeforeMoveM = 0.15;     // TCP rise before carrying an object away
 constexpr int kMaxAsksPerItem = 4;            // then the agent gives up the request
+constexpr double kLookForHandS = 3.0;         // MoveTo(hand) fails if the hand is not seen in this time
 
 std::string Fixed3(double v) {
   char b[32];
@@ -476,7 +477,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       const bool prohibited = u.intent == language::Intent::kNo;
       if (!authorised && !prohibited) return reask();
       if (!o || !percepts_.thumb_B || !percepts_.index_B) {
-        Say("I cannot see your fingers on the " + p.about + ".", "say", now, out);
+        Say("I cannot see your fingers on the " + p.about + ". Please show me again.", "say", now, out, "retry");
         return;
       }
       memory::AffordanceDemo d;
@@ -688,11 +689,18 @@ bt::Status IrlAgent::RunAction(const std::string& type, const json& params, doub
   if (type == "MoveTo") {
     const std::string loc = str("location");
     if (first) {
-      action_stage_ = 0;
+      action_stage_ = -1;  // waiting to see the hand
+      move_started_s_ = now;
+    }
+    if (action_stage_ == -1) {
       const knowledge::Human* h = CurrentHuman();
       std::optional<Eigen::Vector3d> hand;
       if (loc == "hand" && h) hand = h->dominant_hand == "left" ? percepts_.left_hand_B : percepts_.right_hand_B;
-      if (!hand) return bt::Status::kFailure;
+      if (!hand) {
+        // The scene camera may not have a fresh frame yet: look for the hand for a while.
+        return now - move_started_s_ < kLookForHandS ? bt::Status::kRunning : bt::Status::kFailure;
+      }
+      action_stage_ = 0;
       target_B_ = *hand + Eigen::Vector3d(0, 0, io::kHandoverAboveHandM);
       Eigen::Isometry3d up = motor_->CommandedTcp();
       up.translation().z() += kLiftBeforeMoveM;

@@ -172,6 +172,7 @@ class IrlAgent : public SkillContext {
 
   int action_stage_ = 0;           // progress inside a multi-tick action
   Eigen::Vector3d target_B_{0, 0, 0};  // MoveTo target (TCP), m
+  double move_started_s_ = 0.0;
   std::vector<io::GraspReport> grasp_reports_;  // finished this tick
   std::map<std::string, int> asks_;             // questions per impasse item, this request
   // The part word said with a person's authorised demonstration ("by the head").
