@@ -5,6 +5,7 @@
 // wrist image) as one without.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -194,6 +195,24 @@ TEST_F(GraspTrialTest, CounterfactualLeavesTheStateBitIdenticalAndIsRepeatable) 
   EXPECT_EQ(GraspTrialJson(a).dump(), GraspTrialJson(c).dump());
   EXPECT_EQ(a.sensed_width_m, c.sensed_width_m);
   EXPECT_EQ(state_->tick, tick_before + c.ticks);
+}
+
+// Sampling pad contacts once per control tick (as runner/episode.cc) instead of after every
+// physics step changes what is seen, never the physics.
+TEST_F(GraspTrialTest, ContactSamplingDoesNotChangeThePhysics) {
+  GraspTrialOptions every_step = Options({"handle"}, {"shaft"});
+  GraspTrialOptions every_tick = every_step;
+  every_tick.contacts_every_physics_step = false;
+  const io::Grasp g = PartGrasp("handle");
+  const auto a_state = state_->Clone(*world_);
+  const auto b_state = state_->Clone(*world_);
+  const GraspTrialResult a = RunGraspTrial(*world_, *a_state, g, every_step);
+  const GraspTrialResult b = RunGraspTrial(*world_, *b_state, g, every_tick);
+  EXPECT_EQ(StateHash(*world_, *a_state), StateHash(*world_, *b_state));
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.held, b.held);
+  EXPECT_EQ(a.in_authorised_area, b.in_authorised_area);
+  EXPECT_TRUE(std::includes(a.contacts.begin(), a.contacts.end(), b.contacts.begin(), b.contacts.end()));
 }
 
 TEST_F(GraspTrialTest, TargetObjectMustExist) {
