@@ -235,8 +235,11 @@ struct GraspFromMapOptions {
   int pca_radius_px = 6;  // crop pixels: the PCA window is the disc of this radius
 };
 
-// Table pixels of G set to 0, TCP = argmax over object pixels (row-major first on ties), angle
-// from a PCA of the object pixels in a window around it: the jaws close across the local axis.
+// TCP = argmax of G over the OBJECT pixels (row-major first on ties). The thesis sets table pixels
+// to 0 and takes the argmax over the whole map; restricting it to object pixels is the same except
+// when every object pixel is negative, where the thesis's rule would pick a table pixel. The angle
+// comes from a PCA of the object pixels in a disc around the TCP: the jaws close across the local
+// (major) axis. `value` tells how good the best pixel is (< 0: only prohibited/neutral left).
 GraspPixel GraspFromMap(const ShapeImage& shape, const GraspMap& map, const GraspFromMapOptions& options = {});
 
 struct GraspHeightOptions {
