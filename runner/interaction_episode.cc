@@ -301,7 +301,8 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     const auto u = parser.Parse(r.text, 1.0);
     const bool give = u.verb == "give";
     json rj = {{"operator", r.operator_id}, {"text", r.text}, {"said_s", Round9(r.said_s)},
-               {"finished", r.finished}, {"robot_said", r.robot_outcome}};
+               {"finished", r.finished}, {"finished_s", r.finished ? json(Round9(r.finished_s)) : json(nullptr)},
+               {"robot_said", r.robot_outcome}};
     bool ok = r.finished;
     if (give) {
       std::optional<operators::Handover> h;

@@ -82,3 +82,11 @@ target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_m
 target_compile_definitions(runner_grasp_trial_tests PRIVATE
   IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The thesis scenario end to end (issue 3): two runs (determinism) and the saved-state reuse.
+add_executable(runner_interaction_episode_tests interaction_episode_test.cc)
+target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main)
+target_compile_definitions(runner_interaction_episode_tests PRIVATE
+  IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900 LABELS "e2e")
