@@ -38,7 +38,7 @@ add_library(irl_agent STATIC
   perception/fingertip_detector.cc
   perception/hand_detector.cc
 )
-target_link_libraries(irl_agent PUBLIC irl_io Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
+target_link_libraries(irl_agent PUBLIC irl_io irl_learning Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json)
 target_include_directories(irl_agent PUBLIC ${OpenCV_INCLUDE_DIRS})
 add_subdirectory(learning)

@@ -63,6 +63,9 @@ struct InteractionSpec {
   std::vector<ScriptStep> script;
   std::vector<KnownHuman> known_humans;
   std::map<std::string, std::string> object_words;  // object id -> the word people use for it
+  // The agent's configuration of the scenario ("agent" key): how grasp preferences are
+  // learned, "cnn" (default) or "demonstrated_point" (stand-in, see agent/memory/perceptual_memory.h).
+  std::string agent_affordance = "cnn";
 };
 
 }  // namespace irl::operators

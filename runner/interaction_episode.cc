@@ -60,6 +60,8 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   config.body.seed = io::StreamSeed(sc.seed, "agent");
   sim::RefreshKinematics(*world, state);
   config.X_BS = sim::SceneCameraPoseInBase(*world, state);
+  config.affordance_method = spec.agent_affordance;
+  config.encoder_file = options.assets_dir + "/learning/encoder.pt";
   for (const operators::KnownHuman& h : spec.known_humans) {
     agent::knowledge::Human k;
     k.tag_id = h.tag_id;

@@ -115,7 +115,14 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     by_word[w] = id;
   }
   if (const auto agent = root.Find("agent")) {
-    agent->ExpectObject({"known_humans"});
+    agent->ExpectObject({"known_humans", "affordance"});
+    if (const auto a = agent->Find("affordance")) {
+      spec.agent_affordance = a->String();
+      if (spec.agent_affordance != "cnn" && spec.agent_affordance != "demonstrated_point") {
+        a->Fail("found `" + spec.agent_affordance + "`; expected \"cnn\" (the affordance network) or "
+                "\"demonstrated_point\" (the stand-in)");
+      }
+    }
     if (const auto kh = agent->Find("known_humans")) {
       std::set<int> tags;
       for (const JsonReader& h : kh->Elements(0, kMaxOperators)) {

@@ -204,6 +204,8 @@ void IrlAgent::Sense(const io::Observation& obs) {
     const bool props_in_view = !percepts_.tag_ids.empty() || f.thumb_B || f.index_B;
     if (want_scene && !props_in_view) {
       last_scene_s_ = obs.time_s;
+      clean_frame_ = obs.wrist;
+      clean_X_BC_ = X_BC;
       perception::ProtoObjectOptions po;
       po.table_z_B = config_.body.table_z_B;
       po.workspace_centre_B = config_.body.workspace_centre_B.head<2>();
@@ -267,6 +269,27 @@ std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const 
   const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
   const SceneObject* o = FindInScene(object);
   if (!m || !o) return std::nullopt;
+  if (m->method == "cnn") {
+    auto it = networks_.find({human_key, object});
+    if (it == networks_.end()) it = networks_.emplace(std::make_pair(human_key, object), learning::AffordanceModel::Load(m->weights)).first;
+    learning::ShapeOptions so;
+    so.table_z_B = config_.body.table_z_B;
+    const learning::ShapeImage shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o->proto.centroid_px);
+    const learning::GraspPixel px = learning::GraspFromMap(shape, it->second.Predict(shape));
+    if (!px.valid) return std::nullopt;
+    learning::GraspHeightOptions ho;
+    ho.table_z_B = config_.body.table_z_B;
+    io::Grasp g = learning::ToBaseGrasp(px, clean_frame_, clean_X_BC_, ho);
+    // The network says where; how the fingers pinched says how: the jaws close along the
+    // demonstrated thumb -> index line (in the object frame), which the PCA of the map
+    // cannot tell on a round part such as the wrench's head.
+    Eigen::Vector2d dir(0, 0);
+    for (const memory::AffordanceDemo& d : m->demos) {
+      if (d.authorised) dir += Eigen::Vector2d(std::cos(2.0 * d.closing_O), std::sin(2.0 * d.closing_O));
+    }
+    if (dir.norm() > 1e-9) g.theta = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
+    return g;
+  }
   // Stand-in affordance (perceptual_memory.h): the mean authorised point and closing
   // direction, in the object frame, re-applied to the object as it lies now.
   Eigen::Vector2d mid(0, 0), dir(0, 0);
@@ -290,6 +313,33 @@ std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const 
   g.z = config_.body.table_z_B + height;
   g.theta = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
   return g;
+}
+
+std::string IrlAgent::TrainNetwork(const std::string& human_key, const std::string& object,
+                                   const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
+                                   json* report) const {
+  // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
+  // map from the demonstrated fingertip positions, 1600 augmented tuples, the light CNN.
+  learning::ShapeOptions so;
+  so.table_z_B = config_.body.table_z_B;
+  learning::TrainingExample ex;
+  ex.shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o.proto.centroid_px);
+  std::vector<learning::FingertipGesture> gestures;
+  for (const memory::AffordanceDemo& d : demos) {
+    gestures.push_back(learning::GestureFromBase(d.thumb_B, d.index_B, d.authorised, clean_frame_.intrinsics, clean_X_BC_));
+  }
+  ex.labels = learning::MakeLabelMap(ex.shape, gestures);
+  learning::TrainOptions to;
+  to.tuples = config_.train_tuples;
+  to.encoder_file = config_.encoder_file;
+  to.seed = io::StreamSeed(config_.body.seed, "agent.affordance." + human_key + "." + object);
+  learning::TrainReport tr;
+  const learning::AffordanceModel model = learning::AffordanceModel::Train({ex}, to, &tr);
+  // Deterministic figures only (the wall time goes to no result).
+  *report = {{"tuples", to.tuples}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
+             {"last_epoch_loss", tr.last_epoch_loss}, {"authorised_pixels", ex.labels.Count(1)},
+             {"prohibited_pixels", ex.labels.Count(-1)}, {"object_pixels", ex.shape.ObjectPixels()}};
+  return model.Save();
 }
 
 // --- Identification and dialogue ------------------------------------------------------------
@@ -459,13 +509,20 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         m.demos = p.demos;
         m.learned_from = Learned(now);
         const std::string human = CurrentHumanKey();
+        json train_report = nullptr;
+        if (config_.affordance_method == "cnn") {
+          m.method = "cnn";
+          m.weights = TrainNetwork(human, p.about, p.demos, *o, &train_report);
+          networks_.erase({human, p.about});
+          Trace({{"learning", "affordance network"}, {"human", human}, {"object", p.about}, {"report", train_report}});
+        }
         perceptual_.SetAffordance(human, p.about, m);
         if (!p.part_word.empty()) part_words_[{human, p.about}] = p.part_word;
         memory::SkillRecord* pickup = procedural_.FindMutable("pickup");
         const bool added = AddHumanBranch(&pickup->tree, human);
         learned_.push_back({{"kind", "affordance"}, {"human", human}, {"object", p.about},
                             {"method", m.method}, {"part_word", p.part_word},
-                            {"demonstrations", p.demos.size()}, {"time_s", now}});
+                            {"demonstrations", p.demos.size()}, {"training", train_report}, {"time_s", now}});
         Trace({{"memory", "perceptual"}, {"write", "affordance (" + human + ", " + p.about + ")"}});
         if (added) Trace({{"memory", "procedural"}, {"write", "pickup: branch " + human}});
         Say("Thank you, I will take the " + p.about + " like this.", "say", now, out);
@@ -883,6 +940,14 @@ void IrlAgent::LoadState(const json& state) {
       jc::Fail("/procedural", "skill \"" + name + "\" tree does not load: " + e.what());
     }
   }
+  for (const auto& [key, m] : perc.affordances()) {
+    if (m.method != "cnn") continue;
+    try {
+      learning::AffordanceModel::Load(m.weights);
+    } catch (const std::exception& e) {
+      jc::Fail("/perceptual/affordances", "the network of (" + key.first + ", " + key.second + ") does not load: " + e.what());
+    }
+  }
   std::map<std::pair<std::string, std::string>, std::string> parts;
   const json& pw = jc::Array(jc::Member(state, "part_words", ""), "/part_words");
   for (std::size_t i = 0; i < pw.size(); ++i) {
@@ -898,6 +963,7 @@ void IrlAgent::LoadState(const json& state) {
   procedural_ = std::move(proc);
   perceptual_ = std::move(perc);
   part_words_ = std::move(parts);
+  networks_.clear();
 }
 
 json IrlAgent::KnowledgeReport() const {

@@ -30,6 +30,7 @@
 #include "agent/irl/skill_library.h"
 #include "agent/knowledge/human.h"
 #include "agent/language/utterance_parser.h"
+#include "agent/learning/affordance_learner.h"
 #include "agent/memory/episodic_memory.h"
 #include "agent/memory/perceptual_memory.h"
 #include "agent/memory/procedural_memory.h"
@@ -47,6 +48,12 @@ struct IrlAgentConfig {
   language::ParserOptions parser;
   std::vector<knowledge::Human> known_humans;         // prior knowledge: the database of people
   double answer_timeout_s = 20.0;                     // a question unanswered this long is asked again
+  // How a person's grasp preference is learned from their demonstrations: "cnn" (the
+  // affordance network of agent/learning/, thesis 4.3) or "demonstrated_point" (a stand-in
+  // that re-applies the demonstrated point; kept for comparison).
+  std::string affordance_method = "cnn";
+  std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
+  int train_tuples = 1600;    // augmented tuples per training (thesis: 1600)
 };
 
 // What the agent perceived this tick (from its own detectors).
@@ -127,6 +134,10 @@ class IrlAgent : public SkillContext {
   std::string CurrentHumanKey() const;
   const SceneObject* FindInScene(const std::string& word) const;
   std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
+  // Trains the network of (person, object) on the demonstrations; the bytes go to memory.
+  std::string TrainNetwork(const std::string& human_key, const std::string& object,
+                           const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
+                           nlohmann::json* report) const;
   std::string HandWord() const;  // "your right hand"
   bool AtObservation() const;
   int EntityFor(memory::EntityKind kind, const std::string& name);
@@ -146,6 +157,10 @@ class IrlAgent : public SkillContext {
   // Perception.
   Percepts percepts_;
   std::vector<SceneObject> scene_;
+  io::RgbdFrame clean_frame_;      // the last wrist frame of the scene model (no props in view)
+  Eigen::Isometry3d clean_X_BC_ = Eigen::Isometry3d::Identity();
+  // Trained networks by (person, object), loaded from the perceptual memory's bytes once.
+  mutable std::map<std::pair<std::string, std::string>, learning::AffordanceModel> networks_;
   bool scene_fresh_ = false;       // refreshed at the observation pose since the last motion
   double last_scene_s_ = -1.0;     // when the scene model was last refreshed
   std::string last_motion_ = "";   // label of the last motor program started

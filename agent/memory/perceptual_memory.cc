@@ -1,12 +1,58 @@
 #include "agent/memory/perceptual_memory.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
 
 #include "agent/memory/json_check.h"
 
 namespace irl::agent::memory {
 namespace jc = json_check;
 using nlohmann::json;
+
+namespace {
+constexpr char kB64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+}  // namespace
+
+std::string Base64Encode(const std::string& bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kB64[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+std::string Base64Decode(const std::string& text) {
+  if (text.size() % 4 != 0) throw std::invalid_argument("base64 length is not a multiple of 4");
+  std::string out;
+  out.reserve(text.size() / 4 * 3);
+  for (std::size_t i = 0; i < text.size(); i += 4) {
+    std::uint32_t v = 0;
+    int pad = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const char c = text[i + k];
+      int d = 0;
+      if (c == '=') {
+        if (i + 4 != text.size() || k < 2) throw std::invalid_argument("misplaced base64 padding");
+        ++pad;
+      } else {
+        if (pad) throw std::invalid_argument("misplaced base64 padding");
+        const char* p = std::strchr(kB64, c);
+        if (!p || c == 0) throw std::invalid_argument("character outside the base64 alphabet");
+        d = static_cast<int>(p - kB64);
+      }
+      v = (v << 6) | static_cast<std::uint32_t>(d);
+    }
+    for (int k = 0; k < 3 - pad; ++k) out += static_cast<char>((v >> (16 - 8 * k)) & 0xff);
+  }
+  return out;
+}
 
 std::optional<Eigen::Vector2d> AffordanceModel::GraspPoint_O() const {
   Eigen::Vector2d sum(0, 0);
@@ -76,7 +122,8 @@ json PerceptualMemory::ToJson() const {
                        {"closing_O", d.closing_O}, {"time_s", d.time_s}});
     }
     affordances.push_back({{"human", key.first}, {"object", key.second}, {"method", m.method},
-                           {"demos", demos}, {"learned_from", m.learned_from}});
+                           {"demos", demos}, {"learned_from", m.learned_from},
+                           {"weights_base64", Base64Encode(m.weights)}});
   }
   return {{"objects", objects}, {"affordances", affordances}};
 }
@@ -99,12 +146,20 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
   const json& affs = jc::Array(jc::Member(j, "affordances", ""), "/affordances");
   for (std::size_t i = 0; i < affs.size(); ++i) {
     const std::string p = "/affordances/" + std::to_string(i);
-    jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from"}, p);
+    jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from", "weights_base64"}, p);
     AffordanceModel model;
     const std::string human = jc::String(affs[i], "human", p);
     const std::string object = jc::String(affs[i], "object", p);
     model.method = jc::String(affs[i], "method", p);
-    if (model.method != "demonstrated_point") jc::Fail(p + "/method", "expected \"demonstrated_point\"");
+    if (model.method != "demonstrated_point" && model.method != "cnn") {
+      jc::Fail(p + "/method", "expected \"cnn\" or \"demonstrated_point\"");
+    }
+    try {
+      model.weights = Base64Decode(jc::String(affs[i], "weights_base64", p));
+    } catch (const std::invalid_argument& e) {
+      jc::Fail(p + "/weights_base64", e.what());
+    }
+    if (model.method == "cnn" && model.weights.empty()) jc::Fail(p + "/weights_base64", "a cnn model needs its weights");
     model.learned_from = jc::String(affs[i], "learned_from", p);
     const json& demos = jc::Array(jc::Member(affs[i], "demos", p), p + "/demos");
     for (std::size_t k = 0; k < demos.size(); ++k) {

@@ -1,11 +1,11 @@
 // Perceptual memory (thesis 3.2.5): recognisers of learned objects (appearance features
 // from one pointing demonstration) and per-(person, object) grasp-affordance models.
 //
-// Affordance model here: STAND-IN for the learned affordance network of issue 4, named as
-// such ("demonstrated_point"): it keeps the demonstrated grasp point in the object's own
-// frame (along / across its oriented major axis, from its centroid) and re-applies it to the
-// object where it lies now. It asks for, and uses, exactly the demonstration the network
-// would be trained on.
+// Affordance models: "cnn", the network of agent/learning/ (thesis 4.3) trained on the
+// person's demonstrations; or "demonstrated_point", a simpler stand-in kept for comparison
+// (scenario "agent": {"affordance": "demonstrated_point"}): it keeps the demonstrated grasp
+// point in the object's own frame (along / across its oriented major axis, from its
+// centroid) and re-applies it to the object where it lies now.
 #pragma once
 
 #include <map>
@@ -36,12 +36,19 @@ struct AffordanceDemo {
 };
 
 struct AffordanceModel {
-  std::string method = "demonstrated_point";  // stand-in (see above)
+  // "cnn": the affordance network of agent/learning/ trained on the demonstrations (weights
+  // below); "demonstrated_point": the stand-in described above.
+  std::string method = "demonstrated_point";
   std::vector<AffordanceDemo> demos;
+  std::string weights;  // "cnn": learning::AffordanceModel::Save() bytes (base64 in JSON)
   // The grasp the model gives in O: the mean of the authorised midpoints.
   std::optional<Eigen::Vector2d> GraspPoint_O() const;
   std::string learned_from;
 };
+
+std::string Base64Encode(const std::string& bytes);
+// Throws std::invalid_argument on a character outside the alphabet or bad padding.
+std::string Base64Decode(const std::string& text);
 
 class PerceptualMemory {
  public:
