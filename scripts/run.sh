@@ -3,12 +3,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-SCENARIO="${1:-scenarios/smoke/pick_by_part.json}"
+SCENARIO="${1:-scenarios/thesis/give_h1_h2.json}"
 OUT="${2:-out/$(basename "$SCENARIO" .json)}"
 set +e
 ./build/irlbench run "$SCENARIO" --out "$OUT"
 rc=$?
 set -e
-echo "report: $OUT/result.json (timing: $OUT/timing.json, recording: $OUT/episode.rec)"
+echo "report: $OUT/report.html, result: $OUT/result.json (timing: $OUT/timing.json, recording: $OUT/episode.rec)"
 echo "replay a frame: ./build/irlbench replay $OUT/episode.rec --frame 0 --out $OUT/frames"
 exit $rc
