@@ -915,11 +915,14 @@ void IrlAgent::LoadState(const json& state) {
       throw std::invalid_argument(prefix + std::string(e.what()).substr(std::string(e.what()).rfind("(root)", 0) == 0 ? 6 : 0));
     }
   };
-  memory::SemanticMemory sem = prefixed("/semantic", [&] { return memory::SemanticMemory::FromJson(jc::Member(state, "semantic", "")); });
-  memory::ProceduralMemory proc =
-      prefixed("/procedural", [&] { return memory::ProceduralMemory::FromJson(jc::Member(state, "procedural", "")); });
-  memory::PerceptualMemory perc =
-      prefixed("/perceptual", [&] { return memory::PerceptualMemory::FromJson(jc::Member(state, "perceptual", "")); });
+  // The members first: a missing one is an error at the root, not inside it.
+  const json& sem_json = jc::Member(state, "semantic", "");
+  const json& proc_json = jc::Member(state, "procedural", "");
+  const json& perc_json = jc::Member(state, "perceptual", "");
+  jc::Member(state, "part_words", "");
+  memory::SemanticMemory sem = prefixed("/semantic", [&] { return memory::SemanticMemory::FromJson(sem_json); });
+  memory::ProceduralMemory proc = prefixed("/procedural", [&] { return memory::ProceduralMemory::FromJson(proc_json); });
+  memory::PerceptualMemory perc = prefixed("/perceptual", [&] { return memory::PerceptualMemory::FromJson(perc_json); });
   // The prior skills must be there, and every tree must load.
   for (const char* prior : {"pickup", "putin"}) {
     const memory::SkillRecord* s = proc.Find(prior);
@@ -939,6 +942,13 @@ void IrlAgent::LoadState(const json& state) {
     } catch (const std::exception& e) {
       jc::Fail("/procedural", "skill \"" + name + "\" tree does not load: " + e.what());
     }
+  }
+  // Learning a grasp grows pickup's grasp_by_preference fallback (AddHumanBranch): it must be there.
+  try {
+    json pickup = proc.Find("pickup")->tree;
+    AddHumanBranch(&pickup, "human_probe");
+  } catch (const std::exception& e) {
+    jc::Fail("/procedural", std::string("skill \"pickup\" cannot take a person's branch: ") + e.what());
   }
   for (const auto& [key, m] : perc.affordances()) {
     if (m.method != "cnn") continue;

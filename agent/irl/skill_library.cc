@@ -106,17 +106,32 @@ json PutinTemplate() {
 }
 
 bool AddHumanBranch(json* pickup, const std::string& human_key) {
-  json& do_seq = (*pickup)["children"][1];
-  for (json& c : do_seq["children"]) {
-    if (c["name"] != "grasp_by_preference") continue;
-    json& branches = c["children"];
-    for (const json& b : branches) {
-      if (b["name"] == human_key) return false;
+  // Only reads until the insertion point is found (operator[] would add keys and elements to
+  // a tree of another shape before the throw).
+  const auto children = [](json& node) -> json* {
+    if (!node.is_object()) return nullptr;
+    const auto it = node.find("children");
+    return it != node.end() && it->is_array() ? &*it : nullptr;
+  };
+  const auto named = [](const json& node, const std::string& name) {
+    if (!node.is_object()) return false;
+    const auto it = node.find("name");
+    return it != node.end() && *it == name;
+  };
+  json* top = children(*pickup);
+  json* do_children = top && top->size() >= 2 ? children((*top)[1]) : nullptr;
+  if (do_children) {
+    for (json& c : *do_children) {
+      json* branches = named(c, "grasp_by_preference") ? children(c) : nullptr;
+      if (!branches || branches->empty() || !named(branches->back(), "default")) continue;
+      for (const json& b : *branches) {
+        if (named(b, human_key)) return false;
+      }
+      branches->insert(branches->end() - 1, HumanBranch(human_key));
+      return true;
     }
-    branches.insert(branches.end() - 1, HumanBranch(human_key));
-    return true;
   }
-  throw std::invalid_argument("pickup template has no grasp_by_preference fallback");
+  throw std::invalid_argument("pickup template has no grasp_by_preference fallback ending with a default branch");
 }
 
 json BindVariables(const json& tree, const std::map<std::string, std::string>& bindings) {

@@ -4,8 +4,7 @@
 #include <stdexcept>
 
 namespace irl::agent::memory::json_check {
-namespace {
-std::string Escape(const std::string& key) {
+std::string PointerKey(const std::string& key) {
   std::string out;
   for (char c : key) {
     if (c == '~') out += "~0";
@@ -15,7 +14,6 @@ std::string Escape(const std::string& key) {
   }
   return out;
 }
-}  // namespace
 
 void Fail(const std::string& path, const std::string& what) {
   throw std::invalid_argument((path.empty() ? std::string("(root)") : path) + ": " + what);
@@ -34,33 +32,33 @@ const nlohmann::json& Array(const nlohmann::json& j, const std::string& path) {
 const nlohmann::json& Member(const nlohmann::json& j, const std::string& key, const std::string& path) {
   Object(j, path);
   const auto it = j.find(key);
-  if (it == j.end()) Fail(path, "missing key \"" + Escape(key) + "\"");
+  if (it == j.end()) Fail(path, "missing key \"" + PointerKey(key) + "\"");
   return *it;
 }
 
 std::string String(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_string()) Fail(path + "/" + Escape(key), "expected a string");
+  if (!v.is_string()) Fail(path + "/" + PointerKey(key), "expected a string");
   return v.get<std::string>();
 }
 
 double Number(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_number()) Fail(path + "/" + Escape(key), "expected a number");
+  if (!v.is_number()) Fail(path + "/" + PointerKey(key), "expected a number");
   const double d = v.get<double>();
-  if (!std::isfinite(d)) Fail(path + "/" + Escape(key), "expected a finite number");
+  if (!std::isfinite(d)) Fail(path + "/" + PointerKey(key), "expected a finite number");
   return d;
 }
 
 long long Integer(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_number_integer()) Fail(path + "/" + Escape(key), "expected an integer");
+  if (!v.is_number_integer()) Fail(path + "/" + PointerKey(key), "expected an integer");
   return v.get<long long>();
 }
 
 bool Boolean(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_boolean()) Fail(path + "/" + Escape(key), "expected true or false");
+  if (!v.is_boolean()) Fail(path + "/" + PointerKey(key), "expected true or false");
   return v.get<bool>();
 }
 
@@ -69,7 +67,7 @@ void Keys(const nlohmann::json& j, std::initializer_list<std::string_view> allow
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (auto a : allowed) ok = ok || it.key() == a;
-    if (!ok) Fail(path + "/" + Escape(it.key()), "unknown key");
+    if (!ok) Fail(path + "/" + PointerKey(it.key()), "unknown key");
   }
 }
 

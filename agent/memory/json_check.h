@@ -14,6 +14,10 @@ namespace irl::agent::memory::json_check {
 
 [[noreturn]] void Fail(const std::string& path, const std::string& what);
 
+// An object key as a JSON pointer component: '~' -> "~0", '/' -> "~1" (RFC 6901); control
+// and non-ASCII bytes become '?' so that the message stays printable.
+std::string PointerKey(const std::string& key);
+
 const nlohmann::json& Object(const nlohmann::json& j, const std::string& path);
 const nlohmann::json& Array(const nlohmann::json& j, const std::string& path);
 // j[key] (j an object); Fail if missing.

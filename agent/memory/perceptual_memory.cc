@@ -133,7 +133,7 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
   PerceptualMemory m;
   const json& objects = jc::Object(jc::Member(j, "objects", ""), "/objects");
   for (auto it = objects.begin(); it != objects.end(); ++it) {
-    const std::string p = "/objects/" + it.key();
+    const std::string p = "/objects/" + jc::PointerKey(it.key());
     jc::Keys(*it, {"mean_rgb", "height_m", "length_m", "width_m"}, p);
     knowledge::ObjectAppearance a;
     const Eigen::VectorXd rgb = ReadVec(*it, "mean_rgb", 3, p);

@@ -1,5 +1,8 @@
 #include "agent/memory/procedural_memory.h"
 
+#include <functional>
+#include <set>
+
 #include "agent/memory/json_check.h"
 
 namespace irl::agent::memory {
@@ -66,6 +69,29 @@ ProceduralMemory ProceduralMemory::FromJson(const json& j) {
     if (!s.tree.is_object() && !s.tree.is_null()) jc::Fail(p + "/tree", "expected a behaviour tree or null");
     s.learned_from = jc::String(j[i], "learned_from", p);
     m.skills_[s.name] = s;
+  }
+  // A procedure must not reach itself through its steps: its tree would expand forever.
+  // (Steps naming a skill that is not here are the caller's to reject.)
+  const std::function<bool(const std::string&, const std::string&, std::set<std::string>&)> reaches =
+      [&](const std::string& from, const std::string& target, std::set<std::string>& seen) {
+        if (from == target) return true;
+        if (!seen.insert(from).second) return false;
+        const SkillRecord* s = m.Find(from);
+        if (!s) return false;
+        for (const knowledge::SkillStep& st : s->steps) {
+          if (reaches(st.skill, target, seen)) return true;
+        }
+        return false;
+      };
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const SkillRecord& s = m.skills_.at(j[i]["name"].get<std::string>());
+    for (std::size_t k = 0; k < s.steps.size(); ++k) {
+      std::set<std::string> seen;
+      if (reaches(s.steps[k].skill, s.name, seen)) {
+        jc::Fail("/" + std::to_string(i) + "/steps/" + std::to_string(k) + "/skill",
+                 "skill \"" + s.name + "\" calls itself through step \"" + s.steps[k].skill + "\"");
+      }
+    }
   }
   return m;
 }

@@ -133,8 +133,9 @@ SemanticMemory SemanticMemory::FromJson(const json& j) {
     const json& c = concepts[i];
     jc::Keys(c, {"id", "kind", "label", "words", "learned_from"}, p);
     Concept out;
-    out.id = static_cast<int>(jc::Integer(c, "id", p));
-    if (out.id < 1 || out.id > 1000000) jc::Fail(p + "/id", "expected an id in 1..1000000");
+    const long long id = jc::Integer(c, "id", p);  // range-checked before the conversion to int
+    if (id < 1 || id > 1000000) jc::Fail(p + "/id", "expected an id in 1..1000000");
+    out.id = static_cast<int>(id);
     for (const Concept& prev : m.concepts_) {
       if (prev.id == out.id) jc::Fail(p + "/id", "duplicate id " + std::to_string(out.id));
     }
@@ -155,15 +156,20 @@ SemanticMemory SemanticMemory::FromJson(const json& j) {
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const std::string p = "/edges/" + std::to_string(i);
     jc::Keys(edges[i], {"from", "relation", "to"}, p);
-    ConceptEdge e{static_cast<int>(jc::Integer(edges[i], "from", p)), jc::String(edges[i], "relation", p),
-                  static_cast<int>(jc::Integer(edges[i], "to", p))};
-    if (!m.Get(e.from)) jc::Fail(p + "/from", "no concept has this id");
-    if (!m.Get(e.to)) jc::Fail(p + "/to", "no concept has this id");
+    // Ids are in 1..1000000: anything else names no concept (and must not wrap into one as an int).
+    const auto endpoint = [&](const char* key) {
+      const long long id = jc::Integer(edges[i], key, p);
+      if (id < 1 || id > 1000000 || !m.Get(static_cast<int>(id))) jc::Fail(p + "/" + key, "no concept has this id");
+      return static_cast<int>(id);
+    };
+    const int from = endpoint("from");
+    const std::string relation = jc::String(edges[i], "relation", p);
+    const ConceptEdge e{from, relation, endpoint("to")};
     m.edges_.push_back(e);
   }
   const json& goals = jc::Object(jc::Member(j, "task_goals", ""), "/task_goals");
   for (auto it = goals.begin(); it != goals.end(); ++it) {
-    const std::string p = "/task_goals/" + it.key();
+    const std::string p = "/task_goals/" + jc::PointerKey(it.key());
     if (!it->is_string()) jc::Fail(p, "expected a goal such as \"In(?obj, hand)\"");
     const auto g = knowledge::ParseGoal(it->get<std::string>());
     if (!g) jc::Fail(p, "expected a goal such as \"In(?obj, hand)\"");

@@ -51,4 +51,28 @@ add_executable(agent_perception_tests
 target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner GTest::gtest_main)
 target_compile_definitions(agent_perception_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
 gtest_discover_tests(agent_perception_tests DISCOVERY_TIMEOUT 60)
+# Ontology and memories (agent/knowledge, agent/memory): ids, grounding, goals, people, and the
+# strict JSON reading of the agent state (each error with its JSON pointer).
+add_executable(agent_knowledge_memory_tests
+  knowledge/goal_test.cc
+  knowledge/object_appearance_test.cc
+  memory/semantic_memory_test.cc
+  memory/procedural_memory_test.cc
+  memory/perceptual_memory_test.cc
+)
+target_link_libraries(agent_knowledge_memory_tests PRIVATE irl_agent GTest::gtest_main)
+gtest_discover_tests(agent_knowledge_memory_tests)
+
+# The IRL process (agent/irl): skill templates and request trees against a fake SkillContext,
+# explanations, IrlAgent::SaveState / LoadState (with the fuzzer's regression inputs).
+get_filename_component(IRL_AGENT_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../data" ABSOLUTE)
+add_executable(agent_irl_tests
+  irl/skill_library_test.cc
+  irl/explainer_test.cc
+  irl/agent_state_test.cc
+)
+target_link_libraries(agent_irl_tests PRIVATE irl_agent GTest::gtest_main)
+target_compile_definitions(agent_irl_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}"
+  IRL_TEST_DATA_DIR="${IRL_AGENT_TEST_DATA}")
+gtest_discover_tests(agent_irl_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(learning)

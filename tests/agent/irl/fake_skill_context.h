@@ -1,0 +1,89 @@
+// A SkillContext for tests: conditions are answered from sets of known facts, actions
+// succeed at once (or fail on request) and change a tiny world (what is held, where the
+// last object was delivered). Every call is logged.
+#pragma once
+
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/irl/skill_context.h"
+#include "agent/knowledge/goal.h"
+
+namespace irl::agent::irl::testing {
+
+class FakeSkillContext : public SkillContext {
+ public:
+  bool human_known = true;
+  std::string current_human = "human_1";
+  std::set<std::string> goals;    // tasks whose goal is known
+  std::set<std::string> objects;  // object words known (and seen on the table)
+  std::set<std::pair<std::string, std::string>> affordances;  // (person key, object)
+  bool actions_succeed = true;
+
+  // The world.
+  std::string holding;
+  std::string moved_to;
+  std::string delivered;         // location of the last release
+  std::string delivered_object;  // what was released there
+
+  std::vector<std::string> conditions;  // "KnowsHuman{...}" in call order
+  std::vector<std::string> actions;
+  std::vector<std::string> halted;
+
+  bool CheckCondition(const std::string& type, const nlohmann::json& params, double) override {
+    conditions.push_back(type + params.dump());
+    const auto s = [&](const char* k) { return params.value(k, std::string()); };
+    if (type == "KnowsHuman") return human_known;
+    if (type == "KnowsGoal") return goals.count(s("task")) > 0;
+    if (type == "KnowsObject" || type == "SeesObject") return objects.count(s("object")) > 0;
+    if (type == "IsHolding") return !holding.empty() && holding == s("object");
+    if (type == "IsHoldingSomething") return !holding.empty();
+    if (type == "IsHuman") return s("human") == current_human;
+    if (type == "HasAffordance") return affordances.count({s("human"), s("object")}) > 0;
+    if (type == "Delivered") return !delivered.empty() && delivered == s("location");
+    if (type == "GoalHolds") {
+      const auto g = knowledge::ParseGoal(s("goal"));
+      if (!g) return false;
+      for (const auto& p : g->conjunction) {
+        if (p.name != "In" || p.args.size() != 2 || p.args[0] != delivered_object || p.args[1] != delivered) {
+          return false;
+        }
+      }
+      return true;
+    }
+    unknown_types.push_back(type);
+    return false;
+  }
+
+  bt::Status RunAction(const std::string& type, const nlohmann::json& params, double, bool first) override {
+    if (first) actions.push_back(type + params.dump());
+    if (!actions_succeed) return bt::Status::kFailure;
+    const auto s = [&](const char* k) { return params.value(k, std::string()); };
+    if (type == "Grasp") {
+      if (!affordances.count({s("human"), s("object")})) return bt::Status::kFailure;
+      holding = s("object");
+      delivered.clear();
+      delivered_object.clear();
+    } else if (type == "MoveTo") {
+      moved_to = s("location");
+    } else if (type == "OpenGripper") {
+      delivered = moved_to;
+      delivered_object = holding;
+      holding.clear();
+    } else if (type != "Retreat") {
+      unknown_types.push_back(type);
+      return bt::Status::kFailure;
+    }
+    return bt::Status::kSuccess;
+  }
+
+  void HaltAction(const std::string& type, double) override { halted.push_back(type); }
+
+  std::vector<std::string> unknown_types;  // leaf types the fake does not know (a test error)
+};
+
+}  // namespace irl::agent::irl::testing

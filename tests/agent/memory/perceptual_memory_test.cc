@@ -1,0 +1,170 @@
+// Tests of agent/memory/perceptual_memory.h: object appearances, per-(person, object)
+// affordance models and their grasp point, and the strict JSON reading of the agent state.
+#include "agent/memory/perceptual_memory.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace irl::agent::memory {
+namespace {
+using nlohmann::json;
+
+AffordanceDemo Demo(bool authorised, double x, double y) {
+  AffordanceDemo d;
+  d.authorised = authorised;
+  d.thumb_B = {0.7, -0.1, 0.013};
+  d.index_B = {0.72, -0.06, 0.012};
+  d.midpoint_O = {x, y};
+  d.height_m = 0.0125;
+  d.closing_O = 1.5;
+  d.time_s = 7.88;
+  return d;
+}
+
+PerceptualMemory Example() {
+  PerceptualMemory m;
+  knowledge::ObjectAppearance a;
+  a.mean_rgb = {189.3, 58.8, 54.4};
+  a.height_m = 0.0257;
+  a.length_m = 0.1999;
+  a.width_m = 0.0282;
+  m.LearnAppearance("screwdriver", a);
+  a.mean_rgb = {96, 96, 101};
+  m.LearnAppearance("wrench", a);
+  AffordanceModel model;
+  model.demos = {Demo(true, -0.017, -0.003), Demo(false, 0.08, -0.002)};
+  model.learned_from = "human_1 at 10.720 s";
+  m.SetAffordance("human_1", "screwdriver", model);
+  model.demos = {Demo(true, 0.02, 0.0)};
+  m.SetAffordance("human_2", "wrench", model);
+  m.SetAffordance("human_1", "wrench", model);
+  return m;
+}
+
+void ExpectError(const json& j, const std::string& pointer, const std::string& what) {
+  try {
+    PerceptualMemory::FromJson(j);
+    ADD_FAILURE() << "accepted " << j.dump();
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(pointer + ": ", 0), 0u) << "expected pointer `" << pointer << "` in: " << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << "expected `" << what << "` in: " << msg;
+  }
+}
+
+json Edited(const std::function<void(json&)>& edit) {
+  json j = Example().ToJson();
+  edit(j);
+  return j;
+}
+
+TEST(PerceptualMemory, AppearancesByWord) {
+  const PerceptualMemory m = Example();
+  ASSERT_NE(m.Appearance("wrench"), nullptr);
+  EXPECT_EQ(m.Appearance("wrench")->mean_rgb[2], 101);
+  EXPECT_EQ(m.Appearance("hammer"), nullptr);
+  EXPECT_EQ(m.appearances().size(), 2u);
+}
+
+TEST(PerceptualMemory, AffordancesArePerPersonAndObject) {
+  const PerceptualMemory m = Example();
+  ASSERT_NE(m.Affordance("human_1", "screwdriver"), nullptr);
+  EXPECT_EQ(m.Affordance("human_2", "screwdriver"), nullptr) << "another person's preference is not reused";
+  EXPECT_EQ(m.Affordance("human_1", "hammer"), nullptr);
+  EXPECT_EQ(m.Affordance("human_1", "screwdriver")->demos.size(), 2u);
+  EXPECT_EQ(m.affordances().size(), 3u);
+}
+
+TEST(PerceptualMemory, GraspPointIsTheMeanOfAuthorisedDemonstrations) {
+  AffordanceModel model;
+  EXPECT_FALSE(model.GraspPoint_O().has_value());
+  model.demos = {Demo(false, 0.08, 0.0)};
+  EXPECT_FALSE(model.GraspPoint_O().has_value()) << "a prohibited area alone gives no grasp";
+  model.demos = {Demo(true, -0.02, 0.002), Demo(false, 0.08, 0.0), Demo(true, -0.04, -0.004)};
+  const auto g = model.GraspPoint_O();
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR(g->x(), -0.03, 1e-12);
+  EXPECT_NEAR(g->y(), -0.001, 1e-12);
+  EXPECT_EQ(model.method, "demonstrated_point");
+}
+
+TEST(PerceptualMemory, JsonRoundTrip) {
+  const json j = Example().ToJson();
+  const PerceptualMemory back = PerceptualMemory::FromJson(j);
+  EXPECT_EQ(back.ToJson(), j);
+  EXPECT_EQ(back.ToJson().dump(), j.dump());
+  const AffordanceDemo& d = back.Affordance("human_1", "screwdriver")->demos[1];
+  EXPECT_FALSE(d.authorised);
+  EXPECT_EQ(d.midpoint_O.x(), 0.08);
+  EXPECT_EQ(d.index_B.y(), -0.06);
+  EXPECT_EQ(PerceptualMemory::FromJson(PerceptualMemory().ToJson()).ToJson(), PerceptualMemory().ToJson());
+}
+
+TEST(PerceptualMemoryJson, MissingKeysAndWrongTypes) {
+  ExpectError(json::array(), "(root)", "expected an object");
+  ExpectError(Edited([](json& j) { j.erase("objects"); }), "(root)", "missing key \"objects\"");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"].erase("width_m"); }), "/objects/wrench",
+              "missing key \"width_m\"");
+  ExpectError(Edited([](json& j) { j["affordances"][0].erase("human"); }), "/affordances/0",
+              "missing key \"human\"");
+  ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][1].erase("time_s"); }), "/affordances/0/demos/1",
+              "missing key \"time_s\"");
+  ExpectError(Edited([](json& j) { j["objects"] = json::array(); }), "/objects", "expected an object");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["height_m"] = "1"; }), "/objects/wrench/height_m",
+              "expected a number");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["mean_rgb"] = {1, 2}; }), "/objects/wrench/mean_rgb",
+              "expected 3 numbers");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["mean_rgb"][1] = "red"; }),
+              "/objects/wrench/mean_rgb/1", "expected a finite number");
+  ExpectError(Edited([](json& j) { j["affordances"][1]["demos"][0]["authorised"] = 1; }),
+              "/affordances/1/demos/0/authorised", "expected true or false");
+  ExpectError(Edited([](json& j) { j["affordances"][1]["demos"][0]["midpoint_O"] = {0.1, 0.2, 0.3}; }),
+              "/affordances/1/demos/0/midpoint_O", "expected 2 numbers");
+  ExpectError(Edited([](json& j) { j["affordances"] = json::object(); }), "/affordances", "expected an array");
+}
+
+TEST(PerceptualMemoryJson, UnknownKeysAndMethod) {
+  ExpectError(Edited([](json& j) { j["networks"] = json::array(); }), "/networks", "unknown key");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["shape"] = "long"; }), "/objects/wrench/shape",
+              "unknown key");
+  ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][0]["force"] = 1; }),
+              "/affordances/0/demos/0/force", "unknown key");
+  ExpectError(Edited([](json& j) { j["affordances"][2]["method"] = "network"; }), "/affordances/2/method",
+              "\"demonstrated_point\"");
+}
+
+TEST(PerceptualMemoryJson, DuplicatePairAndNoAuthorisedDemonstration) {
+  ExpectError(Edited([](json& j) { j["affordances"][2]["human"] = j["affordances"][1]["human"]; }),
+              "/affordances/2", "duplicate (human, object) pair");
+  ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][0]["authorised"] = false; }),
+              "/affordances/0/demos", "at least one authorised demonstration");
+  ExpectError(Edited([](json& j) { j["affordances"][1]["demos"] = json::array(); }), "/affordances/1/demos",
+              "at least one authorised demonstration");
+}
+
+TEST(PerceptualMemoryJson, NonFiniteNumbers) {
+  const double inf = std::numeric_limits<double>::infinity();
+  ExpectError(Edited([&](json& j) { j["objects"]["wrench"]["height_m"] = inf; }), "/objects/wrench/height_m",
+              "expected a finite number");
+  ExpectError(Edited([](json& j) { j["objects"]["screwdriver"]["mean_rgb"][0] = std::nan(""); }),
+              "/objects/screwdriver/mean_rgb/0", "expected a finite number");
+  ExpectError(Edited([&](json& j) { j["affordances"][0]["demos"][1]["thumb_B"][2] = -inf; }),
+              "/affordances/0/demos/1/thumb_B/2", "expected a finite number");
+  ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][0]["closing_O"] = std::nan(""); }),
+              "/affordances/0/demos/0/closing_O", "expected a finite number");
+}
+
+TEST(PerceptualMemoryJson, ObjectWordsAreEscapedInThePointer) {
+  json j = Example().ToJson();
+  j["objects"]["a/b~c"] = j["objects"]["wrench"];
+  j["objects"]["a/b~c"]["length_m"] = nullptr;
+  ExpectError(j, "/objects/a~1b~0c/length_m", "expected a number");
+}
+
+}  // namespace
+}  // namespace irl::agent::memory
