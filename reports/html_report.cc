@@ -617,6 +617,134 @@ std::string EpisodeReportHtml(const json& result, const std::string& replay_href
   return s + PageClose("result.json");
 }
 
+std::string ProtocolReportHtml(const json& result, const json& timing) {
+  const json& protocol = At(result, "protocol");
+  const json& metrics = At(result, "metrics");
+  const std::string name = Str(At(protocol, "name"), "(unnamed protocol)");
+  const std::string outcome = Str(At(result, "outcome"), "unknown");
+  std::string s = PageOpen("irlbench protocol: " + name + " (" + outcome + ")");
+  s += "<header>\n<h1>" + E(name) + " " + Badge(outcome, "outcome") + "</h1>\n";
+  const std::string description = Str(At(protocol, "description"));
+  if (!description.empty()) s += "<p class=\"description\">" + E(description) + "</p>\n";
+  const json& training = At(result, "training");
+  s += "<dl class=\"facts\"><dt>kind</dt><dd>" + E(Str(At(result, "kind"), "?")) + "</dd><dt>seed</dt><dd>" +
+       E(Text(At(result, "seed"))) + "</dd><dt>grasp attempts</dt><dd>" + E(Text(At(metrics, "grasp_attempts"))) +
+       "</dd><dt>evaluation poses per cell</dt><dd>" + E(Text(At(result, "evaluation_poses"))) +
+       "</dd><dt>training tuples</dt><dd>" + E(Text(At(training, "tuples"))) + " x " + E(Text(At(training, "epochs"))) +
+       " epochs</dd><dt>pretrained encoder</dt><dd>" + E(Text(At(training, "use_pretrained"))) +
+       "</dd><dt>protocol hash</dt><dd>" + E(Text(At(protocol, "source_fnv1a64"))) + "</dd><dt>wall time</dt><dd>" +
+       E(Text(At(timing, "wall_s"))) + " s</dd></dl>\n";
+  s += "<nav><a href=\"#s-tables\">thesis tables</a><a href=\"#s-thresholds\">thresholds</a><a href=\"#s-notes\">notes</a>"
+       "<a href=\"#s-cells\">cells</a><a href=\"#s-attempts\">failed attempts</a><a href=\"#s-timing\">timing</a></nav>\n"
+       "</header>\n";
+
+  // One table per thesis table: ours beside the thesis's number.
+  s += "<section id=\"s-tables\"><h2>Ours beside the thesis</h2>\n";
+  const json& tables = At(result, "tables");
+  int index = 0;
+  if (tables.is_array()) {
+    for (const json& t : tables) {
+      const std::string id = "thesis-table-" + Slug(Str(At(t, "table"), std::to_string(index)));
+      s += "<h3>Table " + E(Str(At(t, "table"), "?")) + "</h3>\n";
+      const std::string citation = Str(At(t, "citation"));
+      if (!citation.empty()) s += "<p class=\"muted\">Thesis numbers: " + E(citation) + "</p>\n";
+      std::set<std::string> label_keys;
+      for (const json& r : At(t, "rows")) {
+        const json& l = At(r, "labels");
+        if (l.is_object())
+          for (auto it = l.begin(); it != l.end(); ++it) label_keys.insert(it.key());
+      }
+      s += "<table id=\"" + E(id) + "\" class=\"thesis-table\"><thead><tr>";
+      for (const auto& k : label_keys) s += "<th>" + E(k) + "</th>";
+      s += "<th>ours (grasp in authorised area)</th><th>thesis</th><th>ours \xE2\x89\xA5 thesis</th>"
+           "<th>prohibited contact</th></tr></thead><tbody>\n";
+      if (At(t, "rows").is_array()) {
+        for (const json& r : At(t, "rows")) {
+          const json& meets = At(r, "meets_thesis");
+          s += std::string("<tr") + (meets.is_boolean() && !meets.get<bool>() ? " class=\"fail\"" : "") + ">";
+          for (const auto& k : label_keys) s += Cell(At(At(r, "labels"), k));
+          s += Cell(At(r, "ours")) + Cell(At(r, "thesis")) + Cell(meets, true) + Cell(At(r, "prohibited_contact_rate"));
+          s += "</tr>\n";
+        }
+      }
+      s += "</tbody></table>\n";
+      ++index;
+    }
+  }
+  if (index == 0) s += "<p class=\"muted\">The result has no tables.</p>\n";
+  s += "</section>\n";
+
+  s += "<section id=\"s-thresholds\"><h2>Thresholds</h2>\n<table id=\"thresholds\"><thead><tr><th>metric</th><th>bound</th>"
+       "<th>value</th><th>result</th><th>message</th></tr></thead><tbody>\n";
+  const std::string rows = ThresholdRows(At(result, "thresholds"), metrics);
+  s += rows.empty() ? "<tr><td colspan=\"5\" class=\"muted\">The protocol sets no threshold (no \"expect\").</td></tr>\n" : rows;
+  s += "</tbody></table></section>\n";
+
+  s += "<section id=\"s-notes\"><h2>Notes</h2>\n";
+  const json& notes = At(result, "notes");
+  if (notes.is_array() && !notes.empty()) {
+    s += "<ul id=\"notes\">\n";
+    for (const json& n : notes) s += "<li>" + E(Text(n)) + "</li>\n";
+    s += "</ul>\n";
+  } else {
+    s += "<p class=\"muted\">No notes: every cell met its figure and every gesture was seen.</p>\n";
+  }
+  s += "</section>\n";
+  s += "<section id=\"s-metrics\"><h2>Metrics</h2>\n" + MetricsTable(metrics) + "</section>\n";
+  s += CellsSection(At(metrics, "cells"));
+
+  s += "<section id=\"s-attempts\"><h2>Failed attempts</h2>\n<div class=\"wide\"><table id=\"attempts\"><thead><tr>"
+       "<th>cell</th><th>attempt</th><th>pose / layout</th><th>outcome</th><th>parts touched</th><th>grasp (B)</th>"
+       "</tr></thead><tbody>\n";
+  int failed = 0;
+  const json& cells = At(metrics, "cells");
+  if (cells.is_array()) {
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const json& attempts = At(cells[c], "attempts");
+      if (!attempts.is_array()) continue;
+      std::string label;
+      const json& l = At(cells[c], "labels");
+      if (l.is_object())
+        for (auto it = l.begin(); it != l.end(); ++it) label += (label.empty() ? "" : " ") + Text(it.value());
+      for (std::size_t k = 0; k < attempts.size(); ++k) {
+        const json& a = attempts[k];
+        const json& ok = At(a, "in_authorised_area");
+        const json& prohibited = At(a, "prohibited_contact");
+        if (ok.is_boolean() && ok.get<bool>() && !(prohibited.is_boolean() && prohibited.get<bool>())) continue;
+        ++failed;
+        const json& pose = At(a, "pose");
+        const std::string where = pose.is_object() ? "x " + Text(At(pose, "x")) + ", y " + Text(At(pose, "y")) +
+                                                         ", yaw " + Text(At(pose, "yaw_deg"))
+                                                   : "layout " + Text(At(a, "layout")) + ", " + Text(At(a, "target"));
+        const json& g = At(a, "grasp");
+        const std::string grasp = g.is_object() ? Text(At(g, "x")) + ", " + Text(At(g, "y")) + ", " +
+                                                      Text(At(g, "z")) + ", " + Text(At(g, "theta"))
+                                                : "n/a";
+        s += "<tr><td>" + E(label) + "</td><td class=\"num\">" + std::to_string(k + 1) + "</td><td>" + E(where) +
+             "</td>" + Cell(At(a, "outcome")) + Cell(At(a, "parts_touched")) + "<td><code>" + E(grasp) +
+             "</code></td></tr>\n";
+      }
+    }
+  }
+  if (failed == 0) s += "<tr><td colspan=\"6\" class=\"muted\">None.</td></tr>\n";
+  s += "</tbody></table></div></section>\n";
+
+  s += "<section id=\"s-timing\"><h2>Timing (wall, from timing.json)</h2>\n<table id=\"timing\"><thead><tr><th>cell</th>"
+       "<th>training s</th><th>cell wall s</th></tr></thead><tbody>\n";
+  const json& tcells = At(timing, "cells");
+  if (tcells.is_array()) {
+    for (const json& c : tcells) {
+      std::string label;
+      const json& l = At(c, "labels");
+      if (l.is_object())
+        for (auto it = l.begin(); it != l.end(); ++it) label += (label.empty() ? "" : " ") + Text(it.value());
+      s += "<tr><td>" + E(label) + "</td>" + Cell(At(c, "training_s")) + Cell(At(c, "wall_s")) + "</tr>\n";
+    }
+  }
+  s += "</tbody></table></section>\n";
+  return s + PageClose("result.json and timing.json");
+}
+
 std::string SuiteReportHtml(const json& suite, const std::vector<std::pair<std::string, json>>& episodes,
                             std::function<std::string(const std::string&)> episode_href,
                             std::function<std::string(const std::string&)> replay_href) {

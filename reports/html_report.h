@@ -44,6 +44,12 @@ std::string SuiteReportHtml(const nlohmann::json& suite_result,
                             std::function<std::string(const std::string& name)> episode_href,
                             std::function<std::string(const std::string& name)> replay_href = nullptr);
 
+// The page of a protocol's result.json ("kind": "protocol", runner/protocol.h) and its
+// timing.json: table#thesis-table-<table> (ours beside the thesis, one per thesis table),
+// table#thresholds, ul#notes, table#metrics, table#cells + svg#plot-cells, table#attempts (the
+// failed grasp attempts), table#timing (training and wall time per cell).
+std::string ProtocolReportHtml(const nlohmann::json& result, const nlohmann::json& timing);
+
 // HTML-escapes text (& < > " ').
 std::string HtmlEscape(const std::string& text);
 

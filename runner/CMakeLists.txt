@@ -15,6 +15,8 @@ add_library(irl_runner STATIC
   suite_runner.cc
   suite_result.cc
   grasp_trial.cc
+  protocol_reader.cc
+  protocol.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})

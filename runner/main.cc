@@ -20,6 +20,7 @@
 #include "runner/input_error.h"
 #include "runner/metrics_csv.h"
 #include "runner/output_dir.h"
+#include "runner/protocol.h"
 #include "runner/replay.h"
 #include "runner/json_reader.h"
 #include "runner/scenario.h"
@@ -92,8 +93,10 @@ void InstallProgressReporting(irl::runner::RunOptions* opt) {
 
 // The replay page of a run (replay.html + replay_frames/) in its output folder, from the
 // episode.rec just written there. Returns the page's link for report.html.
-std::string WriteRunReplayPage(const std::string& dir, const std::string& title, const nlohmann::json& result) {
+std::string WriteRunReplayPage(const std::string& dir, const std::string& title, const nlohmann::json& result,
+                               const std::string& assets) {
   irl::runner::ReplayOptions opt;
+  opt.assets_dir = assets;
   const auto failure = result.find("failure");
   if (failure != result.end() && failure->is_object() && failure->contains("tick") && (*failure)["tick"].is_number_integer()) {
     opt.html_extra_ticks.push_back((*failure)["tick"].get<std::int64_t>());
@@ -145,7 +148,7 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   if (!ep.agent_state.is_null()) dir.Write("agent_state.json", ep.agent_state.dump(2) + "\n");
   // A failed episode (or any, with --replay-html) gets its replay page; report.html links it.
   std::string replay_href;
-  if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result);
+  if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result, assets);
   dir.Write("report.html", irl::reports::EpisodeReportHtml(ep.result, replay_href));
   dir.Commit();
   const auto& m = ep.result["metrics"];
@@ -173,10 +176,11 @@ int CmdValidate(const std::string& file, const std::string& assets) {
 
 int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int64_t from,
               int64_t to, int render_threads, bool print_timeline, bool events,
-              const std::string& html, int html_every) {
+              const std::string& html, int html_every, const std::string& assets) {
   SetRenderThreads(render_threads);
   irl::runner::ReplayOptions opt;
   opt.recording_path = rec;
+  opt.assets_dir = assets;
   opt.out_dir = out;
   opt.html_page = html;
   opt.html_every = html_every;
@@ -252,6 +256,45 @@ int CmdMetrics(const std::string& file, const irl::reports::TrustMetricsOptions&
   const nlohmann::json j = irl::reports::TrustMetricsJson(irl::reports::ComputeTrustMetrics(decisions, opt));
   std::cout << j.dump(2) << "\n";
   return kExitOk;
+}
+
+// `irlbench protocol FILE --out DIR`: the thesis's grasping experiments (tables 4.2-4.6) in
+// this process; result.json ("kind": "protocol"), timing.json, report.html.
+int CmdProtocol(const std::string& file, const std::string& out, const std::string& assets, int render_threads,
+                int max_evaluations, bool quiet) {
+  const irl::runner::Protocol p = irl::runner::ReadProtocol(file, assets);  // validated before anything runs
+  SetRenderThreads(render_threads);
+  irl::runner::ProtocolRunOptions opt;
+  opt.assets_dir = assets;
+  opt.max_evaluations = max_evaluations;
+  if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "protocol: " << s << std::endl; };
+  const irl::runner::ProtocolOutput po = irl::runner::RunProtocol(p, opt);
+  irl::runner::OutputDir dir(out);
+  dir.Write("result.json", po.result.dump(2) + "\n");
+  dir.Write("timing.json", po.timing.dump(2) + "\n");
+  dir.Write("report.html", irl::reports::ProtocolReportHtml(po.result, po.timing));
+  dir.Commit();
+  const auto& m = po.result["metrics"];
+  std::cout << "protocol " << p.name << ": " << (po.thresholds_met ? "passed" : "FAILED") << " ("
+            << m["grasp_attempts"].dump() << " grasps, grasp_in_authorised_rate " << m["grasp_in_authorised_rate"].dump()
+            << ", prohibited_contact_rate " << m["prohibited_contact_rate"].dump() << ", wall "
+            << po.timing["wall_s"].get<double>() << " s)\n";
+  for (const auto& t : po.result["tables"]) {
+    std::cout << "table " << t["table"].get<std::string>() << " (ours | thesis):\n";
+    for (const auto& r : t["rows"]) {
+      std::string label;
+      for (auto it = r["labels"].begin(); it != r["labels"].end(); ++it) {
+        label += (label.empty() ? "" : " ") + (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
+      }
+      std::cout << "  " << label << ": " << r["ours"].get<std::string>() << " | "
+                << (r["thesis"].is_string() ? r["thesis"].get<std::string>() : std::string("-")) << "\n";
+    }
+  }
+  for (const auto& t : po.result["thresholds"]) {
+    std::cout << "  [" << (t["passed"].get<bool>() ? "ok" : "FAIL") << "] " << t["message"].get<std::string>() << "\n";
+  }
+  std::cout << "result: " << out << "/result.json, report: " << out << "/report.html\n";
+  return po.thresholds_met ? kExitOk : kExitThreshold;
 }
 
 std::string SelfExe() {
@@ -387,6 +430,21 @@ int main(int argc, char** argv) {
   metrics->add_option("--bins", metrics_opt.bins, "equal-width calibration bins over [0, 1] (ECE, MCE)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
 
+  auto* protocol = app.add_subcommand(
+      "protocol", "run a protocol file (the thesis's grasping tables 4.2-4.6); writes result.json, timing.json, "
+                  "report.html");
+  std::string protocol_file, protocol_out;
+  int protocol_max_eval = 0;
+  bool protocol_quiet = false;
+  protocol->add_option("file", protocol_file, "protocol file (JSON, \"kind\": \"protocol\")")->required();
+  protocol->add_option("--out", protocol_out, "output folder (replaced atomically)")->required();
+  protocol->add_option("--render-threads", render_threads, "llvmpipe threads (LP_NUM_THREADS); results do not depend on it")
+      ->check(CLI::Range(0, 256));
+  protocol->add_option("--max-evaluations", protocol_max_eval,
+                       "evaluate only the first K evaluation poses (clutter: attempts) of each cell; 0 = all")
+      ->check(CLI::Range(0, 100000));
+  protocol->add_flag("--quiet", protocol_quiet, "no progress lines on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -409,8 +467,12 @@ int main(int argc, char** argv) {
     if (*merge) return irl::runner::MergeShards(merge_dirs, merge_out, merge_quiet);
     if (*validate) return CmdValidate(validate_file, assets);
     if (*metrics) return CmdMetrics(metrics_file, metrics_opt);
+    if (*protocol) {
+      return CmdProtocol(protocol_file, protocol_out, assets, render_threads, protocol_max_eval, protocol_quiet);
+    }
     if (*replay) {
-      return CmdReplay(rec_file, rec_out, frame, from, to, render_threads, timeline, events, replay_html, html_every);
+      return CmdReplay(rec_file, rec_out, frame, from, to, render_threads, timeline, events, replay_html, html_every,
+                       assets);
     }
   } catch (const irl::runner::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

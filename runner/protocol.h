@@ -1,0 +1,129 @@
+// Protocol files and their runner: the thesis's grasping experiments (section 4.3.3, tables
+// 4.2-4.6) as a grid of cells, each a model trained from fingertip demonstrations and evaluated
+// by executing its grasps (see README "Protocols").
+//
+// A cell = one object entry x one number of demonstrations x one variant. For each cell the
+// runner builds the world, teleports the arm to the agent's observation pose and, for each of
+// the first `demos` demonstration poses, places the object, has the virtual person hold the
+// fingertip markers on the authorised part(s) (then, unless the variant drops them, on the
+// prohibited part(s)), renders the wrist frame and lets the AGENT detect the markers
+// (perception::DetectFingertips) and build the shape (marker-free frame) and the label map;
+// it trains the model (seed from the protocol seed and the cell's key), then for each
+// evaluation pose places the (evaluation) object, renders, lets the agent predict the grasp
+// and executes it with RunGraspTrial; ground truth judges it. Clutter groups (table 4.6) put
+// several objects on the table and clear them one by one.
+//
+// Frames: K = workspace frame (sim/world_spec.h), B = robot base, W = MuJoCo world. Metres,
+// degrees in files, radians in code.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "runner/scenario.h"
+
+namespace irl::runner {
+
+inline constexpr int kProtocolSchemaVersion = 1;
+
+struct ProtocolPose {
+  double x = 0.0, y = 0.0;  // K, m, each within +-kWorkspaceHalfSize
+  double yaw_deg = 0.0;
+};
+
+// The person's preference on one model: the areas shown (and judged).
+struct ProtocolArea {
+  std::string model;                    // an object model of assets/objects
+  std::vector<std::string> authorised;  // parts shown as authorised (at least one)
+  std::vector<std::string> prohibited;  // parts shown as prohibited (may be empty)
+};
+
+// A number the thesis reports for a cell, printed beside ours.
+struct ThesisFigure {
+  int demos = 0;
+  std::string variant;   // a variant name of the protocol
+  double rate = 0.0;     // in [0, 1]
+  std::string text;      // as printed in the thesis, e.g. "81% (29/36)"
+};
+
+struct ProtocolObject {
+  std::string area;                      // the label of the cell ("handle", "foot", ...)
+  ProtocolArea train;                    // the referenced object the demonstrations are on
+  std::optional<ProtocolArea> evaluate;  // evaluate on another (similar, unreferenced) model
+  std::vector<ThesisFigure> thesis;
+};
+
+struct ProtocolVariant {
+  std::string name;
+  bool prohibited_areas = true;  // false: no prohibited gesture (-1 replaced by 0, table 4.3)
+  bool weighted_loss = true;     // false: unweighted L2 (table 4.4)
+};
+
+// Table 4.6: several similar objects on the table, cleared one by one.
+struct ClutterGroup {
+  std::string name;                  // "bulbs"
+  ProtocolArea train;                // the referenced object of the model (3 demonstrations)
+  std::vector<ProtocolArea> members; // the objects of a layout, in order (with their preferences)
+  int attempts = 20;                 // grasp attempts of the group
+  bool touching = false;             // objects side by side in contact (else >= min_gap_m apart)
+  double min_gap_m = 0.02;
+  std::optional<ThesisFigure> thesis;  // demos/variant unused
+};
+
+struct ProtocolTraining {
+  int tuples = 1600;
+  int epochs = 2;
+  bool use_pretrained = true;
+};
+
+struct Protocol {
+  std::string file;
+  std::string source_text;
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 0;
+  std::string table;                 // the thesis table this protocol rebuilds, e.g. "4.2"
+  std::string citation;              // where the thesis numbers come from
+  ProtocolTraining training;
+  std::vector<int> demos;            // numbers of demonstrations, e.g. {1, 2, 3}
+  std::vector<ProtocolPose> demonstration_poses;  // at least max(demos)
+  std::vector<ProtocolPose> evaluation_poses;     // default: 3 x 3 positions x 4 yaws
+  std::vector<ProtocolVariant> variants;          // default: one, "default"
+  std::vector<ProtocolObject> objects;
+  std::vector<ClutterGroup> clutter;
+  double settle_s = 0.3;             // simulated time an object settles after being placed
+  std::vector<Bound> expect;         // thresholds on the overall metrics (exit 1 if not met)
+};
+
+// The default evaluation grid: positions {-d, 0, d}^2 (d = 0.08 m) x yaws {0, 90, 180, 270}.
+std::vector<ProtocolPose> DefaultEvaluationPoses();
+
+// Reads and validates a protocol; model and part names are checked against assets_dir/objects.
+// Throws InputError naming the file, the key path and what was expected.
+Protocol ReadProtocol(const std::string& path, const std::string& assets_dir);
+Protocol ParseProtocol(const std::string& text, const std::string& file, const std::string& assets_dir);
+
+struct ProtocolRunOptions {
+  std::string assets_dir;
+  // Progress lines (one per cell), e.g. to stderr; may be empty.
+  std::function<void(const std::string&)> progress;
+  // Run only the first max_evaluations evaluation poses of each cell (0 = all): for tests.
+  int max_evaluations = 0;
+};
+
+struct ProtocolOutput {
+  nlohmann::json result;  // result.json ("kind": "protocol"); deterministic
+  nlohmann::json timing;  // timing.json (wall times)
+  bool thresholds_met = true;
+};
+
+// Runs the whole protocol in this process. Deterministic: the same protocol and build give
+// the same result. Throws std::runtime_error on a simulator or training failure.
+ProtocolOutput RunProtocol(const Protocol& protocol, const ProtocolRunOptions& options);
+
+}  // namespace irl::runner
