@@ -128,7 +128,8 @@ ReplayReport Replay(const ReplayOptions& options) {
     throw InputError(options.recording_path, "--to",
                      "tick " + std::to_string(to) + " must be in " + std::to_string(from) + ".." + std::to_string(last));
   }
-  sim::WorldSpec spec;  // the recorded MJCF is self-contained
+  sim::WorldSpec spec;  // the recorded MJCF is self-contained but for the tag textures' folder
+  if (!options.assets_dir.empty()) spec.robot_mjcf_path = options.assets_dir + "/robot/ur10e_2f85.xml";
   std::unique_ptr<const sim::World> world;
   try {
     world = sim::World::FromXml(rec.world_xml, spec);

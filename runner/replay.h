@@ -12,6 +12,7 @@ namespace irl::runner {
 
 struct ReplayOptions {
   std::string recording_path;
+  std::string assets_dir;  // for the identity tags' textures (recordings of interaction scenarios)
   std::optional<std::int64_t> from;  // first tick (inclusive); default 0
   std::optional<std::int64_t> to;    // last tick (inclusive); default last
   std::string out_dir;               // where PNGs go; empty = verify only

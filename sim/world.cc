@@ -1,5 +1,10 @@
 #include "sim/world.h"
 
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -31,11 +36,38 @@ int RequireId(const mjModel* m, int type, const char* name) {
   return id;
 }
 
-// Compiles MJCF text through MuJoCo's virtual file system (nothing written to disk).
-mjModel* CompileXml(const std::string& xml) {
+// Puts a file into the VFS under `name`.
+void AddToVfs(mjVFS* vfs, const std::string& name, const std::string& bytes) {
+  if (mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(bytes.size())) != 0) {
+    throw SimError("cannot allocate " + name + " in MuJoCo's VFS");
+  }
+  const int i = mj_findFileVFS(vfs, name.c_str());
+  std::memcpy(vfs->filedata[i], bytes.data(), bytes.size());
+}
+
+// Compiles MJCF text through MuJoCo's virtual file system (nothing written to disk). The tag
+// textures the MJCF names (file="aruco_4x4_50_<id>.png", no folder) are read from tag_dir.
+mjModel* CompileXml(const std::string& xml, const std::filesystem::path& tag_dir) {
   InstallMujocoHandlers();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
+  std::set<std::string> textures;
+  for (std::size_t pos = 0; (pos = xml.find("file=\"aruco_4x4_50_", pos)) != std::string::npos; ++pos) {
+    const std::size_t start = pos + 6, end = xml.find('"', start);
+    if (end != std::string::npos) textures.insert(xml.substr(start, end - start));
+  }
+  for (const std::string& t : textures) {
+    const std::filesystem::path file = tag_dir / t;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+      mj_deleteVFS(vfs.get());
+      throw SimError(file.string() + ": tag texture not found (scripts/make_tags.sh writes assets/tags/; "
+                     "a recording with tags replays with --assets pointing at the assets folder)");
+    }
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    AddToVfs(vfs.get(), t, bytes.str());
+  }
   const char* name = "irlbench_world.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
     throw SimError("cannot allocate the model in MuJoCo's VFS");
@@ -64,7 +96,7 @@ std::unique_ptr<const World> World::Create(const WorldSpec& spec) {
   w->spec_ = spec;
   w->xml_ = BuildWorldXml(spec);
   try {
-    w->model_ = CompileXml(w->xml_);
+    w->model_ = CompileXml(w->xml_, TagTextureDir(spec));
     w->ResolveIds();
   } catch (const SimError& e) {
     // Name the asset the user can fix; MuJoCo's line numbers are those of the assembled cell.
@@ -77,7 +109,7 @@ std::unique_ptr<const World> World::FromXml(const std::string& xml, const WorldS
   std::unique_ptr<World> w(new World());
   w->spec_ = spec;
   w->xml_ = xml;
-  w->model_ = CompileXml(xml);
+  w->model_ = CompileXml(xml, spec.robot_mjcf_path.empty() ? std::filesystem::path() : TagTextureDir(spec));
   w->ResolveIds();
   return w;
 }

@@ -29,7 +29,8 @@ class World {
  public:
   // Builds the MJCF from spec and compiles it. Throws SimError with MuJoCo's message.
   static std::unique_ptr<const World> Create(const WorldSpec& spec);
-  // Compiles already-assembled MJCF text (replay of a recording). Spec holds no objects.
+  // Compiles already-assembled MJCF text (replay of a recording). Spec holds no objects; its
+  // robot_mjcf_path (if set) locates the assets whose tags/ textures the MJCF may name.
   static std::unique_ptr<const World> FromXml(const std::string& xml, const WorldSpec& spec);
   ~World();
   World(const World&) = delete;

@@ -133,14 +133,19 @@ std::string ObjectXml(const ObjectInstance& obj) {
   return x.str();
 }
 
-// The tag textures: <assets>/tags/ next to <assets>/robot/<robot MJCF>. Absolute, so the
-// assembled MJCF (compiled from MuJoCo's VFS, and stored in recordings) finds them.
+}  // namespace
+
+// The tag textures: <assets>/tags/ next to <assets>/robot/<robot MJCF>. The assembled MJCF
+// names them without a folder ("aruco_4x4_50_3.png"); World puts the files into MuJoCo's VFS
+// when it compiles, so the MJCF (and a recording) does not depend on where the checkout is.
 std::filesystem::path TagTextureDir(const WorldSpec& spec) {
   namespace fs = std::filesystem;
   return (fs::absolute(fs::path(spec.robot_mjcf_path)).parent_path().parent_path() / "tags").lexically_normal();
 }
 
 std::string TagTextureName(int aruco_id) { return "aruco_4x4_50_" + std::to_string(aruco_id); }
+
+namespace {
 
 // Textures and materials of the props (an extra <asset> section before the worldbody).
 std::string PropAssetXml(const WorldSpec& spec) {
@@ -161,7 +166,7 @@ std::string PropAssetXml(const WorldSpec& spec) {
       throw SimError(file.string() + ": tag texture not found (tag of operator '" + tag.operator_id +
                      "'; scripts/make_tags.sh writes assets/tags/)");
     }
-    x << "    <texture name=\"" << name << "\" type=\"2d\" file=\"" << file.string() << "\"/>\n";
+    x << "    <texture name=\"" << name << "\" type=\"2d\" file=\"" << name << ".png\"/>\n";
     x << "    <material name=\"" << name << "\" texture=\"" << name
       << "\" rgba=\"1 1 1 1\" specular=\"0\" shininess=\"0\"/>\n";
   }

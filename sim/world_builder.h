@@ -2,6 +2,7 @@
 // operator, the scene camera and the scenario's objects, inserted at its CELL marker.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "sim/world_spec.h"
@@ -13,9 +14,15 @@ std::string ObjectBodyName(const std::string& object_id);                       
 std::string TagBodyName(const std::string& operator_id);                           // "tag:<operator_id>"
 std::string PartGeomName(const std::string& object_id, const std::string& part);   // "obj:<id>:<part>"
 
+// Where the tag textures (<TagTextureName(id)>.png) are: <assets>/tags/, <assets> = the robot
+// file's grandparent folder. The MJCF names them without a folder; World reads them from
+// here into MuJoCo's VFS when it compiles, so the MJCF (and a recording) does not depend on
+// where the checkout is.
+std::filesystem::path TagTextureDir(const WorldSpec& spec);
+std::string TagTextureName(int aruco_id);  // "aruco_4x4_50_<id>"
+
 // Props (identity tags, fingertip markers) follow the objects; their materials and the tag
-// textures (<assets>/tags/aruco_4x4_50_<id>.png, <assets> = the robot file's grandparent
-// folder, absolute paths in the MJCF) go in an <asset> section before the worldbody.
+// textures go in an <asset> section before the worldbody.
 // Throws SimError if the robot file cannot be read or has no CELL marker, or if a tag is
 // invalid (empty or repeated operator id, ArUco id outside 0..kMaxTagId, texture missing).
 std::string BuildWorldXml(const WorldSpec& spec);
