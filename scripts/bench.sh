@@ -17,6 +17,17 @@ t = json.load(open(sys.argv[1]))
 print("smoke episode timing.json: wall %.2f s (physics %.2f, render %.2f, agent %.2f), %d ticks, %.2f x real time"
       % (t["wall_s"], t["physics_s"], t["render_s"], t["agent_s"], t["ticks"], t["real_time_factor"]))
 PY
+# The thesis scenario end to end (issue 3, target <= 20 s wall on 2 cores with the real
+# affordance learner): wall time, peak memory, agent tick time (median, p99) from timing.json.
+/usr/bin/time -v ./build/irlbench run scenarios/thesis/give_h1_h2.json --out "$out/thesis" > "$out/thesis_stdout" 2> "$out/thesis_time"
+echo "give_h1_h2: process wall $(grep 'Elapsed (wall clock)' "$out/thesis_time" | awk '{print $NF}') (m:ss), peak RSS $(grep 'Maximum resident' "$out/thesis_time" | awk '{printf "%.0f MiB", $NF/1024}'), $(head -1 "$out/thesis_stdout" | sed 's/.*: //' | cut -d' ' -f1)"
+python3 - "$out/thesis/timing.json" <<'PY' || cat "$out/thesis/timing.json"
+import json, sys
+t = json.load(open(sys.argv[1]))
+print("give_h1_h2 timing.json: episode wall %.2f s (physics %.2f, render %.2f, agent %.2f incl. 3 trainings), %d ticks, %.2f x real time; agent tick median %.3f ms, p99 %.2f ms, max %.0f ms"
+      % (t["wall_s"], t["physics_s"], t["render_s"], t["agent_s"], t["ticks"], t["real_time_factor"],
+         1e3 * t["agent_tick_p50_s"], 1e3 * t["agent_tick_p99_s"], 1e3 * t["agent_tick_max_s"]))
+PY
 # Suite throughput: --jobs 2 vs --jobs 1 on the CI suite (target >= 1.8x), results identical.
 for j in 1 2; do
   start=$(date +%s.%N)
