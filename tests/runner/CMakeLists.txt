@@ -90,3 +90,29 @@ target_compile_definitions(runner_interaction_episode_tests PRIVATE
   IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
+
+# The question oracle (runner/question_oracle.cc) on hand-built interaction specs, and the
+# interaction keys of a scenario (runner/interaction_reader.cc): each bad fixture
+# (tests/data/scenarios/bad_interaction_*.json) through the library and the binary.
+add_executable(runner_interaction_tests question_oracle_test.cc interaction_reader_test.cc)
+target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main)
+add_dependencies(runner_interaction_tests irlbench)
+target_compile_definitions(runner_interaction_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Protocol files (runner/protocol.h): bad fixtures (tests/data/protocols/bad_*.json) through the
+# reader and the binary, the shipped protocols read, and the CI protocol
+# (scenarios/protocols/ci_short.json) reaches >= 8/9 with no prohibited contact, in process and
+# through the binary with the same result.json (~25 s).
+add_executable(runner_protocol_tests protocol_test.cc)
+target_link_libraries(runner_protocol_tests PRIVATE irl_runner GTest::gtest_main)
+add_dependencies(runner_protocol_tests irlbench)
+target_compile_definitions(runner_protocol_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+gtest_discover_tests(runner_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
