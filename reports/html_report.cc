@@ -314,6 +314,48 @@ std::string GraspsSection(const json& grasps, const std::string& replay_href, st
   return s + "<div class=\"plots\">" + plot + "</div></section>\n";
 }
 
+// Interaction episodes: the requests (achieved, hand-over error), the hand-overs and what the
+// agent learned (thesis table 6.3 as data). Nothing for other results.
+std::string InteractionSection(const json& result) {
+  const json& requests = At(result, "requests");
+  if (!requests.is_array()) return "";
+  std::string s = "<section id=\"s-interaction\"><h2>Requests and hand-overs</h2>\n<table id=\"requests\"><thead><tr>"
+                  "<th>said at (s)</th><th>person</th><th>request</th><th>robot</th><th>hand-over error (m)</th>"
+                  "<th>achieved</th></tr></thead><tbody>\n";
+  for (const json& r : requests) {
+    s += "<tr><td>" + E(Text(At(r, "said_s"))) + "</td><td>" + E(Str(At(r, "operator"))) + "</td><td>" +
+         E(Str(At(r, "text"))) + "</td><td>" + E(Str(At(r, "robot_said"))) + "</td><td>" +
+         E(Text(At(r, "handover_error_m"))) + "</td><td>" + Badge(At(r, "achieved").is_boolean() && At(r, "achieved").get<bool>() ? "passed" : "failed", "") +
+         "</td></tr>\n";
+  }
+  s += "</tbody></table>\n";
+  const json& handovers = At(result, "handovers");
+  if (handovers.is_array() && !handovers.empty()) {
+    s += "<table id=\"handovers\"><thead><tr><th>time (s)</th><th>person</th><th>object</th><th>hand</th>"
+         "<th>intended</th><th>error (m)</th></tr></thead><tbody>\n";
+    for (const json& h : handovers) {
+      s += "<tr><td>" + E(Text(At(h, "time_s"))) + "</td><td>" + E(Str(At(h, "operator"))) + "</td><td>" +
+           E(Str(At(h, "object"))) + "</td><td>" + E(Str(At(h, "hand"))) + "</td><td>" + E(Str(At(h, "intended_hand"))) +
+           "</td><td>" + E(Text(At(h, "error_m"))) + "</td></tr>\n";
+    }
+    s += "</tbody></table>\n";
+  }
+  const json& learned = At(At(result, "knowledge"), "learned_this_episode");
+  if (learned.is_array()) {
+    s += "<h3>Learned this episode</h3>\n<table id=\"learned\"><thead><tr><th>time (s)</th><th>kind</th><th>what</th>"
+         "</tr></thead><tbody>\n";
+    for (const json& k : learned) {
+      json what = k;
+      what.erase("time_s");
+      what.erase("kind");
+      s += "<tr><td>" + E(Text(At(k, "time_s"))) + "</td><td>" + E(Str(At(k, "kind"))) + "</td><td><code>" +
+           E(what.dump()) + "</code></td></tr>\n";
+    }
+    s += "</tbody></table>\n";
+  }
+  return s + "</section>\n";
+}
+
 std::string TranscriptSection(const json& transcript) {
   std::string s = "<section id=\"s-transcript\"><h2>Transcript</h2>\n<table id=\"transcript\"><thead><tr>"
                   "<th>time (s)</th><th>speaker</th><th>text</th><th>STT confidence</th></tr></thead><tbody>\n";
@@ -609,6 +651,7 @@ std::string EpisodeReportHtml(const json& result, const std::string& replay_href
   s += "<section id=\"s-metrics\"><h2>Metrics</h2>\n" + MetricsTable(metrics) + "</section>\n";
   s += QuestionsSection(metrics);
   s += GraspsSection(At(result, "grasps"), replay_href, Number(At(episode, "control_period_s")));
+  s += InteractionSection(result);
   s += TranscriptSection(At(result, "transcript"));
   s += CellsSection(TopOrMetrics(result, "cells"));
   s += TrustSection(TopOrMetrics(result, "trust"));

@@ -344,7 +344,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       {"sim_time_s", Round9(state.data()->time)},
       {"ticks", state.tick + (end_reason == "script_done" ? 1 : 0)},
       {"questions_by_type", by_type},
-      {"questions_oracle_by_type", oracle_by_type},
+      {"questions_oracle_min_by_type", oracle_by_type},
       {"requests", crew.requests().size()},
       {"requests_achieved", std::count_if(requests.begin(), requests.end(), [](const json& r) { return r["achieved"].get<bool>(); })},
   };

@@ -45,7 +45,7 @@ TEST(InteractionEpisode, ThesisGiveScenarioAsksExactlyWhatIsMissingAndReusesItFr
   // Every question is one the scenario's unknowns require, of the right type.
   EXPECT_EQ(m["questions_asked"], m["questions_oracle_min"]) << r["questions"].dump(1);
   EXPECT_EQ(m["questions_oracle_min"], 9);
-  EXPECT_EQ(m["questions_by_type"], m["questions_oracle_by_type"]);
+  EXPECT_EQ(m["questions_by_type"], m["questions_oracle_min_by_type"]);
   // Table 6.4 step by step: H1's first request teaches everything about give; the second
   // only the wrench and H1's grasp of it; H2 is introduced (before the request) and then
   // teaches only their own grasp of the wrench.
