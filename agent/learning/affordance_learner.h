@@ -187,6 +187,9 @@ class AffordanceModel {
   GraspMap Predict(const ShapeImage& shape) const;
   // MC dropout: T passes with dropout on, seeded; mean and per-pixel standard deviation.
   UncertainGraspMap PredictMcDropout(const ShapeImage& shape, int passes, std::uint64_t seed) const;
+  // The T individual maps of the same passes (same seed -> the same dropout masks as
+  // PredictMcDropout), for uncertainty measures that need more than mean and std (trust_uncertainty.h).
+  std::vector<GraspMap> PredictMcDropoutPasses(const ShapeImage& shape, int passes, std::uint64_t seed) const;
 
   // Bytes for the agent's perceptual memory. Load throws std::runtime_error on bad bytes.
   std::string Save() const;

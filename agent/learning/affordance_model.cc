@@ -376,6 +376,28 @@ UncertainGraspMap AffordanceModel::PredictMcDropout(const ShapeImage& shape, int
   return out;
 }
 
+std::vector<GraspMap> AffordanceModel::PredictMcDropoutPasses(const ShapeImage& shape, int passes,
+                                                              std::uint64_t seed) const {
+  if (!impl_) throw std::logic_error("AffordanceModel::PredictMcDropoutPasses: untrained model");
+  if (passes < 1) throw std::invalid_argument("AffordanceModel::PredictMcDropoutPasses: passes must be >= 1");
+  EnsureConfigured();
+  if (shape.size != impl_->input_size || shape.pixels.size() != static_cast<std::size_t>(shape.size) * shape.size)
+    throw std::invalid_argument("AffordanceModel::PredictMcDropoutPasses: wrong shape size");
+  torch::NoGradGuard no_grad;
+  at::Generator gen = MakeGenerator(io::StreamSeed(seed, "learning.mc_dropout"));
+  const torch::Tensor x = ShapeTensor(shape);
+  const torch::Tensor f = Encode(impl_->params, x).expand({passes, -1, -1, -1}).contiguous();
+  const torch::Tensor xs = x.expand({passes, -1, -1, -1}).contiguous();
+  const torch::Tensor g = Head(impl_->params, Dropout(f, impl_->dropout, gen), xs).contiguous();  // [T,1,n,n]
+  const std::size_t px = static_cast<std::size_t>(shape.size) * shape.size;
+  std::vector<GraspMap> out(passes);
+  for (int t = 0; t < passes; ++t) {
+    out[t].size = shape.size;
+    out[t].values.assign(g.data_ptr<float>() + t * px, g.data_ptr<float>() + (t + 1) * px);
+  }
+  return out;
+}
+
 std::string AffordanceModel::Save() const {
   if (!impl_) throw std::logic_error("AffordanceModel::Save: untrained model");
   std::string out(kModelMagic);

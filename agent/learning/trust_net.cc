@@ -1,0 +1,374 @@
+// TrustNet of trust_net.h: the only file of the trust code that includes torch. Written
+// functionally on tensors (as affordance_model.cc) so that initialisation draws from a local
+// generator; batches are shuffled by a local std::mt19937_64; one intra-op thread and
+// deterministic algorithms (DESIGN.md §3).
+#include <ATen/CPUGeneratorImpl.h>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "agent/learning/trust_net.h"
+#include "sim/io/seed.h"
+
+namespace irl::agent::learning {
+namespace {
+
+constexpr int kCrop = 16;     // local branch: crop side, pixels, centred on the argmax
+constexpr int kScalars = 6;   // summary scalars of G
+constexpr double kSpotSigma = 2.0;  // px, the argmax marker channel
+constexpr char kMagic[] = "IRLTRUSTNET\n";  // + u32 version, input size, gamma (millionths), length + archive
+constexpr std::uint32_t kVersion = 1;
+
+struct Layer {
+  const char* name;
+  int in, out;  // channels (conv 3x3) or features (fc)
+  bool conv;
+};
+// g* = global branch, l* = local branch, f* = classifier.
+constexpr Layer kLayers[] = {{"g1", 3, 8, true},  {"g2", 8, 16, true},  {"g3", 16, 16, true},
+                             {"l1", 2, 8, true},  {"l2", 8, 16, true},
+                             {"f1", 32 + 32 + kScalars, 32, false}, {"f2", 32, 1, false}};
+constexpr int kLayerCount = sizeof(kLayers) / sizeof(kLayers[0]);
+
+struct Params {
+  std::vector<torch::Tensor> w, b;
+};
+
+void Configure(int threads) {
+  at::set_num_threads(std::max(1, threads));
+  at::globalContext().setDeterministicAlgorithms(true, /*warn_only=*/false);
+}
+
+Params InitParams(at::Generator& gen) {
+  Params p;
+  torch::NoGradGuard no_grad;
+  for (const Layer& l : kLayers) {
+    const int fan_in = l.conv ? l.in * 9 : l.in;
+    auto w = l.conv ? torch::empty({l.out, l.in, 3, 3}) : torch::empty({l.out, l.in});
+    const double bound = std::sqrt(6.0 / fan_in);  // He-uniform for ReLU
+    w.uniform_(-bound, bound, gen);
+    p.w.push_back(w);
+    p.b.push_back(torch::zeros({l.out}));
+  }
+  return p;
+}
+
+torch::Tensor Pool(const torch::Tensor& a) {  // [B,C,h,w] -> [B,2C]: mean and max
+  return torch::cat({a.mean({2, 3}), a.amax({2, 3})}, 1);
+}
+
+// Logit of tau for inputs: global [B,3,n,n], crop [B,2,16,16], scalars [B,6].
+torch::Tensor Forward(const Params& p, const torch::Tensor& global, const torch::Tensor& crop,
+                      const torch::Tensor& scalars) {
+  torch::Tensor g = global;
+  for (int i = 0; i < 3; ++i) g = torch::relu(torch::conv2d(g, p.w[i], p.b[i], 2, 1));
+  torch::Tensor l = crop;
+  for (int i = 3; i < 5; ++i) l = torch::relu(torch::conv2d(l, p.w[i], p.b[i], 2, 1));
+  torch::Tensor h = torch::cat({Pool(g), Pool(l), scalars}, 1);
+  h = torch::relu(torch::linear(h, p.w[5], p.b[5]));
+  return torch::linear(h, p.w[6], p.b[6]).squeeze(1);
+}
+
+// Eq. A.2 on log-probabilities (mean over the batch).
+torch::Tensor LossFromLogs(const torch::Tensor& log_p, const torch::Tensor& log_1mp, const torch::Tensor& y,
+                           const torch::Tensor& s, double w_fail, double w_success) {
+  return -(s * (w_fail * y * log_p + w_success * (1 - y) * log_1mp)).mean();
+}
+
+torch::Tensor LossFromLogits(const torch::Tensor& z, const torch::Tensor& y, const torch::Tensor& s, double w_fail,
+                             double w_success) {
+  return LossFromLogs(-torch::softplus(-z), -torch::softplus(z), y, s, w_fail, w_success);
+}
+
+// The inputs of one decision, written into preallocated buffers.
+void Features(const ShapeImage& shape, const GraspMap& map, float* global, float* crop, float* scalars) {
+  const int n = shape.size;
+  const std::size_t px = static_cast<std::size_t>(n) * n;
+  const GraspPixel g = GraspFromMap(shape, map);
+  const int gc = g.valid ? g.col : n / 2, gr = g.valid ? g.row : n / 2;
+  int objects = 0, positive = 0, near_max = 0;
+  double sum = 0.0, second = -1.0;
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * n + c;
+      const bool obj = shape.pixels[i] != 0;
+      const float v = obj ? map.values[i] : 0.0f;
+      global[i] = obj ? 1.0f : 0.0f;
+      global[px + i] = v;
+      const double d2 = (c - gc) * (c - gc) + (r - gr) * (r - gr);
+      global[2 * px + i] = g.valid ? static_cast<float>(std::exp(-d2 / (2 * kSpotSigma * kSpotSigma))) : 0.0f;
+      if (!obj) continue;
+      ++objects;
+      sum += v;
+      positive += v > 0.0f;
+      near_max += g.valid && v >= g.value - 0.1f;
+      if (d2 > 64.0) second = std::max(second, static_cast<double>(v));
+    }
+  for (int r = 0; r < kCrop; ++r)
+    for (int c = 0; c < kCrop; ++c) {
+      const int R = gr - kCrop / 2 + r, C = gc - kCrop / 2 + c;
+      const bool in = R >= 0 && R < n && C >= 0 && C < n;
+      const std::size_t i = in ? static_cast<std::size_t>(R) * n + C : 0;
+      const bool obj = in && shape.pixels[i] != 0;
+      crop[r * kCrop + c] = obj ? 1.0f : 0.0f;
+      crop[kCrop * kCrop + r * kCrop + c] = obj ? map.values[i] : 0.0f;
+    }
+  const double value = g.valid ? g.value : -1.0;
+  scalars[0] = static_cast<float>(value);
+  scalars[1] = static_cast<float>(second);
+  scalars[2] = static_cast<float>(value - second);
+  scalars[3] = objects ? static_cast<float>(sum / objects) : 0.0f;
+  scalars[4] = objects ? static_cast<float>(static_cast<double>(positive) / objects) : 0.0f;
+  scalars[5] = objects ? static_cast<float>(static_cast<double>(near_max) / objects) : 0.0f;
+}
+
+struct Inputs {
+  torch::Tensor global, crop, scalars;
+};
+
+Inputs MakeInputs(const std::vector<const ShapeImage*>& shapes, const std::vector<const GraspMap*>& maps, int n) {
+  const auto N = static_cast<long>(shapes.size());
+  Inputs in{torch::empty({N, 3, n, n}), torch::empty({N, 2, kCrop, kCrop}), torch::empty({N, kScalars})};
+  for (long k = 0; k < N; ++k)
+    Features(*shapes[k], *maps[k], in.global.data_ptr<float>() + k * 3 * n * n,
+             in.crop.data_ptr<float>() + k * 2 * kCrop * kCrop, in.scalars.data_ptr<float>() + k * kScalars);
+  return in;
+}
+
+void CheckSizes(const ShapeImage& s, const GraspMap& m, int n, const char* what) {
+  const std::size_t px = static_cast<std::size_t>(n) * n;
+  if (s.size != n || m.size != n || s.pixels.size() != px || m.values.size() != px)
+    throw std::invalid_argument(std::string(what) + ": shape/map size differs from " + std::to_string(n));
+}
+
+std::string ArchiveBytes(const Params& p) {
+  torch::serialize::OutputArchive archive;
+  for (int i = 0; i < kLayerCount; ++i) {
+    archive.write(std::string(kLayers[i].name) + "_w", p.w[i].detach().clone());
+    archive.write(std::string(kLayers[i].name) + "_b", p.b[i].detach().clone());
+  }
+  std::ostringstream out;
+  archive.save_to(out);
+  return out.str();
+}
+
+}  // namespace
+
+double WeightedBce(const std::vector<double>& p, const std::vector<int>& wrong, double w_fail, double w_success,
+                   const std::vector<double>& sample_weights) {
+  if (p.empty() || p.size() != wrong.size() || (!sample_weights.empty() && sample_weights.size() != p.size()))
+    throw std::invalid_argument("WeightedBce: empty input or size mismatch");
+  if (!(w_fail >= 0.0) || !(w_success >= 0.0)) throw std::invalid_argument("WeightedBce: negative class weight");
+  const long n = static_cast<long>(p.size());
+  std::vector<float> pf(n), yf(n), sf(n, 1.0f);
+  for (long i = 0; i < n; ++i) {
+    if (!(p[i] >= 0.0 && p[i] <= 1.0)) throw std::invalid_argument("WeightedBce: p outside [0, 1]");
+    if (wrong[i] != 0 && wrong[i] != 1) throw std::invalid_argument("WeightedBce: labels must be 0 or 1");
+    pf[i] = static_cast<float>(p[i]);
+    yf[i] = static_cast<float>(wrong[i]);
+    if (!sample_weights.empty()) {
+      if (!(sample_weights[i] >= 0.0)) throw std::invalid_argument("WeightedBce: negative sample weight");
+      sf[i] = static_cast<float>(sample_weights[i]);
+    }
+  }
+  torch::NoGradGuard no_grad;
+  const torch::Tensor tp = torch::from_blob(pf.data(), {n}).to(torch::kDouble);
+  const torch::Tensor ty = torch::from_blob(yf.data(), {n}).to(torch::kDouble);
+  const torch::Tensor ts = torch::from_blob(sf.data(), {n}).to(torch::kDouble);
+  const torch::Tensor log_p = torch::log(tp.clamp_min(1e-12)), log_1mp = torch::log((1 - tp).clamp_min(1e-12));
+  return LossFromLogs(log_p, log_1mp, ty, ts, w_fail, w_success).item<double>();
+}
+
+struct TrustNet::Impl {
+  Params params;
+  int input_size = 64;
+  double gamma = 1.0;
+};
+
+TrustNet::TrustNet() = default;
+TrustNet::~TrustNet() = default;
+TrustNet::TrustNet(const TrustNet&) = default;
+TrustNet& TrustNet::operator=(const TrustNet&) = default;
+TrustNet::TrustNet(TrustNet&&) noexcept = default;
+TrustNet& TrustNet::operator=(TrustNet&&) noexcept = default;
+TrustNet::TrustNet(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+int TrustNet::input_size() const { return impl_ ? impl_->input_size : 0; }
+double TrustNet::gamma() const { return impl_ ? impl_->gamma : 0.0; }
+
+TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNetOptions& o, TrustNetReport* report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (samples.empty()) throw std::invalid_argument("TrustNet::Train: empty calibration set");
+  if (o.epochs <= 0 || o.batch_size <= 0 || !(o.learning_rate > 0.0) || !(o.gamma > 0.0) || !(o.weight_decay >= 0.0))
+    throw std::invalid_argument("TrustNet::Train: epochs, batch_size, learning_rate and gamma must be positive");
+  const int n = samples.front().shape.size;
+  if (n < kCrop) throw std::invalid_argument("TrustNet::Train: shape smaller than the crop");
+  std::vector<const ShapeImage*> shapes;
+  std::vector<const GraspMap*> maps;
+  std::vector<float> y, s;
+  TrustNetReport r;
+  for (const TrustSample& t : samples) {
+    CheckSizes(t.shape, t.map, n, "TrustNet::Train");
+    if (!(t.weight > 0.0) || !std::isfinite(t.weight)) throw std::invalid_argument("TrustNet::Train: bad sample weight");
+    shapes.push_back(&t.shape);
+    maps.push_back(&t.map);
+    y.push_back(t.wrong ? 1.0f : 0.0f);
+    s.push_back(static_cast<float>(t.weight));
+    r.failures += t.wrong;
+  }
+  Configure(o.threads);
+  const std::uint64_t torch_seed = io::StreamSeed(o.seed, "trust.torch");
+  torch::manual_seed(torch_seed);  // DESIGN.md §3; all draws below use the local generator
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(torch_seed);
+  std::mt19937_64 rng = io::MakeStream(o.seed, "trust.shuffle");
+
+  auto impl = std::make_shared<Impl>();
+  impl->input_size = n;
+  impl->gamma = o.gamma;
+  impl->params = InitParams(gen);
+  Params& p = impl->params;
+  const Inputs in = MakeInputs(shapes, maps, n);
+  const long N = static_cast<long>(samples.size());
+  const torch::Tensor ty = torch::from_blob(y.data(), {N}).clone();
+  const torch::Tensor ts = torch::from_blob(s.data(), {N}).clone();
+  std::vector<torch::Tensor> trainable;
+  for (int i = 0; i < kLayerCount; ++i) {
+    p.w[i].set_requires_grad(true);
+    p.b[i].set_requires_grad(true);
+    trainable.push_back(p.w[i]);
+    trainable.push_back(p.b[i]);
+  }
+  torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
+  std::vector<long> order(N);
+  for (int epoch = 0; epoch < o.epochs; ++epoch) {
+    for (long i = 0; i < N; ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    const torch::Tensor perm = torch::from_blob(order.data(), {N}, torch::kLong).clone();
+    double sum = 0.0;
+    int batches = 0;
+    for (long b0 = 0; b0 < N; b0 += o.batch_size) {
+      const torch::Tensor idx = perm.slice(0, b0, std::min(N, b0 + o.batch_size));
+      const torch::Tensor z = Forward(p, in.global.index_select(0, idx), in.crop.index_select(0, idx),
+                                      in.scalars.index_select(0, idx));
+      const torch::Tensor data = LossFromLogits(z, ty.index_select(0, idx), ts.index_select(0, idx), o.gamma, 1.0);
+      torch::Tensor reg = torch::zeros({});
+      for (const auto& w : p.w) reg = reg + w.pow(2).sum();
+      const torch::Tensor loss = data + o.weight_decay * reg;
+      optimiser.zero_grad();
+      loss.backward();
+      optimiser.step();
+      sum += data.item<double>();
+      ++batches;
+      ++r.steps;
+    }
+    if (epoch == 0) r.first_epoch_loss = sum / batches;
+    r.last_epoch_loss = sum / batches;
+  }
+  long params = 0;
+  for (auto& t : p.w) {
+    t = t.detach();
+    params += t.numel();
+  }
+  for (auto& t : p.b) {
+    t = t.detach();
+    params += t.numel();
+  }
+  r.parameters = static_cast<int>(params);
+  r.samples = static_cast<int>(N);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (report) *report = r;
+  return TrustNet(impl);
+}
+
+double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map) const {
+  if (!impl_) throw std::logic_error("TrustNet::Predict: untrained network");
+  CheckSizes(shape, map, impl_->input_size, "TrustNet::Predict");
+  static const bool configured = [] {  // one thread on any machine (a loaded network may never have trained here)
+    Configure(1);
+    return true;
+  }();
+  (void)configured;
+  torch::NoGradGuard no_grad;
+  const Inputs in = MakeInputs({&shape}, {&map}, impl_->input_size);
+  return torch::sigmoid(Forward(impl_->params, in.global, in.crop, in.scalars)).item<double>();
+}
+
+std::string TrustNet::Save() const {
+  if (!impl_) throw std::logic_error("TrustNet::Save: untrained network");
+  std::string out(kMagic);
+  auto put32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  };
+  const std::string archive = ArchiveBytes(impl_->params);
+  put32(kVersion);
+  put32(static_cast<std::uint32_t>(impl_->input_size));
+  put32(static_cast<std::uint32_t>(std::llround(impl_->gamma * 1e6)));
+  put32(static_cast<std::uint32_t>(archive.size()));
+  return out + archive;
+}
+
+TrustNet TrustNet::Load(const std::string& bytes) {
+  const std::size_t magic = sizeof(kMagic) - 1;
+  constexpr std::size_t kHeader = 16;
+  if (bytes.size() < magic + kHeader || bytes.compare(0, magic, kMagic) != 0)
+    throw std::runtime_error("TrustNet::Load: not a TrustNet (bad magic or truncated header)");
+  auto get32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+    return v;
+  };
+  const std::uint32_t version = get32(magic), size = get32(magic + 4), gamma = get32(magic + 8),
+                      length = get32(magic + 12);
+  if (version != kVersion)
+    throw std::runtime_error("TrustNet::Load: unsupported version " + std::to_string(version) + " (expected " +
+                             std::to_string(kVersion) + ")");
+  if (size < static_cast<std::uint32_t>(kCrop) || size > 1024)
+    throw std::runtime_error("TrustNet::Load: bad input size " + std::to_string(size));
+  if (gamma == 0) throw std::runtime_error("TrustNet::Load: bad gamma");
+  if (bytes.size() != magic + kHeader + length)
+    throw std::runtime_error("TrustNet::Load: truncated or padded (" + std::to_string(bytes.size()) +
+                             " bytes, header says " + std::to_string(magic + kHeader + length) + ")");
+  Configure(1);
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(0);
+  auto impl = std::make_shared<Impl>();
+  impl->input_size = static_cast<int>(size);
+  impl->gamma = gamma * 1e-6;
+  impl->params = InitParams(gen);
+  try {
+    torch::serialize::InputArchive archive;
+    const std::string body = bytes.substr(magic + kHeader);
+    archive.load_from(body.data(), body.size());
+    for (int i = 0; i < kLayerCount; ++i) {
+      torch::Tensor w, b;
+      archive.read(std::string(kLayers[i].name) + "_w", w);
+      archive.read(std::string(kLayers[i].name) + "_b", b);
+      if (!w.sizes().equals(impl->params.w[i].sizes()) || !b.sizes().equals(impl->params.b[i].sizes()) ||
+          w.scalar_type() != torch::kFloat || b.scalar_type() != torch::kFloat)
+        throw std::runtime_error(std::string("TrustNet::Load: layer ") + kLayers[i].name +
+                                 " has the wrong shape or type");
+      impl->params.w[i] = w.contiguous().clone();
+      impl->params.b[i] = b.contiguous().clone();
+    }
+  } catch (const c10::Error& e) {
+    const std::string msg = e.what_without_backtrace();
+    throw std::runtime_error("TrustNet::Load: not a valid weight archive (" + msg.substr(0, 200) + ")");
+  }
+  return TrustNet(impl);
+}
+
+std::vector<float> TrustNet::Weights() const {
+  std::vector<float> out;
+  if (!impl_) return out;
+  for (int i = 0; i < kLayerCount; ++i)
+    for (const torch::Tensor* t : {&impl_->params.w[i], &impl_->params.b[i]}) {
+      const torch::Tensor c = t->contiguous();
+      out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    }
+  return out;
+}
+
+}  // namespace irl::agent::learning

@@ -1,0 +1,145 @@
+// TrustNet-style external failure predictor beside the affordance network (thesis 7.2.2,
+// appendix A.2; issue 5). Convention (reports/trust_metrics.h): positive = failure = ask,
+// tau = P(failure | G, I) in [0, 1], higher = riskier; the agent asks iff tau >= tau_thresh.
+//
+//   demonstrations --Augment (stream "trust.calibration", never the training's)--> held-out views
+//   --AffordanceModel::Predict, GraspFromMap--> decision --label: argmax outside the (transformed)
+//   authorised band or on a prohibited one = wrong--> calibration set D_cal (+ executed-grasp outcomes)
+//   --TrustNet::Train (weighted BCE, eq. A.2)--> tau = TrustNet::Predict(I, G)
+//
+// Torch-free header (pimpl): the network lives in trust_net.cc. Images as affordance_learner.h.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agent/learning/affordance_learner.h"
+
+namespace irl::agent::learning {
+
+// ---------------------------------------------------------------------------------------------
+// The calibration set.
+
+// One labelled decision of the affordance network: what TrustNet sees (I, G) and the outcome.
+struct TrustSample {
+  ShapeImage shape;   // I
+  GraspMap map;       // G = the affordance network's map of I
+  bool wrong = false; // the decision (argmax of G) failed / would fail (the positive class)
+  double weight = 1.0;  // per-sample weight in the loss (> 0)
+  enum class Source { kHeldOutView, kExecutedGrasp } source = Source::kHeldOutView;
+};
+
+// The labelling rule of the held-out views: the decision (GraspFromMap of G on I) is wrong when
+// it is invalid (no object pixel), or its pixel is not on the authorised band of `labels`
+// (label != 1: outside it, label 0, or on a prohibited band, label -1).
+bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap& labels);
+
+struct CalibrationOptions {
+  // The held-out views: the training's augmentation (translation, rotation, random erasing), a
+  // little harsher on erasing so that the set contains failures (a view whose band is mostly
+  // erased must be refused), and a sensor-noise model the agent knows it has: each pixel on the
+  // object's one-pixel border flips with `border_flip` (a ragged depth edge), each other pixel
+  // with `speckle` (isolated wrong depth returns). Labels follow I: a flipped-off pixel loses
+  // its label, a flipped-on one gets 0.
+  AugmentOptions augment = [] {
+    AugmentOptions a;
+    a.max_erasures = 4;
+    a.erase_max_px = 12;
+    return a;
+  }();
+  double border_flip = 0.15;
+  double speckle = 0.003;
+};
+
+// The sensor-noise model of CalibrationOptions on one example (I and L together), drawing from rng.
+TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
+                              std::mt19937_64& rng);
+
+// n held-out augmented views of the demonstrations (round-robin), each predicted by `model` and
+// labelled with DecisionWrong against the view's transformed label map. Draws only from the stream
+// io::MakeStream(seed, "trust.calibration") (the affordance training uses "learning.augment"), so
+// with the training's seed the views are still new ones. Deterministic. Throws
+// std::invalid_argument on an untrained model, no demonstration, n < 0 or mismatched sizes.
+std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std::vector<TrainingExample>& demos,
+                                        int n, std::uint64_t seed, const CalibrationOptions& options = {});
+
+// The outcome of a grasp the agent executed and sensed (dropped, or corrected by the operator =
+// wrong; held and accepted = right), appended to the calibration set for the next TrustNet
+// training. `weight` lets a sensed outcome count more than one synthetic view.
+void AppendExecutedOutcome(std::vector<TrustSample>& set, const AffordanceModel& model, const ShapeImage& shape,
+                           bool wrong, double weight = 1.0);
+
+// ---------------------------------------------------------------------------------------------
+// The loss (eq. A.2, written out): with y = 1 for a failure and p = tau,
+//   L = -(1/n) sum_i s_i [ w_fail y_i log p_i + w_success (1 - y_i) log(1 - p_i) ],
+// s_i the sample weights (1 when empty), log clamped at log(1e-12). Plain BCE (eq. 7.1) is
+// w_fail = w_success = 1. The risk appetite gamma = w_fail / w_success (w_success = 1): gamma > 1
+// makes a missed failure costlier, so tau rises and failures gather at high tau. The thesis's eq.
+// A.2 is garbled in the source (both terms log tau-hat, gamma = omega_1 / omega_0 with omega_1 on
+// the (1 - tau) term); we follow its description of figure A.3 (gamma = 100 concentrates the bad
+// predictions, gamma = 1 the good ones), which only holds with gamma weighting failures.
+// Computed with the same tensor code as the training. Throws std::invalid_argument on mismatched
+// sizes, an empty input, p outside [0, 1] or negative weights.
+double WeightedBce(const std::vector<double>& p, const std::vector<int>& wrong, double w_fail, double w_success,
+                   const std::vector<double>& sample_weights = {});
+
+// ---------------------------------------------------------------------------------------------
+// The network.
+
+struct TrustNetOptions {
+  double gamma = 1.0;       // risk appetite, w_fail / w_success (1 = plain BCE)
+  int epochs = 40;
+  int batch_size = 32;
+  double learning_rate = 3e-3;  // Adam
+  double weight_decay = 1e-4;   // L2 on the weights
+  std::uint64_t seed = 1;
+  int threads = 1;          // intra-op threads (DESIGN.md §3: one)
+};
+
+struct TrustNetReport {
+  double first_epoch_loss = 0.0, last_epoch_loss = 0.0;
+  int steps = 0, parameters = 0, samples = 0, failures = 0;
+  double wall_s = 0.0;  // wall time (never fed back into the simulation)
+};
+
+// tau = sigmoid(f(I, G)). Architecture (trust_net.cc): a global branch on 64 x 64 channels
+// [I, G on the object, a Gaussian spot at the argmax of G] (three stride-2 convolutions, mean
+// and max pooling), a local branch on the 16 x 16 crop of [I, G] around the argmax (two stride-2
+// convolutions, pooled), and 6 summary scalars of G (its value at the argmax, the best value
+// farther than 8 px from it, their margin, mean G on the object, the object fraction with G > 0
+// and with G within 0.1 of the maximum), concatenated into a 32-unit ReLU layer and one sigmoid.
+class TrustNet {
+ public:
+  TrustNet();  // untrained (Valid() false)
+  ~TrustNet();
+  TrustNet(const TrustNet&);  // shares the immutable trained weights
+  TrustNet& operator=(const TrustNet&);
+  TrustNet(TrustNet&&) noexcept;
+  TrustNet& operator=(TrustNet&&) noexcept;
+
+  // Deterministic: the same samples, options and seed give bit-identical weights. Throws
+  // std::invalid_argument on an empty set, mismatched sizes or bad options. A set with one class
+  // only trains (tau goes to that class), it is the caller's business to check failures > 0.
+  static TrustNet Train(const std::vector<TrustSample>& samples, const TrustNetOptions& options,
+                        TrustNetReport* report = nullptr);
+
+  bool Valid() const { return impl_ != nullptr; }
+  int input_size() const;
+  double gamma() const;
+  // tau in [0, 1] for the decision argmax(G) on I. Throws std::invalid_argument on size mismatch.
+  double Predict(const ShapeImage& shape, const GraspMap& map) const;
+
+  std::string Save() const;
+  static TrustNet Load(const std::string& bytes);  // throws std::runtime_error on bad bytes
+  std::vector<float> Weights() const;
+
+  struct Impl;
+
+ private:
+  explicit TrustNet(std::shared_ptr<Impl> impl);
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace irl::agent::learning

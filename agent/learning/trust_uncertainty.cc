@@ -1,0 +1,163 @@
+// The trust methods of trust_uncertainty.h (torch-free: the networks are behind their pimpls).
+#include "agent/learning/trust_uncertainty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/io/seed.h"
+
+namespace irl::agent::learning {
+namespace {
+
+class MapValue final : public TrustEstimator {
+ public:
+  std::string name() const override { return "map_value"; }
+  TrustEstimate Estimate(const ShapeImage&, const GraspMap&, const GraspPixel& grasp) const override {
+    TrustEstimate e;
+    e.method = name();
+    // An invalid decision (no object pixel) is as risky as it gets.
+    e.tau = grasp.valid ? std::clamp((1.0 - grasp.value) / 2.0, 0.0, 1.0) : 1.0;
+    return e;
+  }
+};
+
+class TrustNetMethod final : public TrustEstimator {
+ public:
+  explicit TrustNetMethod(TrustNet net) : net_(std::move(net)) {
+    if (!net_.Valid()) throw std::invalid_argument("MakeTrustNetEstimator: untrained TrustNet");
+  }
+  std::string name() const override { return "trustnet"; }
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel&) const override {
+    TrustEstimate e;
+    e.method = name();
+    e.tau = net_.Predict(shape, map);
+    return e;
+  }
+
+ private:
+  TrustNet net_;
+};
+
+class WeightedEnsemble final : public TrustEstimator {
+ public:
+  WeightedEnsemble(TrustNet a, TrustNet b) : a_(std::move(a)), b_(std::move(b)) {
+    if (!a_.Valid() || !b_.Valid()) throw std::invalid_argument("MakeWeightedTrustNetEnsemble: untrained TrustNet");
+  }
+  std::string name() const override { return "trustnet_weighted_ensemble"; }
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel&) const override {
+    TrustEstimate e;
+    e.method = name();
+    e.member_tau[0] = a_.Predict(shape, map);
+    e.member_tau[1] = b_.Predict(shape, map);
+    e.tau = 0.5 * (e.member_tau[0] + e.member_tau[1]);
+    return e;
+  }
+
+ private:
+  TrustNet a_, b_;
+};
+
+class McDropout final : public TrustEstimator {
+ public:
+  McDropout(AffordanceModel m, const SpreadOptions& o) : model_(std::move(m)), options_(o) {
+    if (!model_.Valid()) throw std::invalid_argument("MakeMcDropoutEstimator: untrained model");
+    if (o.passes < 2) throw std::invalid_argument("MakeMcDropoutEstimator: passes must be >= 2");
+  }
+  std::string name() const override { return "mc_dropout"; }
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap&, const GraspPixel& grasp) const override {
+    return SpreadEstimate(name(), shape, grasp, model_.PredictMcDropoutPasses(shape, options_.passes, options_.seed),
+                          options_);
+  }
+
+ private:
+  AffordanceModel model_;
+  SpreadOptions options_;
+};
+
+class Ensemble final : public TrustEstimator {
+ public:
+  Ensemble(std::vector<AffordanceModel> m, const SpreadOptions& o) : members_(std::move(m)), options_(o) {
+    if (members_.size() < 2) throw std::invalid_argument("MakeEnsembleEstimator: need >= 2 members");
+    for (const auto& x : members_)
+      if (!x.Valid()) throw std::invalid_argument("MakeEnsembleEstimator: untrained member");
+  }
+  std::string name() const override { return "ensemble"; }
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
+    std::vector<GraspMap> maps = {map};
+    for (std::size_t k = 1; k < members_.size(); ++k) maps.push_back(members_[k].Predict(shape));
+    return SpreadEstimate(name(), shape, grasp, maps, options_);
+  }
+
+ private:
+  std::vector<AffordanceModel> members_;
+  SpreadOptions options_;
+};
+
+}  // namespace
+
+TrustEstimate SpreadEstimate(const std::string& method, const ShapeImage& shape, const GraspPixel& grasp,
+                             const std::vector<GraspMap>& maps, const SpreadOptions& o) {
+  if (maps.empty()) throw std::invalid_argument("SpreadEstimate: no map");
+  TrustEstimate e;
+  e.method = method;
+  if (!grasp.valid) {
+    e.tau = 1.0;
+    return e;
+  }
+  const std::size_t i = static_cast<std::size_t>(grasp.row) * shape.size + grasp.col;
+  double sum = 0.0, sum2 = 0.0, regret = 0.0;
+  for (const GraspMap& m : maps) {
+    if (m.size != shape.size || m.values.size() != shape.pixels.size())
+      throw std::invalid_argument("SpreadEstimate: map size differs from the shape");
+    const double v = m.values[i];
+    sum += v;
+    sum2 += v * v;
+    // How much better this map's own best pixel is than g* (0 when it agrees with the decision).
+    const GraspPixel g = GraspFromMap(shape, m);
+    if (g.valid) regret += std::clamp((g.value - v) / 2.0, 0.0, 1.0);
+  }
+  const double T = static_cast<double>(maps.size());
+  const double mean = sum / T;
+  e.spread = std::sqrt(std::max(0.0, sum2 / T - mean * mean));
+  e.disagreement = regret / T;
+  e.tau = std::clamp(o.spread_weight * std::min(1.0, 2.0 * e.spread) + (1.0 - o.spread_weight) * e.disagreement,
+                     0.0, 1.0);
+  return e;
+}
+
+std::unique_ptr<TrustEstimator> MakeMapValueEstimator() { return std::make_unique<MapValue>(); }
+std::unique_ptr<TrustEstimator> MakeTrustNetEstimator(TrustNet net) {
+  return std::make_unique<TrustNetMethod>(std::move(net));
+}
+std::unique_ptr<TrustEstimator> MakeWeightedTrustNetEnsemble(TrustNet gamma1, TrustNet gamma100) {
+  return std::make_unique<WeightedEnsemble>(std::move(gamma1), std::move(gamma100));
+}
+std::unique_ptr<TrustEstimator> MakeMcDropoutEstimator(AffordanceModel model, const SpreadOptions& options) {
+  return std::make_unique<McDropout>(std::move(model), options);
+}
+std::unique_ptr<TrustEstimator> MakeEnsembleEstimator(std::vector<AffordanceModel> members,
+                                                      const SpreadOptions& options) {
+  return std::make_unique<Ensemble>(std::move(members), options);
+}
+
+std::uint64_t EnsembleMemberSeed(std::uint64_t seed, int member) {
+  return member == 0 ? seed : io::StreamSeed(seed, "trust.ensemble." + std::to_string(member));
+}
+
+std::vector<AffordanceModel> TrainEnsemble(const std::vector<TrainingExample>& demos, const TrainOptions& options,
+                                           int members, std::vector<TrainReport>* reports) {
+  if (members < 1) throw std::invalid_argument("TrainEnsemble: members must be >= 1");
+  std::vector<AffordanceModel> out;
+  if (reports) reports->clear();
+  for (int k = 0; k < members; ++k) {
+    TrainOptions o = options;
+    o.seed = EnsembleMemberSeed(options.seed, k);
+    TrainReport r;
+    out.push_back(AffordanceModel::Train(demos, o, &r));
+    if (reports) reports->push_back(r);
+  }
+  return out;
+}
+
+}  // namespace irl::agent::learning
