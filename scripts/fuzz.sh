@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader,
-# suite reader, metrics CSV reader with the trust metrics of what it accepts),
+# suite reader, metrics CSV reader with the trust metrics of what it accepts, protocol reader),
 # each for SECONDS (default 60), built with clang + ASan + UBSan into build-fuzz/ (the normal
 # build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
@@ -10,7 +10,7 @@
 # tests/runner/metrics_csv_test.cc instead.
 #
 # Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/,
-# tests/data/suites/, tests/data/metrics/, the regression inputs, and recordings made at run
+# tests/data/suites/, tests/data/metrics/, scenarios/protocols/, tests/data/protocols/, the regression inputs, and recordings made at run
 # time (a 0.1 s smoke-scenario episode run by build/irlbench, plus tiny synthetic ones from
 # fuzz/make_recording_seeds.py). The corpus libFuzzer grows is kept in
 # build-fuzz/corpus/<target>/, so later runs start further.
@@ -57,6 +57,7 @@ declare -A CORPORA=(
   [recording_fuzzer]="$seeds/recording tests/data/fuzz_regressions/recording"
   [suite_fuzzer]="tests/data/suites"
   [metrics_csv_fuzzer]="tests/data/metrics"
+  [protocol_fuzzer]="scenarios/protocols tests/data/protocols"
 )
 declare -A DICTS=(
   [scenario_fuzzer]="-dict=fuzz/json.dict"
@@ -64,6 +65,7 @@ declare -A DICTS=(
   [recording_fuzzer]=""
   [suite_fuzzer]="-dict=fuzz/json.dict"
   [metrics_csv_fuzzer]="-dict=fuzz/csv.dict"
+  [protocol_fuzzer]="-dict=fuzz/json.dict"
 )
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
@@ -72,7 +74,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export TMPDIR="$PWD/build-fuzz/tmp"
 mkdir -p "$TMPDIR"
 failed=()
-for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer; do
+for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer protocol_fuzzer; do
   corpus="build-fuzz/corpus/$target"
   crashes="build-fuzz/crashes/$target"
   mkdir -p "$corpus" "$crashes"
