@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 
@@ -314,6 +315,58 @@ TEST(CliMetrics, BadOptionsExitTwoAndPrintNothing) {
   EXPECT_EQ(IrlbenchSplit("metrics").exit_code, 2);
   EXPECT_EQ(IrlbenchSplit("metrics --help").exit_code, 0);
   EXPECT_NE(Irlbench("--help").output.find("metrics"), std::string::npos);
+}
+
+
+// --- `run --agent-state FILE` (interaction scenarios): a bad state file is bad input, exit 2,
+// the file (and the JSON pointer) named on stderr, no --out folder. Rejected before the
+// episode loop starts, so these take seconds, not a whole interaction.
+
+const std::string kThesis = std::string(IRL_SOURCE_DIR) + "/scenarios/thesis/give_h1_h2.json";
+
+void ExpectAgentStateRejected(const std::string& scenario, const fs::path& state, std::initializer_list<std::string> expected) {
+  const fs::path out = TempDir("agent_state_out_" + state.filename().string());
+  const SplitResult r =
+      IrlbenchSplit("run " + scenario + " --out " + out.string() + " --agent-state " + state.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(state.string()), std::string::npos) << "the state file is not named: " << r.err;
+  for (const std::string& e : expected) EXPECT_NE(r.err.find(e), std::string::npos) << "expected `" << e << "` in: " << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "a rejected agent state left an output folder";
+  for (const auto& e : fs::directory_iterator(out.parent_path())) {
+    EXPECT_EQ(e.path().filename().string().find("." + out.filename().string() + ".partial"), std::string::npos);
+  }
+}
+
+fs::path WriteStateFile(const std::string& name, const std::string& text) {
+  const fs::path dir = TempDir("agent_state_files");
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+TEST(CliAgentState, MissingFile) {
+  ExpectAgentStateRejected(kThesis, "/nonexistent/agent_state.json", {});
+}
+
+TEST(CliAgentState, InvalidJson) {
+  ExpectAgentStateRejected(kThesis, WriteStateFile("invalid.json", "{\"format\": \"irlbench-agent-state\",\n  \"version\": }\n"),
+                           {"line 2"});
+}
+
+TEST(CliAgentState, MalformedStateNamesThePointer) {
+  ExpectAgentStateRejected(kThesis, WriteStateFile("version.json", R"({"format": "irlbench-agent-state", "version": 2})"),
+                           {"/version", "expected 1"});
+  const std::string nested = R"({"format": "irlbench-agent-state", "version": 1,
+    "semantic": {"concepts": [], "edges": [], "task_goals": {},
+                 "humans": [{"tag_id": 1, "name": "Alice", "dominant_hand": "up"}]},
+    "procedural": [], "perceptual": {"objects": {}, "affordances": []}, "part_words": []})";
+  ExpectAgentStateRejected(kThesis, WriteStateFile("hand.json", nested), {"/semantic/humans/0/dominant_hand", "\"left\""});
+  ExpectAgentStateRejected(kThesis, WriteStateFile("array.json", "[1, 2]"), {"expected an object"});
+}
+
+TEST(CliAgentState, OnlyForInteractionScenarios) {
+  ExpectAgentStateRejected(kSmoke, WriteStateFile("any.json", "{}"), {"--agent-state", "interaction"});
 }
 
 }  // namespace
