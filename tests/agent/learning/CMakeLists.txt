@@ -9,3 +9,13 @@ add_executable(agent_learning_tests
 target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main)
 target_compile_definitions(agent_learning_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
 gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# Trust methods of irl_learning (trust_net.h, trust_uncertainty.h), scored with reports/trust_metrics.
+add_executable(agent_learning_trust_tests
+  trust_net_test.cc
+  trust_calibration_test.cc
+  trust_uncertainty_test.cc
+)
+target_link_libraries(agent_learning_trust_tests PRIVATE irl_learning irl_reports GTest::gtest_main)
+target_compile_definitions(agent_learning_trust_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+gtest_discover_tests(agent_learning_trust_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
