@@ -48,3 +48,9 @@ rm -rf "$out"
 # Counterfactual grasp trial (runner/grasp_trial.h, issue 5 labels of declined decisions): wall time
 # of one trial of the screwdriver's handle on a copy of the state, no rendering.
 ./build/irlbench_trial_bench
+# Trust methods (issue 5, agent/learning/trust_*.h): map value, TrustNet, weighted TrustNet ensemble
+# (gamma 1 + 100), MC dropout (T = 20), deep ensemble (T = 5) on the library footprints (one
+# demonstration per object and part; 36 unseen poses + variants, occlusion, depth noise), a table
+# like thesis A.2 with reports/trust_metrics, extra inference per decision and TrustNet training
+# time (targets <= 10 ms, <= 10 s). About 15-20 min on 2 shared cores; --objects N for fewer.
+./build/agent/learning/trust_bench
