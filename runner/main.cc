@@ -282,9 +282,10 @@ int CmdProtocol(const std::string& file, const std::string& out, const std::stri
   for (const auto& t : po.result["tables"]) {
     std::cout << "table " << t["table"].get<std::string>() << " (ours | thesis):\n";
     for (const auto& r : t["rows"]) {
-      std::string label;
-      for (auto it = r["labels"].begin(); it != r["labels"].end(); ++it) {
-        label += (label.empty() ? "" : " ") + (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
+      std::string label;  // object, area, demonstrations, variant
+      for (const char* k : {"object", "area", "demos", "variant"}) {
+        const auto& v = r["labels"][k];
+        label += (label.empty() ? "" : " ") + (v.is_string() ? v.get<std::string>() : v.dump());
       }
       std::cout << "  " << label << ": " << r["ours"].get<std::string>() << " | "
                 << (r["thesis"].is_string() ? r["thesis"].get<std::string>() : std::string("-")) << "\n";
