@@ -6,7 +6,8 @@
 #
 # It compiles only the reader sources it needs (runner/json_reader, scenario, object_library,
 # suite, metrics_csv; reports/trust_metrics; sim/recording and what that file references), every
-# one with coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
+# one with coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer. The
+# agent-state fuzzer also compiles the agent (agent/, with OpenCV, urdfdom and libtorch).
 cmake_minimum_required(VERSION 3.22)
 project(irlbench_fuzz LANGUAGES CXX)
 
@@ -37,6 +38,7 @@ add_link_options(-fsanitize=address,undefined)
 add_library(irl_fuzz_readers STATIC
   ${IRL_ROOT}/runner/json_reader.cc
   ${IRL_ROOT}/runner/scenario.cc
+  ${IRL_ROOT}/runner/interaction_reader.cc
   ${IRL_ROOT}/runner/object_library.cc
   ${IRL_ROOT}/runner/suite.cc
   ${IRL_ROOT}/runner/metrics_csv.cc
@@ -66,3 +68,27 @@ add_executable(protocol_fuzzer protocol_fuzzer.cc ${IRL_ROOT}/runner/protocol_re
 target_link_libraries(protocol_fuzzer PRIVATE irl_fuzz_readers)
 target_link_options(protocol_fuzzer PRIVATE -fsanitize=fuzzer)
 target_compile_definitions(protocol_fuzzer PRIVATE IRL_ASSETS_DIR="${IRL_ROOT}/assets")
+
+# IrlAgent::LoadState on arbitrary JSON (the `--agent-state` file): the whole agent, built
+# with the same instrumentation; libtorch and OpenCV are linked as they are.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+find_package(urdfdom REQUIRED)
+find_package(Torch REQUIRED)
+file(GLOB IRL_FUZZ_AGENT_SOURCES CONFIGURE_DEPENDS
+  ${IRL_ROOT}/agent/*.cc ${IRL_ROOT}/agent/bt/*.cc ${IRL_ROOT}/agent/irl/*.cc ${IRL_ROOT}/agent/knowledge/*.cc
+  ${IRL_ROOT}/agent/language/*.cc ${IRL_ROOT}/agent/memory/*.cc ${IRL_ROOT}/agent/motion/*.cc
+  ${IRL_ROOT}/agent/perception/*.cc)
+foreach(f shape.cc synthetic_shapes.cc affordance_model.cc)
+  if(EXISTS ${IRL_ROOT}/agent/learning/${f})
+    list(APPEND IRL_FUZZ_AGENT_SOURCES ${IRL_ROOT}/agent/learning/${f})
+  endif()
+endforeach()
+add_library(irl_fuzz_agent STATIC ${IRL_FUZZ_AGENT_SOURCES})
+target_include_directories(irl_fuzz_agent PUBLIC ${IRL_ROOT} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(irl_fuzz_agent PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json urdfdom::urdfdom_model
+                      ${OpenCV_LIBS} ${TORCH_LIBRARIES})
+set_source_files_properties(${IRL_ROOT}/agent/learning/affordance_model.cc PROPERTIES COMPILE_OPTIONS "${TORCH_CXX_FLAGS}")
+add_executable(agent_state_fuzzer agent_state_fuzzer.cc)
+target_link_libraries(agent_state_fuzzer PRIVATE irl_fuzz_agent)
+target_link_options(agent_state_fuzzer PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(agent_state_fuzzer PRIVATE IRL_ASSETS_DIR="${IRL_ROOT}/assets")

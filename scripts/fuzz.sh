@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader,
-# suite reader, metrics CSV reader with the trust metrics of what it accepts, protocol reader),
+# suite reader, metrics CSV reader with the trust metrics of what it accepts, protocol reader,
+# IrlAgent::LoadState on agent-state files),
 # each for SECONDS (default 60), built with clang + ASan + UBSan into build-fuzz/ (the normal
 # build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
 # command that reproduces it is printed. Fix the reader, then add the input under
-# tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all);
+# tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all;
+# agent_state/ is fed by tests/agent/irl/agent_state_test.cc);
 # for the metrics CSV reader, add it as a tests/data/metrics/bad_*.csv or good_*.csv case of
 # tests/runner/metrics_csv_test.cc instead.
 #
@@ -58,6 +60,7 @@ declare -A CORPORA=(
   [suite_fuzzer]="tests/data/suites"
   [metrics_csv_fuzzer]="tests/data/metrics"
   [protocol_fuzzer]="scenarios/protocols tests/data/protocols"
+  [agent_state_fuzzer]="tests/data/agent_state tests/data/fuzz_regressions/agent_state"
 )
 declare -A DICTS=(
   [scenario_fuzzer]="-dict=fuzz/json.dict"
@@ -66,6 +69,7 @@ declare -A DICTS=(
   [suite_fuzzer]="-dict=fuzz/json.dict"
   [metrics_csv_fuzzer]="-dict=fuzz/csv.dict"
   [protocol_fuzzer]="-dict=fuzz/json.dict"
+  [agent_state_fuzzer]="-dict=fuzz/json.dict"
 )
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
@@ -74,7 +78,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export TMPDIR="$PWD/build-fuzz/tmp"
 mkdir -p "$TMPDIR"
 failed=()
-for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer protocol_fuzzer; do
+for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer protocol_fuzzer agent_state_fuzzer; do
   corpus="build-fuzz/corpus/$target"
   crashes="build-fuzz/crashes/$target"
   mkdir -p "$corpus" "$crashes"

@@ -82,12 +82,13 @@ bt::NodeRegistry MakeRegistry(SkillContext& ctx) {
 }
 
 json PickupTemplate() {
+  // json::array: a braced list of one json is a copy, not an array, for some compilers (clang).
   json by_preference = Control(
       "Fallback", "grasp_by_preference",
-      {Control("Sequence", "default",
-               {Leaf("HasAffordance", "knows_grasp",
-                     {{"human", "?human"}, {"object", "?obj"}, {"impasse", "missing_affordance"}}),
-                Leaf("Grasp", "grasp", {{"human", "?human"}, {"object", "?obj"}})})});
+      json::array({Control("Sequence", "default",
+                           {Leaf("HasAffordance", "knows_grasp",
+                                 {{"human", "?human"}, {"object", "?obj"}, {"impasse", "missing_affordance"}}),
+                            Leaf("Grasp", "grasp", {{"human", "?human"}, {"object", "?obj"}})})}));
   return Control("Fallback", "pickup(?obj)",
                  {Leaf("IsHolding", "holding", {{"object", "?obj"}}),
                   Control("Sequence", "do",
