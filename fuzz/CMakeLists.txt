@@ -62,9 +62,7 @@ foreach(name scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics
 endforeach()
 
 # Protocol files (runner/protocol_reader.cc; issue 4): the reader alone, on the readers above.
-# (runner/scenario.cc, for ReadExpect, needs the interaction reader too.)
-add_executable(protocol_fuzzer protocol_fuzzer.cc ${IRL_ROOT}/runner/protocol_reader.cc
-               ${IRL_ROOT}/runner/interaction_reader.cc)
+add_executable(protocol_fuzzer protocol_fuzzer.cc ${IRL_ROOT}/runner/protocol_reader.cc)
 target_link_libraries(protocol_fuzzer PRIVATE irl_fuzz_readers)
 target_link_options(protocol_fuzzer PRIVATE -fsanitize=fuzzer)
 target_compile_definitions(protocol_fuzzer PRIVATE IRL_ASSETS_DIR="${IRL_ROOT}/assets")
