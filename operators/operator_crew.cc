@@ -28,6 +28,24 @@ constexpr double kHoldAfterSpeakingS = 0.6;
 // Words outside the robot's vocabulary that STT noise substitutes.
 const char* const kNoiseWords[] = {"crew", "drive", "gift", "wench", "french", "scroll", "hammock", "river"};
 
+// "why", "what ...", "how ...": the person asks for an explanation, not for a task.
+bool IsQuestionText(const std::string& text) {
+  for (const char* q : {"why", "what", "how"}) {
+    const std::string w = q;
+    if (text == w || text.rfind(w + " ", 0) == 0) return true;
+  }
+  return false;
+}
+
+// Puts free body `object` at pose (x y z qw qx qy qz, W) at rest.
+void PlaceObject(const sim::World& world, sim::SimState& state, std::size_t object, const double pose[7]) {
+  mjData* d = state.data();
+  const int adr = world.objects()[object].qpos_adr;
+  for (int k = 0; k < 7; ++k) d->qpos[adr + k] = pose[k];
+  const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[world.objects()[object].body]];
+  for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+}
+
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) {
     s.replace(pos, from.size(), to);
@@ -80,6 +98,15 @@ io::Speech OperatorCrew::Noisy(const std::string& text, double now_s) {
   s.confidence = noise.confidence_min + (noise.confidence_max - noise.confidence_min) * u(speech_rng_);
   s.time_s = now_s;
   return s;
+}
+
+void OperatorCrew::Speak(const std::string& text, double now_s, bool remember) {
+  const io::Speech heard = Noisy(text, now_s);
+  out_speech_.push_back(heard);
+  io::Speech said = heard;
+  said.text = text;
+  spoken_.push_back(said);
+  if (remember) last_said_ = text;
 }
 
 void OperatorCrew::Say(const std::string& text, double at_s) {
@@ -146,19 +173,11 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
       break;
     case ScriptStep::Kind::kSay: {
       current_ = s.operator_id;
-      const io::Speech heard = Noisy(s.text, now_s);
-      out_speech_.push_back(heard);
-      io::Speech said = heard;
-      said.text = s.text;
-      spoken_.push_back(said);
-      last_said_ = s.text;
+      Speak(s.text, now_s, true);
       // A request names its object: the last word the robot's vocabulary would ground.
       std::istringstream words(s.text);
       std::string w;
-      bool is_question = s.text == "why" || s.text == "what" || s.text == "how" ||
-                         s.text.rfind("why ", 0) == 0 || s.text.rfind("what ", 0) == 0 ||
-                         s.text.rfind("how ", 0) == 0;
-      if (!is_question) {
+      if (!IsQuestionText(s.text)) {
         while (words >> w) {
           if (ObjectIndexForWord(world, w) >= 0) request_object_word_ = w;
         }
@@ -172,13 +191,9 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
         if (i >= taken_.size() || !taken_[i] || it == spec_.object_words.end() || it->second != s.text) continue;
         const sim::ObjectInstance& inst = world.spec().objects[i];
         const double yaw = inst.yaw_deg * M_PI / 180.0;
-        mjData* d = state.data();
-        const int adr = world.objects()[i].qpos_adr;
         const double pose[7] = {sim::kWorkspaceCentreX + inst.x, sim::kWorkspaceCentreY + inst.y, sim::kTableTopZ + 0.001,
                                 std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
-        for (int k = 0; k < 7; ++k) d->qpos[adr + k] = pose[k];
-        const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[world.objects()[i].body]];
-        for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+        PlaceObject(world, state, i, pose);
         taken_[i] = false;
         break;
       }
@@ -207,10 +222,7 @@ void OperatorCrew::OnRobotSpeech(const io::Speech& s, double now_s, const sim::W
     bool completes = false;
     if (st.kind == ScriptStep::Kind::kArrive && s.act == "greet") completes = true;
     if (st.kind == ScriptStep::Kind::kSay) {
-      const bool question = st.text == "why" || st.text == "what" || st.text == "how" ||
-                            st.text.rfind("why ", 0) == 0 || st.text.rfind("what ", 0) == 0 ||
-                            st.text.rfind("how ", 0) == 0;
-      completes = question ? s.act == "explain" : s.act == "done";
+      completes = IsQuestionText(st.text) ? s.act == "explain" : s.act == "done";
     }
     if (completes) Advance(now_s);
   }
@@ -365,12 +377,8 @@ void OperatorCrew::WatchHandover(double now_s, const sim::World& world, sim::Sim
     handovers_.push_back(h);
     // The person takes it: out of the cell, on a shelf behind them.
     taken_[i] = true;
-    mjData* d = state.data();
-    const int adr = world.objects()[i].qpos_adr;
     const double shelf[7] = {2.6 + 0.25 * taken_count_, 1.5, 0.3, 1, 0, 0, 0};
-    for (int k = 0; k < 7; ++k) d->qpos[adr + k] = shelf[k];
-    const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[world.objects()[i].body]];
-    for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+    PlaceObject(world, state, i, shelf);
     ++taken_count_;
   }
   pad_contact_ = touched;
@@ -391,11 +399,7 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
     const ScriptStep& next = spec_.script[step_ + 1];
     if (now_s >= step_started_s_ + next.delay_s && !concurrent_said_.count(step_ + 1)) {
       concurrent_said_.insert(step_ + 1);
-      const io::Speech heard = Noisy(next.text, now_s);
-      out_speech_.push_back(heard);
-      io::Speech said = heard;
-      said.text = next.text;
-      spoken_.push_back(said);
+      Speak(next.text, now_s, false);
     }
   }
   // Scheduled acts.
@@ -404,15 +408,9 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
   for (; done < acts_.size() && acts_[done].at_s <= now_s; ++done) {
     const Act& a = acts_[done];
     switch (a.kind) {
-      case Act::Kind::kSay: {
-        const io::Speech heard = Noisy(a.text, now_s);
-        out_speech_.push_back(heard);
-        io::Speech said = heard;
-        said.text = a.text;
-        spoken_.push_back(said);
-        last_said_ = a.text;
+      case Act::Kind::kSay:
+        Speak(a.text, now_s, true);
         break;
-      }
       case Act::Kind::kType: {
         const std::size_t eq = a.text.find('=');
         out_keys_.push_back({a.text.substr(0, eq), a.text.substr(eq + 1), now_s});

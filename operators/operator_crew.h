@@ -96,7 +96,9 @@ class OperatorCrew {
   void StartStep(double now_s, const sim::World& world, sim::SimState& state);
   void OnRobotSpeech(const io::Speech& s, double now_s, const sim::World& world, const sim::SimState& state);
   void Answer(const io::Speech& q, double now_s, const sim::World& world, const sim::SimState& state);
-  void Say(const std::string& text, double at_s);
+  void Say(const std::string& text, double at_s);  // scheduled
+  // Says it now (through the STT noise); `remember`: what a request to repeat repeats.
+  void Speak(const std::string& text, double now_s, bool remember);
   io::Speech Noisy(const std::string& text, double now_s);
   void ShowTag(const sim::World& world, sim::SimState& state, bool show);
   void HandsReady(const sim::World& world, sim::SimState& state);

@@ -224,28 +224,12 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       {"sim_time_s", Round9(state.data()->time)},
       {"ticks", state.tick + (agent_done ? 1 : 0)},
   };
-  json checks_json;
-  bool met = CheckExpect(sc, metrics, &checks_json);
-
-  // A diverged episode failed, whatever its thresholds say (issue 7).
-  json failure = nullptr;
-  if (state.diverged) {
-    met = false;
-    failure = {{"reason", "physics_diverged"}, {"tick", diverged_tick},
-               {"detail", DivergenceDetail(state, diverged_after_s)}};
-  }
+  const Verdict verdict = Judge(sc, metrics, state, diverged_tick, diverged_after_s);
 
   EpisodeOutput out;
-  out.thresholds_met = met;
-  out.result = {
-      {"schema_version", 1},
-      {"kind", "episode"},
-      {"scenario", {{"name", sc.name}, {"description", sc.description},
-                    {"source_fnv1a64", sim::HashHex(sim::Fnv1a64(sc.source_text.data(), sc.source_text.size()))}}},
-      {"seed", sc.seed},
-      {"outcome", met ? "passed" : "failed"},
-      {"metrics", metrics},
-      {"thresholds", checks_json},
+  out.thresholds_met = verdict.met;
+  out.result = ResultHead(sc, verdict, metrics);
+  out.result.update({
       {"grasps", grasps},
       {"transcript", transcript},
       {"episode", {{"end_reason", end_reason}, {"diverged", state.diverged},
@@ -256,8 +240,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       {"recording", options.record ? json{{"file", "episode.rec"}, {"ticks", rec->ticks()},
                                          {"wrist_hash_chain", sim::HashHex(wrist_chain)}}
                                    : json(nullptr)},
-  };
-  if (!failure.is_null()) out.result["failure"] = failure;
+  });
   if (rec) {
     const auto t0 = Clock::now();
     out.recording = rec->Finish();

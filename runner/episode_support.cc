@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "reports/expectation.h"
+#include "sim/hash.h"
 
 namespace irl::runner {
 using nlohmann::json;
@@ -37,6 +38,34 @@ long PeakRssKb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss;
+}
+
+Verdict Judge(const Scenario& sc, const json& metrics, const sim::SimState& state, std::int64_t diverged_tick,
+              double diverged_after_s) {
+  Verdict v;
+  v.met = CheckExpect(sc, metrics, &v.thresholds);
+  v.failure = nullptr;
+  if (state.diverged) {
+    v.met = false;
+    v.failure = {{"reason", "physics_diverged"}, {"tick", diverged_tick},
+                 {"detail", DivergenceDetail(state, diverged_after_s)}};
+  }
+  return v;
+}
+
+json ResultHead(const Scenario& sc, const Verdict& verdict, const json& metrics) {
+  json r = {
+      {"schema_version", 1},
+      {"kind", "episode"},
+      {"scenario", {{"name", sc.name}, {"description", sc.description},
+                    {"source_fnv1a64", sim::HashHex(sim::Fnv1a64(sc.source_text.data(), sc.source_text.size()))}}},
+      {"seed", sc.seed},
+      {"outcome", verdict.met ? "passed" : "failed"},
+      {"metrics", metrics},
+      {"thresholds", verdict.thresholds},
+  };
+  if (!verdict.failure.is_null()) r["failure"] = verdict.failure;
+  return r;
 }
 
 bool CheckExpect(const Scenario& sc, const json& metrics, json* checks_json) {

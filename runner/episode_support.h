@@ -35,4 +35,18 @@ std::string DivergenceDetail(const sim::SimState& state, double sim_time_s);
 // The scenario's thresholds on `metrics`: the checks as JSON and whether all passed.
 bool CheckExpect(const Scenario& sc, const nlohmann::json& metrics, nlohmann::json* checks_json);
 
+// The verdict of an episode: its thresholds, and a diverged state fails whatever they say
+// (issue 7; failure = {reason, tick, detail}, else null).
+struct Verdict {
+  bool met = false;
+  nlohmann::json thresholds;
+  nlohmann::json failure;
+};
+Verdict Judge(const Scenario& sc, const nlohmann::json& metrics, const sim::SimState& state,
+              std::int64_t diverged_tick, double diverged_after_s);
+
+// The keys every episode result starts with: schema_version, kind, scenario, seed, outcome,
+// metrics, thresholds (and failure when there is one).
+nlohmann::json ResultHead(const Scenario& sc, const Verdict& verdict, const nlohmann::json& metrics);
+
 }  // namespace irl::runner

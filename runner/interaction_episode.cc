@@ -348,26 +348,12 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       {"requests", crew.requests().size()},
       {"requests_achieved", std::count_if(requests.begin(), requests.end(), [](const json& r) { return r["achieved"].get<bool>(); })},
   };
-  json checks_json;
-  bool met = CheckExpect(sc, metrics, &checks_json);
-  json failure = nullptr;
-  if (state.diverged) {
-    met = false;
-    failure = {{"reason", "physics_diverged"}, {"tick", diverged_tick},
-               {"detail", DivergenceDetail(state, diverged_after_s)}};
-  }
+  const Verdict verdict = Judge(sc, metrics, state, diverged_tick, diverged_after_s);
 
   EpisodeOutput out;
-  out.thresholds_met = met;
-  out.result = {
-      {"schema_version", 1},
-      {"kind", "episode"},
-      {"scenario", {{"name", sc.name}, {"description", sc.description},
-                    {"source_fnv1a64", sim::HashHex(sim::Fnv1a64(sc.source_text.data(), sc.source_text.size()))}}},
-      {"seed", sc.seed},
-      {"outcome", met ? "passed" : "failed"},
-      {"metrics", metrics},
-      {"thresholds", checks_json},
+  out.thresholds_met = verdict.met;
+  out.result = ResultHead(sc, verdict, metrics);
+  out.result.update({
       {"grasps", grasps},
       {"handovers", handovers},
       {"requests", requests},
@@ -388,8 +374,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       {"recording", options.record ? json{{"file", "episode.rec"}, {"ticks", rec->ticks()},
                                          {"wrist_hash_chain", sim::HashHex(wrist_chain)}}
                                    : json(nullptr)},
-  };
-  if (!failure.is_null()) out.result["failure"] = failure;
+  });
   out.agent_state = agent.SaveState();
   if (rec) {
     const auto t0 = Clock::now();

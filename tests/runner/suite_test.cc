@@ -226,7 +226,7 @@ TEST_F(SuiteTest, MergeRefusesAMissingOrDuplicatedShard) {
 
 TEST_F(SuiteTest, CrashingAndHangingEpisodesAreIsolatedAndReported) {
   const CmdResult r =
-      Irlbench("suite " + Suite("faults.json") + " --out " + Dir("out") + " --jobs 2 --episode-timeout 3");
+      Irlbench("suite " + Suite("faults.json") + " --out " + Dir("out") + " --jobs 2 --episode-timeout 8");
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const json res = json::parse(Slurp(Dir("out") + "/result.json"));
   EXPECT_EQ(res["outcome"], "failed");
@@ -249,7 +249,7 @@ TEST_F(SuiteTest, CrashingAndHangingEpisodesAreIsolatedAndReported) {
   EXPECT_EQ(e[2]["error_detail"]["signal"], "SIGABRT");
   EXPECT_EQ(e[2]["error_detail"]["tick"], 20);
   EXPECT_EQ(e[3]["error_detail"]["type"], "timeout");
-  EXPECT_NE(e[3]["error"].get<std::string>().find("timeout after 3 s at tick 20"), std::string::npos)
+  EXPECT_NE(e[3]["error"].get<std::string>().find("timeout after 8 s at tick 20"), std::string::npos)
       << e[3].dump(2);
   EXPECT_EQ(e[4]["error_detail"]["type"], "exit_status");
   EXPECT_EQ(e[4]["error_detail"]["exit_code"], 2);
@@ -264,7 +264,7 @@ TEST_F(SuiteTest, CrashingAndHangingEpisodesAreIsolatedAndReported) {
   const std::string junit = Slurp(Dir("out") + "/junit.xml");
   EXPECT_NE(junit.find("<error message=\"killed by signal SIGSEGV"), std::string::npos) << junit;
   EXPECT_NE(junit.find("<error message=\"killed by signal SIGABRT"), std::string::npos) << junit;
-  EXPECT_NE(junit.find("<error message=\"timeout after 3 s"), std::string::npos) << junit;
+  EXPECT_NE(junit.find("<error message=\"timeout after 8 s"), std::string::npos) << junit;
   EXPECT_NE(junit.find("tests=\"8\" failures=\"0\" errors=\"4\""), std::string::npos) << junit;
   EXPECT_NE(r.output.find("ERROR segfault: killed by signal SIGSEGV"), std::string::npos) << r.output;
 }

@@ -110,9 +110,12 @@ TEST(Props, BadTagsAreRejected) {
 }
 
 TEST(Props, TagTextureFoundNextToTheRobotFile) {
+  // The MJCF names the texture without a folder (recordings do not depend on the checkout's
+  // location); World reads it from <assets>/tags/ into MuJoCo's VFS.
   const std::string xml = BuildWorldXml(PropSpec());
-  EXPECT_NE(xml.find("/assets/tags/aruco_4x4_50_3.png\""), std::string::npos);
-  EXPECT_EQ(xml.find("/robot/../tags"), std::string::npos) << "normalised path";
+  EXPECT_NE(xml.find("file=\"aruco_4x4_50_3.png\""), std::string::npos);
+  EXPECT_EQ(xml.find("/tags/"), std::string::npos) << "no folder in the MJCF";
+  EXPECT_EQ(TagTextureDir(PropSpec()), std::filesystem::path(IRL_ASSETS_DIR "/tags").lexically_normal());
   // A copy of the robot file in an assets folder without tags/.
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / "irl_props_test_assets" / "robot";
@@ -173,8 +176,12 @@ TEST(Props, RecordingKeepsPropPosesAndReplayRendersThem) {
   const std::uint64_t live = Hash(renderer.Render(state, world->wrist_camera(), "wrist"));
   const TickRecord rec = CaptureTick(*world, state);
   ASSERT_EQ(rec.mocap_pos.size(), 3u * 6);
-  // Replay: the recorded MJCF alone (as irlbench replay does), the recorded tick restored.
-  auto replay_world = World::FromXml(world->xml(), WorldSpec{});
+  // Replay: the recorded MJCF (as irlbench replay does, with the assets folder for the tag
+  // textures), the recorded tick restored. Without the assets folder it says what is missing.
+  EXPECT_THROW(World::FromXml(world->xml(), WorldSpec{}), SimError);
+  WorldSpec assets;
+  assets.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  auto replay_world = World::FromXml(world->xml(), assets);
   SimState replay(*replay_world);
   Renderer replay_renderer(*replay_world);
   const std::uint64_t parked = Hash(replay_renderer.Render(replay, replay_world->wrist_camera(), "wrist"));
