@@ -53,4 +53,5 @@ rm -rf "$out"
 # demonstration per object and part; 36 unseen poses + variants, occlusion, depth noise), a table
 # like thesis A.2 with reports/trust_metrics, extra inference per decision and TrustNet training
 # time (targets <= 10 ms, <= 10 s). About 15-20 min on 2 shared cores; --objects N for fewer.
-./build/agent/learning/trust_bench
+# (all objects: about 20 min on this machine; IRL_BENCH_FULL=1 runs them, the default runs 3).
+./build/agent/learning/trust_bench $([ "${IRL_BENCH_FULL:-0}" = 1 ] || echo --objects 3)
