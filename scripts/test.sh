@@ -13,7 +13,9 @@ if [ "${1:-}" = "--sanitize" ]; then  # ASan + UBSan build of everything into bu
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:handle_segv=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
+  # The result-schema and browser tests check report files, not memory safety: they run every
+  # scenario again (minutes each under the sanitizers) and are covered by the normal build.
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E '^(reports_result_schema|reports_browser)$' "$@"
   echo "sanitizer build + tests took $(( $(date +%s) - start )) s"
   exit 0
 fi
