@@ -163,7 +163,6 @@ struct TrainReport {
   double first_epoch_loss = 0.0, last_epoch_loss = 0.0;  // mean data loss per epoch
   int steps = 0;
   int trainable_parameters = 0, total_parameters = 0;
-  double wall_s = 0.0;  // wall time (never fed back into the simulation)
 };
 
 class AffordanceModel {
@@ -218,7 +217,6 @@ struct PretrainOptions {
 };
 struct PretrainReport {
   double first_epoch_loss = 0.0, last_epoch_loss = 0.0;
-  double wall_s = 0.0;
 };
 std::string PretrainEncoder(const PretrainOptions& options, PretrainReport* report = nullptr);
 

@@ -22,7 +22,6 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -222,9 +221,6 @@ int Count(const std::vector<torch::Tensor>& ts) {
   return static_cast<int>(n);
 }
 
-double Seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -260,7 +256,6 @@ int AffordanceModel::input_size() const { return impl_ ? impl_->input_size : 0; 
 
 AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examples, const TrainOptions& o,
                                        TrainReport* report) {
-  const auto t0 = std::chrono::steady_clock::now();
   Validate(examples);
   if (o.tuples <= 0 || o.epochs <= 0 || o.batch_size <= 0)
     throw std::invalid_argument("AffordanceModel::Train: tuples, epochs and batch_size must be positive");
@@ -335,7 +330,6 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
   for (auto& t : p.b) t = t.detach();
   r.trainable_parameters = Count(trainable);
   r.total_parameters = Count(p.w) + Count(p.b);
-  r.wall_s = Seconds(t0);
   if (report) *report = r;
   return AffordanceModel(impl);
 }
@@ -459,7 +453,6 @@ std::vector<float> AffordanceModel::Weights() const {
 // ---------------------------------------------------------------------------------------------
 
 std::string PretrainEncoder(const PretrainOptions& o, PretrainReport* report) {
-  const auto t0 = std::chrono::steady_clock::now();
   Configure(o.threads);
   const std::uint64_t torch_seed = io::StreamSeed(o.seed, "learning.pretrain.torch");
   torch::manual_seed(torch_seed);
@@ -511,7 +504,6 @@ std::string PretrainEncoder(const PretrainOptions& o, PretrainReport* report) {
     if (epoch == 0) r.first_epoch_loss = sum / batches;
     r.last_epoch_loss = sum / batches;
   }
-  r.wall_s = Seconds(t0);
   if (report) *report = r;
   return ArchiveBytes(p, /*encoder_only=*/true);
 }

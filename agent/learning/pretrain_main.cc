@@ -3,6 +3,7 @@
 // archive). Deterministic: the same options give the same bytes (scripts/pretrain_encoder.sh).
 //
 //   irl_pretrain_encoder --out assets/learning/encoder.pt [--shapes N] [--epochs E] [--seed S]
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,7 +45,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   irl::agent::learning::PretrainReport report;
+  const auto t0 = std::chrono::steady_clock::now();  // a tool's own wall time, printed only
   const std::string bytes = irl::agent::learning::PretrainEncoder(options, &report);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string tmp = out + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
@@ -57,6 +60,6 @@ int main(int argc, char** argv) {
   std::filesystem::rename(tmp, out);
   std::printf("encoder: %s, %zu bytes; %d synthetic shapes x %d epochs, loss %.4f -> %.4f, %.1f s\n", out.c_str(),
               bytes.size(), options.shapes, options.epochs, report.first_epoch_loss, report.last_epoch_loss,
-              report.wall_s);
+              wall_s);
   return 0;
 }

@@ -199,10 +199,12 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
       TrainOptions opt;
       opt.encoder_file = encoder;
       opt.seed = 11;
-      std::vector<TrainReport> reps;
-      std::vector<AffordanceModel> members = TrainEnsemble(demos, opt, 5, &reps);
-      train_main_s += reps[0].wall_s;
-      for (std::size_t k = 1; k < reps.size(); ++k) train_ensemble_s += reps[k].wall_s;
+      const double t_train = Now();
+      std::vector<AffordanceModel> members = TrainEnsemble(demos, opt, 5);
+      // Member 0 is the acting network; the members train alike, so its time is the mean.
+      const double ensemble_s = Now() - t_train;
+      train_main_s += ensemble_s / static_cast<double>(members.size());
+      train_ensemble_s += ensemble_s * (members.size() - 1) / static_cast<double>(members.size());
       const AffordanceModel& model = members[0];
 
       double t0 = Now();
@@ -218,10 +220,11 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
         TrustNetOptions to;
         to.gamma = gammas[k];
         to.seed = 21;
-        TrustNetReport tr;
-        nets[k] = TrustNet::Train(cal, to, &tr);
-        trust_train_s[k] += tr.wall_s;
-        worst_trust_train_s = std::max(worst_trust_train_s, tr.wall_s);
+        const double t_net = Now();
+        nets[k] = TrustNet::Train(cal, to);
+        const double net_s = Now() - t_net;
+        trust_train_s[k] += net_s;
+        worst_trust_train_s = std::max(worst_trust_train_s, net_s);
       }
       std::vector<std::unique_ptr<TrustEstimator>> methods;
       methods.push_back(MakeMapValueEstimator());

@@ -6,7 +6,6 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -201,7 +200,6 @@ int TrustNet::input_size() const { return impl_ ? impl_->input_size : 0; }
 double TrustNet::gamma() const { return impl_ ? impl_->gamma : 0.0; }
 
 TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNetOptions& o, TrustNetReport* report) {
-  const auto t0 = std::chrono::steady_clock::now();
   if (samples.empty()) throw std::invalid_argument("TrustNet::Train: empty calibration set");
   if (o.epochs <= 0 || o.batch_size <= 0 || !(o.learning_rate > 0.0) || !(o.gamma > 0.0) || !(o.weight_decay >= 0.0))
     throw std::invalid_argument("TrustNet::Train: epochs, batch_size, learning_rate and gamma must be positive");
@@ -279,7 +277,6 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   }
   r.parameters = static_cast<int>(params);
   r.samples = static_cast<int>(N);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report) *report = r;
   return TrustNet(impl);
 }

@@ -101,7 +101,6 @@ struct TrustNetOptions {
 struct TrustNetReport {
   double first_epoch_loss = 0.0, last_epoch_loss = 0.0;
   int steps = 0, parameters = 0, samples = 0, failures = 0;
-  double wall_s = 0.0;  // wall time (never fed back into the simulation)
 };
 
 // tau = sigmoid(f(I, G)). Architecture (trust_net.cc): a global branch on 64 x 64 channels
