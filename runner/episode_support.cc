@@ -40,6 +40,16 @@ long PeakRssKb() {
   return u.ru_maxrss;
 }
 
+sim::TickRecord RecordTick(const sim::World& world, const sim::SimState& state, const io::Observation& obs,
+                           bool record, std::uint64_t* wrist_chain) {
+  sim::TickRecord r;
+  if (record) r = sim::CaptureTick(world, state);
+  r.wrist_hash = obs.wrist.valid() ? sim::Fnv1a64(obs.wrist.rgb.data(), obs.wrist.rgb.size()) : 0;
+  r.scene_hash = obs.scene.valid() ? sim::Fnv1a64(obs.scene.rgb.data(), obs.scene.rgb.size()) : 0;
+  *wrist_chain = sim::Fnv1a64(&r.wrist_hash, sizeof(r.wrist_hash), *wrist_chain);
+  return r;
+}
+
 Verdict Judge(const Scenario& sc, const json& metrics, const sim::SimState& state, std::int64_t diverged_tick,
               double diverged_after_s) {
   Verdict v;

@@ -12,6 +12,7 @@
 
 #include "runner/scenario.h"
 #include "sim/io/types.h"
+#include "sim/recording.h"
 #include "sim/world.h"
 
 namespace irl::runner {
@@ -26,6 +27,11 @@ nlohmann::json OptionalJson(const std::optional<double>& v);
 nlohmann::json SpeechJson(const io::Speech& s);
 nlohmann::json GraspJson(const io::Grasp& g);
 long PeakRssKb();
+
+// The tick's record (the state, when recording) with the hashes of the frames rendered this
+// tick (0 for none); advances the chain of wrist-frame hashes.
+sim::TickRecord RecordTick(const sim::World& world, const sim::SimState& state, const io::Observation& obs,
+                           bool record, std::uint64_t* wrist_chain);
 
 // Test-only fault injection (scenario "debug", issue 7): fires at the start of its tick.
 void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state);

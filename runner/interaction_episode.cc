@@ -126,11 +126,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       obs.scene = std::move(scene_frame);
     }
     t_render += Clock::now() - t0;
-    sim::TickRecord tick_rec;
-    if (rec) tick_rec = sim::CaptureTick(*world, state);
-    tick_rec.wrist_hash = obs.wrist.valid() ? sim::Fnv1a64(obs.wrist.rgb.data(), obs.wrist.rgb.size()) : 0;
-    tick_rec.scene_hash = obs.scene.valid() ? sim::Fnv1a64(obs.scene.rgb.data(), obs.scene.rgb.size()) : 0;
-    wrist_chain = sim::Fnv1a64(&tick_rec.wrist_hash, sizeof(tick_rec.wrist_hash), wrist_chain);
+    sim::TickRecord tick_rec = RecordTick(*world, state, obs, rec != nullptr, &wrist_chain);
 
     // 2. The agent hears and acts.
     t0 = Clock::now();
