@@ -110,6 +110,220 @@ ThesisFigure ReadFigure(const JsonReader& r, bool with_cell) {
   return f;
 }
 
+// The scalar keys of `irlbench metrics` (reports::TrustMetricsJson) a bound may name.
+const std::vector<std::string>& TrustScalarKeys() {
+  static const std::vector<std::string> kKeys = {
+      "n", "failures", "successes", "threshold", "beta", "bins", "auroc", "fpr_at_95_tpr", "tpr_at_beta_fpr",
+      "gs_at_beta_fpr", "threshold_at_beta_fpr", "cn_fpr_at_95_tpr", "ap_errors", "ap_success", "aurc", "e_aurc",
+      "aurc_optimal", "e_aurc_optimal", "ece", "mce", "brier"};
+  return kKeys;
+}
+const std::vector<std::string>& TrustAtThresholdKeys() {
+  static const std::vector<std::string> kKeys = {"tp", "fp", "tn", "fn", "npv", "ppv", "acc", "tpr", "fpr"};
+  return kKeys;
+}
+
+DepthNoise ReadDepthNoise(const JsonReader& r) {
+  r.ExpectObject({"edge_dropout", "speckle", "sigma_m"});
+  DepthNoise n;
+  if (const auto v = r.Find("edge_dropout")) n.edge_dropout = v->Number({0.0, 1.0});
+  if (const auto v = r.Find("speckle")) n.speckle = v->Number({0.0, 1.0});
+  if (const auto v = r.Find("sigma_m")) n.sigma_m = v->Number({0.0, 0.05});
+  return n;
+}
+
+const std::vector<std::pair<std::string, TrustSubset::Kind>>& SubsetKinds() {
+  static const std::vector<std::pair<std::string, TrustSubset::Kind>> kKinds = {
+      {"pose", TrustSubset::Kind::kPose},
+      {"similar", TrustSubset::Kind::kSimilar},
+      {"occlusion", TrustSubset::Kind::kOcclusion},
+      {"depth_noise", TrustSubset::Kind::kDepthNoise}};
+  return kKinds;
+}
+
+TrustSubset ReadSubset(const JsonReader& r, const ObjectLibrary& library) {
+  r.ExpectObject({"name", "kind", "poses", "occluders", "gap_m", "depth_noise"});
+  TrustSubset s;
+  s.name = r.At("name").Identifier();
+  const JsonReader k = r.At("kind");
+  const std::string kind = k.NonEmptyString();
+  std::vector<std::string> kinds;
+  bool found = false;
+  for (const auto& [name, value] : SubsetKinds()) {
+    kinds.push_back(name);
+    if (name == kind) s.kind = value, found = true;
+  }
+  if (!found) k.Fail("unknown subset kind `" + kind + "`;" + DidYouMean(kind, kinds) + " the kinds are " + JoinQuoted(kinds));
+  if (const auto p = r.Find("poses")) s.poses = ReadEvaluationPoses(*p);
+  const bool occlusion = s.kind == TrustSubset::Kind::kOcclusion;
+  const bool noise = s.kind == TrustSubset::Kind::kDepthNoise;
+  for (const char* key : {"occluders", "gap_m"}) {
+    if (!occlusion && r.Has(key)) r.At(key).Fail(std::string("only a subset of kind \"occlusion\" has `") + key + "`");
+  }
+  if (!noise && r.Has("depth_noise")) r.At("depth_noise").Fail("only a subset of kind \"depth_noise\" has `depth_noise`");
+  if (occlusion) {
+    for (const JsonReader& e : r.At("occluders").Elements(1, 8)) {
+      const std::string m = e.Identifier();
+      if (!library.Has(m)) {
+        e.Fail("unknown object model `" + m + "`;" + DidYouMean(m, library.ModelNames()) + " the library (" +
+               library.dir() + ") has " + JoinQuoted(library.ModelNames()));
+      }
+      s.occluders.push_back(m);
+    }
+    if (const auto g = r.Find("gap_m")) s.gap_m = g->Number({0.0, 0.02});
+  }
+  if (noise) s.depth_noise = ReadDepthNoise(r.At("depth_noise"));
+  return s;
+}
+
+ProtocolTrust ReadTrust(const JsonReader& r, const ObjectLibrary& library) {
+  r.ExpectObject({"methods", "calibration_views", "trustnet", "mc_passes", "ensemble_members", "tau_thresh", "beta",
+                  "bins", "subsets", "thesis"});
+  ProtocolTrust t;
+  const std::vector<std::string>& all = TrustMethodNames();
+  if (const auto m = r.Find("methods")) {
+    for (const JsonReader& e : m->Elements(1, all.size())) {
+      const std::string name = e.NonEmptyString();
+      if (std::find(all.begin(), all.end(), name) == all.end()) {
+        e.Fail("unknown trust method `" + name + "`;" + DidYouMean(name, all) + " the methods are " + JoinQuoted(all));
+      }
+      if (std::find(t.methods.begin(), t.methods.end(), name) != t.methods.end()) {
+        e.Fail("method `" + name + "` is listed twice");
+      }
+      t.methods.push_back(name);
+    }
+  } else {
+    t.methods = all;
+  }
+  if (const auto v = r.Find("calibration_views")) t.calibration_views = static_cast<int>(v->Integer(10, 100000));
+  if (const auto v = r.Find("trustnet")) {
+    v->ExpectObject({"epochs"});
+    if (const auto e = v->Find("epochs")) t.trustnet_epochs = static_cast<int>(e->Integer(1, 1000));
+  }
+  if (const auto v = r.Find("mc_passes")) t.mc_passes = static_cast<int>(v->Integer(2, 1000));
+  if (const auto v = r.Find("ensemble_members")) t.ensemble_members = static_cast<int>(v->Integer(2, 20));
+  if (const auto v = r.Find("tau_thresh")) t.tau_thresh = v->Number({0.0, 1.0});
+  if (const auto v = r.Find("beta")) t.beta = v->Number({0.0, 1.0});
+  if (const auto v = r.Find("bins")) t.bins = static_cast<int>(v->Integer(1, 1000));
+  if (const auto v = r.Find("subsets")) {
+    for (const JsonReader& e : v->Elements(1, 16)) {
+      TrustSubset s = ReadSubset(e, library);
+      for (const TrustSubset& o : t.subsets) {
+        if (o.name == s.name) e.At("name").Fail("subset `" + s.name + "` is defined twice");
+      }
+      t.subsets.push_back(std::move(s));
+    }
+  } else {
+    TrustSubset s;
+    s.name = "pose";
+    t.subsets.push_back(s);
+  }
+  if (const auto v = r.Find("thesis")) {
+    for (const JsonReader& e : v->Elements(0, 32)) {
+      e.ExpectObject({"method", "label", "auroc", "gs_at_15_fpr", "fpr_at_100_tpr", "fpr_at_95_tpr"});
+      TrustThesisFigure f;
+      const JsonReader m = e.At("method");
+      f.method = m.NonEmptyString();
+      if (std::find(t.methods.begin(), t.methods.end(), f.method) == t.methods.end()) {
+        m.Fail("method `" + f.method + "` is not among trust.methods (" + JoinQuoted(t.methods) + ")");
+      }
+      f.label = e.At("label").NonEmptyString();
+      if (const auto x = e.Find("auroc")) f.auroc = x->Number({0.0, 1.0});
+      if (const auto x = e.Find("gs_at_15_fpr")) f.gs_at_15_fpr = x->Number({0.0, 1.0});
+      if (const auto x = e.Find("fpr_at_100_tpr")) f.fpr_at_100_tpr = x->Number({0.0, 1.0});
+      if (const auto x = e.Find("fpr_at_95_tpr")) f.fpr_at_95_tpr = x->Number({0.0, 1.0});
+      t.thesis.push_back(f);
+    }
+  }
+  return t;
+}
+
+// "trust.<method>.<key>", "trust.<method>.at_threshold.<key>" or
+// "trust.<method>.auroc_by_subset.<subset>"; fails at b otherwise.
+void CheckTrustMetricPath(const std::string& metric, const JsonReader& b, const std::optional<ProtocolTrust>& trust) {
+  if (!trust) b.Fail("a bound on `" + metric + "` needs a \"trust\" section in the protocol");
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = metric.find('.', start)) != std::string::npos; start = dot + 1) {
+    parts.push_back(metric.substr(start, dot - start));
+  }
+  parts.push_back(metric.substr(start));
+  const char* kShape =
+      "expected trust.<method>.<key>, trust.<method>.at_threshold.<key> or trust.<method>.auroc_by_subset.<subset>";
+  if (parts.size() < 3 || parts.size() > 4) b.Fail("unknown metric `" + metric + "`; " + kShape);
+  if (std::find(trust->methods.begin(), trust->methods.end(), parts[1]) == trust->methods.end()) {
+    b.Fail("unknown metric `" + metric + "`: `" + parts[1] + "` is not among trust.methods;" +
+           DidYouMean(parts[1], trust->methods) + " the methods are " + JoinQuoted(trust->methods));
+  }
+  if (parts.size() == 3) {
+    if (std::find(TrustScalarKeys().begin(), TrustScalarKeys().end(), parts[2]) == TrustScalarKeys().end()) {
+      b.Fail("unknown metric `" + metric + "`: `" + parts[2] + "` is not a key of `irlbench metrics`;" +
+             DidYouMean(parts[2], TrustScalarKeys()) + " the keys are " + JoinQuoted(TrustScalarKeys()));
+    }
+    return;
+  }
+  if (parts[2] == "at_threshold") {
+    if (std::find(TrustAtThresholdKeys().begin(), TrustAtThresholdKeys().end(), parts[3]) ==
+        TrustAtThresholdKeys().end()) {
+      b.Fail("unknown metric `" + metric + "`;" + DidYouMean(parts[3], TrustAtThresholdKeys()) +
+             " at_threshold has " + JoinQuoted(TrustAtThresholdKeys()));
+    }
+    return;
+  }
+  if (parts[2] == "auroc_by_subset") {
+    std::vector<std::string> names;
+    for (const TrustSubset& s : trust->subsets) names.push_back(s.name);
+    if (std::find(names.begin(), names.end(), parts[3]) == names.end()) {
+      b.Fail("unknown metric `" + metric + "`: no subset `" + parts[3] + "`;" + DidYouMean(parts[3], names) +
+             " the subsets are " + JoinQuoted(names));
+    }
+    return;
+  }
+  b.Fail("unknown metric `" + metric + "`; " + kShape);
+}
+
+// A bound {"min": x} / {"max": x} / both / {"equals": v} (the shapes of ReadExpect).
+Bound ReadTrustBound(const std::string& metric, const JsonReader& b) {
+  const char* kShapes = "expected {\"min\": x}, {\"max\": x}, {\"min\": x, \"max\": y} or {\"equals\": number}";
+  if (!b.json().is_object()) b.Fail("found " + DescribeJson(b.json()) + "; " + kShapes);
+  b.ExpectObject({"min", "max", "equals"});
+  Bound bound;
+  bound.metric = metric;
+  if (const auto eq = b.Find("equals")) {
+    if (b.Has("min") || b.Has("max")) b.Fail("`equals` cannot be combined with `min` or `max`; " + std::string(kShapes));
+    bound.min = bound.max = eq->Number();
+    return bound;
+  }
+  if (const auto v = b.Find("min")) bound.min = v->Number();
+  if (const auto v = b.Find("max")) bound.max = v->Number();
+  if (!bound.min && !bound.max) b.Fail(std::string("an empty bound; ") + kShapes);
+  if (bound.min && bound.max && *bound.min > *bound.max) b.At("min").Fail("min is above max");
+  return bound;
+}
+
+// "expect": the headline metrics through ReadExpect (scenario.cc), trust paths here; in file order.
+std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<ProtocolTrust>& trust) {
+  if (!r.json().is_object()) r.Fail("expected an object of metric bounds, found " + DescribeJson(r.json()));
+  Json others = Json::object();
+  std::vector<std::string> order;
+  for (const std::string& key : r.Keys()) {
+    if (key.rfind("trust.", 0) != 0) others[key] = r.json()[key];
+  }
+  const std::vector<Bound> plain = ReadExpect(JsonReader(others, r.file(), r.path()));
+  std::vector<Bound> out;
+  std::size_t next_plain = 0;
+  for (const std::string& key : r.Keys()) {
+    if (key.rfind("trust.", 0) == 0) {
+      const JsonReader b = r.At(key);
+      CheckTrustMetricPath(key, b, trust);
+      out.push_back(ReadTrustBound(key, b));
+    } else if (next_plain < plain.size()) {
+      out.push_back(plain[next_plain++]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<ProtocolPose> DefaultEvaluationPoses() {
@@ -125,7 +339,7 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
   const JsonReader r(root, file, "");
   r.ExpectVersionedRoot("a protocol", kProtocolSchemaVersion);
   r.ExpectObject({"schema_version", "kind", "name", "description", "seed", "thesis", "training", "demos",
-                  "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s",
+                  "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s", "trust",
                   "expect"});
   Protocol p;
   p.file = file;
@@ -242,7 +456,21 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
                     std::to_string(needed_demo_poses) + " (its largest number of demonstrations" +
                     (p.clutter.empty() ? "" : ", 3 for clutter groups") + ")");
   }
-  if (const auto x = r.Find("expect")) p.expect = ReadExpect(*x);
+  if (const auto t = r.Find("trust")) {
+    p.trust = ReadTrust(*t, library);
+    if (!p.clutter.empty()) t->Fail("a trust protocol has no \"clutter\" groups (decisions are single-object cells)");
+    if (p.objects.empty()) t->Fail("a trust protocol needs at least one entry in \"objects\"");
+    for (std::size_t i = 0; i < p.trust->subsets.size(); ++i) {
+      TrustSubset& s = p.trust->subsets[i];
+      if (s.poses.empty()) s.poses = p.evaluation_poses;
+      if (s.kind == TrustSubset::Kind::kSimilar &&
+          std::none_of(p.objects.begin(), p.objects.end(), [](const ProtocolObject& o) { return o.evaluate.has_value(); })) {
+        t->At("subsets").Elements(0, 16)[i].At("kind").Fail(
+            "a \"similar\" subset needs an object with \"evaluate\" (the similar, unreferenced model)");
+      }
+    }
+  }
+  if (const auto x = r.Find("expect")) p.expect = ReadProtocolExpect(*x, p.trust);
   return p;
 }
 

@@ -53,6 +53,21 @@ const BadCase kBad[] = {
     {"bad_evaluation_grid.json", "evaluation_poses.positions_m[1]", "0.3"},
     {"bad_training_tuples.json", "training.tuples", "0"},
     {"bad_truncated.json", "line", ""},
+    {"bad_trust_method.json", "trust.methods[0]", "unknown trust method `trustnett`"},
+    {"bad_trust_subset_kind.json", "trust.subsets[0].kind", "unknown subset kind `occlude`"},
+    {"bad_trust_noise_range.json", "trust.subsets[0].depth_noise.edge_dropout", "1.5"},
+    {"bad_trust_occluders_missing.json", "trust.subsets[0].occluders", "missing required key"},
+    {"bad_trust_occluder_model.json", "trust.subsets[0].occluders[0]", "unknown object model `hammer`"},
+    {"bad_trust_similar_without_evaluate.json", "trust.subsets[1].kind", "needs an object with \"evaluate\""},
+    {"bad_trust_noise_on_pose.json", "trust.subsets[0].depth_noise", "only a subset of kind"},
+    {"bad_trust_duplicate_subset.json", "trust.subsets[1].name", "defined twice"},
+    {"bad_trust_tau_thresh.json", "trust.tau_thresh", "2"},
+    {"bad_trust_thesis_method.json", "trust.thesis[0].method", "not among trust.methods"},
+    {"bad_trust_expect_method.json", "expect.trust.mc_dropout.auroc", "not among trust.methods"},
+    {"bad_trust_expect_key.json", "expect.trust.trustnet.aurok", "did you mean `auroc`"},
+    {"bad_trust_expect_subset.json", "expect.trust.trustnet.auroc_by_subset.noise", "no subset `noise`"},
+    {"bad_trust_expect_without_trust.json", "expect.trust.trustnet.auroc", "needs a \"trust\" section"},
+    {"bad_trust_unknown_key.json", "trust.mc_pases", "mc_passes"},
 };
 
 TEST(ProtocolReader, BadFixturesNameFileAndKey) {
@@ -89,6 +104,51 @@ TEST(ProtocolReader, GoodMinimalDefaults) {
   EXPECT_EQ(p.objects[0].thesis.at(0).variant, "default");
 }
 
+TEST(ProtocolReader, TrustSectionKeysAndDefaults) {
+  const Protocol p = ReadProtocol(kData + "good_trust.json", kAssets);
+  ASSERT_TRUE(p.trust.has_value());
+  const ProtocolTrust& t = *p.trust;
+  EXPECT_EQ(t.methods, (std::vector<std::string>{"map_value", "trustnet", "ensemble"}));
+  EXPECT_EQ(t.calibration_views, 50);
+  EXPECT_EQ(t.trustnet_epochs, 3);
+  EXPECT_EQ(t.mc_passes, 4);
+  EXPECT_EQ(t.ensemble_members, 3);
+  EXPECT_DOUBLE_EQ(t.tau_thresh, 0.4);
+  EXPECT_DOUBLE_EQ(t.beta, 0.2);
+  EXPECT_EQ(t.bins, 5);
+  ASSERT_EQ(t.subsets.size(), 4u);
+  EXPECT_EQ(t.subsets[0].kind, TrustSubset::Kind::kPose);
+  EXPECT_EQ(t.subsets[0].poses.size(), 36u);  // the protocol's evaluation poses by default
+  EXPECT_EQ(t.subsets[1].kind, TrustSubset::Kind::kSimilar);
+  EXPECT_EQ(t.subsets[1].poses.size(), 2u);   // its own grid: 1 position x 2 yaws
+  EXPECT_EQ(t.subsets[2].kind, TrustSubset::Kind::kOcclusion);
+  EXPECT_EQ(t.subsets[2].occluders, (std::vector<std::string>{"screw", "cup"}));
+  EXPECT_DOUBLE_EQ(t.subsets[2].gap_m, 0.001);
+  EXPECT_EQ(t.subsets[3].kind, TrustSubset::Kind::kDepthNoise);
+  EXPECT_DOUBLE_EQ(t.subsets[3].depth_noise.edge_dropout, 0.2);
+  EXPECT_DOUBLE_EQ(t.subsets[3].depth_noise.speckle, 0.01);
+  EXPECT_DOUBLE_EQ(t.subsets[3].depth_noise.sigma_m, 0.001);
+  ASSERT_EQ(t.thesis.size(), 1u);
+  EXPECT_EQ(t.thesis[0].method, "trustnet");
+  EXPECT_DOUBLE_EQ(t.thesis[0].auroc.value(), 0.8);
+  EXPECT_FALSE(t.thesis[0].gs_at_15_fpr.has_value());
+  // expect: headline and trust paths, in file order.
+  ASSERT_EQ(p.expect.size(), 4u);
+  EXPECT_EQ(p.expect[0].metric, "grasp_attempts");
+  EXPECT_EQ(p.expect[1].metric, "trust.trustnet.auroc");
+  EXPECT_DOUBLE_EQ(p.expect[1].min.value(), 0.5);
+  EXPECT_EQ(p.expect[2].metric, "trust.ensemble.at_threshold.npv");
+  EXPECT_EQ(p.expect[3].metric, "trust.map_value.auroc_by_subset.occ");
+  EXPECT_DOUBLE_EQ(p.expect[3].max.value(), 1.0);
+
+  // Without "methods" / "subsets": every method, one "pose" subset.
+  const Protocol ci = ReadProtocol(std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_trust.json", kAssets);
+  EXPECT_EQ(ci.trust->methods, TrustMethodNames());
+  const Protocol full = ReadProtocol(std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/trust_methods.json", kAssets);
+  EXPECT_EQ(full.trust->subsets.size(), 4u);
+  EXPECT_EQ(full.trust->subsets[0].poses.size(), 36u);
+}
+
 TEST(ProtocolReader, ShippedProtocolsRead) {
   const fs::path dir = fs::path(IRL_SOURCE_DIR) / "scenarios" / "protocols";
   int n = 0;
@@ -99,7 +159,7 @@ TEST(ProtocolReader, ShippedProtocolsRead) {
     EXPECT_FALSE(p.table.empty());
     ++n;
   }
-  EXPECT_GE(n, 6);  // ci_short + tables 4.2 .. 4.6
+  EXPECT_GE(n, 8);  // ci_short + tables 4.2 .. 4.6 + ci_trust + trust_methods
   const Protocol t42 = ReadProtocol((dir / "table_4_2.json").string(), kAssets);
   EXPECT_EQ(t42.objects.size(), 7u);
   EXPECT_EQ(t42.demos, (std::vector<int>{1, 2, 3}));
@@ -113,7 +173,8 @@ fs::path Scratch(const std::string& name) {
 }
 
 TEST(ProtocolCli, BadInputExitsTwoAndWritesNothing) {
-  for (const char* f : {"bad_unknown_part.json", "bad_kind.json", "bad_truncated.json"}) {
+  for (const char* f : {"bad_unknown_part.json", "bad_kind.json", "bad_truncated.json", "bad_trust_subset_kind.json",
+                        "bad_trust_expect_key.json"}) {
     SCOPED_TRACE(f);
     const fs::path out = Scratch("bad");
     const auto r = Irlbench("protocol " + kData + f + " --out " + out.string());
