@@ -17,6 +17,9 @@ add_library(irl_runner STATIC
   grasp_trial.cc
   protocol_reader.cc
   protocol.cc
+  protocol_cell.cc
+  protocol_depth_noise.cc
+  protocol_trust.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -258,6 +258,43 @@ int CmdMetrics(const std::string& file, const irl::reports::TrustMetricsOptions&
   return kExitOk;
 }
 
+// The trust protocol's table-A.2-style table (result.json trust_protocol.table, extra inference
+// time from timing.json), the thesis's figures under each method.
+void PrintTrustTable(const nlohmann::json& result, const nlohmann::json& timing) {
+  const auto& tp = result["trust_protocol"];
+  const auto pct = [](const nlohmann::json& v) {
+    if (!v.is_number()) return std::string("  n/a ");
+    char b[32];
+    std::snprintf(b, sizeof b, "%5.1f%%", 100.0 * v.get<double>());
+    return std::string(b);
+  };
+  const auto& ms = timing["trust"]["extra_inference_ms_per_decision"];
+  char line[256];
+  std::snprintf(line, sizeof line, "trust methods (%zu decisions; ask iff tau >= %.3g; GS at FPR <= %.3g):\n",
+                tp["decisions"].size(), tp["tau_thresh"].get<double>(), tp["beta"].get<double>());
+  std::cout << line;
+  char gs[32];
+  std::snprintf(gs, sizeof gs, "GS-%g%%FPR", 100.0 * tp["beta"].get<double>());
+  std::snprintf(line, sizeof line, "  %-34s %7s %9s %10s %9s %7s %7s %7s %6s %9s\n", "method", "AUROC", gs,
+                "FPR@100TPR", "FPR@95TPR", "ECE", "NPV@t", "ACC@t", "asked", "extra ms");
+  std::cout << line;
+  for (const auto& r : tp["table"]) {
+    const std::string m = r["method"].get<std::string>();
+    std::snprintf(line, sizeof line, "  %-34s %7s %9s %10s %9s %7s %7s %7s %6lld %9.2f\n", m.c_str(),
+                  pct(r["auroc"]).c_str(), pct(r["gs_at_beta_fpr"]).c_str(), pct(r["fpr_at_100_tpr"]).c_str(),
+                  pct(r["fpr_at_95_tpr"]).c_str(), pct(r["ece"]).c_str(), pct(r["npv_at_tau_thresh"]).c_str(),
+                  pct(r["acc_at_tau_thresh"]).c_str(), static_cast<long long>(r["asked_at_tau_thresh"].get<std::int64_t>()),
+                  ms.contains(m) ? ms[m].get<double>() : 0.0);
+    std::cout << line;
+    for (const auto& f : r["thesis"]) {
+      const std::string label = "  thesis: " + f["label"].get<std::string>();
+      std::snprintf(line, sizeof line, "  %-34s %7s %9s %10s %9s\n", label.c_str(), pct(f["auroc"]).c_str(),
+                    pct(f["gs_at_15_fpr"]).c_str(), pct(f["fpr_at_100_tpr"]).c_str(), pct(f["fpr_at_95_tpr"]).c_str());
+      std::cout << line;
+    }
+  }
+}
+
 // `irlbench protocol FILE --out DIR`: the thesis's grasping experiments (tables 4.2-4.6) in
 // this process; result.json ("kind": "protocol"), timing.json, report.html.
 int CmdProtocol(const std::string& file, const std::string& out, const std::string& assets, int render_threads,
@@ -291,6 +328,7 @@ int CmdProtocol(const std::string& file, const std::string& out, const std::stri
                 << (r["thesis"].is_string() ? r["thesis"].get<std::string>() : std::string("-")) << "\n";
     }
   }
+  if (po.result.contains("trust_protocol")) PrintTrustTable(po.result, po.timing);
   for (const auto& t : po.result["thresholds"]) {
     std::cout << "  [" << (t["passed"].get<bool>() ? "ok" : "FAIL") << "] " << t["message"].get<std::string>() << "\n";
   }

@@ -21,6 +21,8 @@
 #include "runner/episode_support.h"
 #include "runner/grasp_trial.h"
 #include "runner/object_library.h"
+#include "runner/protocol_cell.h"
+#include "runner/protocol_trust.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
 #include "sim/io/seed.h"
@@ -32,441 +34,7 @@ namespace {
 
 using nlohmann::json;
 namespace learning = agent::learning;
-
-constexpr double kPi = 3.14159265358979323846;
-
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::string Join(const std::vector<std::string>& v, const char* sep) {
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : sep) + x;
-  return s;
-}
-
-std::string Percent(int k, int n) {
-  if (n == 0) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.0f%% (%d/%d)", 100.0 * k / n, k, n);
-  return buf;
-}
-
-json RateJson(int k, int n) { return n == 0 ? json(nullptr) : json(Round9(static_cast<double>(k) / n)); }
-
-// The stream key of a person's preference on a model: the same demonstrations (and the same
-// trained model) wherever the same preference is shown, whatever the protocol file or variant.
-std::string AreaKey(const ProtocolArea& a) {
-  return a.model + "+" + Join(a.authorised, ",") + "-" + Join(a.prohibited, ",");
-}
-
-PartPreference Preference(const ProtocolArea& a) {
-  return {std::set<std::string>(a.authorised.begin(), a.authorised.end()),
-          std::set<std::string>(a.prohibited.begin(), a.prohibited.end())};
-}
-
-// One world of a cell: its objects (ids), state and wrist renderer, the arm held at the agent's
-// observation pose. Objects not in use are parked on the floor out of every camera's view.
-class Cell {
- public:
-  Cell(const Protocol& p, const ProtocolRunOptions& opt, const agent::RobotModel& robot,
-       const std::vector<std::pair<std::string, std::string>>& objects /* id, model */, std::uint64_t agent_seed)
-      : protocol_(p), robot_(robot), agent_seed_(agent_seed) {
-    const ObjectLibrary lib(opt.assets_dir + "/objects");
-    sim::WorldSpec spec;
-    spec.robot_mjcf_path = opt.assets_dir + "/robot/ur10e_2f85.xml";
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      sim::ObjectInstance o;
-      o.id = objects[i].first;
-      o.model = lib.Load(objects[i].second);
-      o.x = 0.0;
-      o.y = 0.4 * static_cast<double>(i);  // compile-time only: parked before any step
-      spec.objects.push_back(o);
-    }
-    spec.seed = p.seed;
-    world_ = sim::World::Create(spec);
-    state_ = std::make_unique<sim::SimState>(*world_);
-    renderer_ = std::make_unique<sim::Renderer>(*world_);
-    // The agent's configuration of a calibrated cell (as runner/grasp_trial.cc): table height
-    // and workspace centre in B.
-    const Eigen::Isometry3d X_WB = sim::BaseInWorld(*world_, *state_);
-    const Eigen::Vector3d centre_B =
-        X_WB.inverse() * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
-    config_.table_z_B = centre_B.z();
-    config_.workspace_centre_B = centre_B;
-    config_.seed = agent_seed;
-    q_observation_ = agent::ObservationPose(robot_, config_);
-    for (std::size_t i = 0; i < objects.size(); ++i) Park(static_cast<int>(i));
-    TeleportArm();
-    mj_forward(world_->model(), state_->data());
-  }
-
-  const sim::World& world() const { return *world_; }
-  sim::SimState& state() { return *state_; }
-  const agent::AgentConfig& config() const { return config_; }
-
-  void Park(int object) {
-    SetObject(object, Eigen::Vector3d(sim::kWorkspaceCentreX, 2.0 + 0.4 * object, 0.001), 0.0);
-  }
-  // Object origin at K (x, y) on the table top, rotated by yaw about z.
-  void Place(int object, const ProtocolPose& pose) {
-    SetObject(object,
-              Eigen::Vector3d(sim::kWorkspaceCentreX + pose.x, sim::kWorkspaceCentreY + pose.y,
-                              sim::kTableTopZ + 0.001),
-              pose.yaw_deg * kPi / 180.0);
-  }
-  bool OnTable(int object) const {
-    const double* q = state_->data()->qpos + world_->objects()[object].qpos_adr;
-    return q[2] > sim::kTableTopZ - 0.05 && std::abs(q[0] - sim::kWorkspaceCentreX) < 0.4 && std::abs(q[1]) < 0.4;
-  }
-
-  // The arm at the observation pose (teleported, zero velocity, gripper open), then the
-  // objects settle for settle_s with the arm holding that pose.
-  void Settle() {
-    TeleportArm();
-    mj_forward(world_->model(), state_->data());
-    const int ticks = static_cast<int>(std::lround(protocol_.settle_s / 0.02));
-    for (int i = 0; i < ticks; ++i) sim::StepTick(*world_, *state_);
-    sim::RefreshKinematics(*world_, *state_);
-  }
-
-  // The wrist frame and the camera pose the AGENT computes (its FK of its joint readings).
-  io::RgbdFrame Render(Eigen::Isometry3d* X_BC) {
-    sim::RefreshKinematics(*world_, *state_);
-    *X_BC = agent::ForwardKinematics(robot_, sim::ReadJoints(*world_, *state_).position, agent::Frame::kWristCamera);
-    return renderer_->Render(*state_, world_->wrist_camera(), "wrist");
-  }
-
-  void ShowMarkers(const Eigen::Vector3d& thumb_W, const Eigen::Vector3d& index_W) {
-    sim::SetMocapPose(*world_, *state_, sim::kThumbMarkerBody, thumb_W, Eigen::Quaterniond::Identity());
-    sim::SetMocapPose(*world_, *state_, sim::kIndexMarkerBody, index_W, Eigen::Quaterniond::Identity());
-  }
-  void ParkMarkers() {
-    sim::ParkMocap(*world_, *state_, sim::kThumbMarkerBody);
-    sim::ParkMocap(*world_, *state_, sim::kIndexMarkerBody);
-  }
-
-  GraspTrialOptions TrialOptions() const {
-    GraspTrialOptions o;
-    o.robot_model = &robot_;
-    o.agent_seed = agent_seed_;
-    o.observation_pose = q_observation_;
-    return o;
-  }
-
- private:
-  void SetObject(int object, const Eigen::Vector3d& p_W, double yaw) {
-    const sim::ObjectIds& ids = world_->objects()[object];
-    mjData* d = state_->data();
-    double* q = d->qpos + ids.qpos_adr;
-    q[0] = p_W.x();
-    q[1] = p_W.y();
-    q[2] = p_W.z();
-    q[3] = std::cos(yaw / 2);
-    q[4] = 0.0;
-    q[5] = 0.0;
-    q[6] = std::sin(yaw / 2);
-    const int jnt = world_->model()->body_jntadr[ids.body];
-    const int dof = world_->model()->jnt_dofadr[jnt];
-    for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
-  }
-  void TeleportArm() {
-    const mjModel* m = world_->model();
-    mjData* d = state_->data();
-    for (int j = 0; j < io::kArmDof; ++j) {
-      const int a = world_->arm_actuators()[j];
-      d->qpos[world_->arm_qpos_adr()[j]] = q_observation_[j];
-      d->qvel[world_->arm_dof_adr()[j]] = 0.0;
-      d->ctrl[a] = std::clamp(q_observation_[j], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
-    }
-    d->ctrl[world_->gripper_actuator()] = 0.0;
-    for (int j = 0; j < m->njnt; ++j) {
-      const int adr = m->jnt_qposadr[j];
-      if (adr == world_->left_finger_qpos_adr() || adr == world_->right_finger_qpos_adr()) {
-        d->qpos[adr] = 0.0;
-        d->qvel[m->jnt_dofadr[j]] = 0.0;
-      }
-    }
-  }
-
-  const Protocol& protocol_;
-  const agent::RobotModel& robot_;
-  std::uint64_t agent_seed_;
-  std::unique_ptr<const sim::World> world_;
-  std::unique_ptr<sim::SimState> state_;
-  std::unique_ptr<sim::Renderer> renderer_;
-  agent::AgentConfig config_;
-  io::JointVector q_observation_{};
-};
-
-learning::ShapeOptions ShapeOpts(const Cell& c) {
-  learning::ShapeOptions so;
-  so.table_z_B = c.config().table_z_B;
-  return so;
-}
-
-struct DemoStats {
-  int shown = 0;     // gestures the person made
-  int detected = 0;  // gestures whose two markers the agent found
-};
-
-// Demonstrations of `area` on object `object` of the cell at the protocol's first `n`
-// demonstration poses: the person pinches each authorised part, then each prohibited part
-// (one gesture each, rendered and detected one at a time); the agent detects the markers, then
-// builds the shape from a marker-free frame and the label map. With prohibited_areas false,
-// -1 is replaced by 0 afterwards (the same data, thesis 4.3.3-III). Other objects are parked.
-std::vector<learning::TrainingExample> Demonstrate(Cell& cell, const Protocol& p, int object,
-                                                   const ProtocolArea& area, int n, bool prohibited_areas,
-                                                   std::vector<std::string>* notes, DemoStats* stats) {
-  std::vector<learning::TrainingExample> out;
-  for (std::size_t o = 0; o < cell.world().objects().size(); ++o) cell.Park(static_cast<int>(o));
-  for (int i = 0; i < n; ++i) {
-    cell.Place(object, p.demonstration_poses[i]);
-    cell.Settle();
-    std::mt19937_64 rng(io::StreamSeed(p.seed, "protocol.demo." + AreaKey(area) + "." + std::to_string(i)));
-    std::normal_distribution<double> noise(0.0, 0.0015);
-    const auto jitter = [&] {
-      const double x = noise(rng), y = noise(rng), z = noise(rng);
-      return Eigen::Vector3d(x, y, 0.3 * z);
-    };
-    std::vector<learning::FingertipGesture> gestures;
-    std::vector<std::pair<std::string, bool>> shown;
-    for (const std::string& part : area.authorised) shown.push_back({part, true});
-    for (const std::string& part : area.prohibited) shown.push_back({part, false});
-    Eigen::Isometry3d X_BC;
-    for (const auto& [part, authorised] : shown) {
-      Eigen::Vector3d thumb_W, index_W;
-      if (!operators::PinchPoints(cell.world(), cell.state(), object, part, jitter, &thumb_W, &index_W)) {
-        throw std::runtime_error("no part " + part);
-      }
-      cell.ShowMarkers(thumb_W, index_W);
-      const io::RgbdFrame frame = cell.Render(&X_BC);
-      const agent::perception::Fingertips f = agent::perception::DetectFingertips(frame, X_BC);
-      ++stats->shown;
-      if (f.thumb.visible && f.index.visible) {
-        ++stats->detected;
-        gestures.push_back(learning::GestureFromBase(f.thumb.p_B, f.index.p_B, authorised, frame.intrinsics, X_BC));
-      } else {
-        notes->push_back("demonstration " + std::to_string(i + 1) + " on " + area.model + ": the agent did not see " +
-                         (f.thumb.visible ? "the index" : f.index.visible ? "the thumb" : "either") +
-                         " marker of the gesture on `" + part + "`; that gesture is not in the label map");
-      }
-    }
-    cell.ParkMarkers();
-    const io::RgbdFrame frame = cell.Render(&X_BC);
-    learning::TrainingExample ex;
-    ex.shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell));
-    ex.labels = learning::MakeLabelMap(ex.shape, gestures);
-    if (!prohibited_areas) {
-      for (std::int8_t& l : ex.labels.labels) l = l < 0 ? 0 : l;
-    }
-    out.push_back(std::move(ex));
-  }
-  cell.Park(object);
-  return out;
-}
-
-// What one grasp attempt did, for result.json.
-struct Attempt {
-  json j;
-  bool in_authorised = false;
-  bool prohibited = false;
-  int warnings = 0;
-  std::string failure_kind;  // empty on success
-};
-
-std::string FailureKind(const GraspTrialResult& r, const PartPreference& pref) {
-  if (r.in_authorised_area && !r.prohibited_contact) return "";
-  std::vector<std::string> bad;
-  for (const std::string& part : r.parts_touched) {
-    if (!pref.authorised.count(part)) bad.push_back(part);
-  }
-  if (r.prohibited_contact) return "touched a prohibited part (" + Join(bad, ", ") + ")";
-  if (!r.held) {
-    if (r.end_reason == "failed") return "not held (executor: " + r.failure_reason + ")";
-    if (r.parts_touched.empty()) return "not held (no pad touched the object)";
-    return "not held (touched " + Join(std::vector<std::string>(r.parts_touched.begin(), r.parts_touched.end()), ", ") +
-           ")";
-  }
-  return "held, but touched a non-authorised part (" + Join(bad, ", ") + ")";
-}
-
-Attempt Execute(Cell& cell, const learning::GraspPixel& gp, const io::Grasp& g, const std::string& target,
-                const std::map<std::string, PartPreference>& prefs) {
-  Attempt a;
-  a.j = {{"grasp_value", Round9(gp.value)}};
-  if (!gp.valid) {
-    a.failure_kind = "no object in the shape (no grasp)";
-    a.j["outcome"] = a.failure_kind;
-    return a;
-  }
-  GraspTrialOptions o = cell.TrialOptions();
-  o.preferences = prefs;
-  o.target_object = target;
-  const GraspTrialResult r = RunGraspTrial(cell.world(), cell.state(), g, o);
-  a.in_authorised = r.in_authorised_area;
-  a.prohibited = r.prohibited_contact;
-  a.warnings = r.physics_warnings;
-  a.failure_kind = FailureKind(r, r.preference);
-  a.j["grasp"] = GraspJson(g);
-  a.j["held"] = r.held;
-  a.j["held_object"] = r.held_object;
-  a.j["in_authorised_area"] = r.in_authorised_area;
-  a.j["prohibited_contact"] = r.prohibited_contact;
-  a.j["wrong"] = r.wrong;
-  a.j["parts_touched"] = std::vector<std::string>(r.parts_touched.begin(), r.parts_touched.end());
-  a.j["end_reason"] = r.end_reason;
-  if (!r.failure_reason.empty()) a.j["failure_reason"] = r.failure_reason;
-  a.j["outcome"] = a.failure_kind.empty() ? "grasp in the authorised area" : a.failure_kind;
-  return a;
-}
-
-// A cell's summary (metrics.cells entry) from its attempts.
-struct CellTally {
-  int n = 0, ok = 0, prohibited = 0, warnings = 0;
-  std::map<std::string, int> failures;
-  void Add(const Attempt& a) {
-    ++n;
-    ok += a.in_authorised && !a.prohibited;
-    prohibited += a.prohibited;
-    warnings += a.warnings;
-    if (!a.failure_kind.empty()) ++failures[a.failure_kind];
-  }
-  std::string FailureSummary() const {
-    std::string s;
-    for (const auto& [k, c] : failures) s += (s.empty() ? "" : "; ") + std::to_string(c) + " x " + k;
-    return s;
-  }
-};
-
-learning::TrainOptions TrainOpts(const Protocol& p, const ProtocolRunOptions& opt, bool weighted, std::uint64_t seed) {
-  learning::TrainOptions t;
-  t.tuples = p.training.tuples;
-  t.epochs = p.training.epochs;
-  t.use_pretrained = p.training.use_pretrained;
-  t.weighted = weighted;
-  t.encoder_file = opt.assets_dir + "/learning/encoder.pt";
-  t.seed = seed;
-  t.threads = 1;
-  return t;
-}
-
-// The agent's grasp on a single-object frame: shape around all object pixels, predict, argmax.
-learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
-                                  const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
-                                  io::Grasp* g) {
-  const learning::ShapeImage shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell), centre);
-  const learning::GraspPixel gp = learning::GraspFromMap(shape, model.Predict(shape));
-  learning::GraspHeightOptions ho;
-  ho.table_z_B = cell.config().table_z_B;
-  if (gp.valid) *g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
-  return gp;
-}
-
-// Horizontal footprint of a model in its own frame: the segment [x0, x1] on its x axis and a
-// half-width w (a capsule containing every part's footprint), from the compiled geoms.
-struct Footprint {
-  double x0 = 0, x1 = 0, w = 0;
-};
-
-Footprint MeasureFootprint(Cell& cell, int object) {
-  cell.Place(object, {0.0, 0.0, 0.0});
-  mj_forward(cell.world().model(), cell.state().data());
-  const sim::ObjectIds& ids = cell.world().objects()[object];
-  const Eigen::Vector3d o = sim::BodyPose(cell.world(), cell.state(), ids.body).translation();
-  Footprint f{1e9, -1e9, 0};
-  for (int g : ids.part_geoms) {
-    const Eigen::Vector3d c = sim::GeomPose(cell.world(), cell.state(), g).translation() - o;
-    const double hx = sim::GeomHalfExtent(cell.world(), cell.state(), g, Eigen::Vector3d::UnitX());
-    const double hy = sim::GeomHalfExtent(cell.world(), cell.state(), g, Eigen::Vector3d::UnitY());
-    f.x0 = std::min(f.x0, c.x() - hx);
-    f.x1 = std::max(f.x1, c.x() + hx);
-    f.w = std::max(f.w, std::abs(c.y()) + hy);
-  }
-  cell.Park(object);
-  return f;
-}
-
-struct Segment {
-  Eigen::Vector2d a, b;
-  double w;
-};
-
-Segment PlacedSegment(const Footprint& f, const ProtocolPose& pose) {
-  const double yaw = pose.yaw_deg * kPi / 180.0;
-  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), c(pose.x, pose.y);
-  // The capsule's end caps add w beyond the segment: shrink so the capsule spans [x0, x1].
-  const double a = std::min(f.x0 + f.w, 0.5 * (f.x0 + f.x1)), b = std::max(f.x1 - f.w, 0.5 * (f.x0 + f.x1));
-  return {c + a * u, c + b * u, f.w};
-}
-
-double SegmentDistance(const Segment& s, const Segment& t) {
-  const auto point_seg = [](const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const Eigen::Vector2d ab = b - a;
-    const double l = ab.squaredNorm();
-    const double k = l > 0 ? std::clamp((p - a).dot(ab) / l, 0.0, 1.0) : 0.0;
-    return (p - (a + k * ab)).norm();
-  };
-  // Segments that cross have distance 0.
-  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
-  const Eigen::Vector2d r = s.b - s.a, q = t.b - t.a;
-  const double den = cross(r, q);
-  if (std::abs(den) > 1e-12) {
-    const double k = cross(t.a - s.a, q) / den, m = cross(t.a - s.a, r) / den;
-    if (k >= 0 && k <= 1 && m >= 0 && m <= 1) return 0.0;
-  }
-  return std::min({point_seg(s.a, t.a, t.b), point_seg(s.b, t.a, t.b), point_seg(t.a, s.a, s.b),
-                   point_seg(t.b, s.a, s.b)});
-}
-
-bool InWorkspace(const Segment& s) {
-  const double lim = sim::kWorkspaceHalfSize - s.w;
-  for (const Eigen::Vector2d& p : {s.a, s.b}) {
-    if (std::abs(p.x()) > lim || std::abs(p.y()) > lim) return false;
-  }
-  return true;
-}
-
-// A layout of the group's members: spaced (every pair of capsules at least min_gap apart) or
-// touching (side by side along their common y axis, 0.5 mm apart at their widest).
-std::vector<ProtocolPose> Layout(const ClutterGroup& g, const std::vector<Footprint>& fp, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> pos(-0.1, 0.1), yaw(0.0, 360.0), small(-0.03, 0.03);
-  for (int attempt = 0; attempt < 20000; ++attempt) {
-    std::vector<ProtocolPose> poses;
-    std::vector<Segment> segs;
-    bool ok = true;
-    if (g.touching) {
-      const double y = yaw(rng);
-      const double th = y * kPi / 180.0;
-      const Eigen::Vector2d side(-std::sin(th), std::cos(th));
-      double total = 0;
-      for (const Footprint& f : fp) total += 2 * f.w + 0.0005;
-      const Eigen::Vector2d c(small(rng), small(rng));
-      double at = -0.5 * total;
-      for (const Footprint& f : fp) {
-        const double mid = 0.5 * (f.x0 + f.x1);
-        const Eigen::Vector2d along(std::cos(th), std::sin(th));
-        const Eigen::Vector2d p = c + (at + f.w) * side - mid * along;  // footprints centred on the row's line
-        poses.push_back({p.x(), p.y(), y});
-        at += 2 * f.w + 0.0005;
-      }
-      for (std::size_t i = 0; i < fp.size(); ++i) segs.push_back(PlacedSegment(fp[i], poses[i]));
-      for (const Segment& s : segs) ok = ok && InWorkspace(s);
-    } else {
-      for (std::size_t i = 0; i < fp.size() && ok; ++i) {
-        ProtocolPose p{pos(rng), pos(rng), yaw(rng)};
-        const Segment s = PlacedSegment(fp[i], p);
-        ok = InWorkspace(s);
-        for (const Segment& t : segs) ok = ok && SegmentDistance(s, t) >= s.w + t.w + g.min_gap_m;
-        poses.push_back(p);
-        segs.push_back(s);
-      }
-    }
-    if (ok) return poses;
-  }
-  throw std::runtime_error("clutter group " + g.name + ": found no layout of its " + std::to_string(fp.size()) +
-                           " objects in the workspace (too large for min_gap_m?)");
-}
+using namespace protocol_detail;
 
 json CellLabels(const std::string& object, const std::string& area, int demos, const std::string& variant) {
   return {{"object", object}, {"area", area}, {"demos", demos}, {"variant", variant}};
@@ -529,8 +97,29 @@ ProtocolOutput RunProtocol(const Protocol& p, const ProtocolRunOptions& opt) {
         ", training " + std::to_string(train_s) + " s, wall " + std::to_string(wall_s) + " s");
   };
 
+  // --- trust protocol (issue 5): the same cells, every decision scored by every method --------
+  std::optional<TrustProtocolRun> trust_run;
+  if (p.trust) {
+    trust_run.emplace(p, opt, robot, agent_seed);
+    for (const ProtocolObject& obj : p.objects) {
+      for (const ProtocolVariant& var : p.variants) {
+        for (int demos : p.demos) {
+          const double t_cell = Now();
+          const json labels = CellLabels(obj.train.model, obj.area, demos, var.name);
+          TrustCellResult r = trust_run->RunCell(obj, var, demos, static_cast<int>(cells.size()), labels);
+          std::optional<ThesisFigure> thesis;
+          for (const ThesisFigure& f : obj.thesis) {
+            if (f.demos == demos && f.variant == var.name) thesis = f;
+          }
+          finish_cell(labels, r.tally, r.notes, std::move(r.attempts), thesis, r.train_s, Now() - t_cell, r.extra);
+        }
+      }
+    }
+  }
+
   // --- single-object cells (tables 4.2-4.5) --------------------------------------------------
-  for (const ProtocolObject& obj : p.objects) {
+  const std::vector<ProtocolObject> table_objects = p.trust ? std::vector<ProtocolObject>{} : p.objects;
+  for (const ProtocolObject& obj : table_objects) {
     const ProtocolArea& eval = obj.evaluate ? *obj.evaluate : obj.train;
     std::vector<std::pair<std::string, std::string>> ids = {{"train", obj.train.model}};
     if (obj.evaluate) ids.push_back({"evaluate", eval.model});
@@ -710,14 +299,20 @@ ProtocolOutput RunProtocol(const Protocol& p, const ProtocolRunOptions& opt) {
                   {"handover_max_error_m", nullptr},
                   {"physics_warnings", total_warnings},
                   {"cells", cells}};
+  if (trust_run) metrics["trust"] = trust_run->MetricsTrust();
   Scenario expect_holder;
   expect_holder.expect = p.expect;
   json checks;
-  out.thresholds_met = CheckExpect(expect_holder, metrics, &checks);
+  out.thresholds_met = CheckExpect(expect_holder, WithFlatTrustPaths(metrics), &checks);
   metrics["success"] = out.thresholds_met;
   // A `success` bound (if any) was checked before success was known: recheck with it.
-  out.thresholds_met = CheckExpect(expect_holder, metrics, &checks);
-  json table = {{"table", p.table}, {"citation", p.citation}, {"rows", rows}};
+  out.thresholds_met = CheckExpect(expect_holder, WithFlatTrustPaths(metrics), &checks);
+  // A trust protocol's thesis table is the trust table (trust_protocol.table); its cell table
+  // is the acting network's grasps, with no thesis figure.
+  json table = trust_run ? json{{"table", "grasps"},
+                                {"citation", "the acting network's executed grasps (every decision of every subset)"},
+                                {"rows", rows}}
+                         : json{{"table", p.table}, {"citation", p.citation}, {"rows", rows}};
   out.result = {{"schema_version", 1},
                 {"kind", "protocol"},
                 {"protocol",
@@ -737,9 +332,15 @@ ProtocolOutput RunProtocol(const Protocol& p, const ProtocolRunOptions& opt) {
                                          ? std::min<int>(opt.max_evaluations, static_cast<int>(p.evaluation_poses.size()))
                                          : static_cast<int>(p.evaluation_poses.size())},
                 {"notes", notes}};
+  if (trust_run) {
+    out.result["trust_protocol"] = trust_run->ResultSection();
+    out.result["trust_protocol"]["table_name"] = p.table;
+    out.result["trust_protocol"]["citation"] = p.citation;
+  }
   double training_total = 0;
   for (const json& c : timing_cells) training_total += c["training_s"].get<double>();
   out.timing = {{"wall_s", Now() - t_start}, {"training_s_total", training_total}, {"cells", timing_cells}};
+  if (trust_run) out.timing["trust"] = trust_run->Timing();
   return out;
 }
 

@@ -116,3 +116,17 @@ target_compile_definitions(runner_protocol_tests PRIVATE
   IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The trust-methods protocol (runner/protocol_trust.h): scenarios/protocols/ci_trust.json with 2
+# decisions per subset, every method's tau in [0, 1], metrics.trust = irlbench metrics of the
+# per-decision list, the binary's result.json byte-identical (~1-2 min: 2 runs); the depth
+# sensor model (runner/protocol_depth_noise.h) on a synthetic frame.
+add_executable(runner_protocol_trust_tests protocol_trust_test.cc)
+target_link_libraries(runner_protocol_trust_tests PRIVATE irl_runner GTest::gtest_main)
+add_dependencies(runner_protocol_trust_tests irlbench)
+target_compile_definitions(runner_protocol_trust_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+gtest_discover_tests(runner_protocol_trust_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900 LABELS "e2e")
