@@ -119,6 +119,7 @@ th { background: #f6f8fa; font-weight: 600; }
 td.num { text-align: right; font-family: "DejaVu Sans Mono", monospace; }
 td.good, td.pass { color: var(--ok); font-weight: 600; } td.bad, td.fail { color: var(--bad); font-weight: 600; }
 tr.fail td { background: #fff1f0; } tr.head td:first-child { font-weight: 600; }
+tr.thesis td { color: var(--muted); }
 td.text { max-width: 46em; }
 .wide { overflow-x: auto; max-width: 100%; }
 #entries td.text { max-width: 22em; }
@@ -569,6 +570,121 @@ std::string TrustSection(const json& trust) {
   return s + plots + "</div></section>\n";
 }
 
+// "12.3 %" for a fraction, "n/a" for null.
+std::string PercentText(const json& v) {
+  const auto x = Number(v);
+  if (!x) return "n/a";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f %%", 100.0 * *x);
+  return b;
+}
+std::string PercentCell(const json& v) {
+  return v.is_number() ? "<td class=\"num\">" + E(PercentText(v)) + "</td>" : std::string("<td class=\"na\">n/a</td>");
+}
+
+// The trust protocol (result.json trust_protocol, metrics.trust, timing.json trust): the
+// table-A.2-style table beside the thesis's figures, the subsets, the S-FPR curve of every
+// method, then the per-method metrics, ROC, tau histograms and reliability (TrustSection).
+std::string TrustProtocolSection(const json& result, const json& timing) {
+  const json& tp = At(result, "trust_protocol");
+  if (!tp.is_object()) return "";
+  const json& trust = At(At(result, "metrics"), "trust");
+  const json& ms = At(At(timing, "trust"), "extra_inference_ms_per_decision");
+  const auto beta = Number(At(tp, "beta"));
+  const std::string gs = "GS-" + (beta ? svg::Num(100.0 * *beta, 3) : std::string("\xCE\xB2")) + "%-FPR";
+  std::string s = "<section id=\"s-trust-protocol\"><h2>Trust methods: table A.2 beside the thesis</h2>\n";
+  s += "<p class=\"muted\">Positive = wrong = ask; a method asks iff \xCF\x84 \xE2\x89\xA5 " + E(Text(At(tp, "tau_thresh"))) +
+       ". " + E(Str(At(tp, "label_rule"))) + ". " + gs +
+       ": grasp success among the decisions acted on at the lowest-FPR point with the highest TPR and FPR \xE2\x89\xA4 " +
+       E(beta ? svg::Num(*beta, 3) : std::string("?")) + ". Thesis rows (italic): " + E(Str(At(tp, "citation"))) +
+       ". Extra ms: wall time of the method per decision beyond the acting network (timing.json).</p>\n";
+  s += "<div class=\"wide\"><table id=\"trust-table\"><thead><tr><th>method</th><th>AUROC</th><th>" + E(gs) +
+       "</th><th>FPR-100%-TPR</th><th>FPR-95%-TPR</th><th>ECE</th><th>NPV at \xCF\x84_thresh</th>"
+       "<th>ACC at \xCF\x84_thresh</th><th>asked</th><th>extra ms</th></tr></thead><tbody>\n";
+  const json& table = At(tp, "table");
+  if (table.is_array()) {
+    for (const json& r : table) {
+      const std::string m = Str(At(r, "method"), "?");
+      s += "<tr class=\"head\"><td>" + E(m) + "</td>" + PercentCell(At(r, "auroc")) + PercentCell(At(r, "gs_at_beta_fpr")) +
+           PercentCell(At(r, "fpr_at_100_tpr")) + PercentCell(At(r, "fpr_at_95_tpr")) + PercentCell(At(r, "ece")) +
+           PercentCell(At(r, "npv_at_tau_thresh")) + PercentCell(At(r, "acc_at_tau_thresh")) +
+           Cell(At(r, "asked_at_tau_thresh")) + Cell(At(ms, m)) + "</tr>\n";
+      if (At(r, "thesis").is_array()) {
+        for (const json& f : At(r, "thesis")) {
+          s += "<tr class=\"thesis\"><td><em>thesis: " + E(Str(At(f, "label"))) + "</em></td>" + PercentCell(At(f, "auroc")) +
+               PercentCell(At(f, "gs_at_15_fpr")) + PercentCell(At(f, "fpr_at_100_tpr")) +
+               PercentCell(At(f, "fpr_at_95_tpr")) + "<td colspan=\"5\"></td></tr>\n";
+        }
+      }
+    }
+  }
+  s += "</tbody></table></div>\n";
+
+  // Subsets: decisions, failures and each method's AUROC there.
+  std::vector<std::string> methods;
+  if (At(tp, "methods").is_array())
+    for (const json& m : At(tp, "methods")) methods.push_back(Str(m, "?"));
+  s += "<h3>Evaluation subsets</h3>\n<table id=\"trust-subsets\"><thead><tr><th>subset</th><th>kind</th>"
+       "<th>decisions</th><th>wrong</th>";
+  for (const std::string& m : methods) s += "<th>AUROC " + E(m) + "</th>";
+  s += "</tr></thead><tbody>\n";
+  if (At(tp, "subsets").is_array()) {
+    for (const json& sub : At(tp, "subsets")) {
+      const std::string name = Str(At(sub, "name"), "?");
+      s += "<tr><td>" + E(name) + "</td>" + Cell(At(sub, "kind")) + Cell(At(sub, "decisions")) + Cell(At(sub, "wrong"));
+      for (const std::string& m : methods) s += PercentCell(At(At(At(trust, m), "auroc_by_subset"), name));
+      s += "</tr>\n";
+    }
+  }
+  s += "</tbody></table>\n";
+
+  // S-FPR: among the decisions acted on (tau below the threshold), the grasp success (NPV),
+  // against the FPR of the same ROC point; from roc and the class counts.
+  std::vector<svg::Series> sfpr;
+  for (const std::string& m : methods) {
+    const json& tm = At(trust, m);
+    const auto P = Number(At(tm, "failures")), N = Number(At(tm, "successes"));
+    if (!P || !N) continue;
+    svg::Series series{m, {}, false};
+    for (const auto& [fpr, tpr] : RocPoints(At(tm, "roc"))) {
+      const double tn = *N * (1.0 - fpr), fn = *P * (1.0 - tpr);
+      if (tn + fn > 0.5) series.points.emplace_back(fpr, tn / (tn + fn));
+    }
+    if (!series.points.empty()) sfpr.push_back(series);
+  }
+  svg::PlotOptions o;
+  o.title = "S-FPR: grasp success among acted decisions vs FPR";
+  o.x_label = "false-positive rate (good decisions asked about)";
+  o.y_label = "grasp success among acted";
+  o.x_min = 0, o.x_max = 1, o.y_max = 1;
+  o.width = 520;
+  o.height = 340;
+  std::string plot = svg::LinePlot(sfpr, o);
+  plot.insert(4, " id=\"plot-sfpr\"");
+  s += "<div class=\"plots\">" + plot + "</div>\n";
+
+  // Every decision, folded.
+  const json& decisions = At(tp, "decisions");
+  if (decisions.is_array()) {
+    s += "<details><summary>All " + std::to_string(decisions.size()) +
+         " decisions (\xCF\x84 per method, ground-truth label)</summary>\n<div class=\"wide\"><table id=\"trust-decisions\">"
+         "<thead><tr><th>cell</th><th>subset</th><th>model</th><th>occluder</th><th>pose (x, y, yaw)</th><th>wrong</th>";
+    for (const std::string& m : methods) s += "<th>\xCF\x84 " + E(m) + "</th>";
+    s += "<th>failure</th></tr></thead><tbody>\n";
+    for (const json& d : decisions) {
+      const json& pose = At(d, "pose");
+      const bool wrong = At(d, "wrong").is_boolean() && At(d, "wrong").get<bool>();
+      s += std::string("<tr") + (wrong ? " class=\"fail\"" : "") + ">" + Cell(At(d, "cell")) + Cell(At(d, "subset")) +
+           Cell(At(d, "model")) + Cell(At(d, "occluder")) + "<td>" + E(Text(At(pose, "x")) + ", " + Text(At(pose, "y")) +
+           ", " + Text(At(pose, "yaw_deg"))) + "</td>" + Cell(At(d, "wrong"), false);
+      for (const std::string& m : methods) s += Cell(At(At(d, "tau"), m));
+      s += Cell(At(d, "failure_kind")) + "</tr>\n";
+    }
+    s += "</tbody></table></div></details>\n";
+  }
+  return s + "</section>\n" + TrustSection(trust);
+}
+
 std::string KeyValueTable(const std::string& id, const std::vector<std::pair<std::string, const json*>>& objects) {
   std::string s = "<table id=\"" + id + "\"><thead><tr><th>key</th><th>value</th></tr></thead><tbody>\n";
   for (const auto& [prefix, obj] : objects) {
@@ -678,7 +794,9 @@ std::string ProtocolReportHtml(const json& result, const json& timing) {
        "</dd><dt>protocol hash</dt><dd>" + E(Text(At(protocol, "source_fnv1a64"))) + "</dd><dt>wall time</dt><dd>" +
        E(Text(At(timing, "wall_s"))) + " s</dd></dl>\n";
   s += "<nav><a href=\"#s-tables\">thesis tables</a><a href=\"#s-thresholds\">thresholds</a><a href=\"#s-notes\">notes</a>"
-       "<a href=\"#s-cells\">cells</a><a href=\"#s-attempts\">failed attempts</a><a href=\"#s-timing\">timing</a></nav>\n"
+       "<a href=\"#s-cells\">cells</a><a href=\"#s-attempts\">failed attempts</a><a href=\"#s-timing\">timing</a>" +
+       std::string(At(result, "trust_protocol").is_object() ? "<a href=\"#s-trust-protocol\">trust methods</a>" : "") +
+       "</nav>\n"
        "</header>\n";
 
   // One table per thesis table: ours beside the thesis's number.
@@ -734,6 +852,7 @@ std::string ProtocolReportHtml(const json& result, const json& timing) {
   }
   s += "</section>\n";
   s += "<section id=\"s-metrics\"><h2>Metrics</h2>\n" + MetricsTable(metrics) + "</section>\n";
+  s += TrustProtocolSection(result, timing);
   s += CellsSection(At(metrics, "cells"));
 
   s += "<section id=\"s-attempts\"><h2>Failed attempts</h2>\n<div class=\"wide\"><table id=\"attempts\"><thead><tr>"

@@ -3,7 +3,7 @@
 
 Runs every scenario under SCENARIOS_DIR (and each --also-run scenario) with `irlbench run`
 (each writes result.json and report.html), validates each result, the crafted fixtures in tests/data/reports/ (a failed
-episode with trust/cells data, a suite result), that fixture episode with the output of
+episode with trust/cells data, a suite result, a trust protocol result), that fixture episode with the output of
 `irlbench metrics` on each tests/data/metrics/good_*.csv as its trust data, and any extra
 result.json given with --extra,
 and checks that the schema rejects broken results (so a schema that accepts anything fails).
@@ -153,6 +153,17 @@ def main():
            lambda d: d["trust"]["trustnet"].update(at_threshold={"tp": -1, "npv": 0.5}))
     broken("trust roc point outside [0, 1]", episode, lambda d: d["trust"]["mc_dropout"]["roc"].append([1.2, 1]))
     broken("trust ece as a string", episode, lambda d: d["trust"]["trustnet"].update(ece="0.1"))
+    protocol_trust = load(os.path.join(args.fixtures, "protocol_trust_fixture.json"))
+    broken("protocol trust decision tau above 1", protocol_trust,
+           lambda d: d["trust_protocol"]["decisions"][0]["tau"].update(trustnet=1.5))
+    broken("protocol trust decision without its label", protocol_trust,
+           lambda d: d["trust_protocol"]["decisions"][0].pop("wrong"))
+    broken("protocol trust table with a wall time", protocol_trust,
+           lambda d: d["trust_protocol"]["table"][0].update(extra_ms=2.0))
+    broken("protocol trust subset of an unknown kind", protocol_trust,
+           lambda d: d["trust_protocol"]["subsets"][0].update(kind="blur"))
+    broken("protocol trust auroc_by_subset above 1", protocol_trust,
+           lambda d: d["metrics"]["trust"]["trustnet"]["auroc_by_subset"].update(pose=2))
     broken("suite without totals", suite, lambda d: d.pop("totals"))
     broken("suite entry outcome unknown", suite, lambda d: d["entries"][0].update(outcome="skipped"))
     broken("suite errored entry without error", suite, lambda d: d["entries"][2].pop("error"))
