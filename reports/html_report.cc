@@ -608,7 +608,8 @@ std::string TrustProtocolSection(const json& result, const json& timing) {
       s += "<tr class=\"head\"><td>" + E(m) + "</td>" + PercentCell(At(r, "auroc")) + PercentCell(At(r, "gs_at_beta_fpr")) +
            PercentCell(At(r, "fpr_at_100_tpr")) + PercentCell(At(r, "fpr_at_95_tpr")) + PercentCell(At(r, "ece")) +
            PercentCell(At(r, "npv_at_tau_thresh")) + PercentCell(At(r, "acc_at_tau_thresh")) +
-           Cell(At(r, "asked_at_tau_thresh")) + Cell(At(ms, m)) + "</tr>\n";
+           Cell(At(r, "asked_at_tau_thresh")) +
+           Cell(Number(At(ms, m)) ? json(std::round(*Number(At(ms, m)) * 100.0) / 100.0) : json(nullptr)) + "</tr>\n";
       if (At(r, "thesis").is_array()) {
         for (const json& f : At(r, "thesis")) {
           s += "<tr class=\"thesis\"><td><em>thesis: " + E(Str(At(f, "label"))) + "</em></td>" + PercentCell(At(f, "auroc")) +

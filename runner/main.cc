@@ -275,12 +275,12 @@ void PrintTrustTable(const nlohmann::json& result, const nlohmann::json& timing)
   std::cout << line;
   char gs[32];
   std::snprintf(gs, sizeof gs, "GS-%g%%FPR", 100.0 * tp["beta"].get<double>());
-  std::snprintf(line, sizeof line, "  %-34s %7s %9s %10s %9s %7s %7s %7s %6s %9s\n", "method", "AUROC", gs,
+  std::snprintf(line, sizeof line, "  %-40s %7s %9s %10s %9s %7s %7s %7s %6s %9s\n", "method", "AUROC", gs,
                 "FPR@100TPR", "FPR@95TPR", "ECE", "NPV@t", "ACC@t", "asked", "extra ms");
   std::cout << line;
   for (const auto& r : tp["table"]) {
     const std::string m = r["method"].get<std::string>();
-    std::snprintf(line, sizeof line, "  %-34s %7s %9s %10s %9s %7s %7s %7s %6lld %9.2f\n", m.c_str(),
+    std::snprintf(line, sizeof line, "  %-40s %7s %9s %10s %9s %7s %7s %7s %6lld %9.2f\n", m.c_str(),
                   pct(r["auroc"]).c_str(), pct(r["gs_at_beta_fpr"]).c_str(), pct(r["fpr_at_100_tpr"]).c_str(),
                   pct(r["fpr_at_95_tpr"]).c_str(), pct(r["ece"]).c_str(), pct(r["npv_at_tau_thresh"]).c_str(),
                   pct(r["acc_at_tau_thresh"]).c_str(), static_cast<long long>(r["asked_at_tau_thresh"].get<std::int64_t>()),
@@ -288,7 +288,7 @@ void PrintTrustTable(const nlohmann::json& result, const nlohmann::json& timing)
     std::cout << line;
     for (const auto& f : r["thesis"]) {
       const std::string label = "  thesis: " + f["label"].get<std::string>();
-      std::snprintf(line, sizeof line, "  %-34s %7s %9s %10s %9s\n", label.c_str(), pct(f["auroc"]).c_str(),
+      std::snprintf(line, sizeof line, "  %-40s %7s %9s %10s %9s\n", label.c_str(), pct(f["auroc"]).c_str(),
                     pct(f["gs_at_15_fpr"]).c_str(), pct(f["fpr_at_100_tpr"]).c_str(), pct(f["fpr_at_95_tpr"]).c_str());
       std::cout << line;
     }
