@@ -4,6 +4,7 @@ find_package(Torch REQUIRED)
 
 add_library(irl_learning STATIC
   shape.cc
+  example_codec.cc
   synthetic_shapes.cc
   affordance_model.cc
   trust_net.cc

@@ -142,6 +142,8 @@ struct UncertainGraspMap {
   std::vector<float> stddev;  // per pixel, over the T stochastic passes
 };
 
+class AffordanceModel;
+
 struct TrainOptions {
   int tuples = 1600;      // augmented (I, L) tuples generated per training
   int epochs = 2;         // passes over the tuples
@@ -157,6 +159,10 @@ struct TrainOptions {
   std::uint64_t seed = 1;
   AugmentOptions augment;
   int threads = 1;  // intra-op threads (DESIGN.md §3: one)
+  // Continue from these weights (thesis 7.3.1: "training on few epochs from the current
+  // weights") instead of the initialisation + pretrained encoder; non-owning, may be null. Its
+  // input size and dropout rate are kept; the encoder stays frozen unless finetune_encoder.
+  const AffordanceModel* init_from = nullptr;
 };
 
 struct TrainReport {
@@ -248,11 +254,20 @@ struct GraspHeightOptions {
   double min_above_table_m = 0.013;  // the executor's floor (fingers reach 10 mm below the TCP)
   int window_px = 5;                 // full-image half-window for the local object-top height
   double table_margin_m = 0.004;
+  // The depth sensor has speckle (isolated wrong returns) and per-pixel noise: each window pixel's
+  // height is the median of its 3 x 3 neighbourhood (table and no return = 0), and a pixel whose
+  // own height is more than outlier_m from that median never anchors (x, y). false: raw heights.
+  bool robust = true;
+  double outlier_m = 0.01;
 };
 
 // g in B: (x, y) of the object-top point at the grasp pixel, z = table + max(h/2, min) where h is
 // the local object height (the highest point within the window), theta = the jaw-closing
-// direction mapped through X_BC onto B's x-y plane, normalised to (-pi/2, pi/2].
+// direction mapped through X_BC onto B's x-y plane, normalised to (-pi/2, pi/2]. With
+// options.robust, h is the highest 3 x 3 median height in the window and the (x, y) anchor the
+// nearest object pixel that agrees with its median (see GraspHeightOptions); on a clean frame
+// that is the raw result within curvature (sub-millimetre), while one wrong return cannot raise
+// h. When no pixel of the window passes (an object thinner than two pixels), the raw rule applies.
 io::Grasp ToBaseGrasp(const GraspPixel& pixel, const io::RgbdFrame& frame, const Eigen::Isometry3d& X_BC,
                       const GraspHeightOptions& options);
 

@@ -270,11 +270,19 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
   impl->dropout = o.dropout;
   impl->params = InitParams(gen);
   Params& p = impl->params;
-  if (o.use_pretrained) {
+  if (o.init_from) {
+    if (!o.init_from->impl_) throw std::invalid_argument("AffordanceModel::Train: init_from is an untrained model");
+    if (o.init_from->impl_->input_size != impl->input_size)
+      throw std::invalid_argument("AffordanceModel::Train: init_from has another input size");
+    for (std::size_t i = 0; i < p.w.size(); ++i) {
+      p.w[i] = o.init_from->impl_->params.w[i].detach().clone();
+      p.b[i] = o.init_from->impl_->params.b[i].detach().clone();
+    }
+  } else if (o.use_pretrained) {
     if (o.encoder_file.empty()) throw std::runtime_error("AffordanceModel::Train: use_pretrained but no encoder_file");
     ReadArchive(ReadFile(o.encoder_file), 0, kEncoderLayers, p, "encoder file '" + o.encoder_file + "'");
   }
-  const bool train_encoder = o.finetune_encoder || !o.use_pretrained;
+  const bool train_encoder = o.finetune_encoder || (!o.use_pretrained && !o.init_from);
 
   // The augmented tuples (round-robin over the demonstrations).
   std::vector<TrainingExample> tuples;
