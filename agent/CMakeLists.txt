@@ -29,6 +29,7 @@ add_library(irl_agent STATIC
   knowledge/object_appearance.cc
   irl/impasse.cc
   irl/skill_library.cc
+  irl/trust_gate.cc
   irl/explainer.cc
   irl/perception_io.cc
   irl/irl_agent.cc

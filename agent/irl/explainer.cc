@@ -28,6 +28,9 @@ std::string Waiting(const ExplanationInput& in) {
   if (q == "unknown_object") return "I am waiting for you to point at the " + in.pending_about + ".";
   if (q == "unknown_procedure_step") return "I am waiting for the next step of " + in.pending_about + ".";
   if (q == "missing_affordance") return "I am waiting for you to show me where to take the " + in.pending_about + ".";
+  if (q == "uncertain_prediction") {
+    return "I am not sure where to take the " + in.pending_about + ": I am waiting for you to show me.";
+  }
   return "I am waiting for your answer.";
 }
 

@@ -9,6 +9,8 @@
 #include "agent/irl/explainer.h"
 #include "agent/irl/perception_io.h"
 #include "agent/knowledge/goal.h"
+#include "agent/learning/example_codec.h"
+#include "agent/learning/trust_net.h"
 #include "agent/memory/json_check.h"
 #include "agent/motion/kinematics.h"
 #include "sim/io/seed.h"
@@ -59,7 +61,11 @@ std::string Capitalised(std::string s) {
 IrlAgent::IrlAgent(const IrlAgentConfig& config)
     : config_(config),
       model_(std::make_unique<RobotModel>(config.body.urdf_path)),
-      parser_(language::Lexicon::Workshop(), config.parser) {
+      parser_(language::Lexicon::Workshop(), config.parser),
+      gate_(config.trust) {
+  if (const std::string bad = ValidateTrustConfig(config_.trust); !bad.empty()) {
+    throw std::invalid_argument("IrlAgentConfig::trust: " + bad);
+  }
   q_observation_ = ObservationPose(*model_, config_.body);
   GraspExecutorOptions grasp;
   grasp.table_z_B = config_.body.table_z_B;
@@ -270,12 +276,10 @@ std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const 
   const SceneObject* o = FindInScene(object);
   if (!m || !o) return std::nullopt;
   if (m->method == "cnn") {
-    auto it = networks_.find({human_key, object});
-    if (it == networks_.end()) it = networks_.emplace(std::make_pair(human_key, object), learning::AffordanceModel::Load(m->weights)).first;
     learning::ShapeOptions so;
     so.table_z_B = config_.body.table_z_B;
     const learning::ShapeImage shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o->proto.centroid_px);
-    const learning::GraspPixel px = learning::GraspFromMap(shape, it->second.Predict(shape));
+    const learning::GraspPixel px = learning::GraspFromMap(shape, Network(human_key, object).Predict(shape));
     if (!px.valid) return std::nullopt;
     learning::GraspHeightOptions ho;
     ho.table_z_B = config_.body.table_z_B;
@@ -315,11 +319,42 @@ std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const 
   return g;
 }
 
-std::string IrlAgent::TrainNetwork(const std::string& human_key, const std::string& object,
-                                   const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
-                                   json* report) const {
+const learning::AffordanceModel& IrlAgent::Network(const std::string& human_key, const std::string& object) const {
+  auto it = networks_.find({human_key, object});
+  if (it == networks_.end()) {
+    const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+    if (!m || m->method != "cnn") throw std::logic_error("IrlAgent::Network: no network for " + human_key + ", " + object);
+    it = networks_.emplace(std::make_pair(human_key, object), learning::AffordanceModel::Load(m->weights)).first;
+  }
+  return it->second;
+}
+
+const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key, const std::string& object) const {
+  auto it = estimators_.find({human_key, object});
+  if (it == estimators_.end()) {
+    const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+    std::unique_ptr<learning::TrustEstimator> e;
+    const std::string& method = config_.trust.method;
+    const std::size_t nets = m ? m->trust_nets.size() : 0;
+    if (method == "trustnet" && nets >= 1) {
+      e = learning::MakeTrustNetEstimator(learning::TrustNet::Load(m->trust_nets[0]));
+    } else if (method == "trustnet_weighted_ensemble" && nets >= 2) {
+      e = learning::MakeWeightedTrustNetEnsemble(learning::TrustNet::Load(m->trust_nets[0]),
+                                                 learning::TrustNet::Load(m->trust_nets[1]));
+    } else {
+      // map_value, or a model taught before the trust networks existed (a loaded state): the
+      // map's own value at the chosen pixel, the baseline that needs no extra network.
+      e = learning::MakeMapValueEstimator();
+    }
+    it = estimators_.emplace(std::make_pair(human_key, object), std::move(e)).first;
+  }
+  return *it->second;
+}
+
+learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
+                                                         const SceneObject& o) const {
   // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
-  // map from the demonstrated fingertip positions, 1600 augmented tuples, the light CNN.
+  // map from the demonstrated fingertip positions.
   learning::ShapeOptions so;
   so.table_z_B = config_.body.table_z_B;
   learning::TrainingExample ex;
@@ -329,17 +364,93 @@ std::string IrlAgent::TrainNetwork(const std::string& human_key, const std::stri
     gestures.push_back(learning::GestureFromBase(d.thumb_B, d.index_B, d.authorised, clean_frame_.intrinsics, clean_X_BC_));
   }
   ex.labels = learning::MakeLabelMap(ex.shape, gestures);
+  return ex;
+}
+
+std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, const std::string& object,
+                                               const learning::AffordanceModel& net, const memory::AffordanceModel& m,
+                                               json* report) const {
+  const TrustConfig& tc = config_.trust;
+  if (tc.method != "trustnet" && tc.method != "trustnet_weighted_ensemble") return {};
+  // The calibration set comes only from what the agent knows (thesis 7.2, issue 5): held-out
+  // augmented views of its demonstrations, labelled by where the network's grasp falls on the
+  // demonstrated label map, plus the grasps it executed and sensed failing.
+  std::vector<learning::TrainingExample> examples;
+  for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
+  const std::string key = human_key + "." + object + "." + std::to_string(m.examples.size());
+  std::vector<learning::TrustSample> cal = learning::CalibrationSet(
+      net, examples, tc.calibration_views, io::StreamSeed(config_.body.seed, "agent.trust.calibration." + key));
+  for (const std::string& b : m.failed_grasps) {
+    learning::AppendExecutedOutcome(cal, net, learning::DecodeExample(b).shape, true, tc.failed_grasp_weight);
+  }
+  int failures = 0;
+  for (const learning::TrustSample& t : cal) failures += t.wrong ? 1 : 0;
+  std::vector<std::string> nets;
+  json trained = json::array();
+  const std::vector<double> gammas = tc.method == "trustnet" ? std::vector<double>{1.0} : std::vector<double>{1.0, 100.0};
+  for (double gamma : gammas) {
+    learning::TrustNetOptions to;
+    to.gamma = gamma;
+    to.epochs = tc.trustnet_epochs;
+    to.seed = io::StreamSeed(config_.body.seed, "agent.trust.net." + key + "." + std::to_string(static_cast<int>(gamma)));
+    learning::TrustNetReport tr;
+    nets.push_back(learning::TrustNet::Train(cal, to, &tr).Save());
+    trained.push_back({{"gamma", gamma}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
+                       {"last_epoch_loss", tr.last_epoch_loss}});
+  }
+  *report = {{"calibration_views", tc.calibration_views}, {"failed_grasps", m.failed_grasps.size()},
+             {"samples", cal.size()}, {"wrong", failures}, {"trust_nets", trained}};
+  return nets;
+}
+
+memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const std::string& object,
+                                             const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
+                                             bool refine, double now, json* report) const {
+  const memory::AffordanceModel* old = perceptual_.Affordance(human_key, object);
+  refine = refine && old && old->method == "cnn" && config_.affordance_method == "cnn";
+  memory::AffordanceModel m;
+  if (refine) m = *old;
+  m.demos.insert(m.demos.end(), demos.begin(), demos.end());
+  m.learned_from = Learned(now);
+  *report = nullptr;
+  if (config_.affordance_method != "cnn") {
+    m.method = "demonstrated_point";
+    m.demos = demos;
+    return m;
+  }
+  m.method = "cnn";
+  const learning::TrainingExample ex = DemonstrationExample(demos, o);
+  std::vector<learning::TrainingExample> examples;
+  for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
+  examples.push_back(ex);
+  if (config_.trust.Enabled()) m.examples.push_back(learning::EncodeExample(ex));
   learning::TrainOptions to;
   to.tuples = config_.train_tuples;
   to.encoder_file = config_.encoder_file;
-  to.seed = io::StreamSeed(config_.body.seed, "agent.affordance." + human_key + "." + object);
+  to.seed = io::StreamSeed(config_.body.seed, "agent.affordance." + human_key + "." + object +
+                                                  (refine ? "." + std::to_string(examples.size()) : std::string()));
+  learning::AffordanceModel current;
+  if (refine) {
+    // Thesis 7.3.1: a few epochs from the current weights, on every example so far.
+    current = Network(human_key, object);
+    to.init_from = &current;
+    to.tuples = config_.trust.retrain_tuples;
+    to.epochs = config_.trust.retrain_epochs;
+  }
   learning::TrainReport tr;
-  const learning::AffordanceModel model = learning::AffordanceModel::Train({ex}, to, &tr);
+  const learning::AffordanceModel net = learning::AffordanceModel::Train(examples, to, &tr);
+  m.weights = net.Save();
   // Deterministic figures only (the wall time goes to no result).
-  *report = {{"tuples", to.tuples}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
+  *report = {{"tuples", to.tuples}, {"epochs", to.epochs}, {"from_current_weights", refine},
+             {"examples", examples.size()}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
              {"last_epoch_loss", tr.last_epoch_loss}, {"authorised_pixels", ex.labels.Count(1)},
              {"prohibited_pixels", ex.labels.Count(-1)}, {"object_pixels", ex.shape.ObjectPixels()}};
-  return model.Save();
+  if (config_.trust.Enabled()) {
+    json cal = nullptr;
+    m.trust_nets = Recalibrate(human_key, object, net, m, &cal);
+    if (!cal.is_null()) (*report)["calibration"] = cal;
+  }
+  return m;
 }
 
 // --- Identification and dialogue ------------------------------------------------------------
@@ -505,23 +616,23 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         bool any = false;
         for (const auto& d : p.demos) any = any || d.authorised;
         if (!any || !o) return reask();
-        memory::AffordanceModel m;
-        m.demos = p.demos;
-        m.learned_from = Learned(now);
         const std::string human = CurrentHumanKey();
         json train_report = nullptr;
-        if (config_.affordance_method == "cnn") {
-          m.method = "cnn";
-          m.weights = TrainNetwork(human, p.about, p.demos, *o, &train_report);
-          networks_.erase({human, p.about});
-          Trace({{"learning", "affordance network"}, {"human", human}, {"object", p.about}, {"report", train_report}});
+        const bool refine = p.type == ImpasseType::kUncertainPrediction;
+        const memory::AffordanceModel m = LearnGrasp(human, p.about, p.demos, *o, refine, now, &train_report);
+        networks_.erase({human, p.about});
+        estimators_.erase({human, p.about});
+        if (m.method == "cnn") {
+          Trace({{"learning", refine ? "affordance network, refined" : "affordance network"}, {"human", human},
+                 {"object", p.about}, {"report", train_report}});
         }
         perceptual_.SetAffordance(human, p.about, m);
+        shown_this_request_.insert(p.about);  // the next grasp of it in this request follows the lesson
         if (!p.part_word.empty()) part_words_[{human, p.about}] = p.part_word;
         memory::SkillRecord* pickup = procedural_.FindMutable("pickup");
         const bool added = AddHumanBranch(&pickup->tree, human);
         learned_.push_back({{"kind", "affordance"}, {"human", human}, {"object", p.about},
-                            {"method", m.method}, {"part_word", p.part_word},
+                            {"method", m.method}, {"part_word", p.part_word}, {"asked", ImpasseName(p.type)},
                             {"demonstrations", p.demos.size()}, {"training", train_report}, {"time_s", now}});
         Trace({{"memory", "perceptual"}, {"write", "affordance (" + human + ", " + p.about + ")"}});
         if (added) Trace({{"memory", "procedural"}, {"write", "pickup: branch " + human}});
@@ -578,6 +689,8 @@ void IrlAgent::StartRequest(const Request& r, double now, io::AgentOutput& out) 
   if (request_->human_key.empty()) request_->human_key = CurrentHumanKey();
   delivered_to_.clear();
   asks_.clear();
+  shown_this_request_.clear();
+  decision_.reset();
   RebuildTree();
   Trace({{"request_started", ToString(*request_)}});
 }
@@ -706,6 +819,7 @@ bool IrlAgent::CheckCondition(const std::string& type, const json& params, doubl
 bt::Status IrlAgent::RunAction(const std::string& type, const json& params, double now, bool first) {
   const auto str = [&](const char* k) { return params.contains(k) ? params[k].get<std::string>() : std::string(); };
   const io::Observation& obs = last_obs_;
+  if (type == "TrustsGrasp") return TrustsGrasp(str("human"), str("object"), first);
   if (type == "Grasp") {
     const std::string object = str("object");
     if (first) {
@@ -735,6 +849,18 @@ bt::Status IrlAgent::RunAction(const std::string& type, const json& params, doub
     if (motor_->Busy()) return bt::Status::kRunning;
     const auto& report = motor_->grasp_report();
     if (report) grasp_reports_.push_back(*report);
+    if (report && !report->sensed_success && decision_ && decision_->object == object &&
+        decision_->human == str("human")) {
+      // A sensed failure joins the calibration set of the next recalibration (issue 5).
+      if (const memory::AffordanceModel* m = perceptual_.Affordance(decision_->human, object); m && m->method == "cnn") {
+        memory::AffordanceModel updated = *m;
+        learning::TrainingExample e;
+        e.shape = decision_->shape;
+        updated.failed_grasps.push_back(learning::EncodeExample(e));
+        perceptual_.SetAffordance(decision_->human, object, updated);
+        Trace({{"memory", "perceptual"}, {"write", "failed grasp of " + object + " kept for calibration"}});
+      }
+    }
     if (!report || !report->sensed_success) return bt::Status::kFailure;
     held_object_ = object;
     delivered_to_.clear();
@@ -817,12 +943,57 @@ bt::Status IrlAgent::RunAction(const std::string& type, const json& params, doub
 
 void IrlAgent::HaltAction(const std::string& type, double now_s) {}
 
+bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& object, bool first) {
+  if (!config_.trust.Enabled()) return bt::Status::kSuccess;
+  const memory::AffordanceModel* m = perceptual_.Affordance(human, object);
+  // Nothing to score (the stand-in), or the person has just shown it during this request.
+  if (!m || m->method != "cnn" || shown_this_request_.count(object)) return bt::Status::kSuccess;
+  if (first && !AtObservation()) {
+    motor_->MoveJoints(q_observation_, last_obs_, "to_observation");
+    last_motion_ = "to_observation";
+    scene_fresh_ = false;
+  }
+  if (!AtObservation() || !scene_fresh_) return bt::Status::kRunning;
+  // The same decision on the same view: a person's branch failed on it and the default branch
+  // asks it again (skill_library.h).
+  if (decision_ && decision_->human == human && decision_->object == object && decision_->scene_s == last_scene_s_) {
+    return decision_->ask ? bt::Status::kFailure : bt::Status::kSuccess;
+  }
+  const SceneObject* o = FindInScene(object);
+  if (!o) return bt::Status::kFailure;
+  learning::ShapeOptions so;
+  so.table_z_B = config_.body.table_z_B;
+  const learning::ShapeImage shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o->proto.centroid_px);
+  const learning::GraspMap map = Network(human, object).Predict(shape);
+  const learning::GraspPixel px = learning::GraspFromMap(shape, map);
+  // No grasp pixel at all (nothing of the object in view) is the riskiest decision.
+  const double tau = px.valid ? Estimator(human, object).Estimate(shape, map, px).tau : 1.0;
+  const GateDecision gd = gate_.Decide(tau);
+  io::GraspDecision d;
+  d.index = gd.index;
+  d.object = object;
+  d.human = human;
+  d.method = config_.trust.method;
+  d.tau = tau;
+  d.threshold = gd.threshold;
+  d.ask = gd.ask;
+  const std::optional<io::Grasp> g = GraspFor(human, object);
+  d.has_grasp = g.has_value();
+  if (g) d.grasp = *g;
+  decisions_out_.push_back(d);
+  decision_ = Decision{human, object, last_scene_s_, gd.ask, shape};
+  Trace({{"trust", config_.trust.method}, {"object", object}, {"human", human}, {"decision", gd.index},
+         {"tau", std::round(tau * 1e9) / 1e9}, {"threshold", gd.threshold}, {"act", gd.ask ? "ask" : "act"}});
+  return gd.ask ? bt::Status::kFailure : bt::Status::kSuccess;
+}
+
 // --- The tick --------------------------------------------------------------------------------
 
 io::AgentOutput IrlAgent::Tick(const io::Observation& obs, const io::Heard& heard) {
   io::AgentOutput out;
   trace_.clear();
   grasp_reports_.clear();
+  decisions_out_.clear();
   last_obs_ = obs;
   const double now = obs.time_s;
   if (!started_) {
@@ -837,6 +1008,7 @@ io::AgentOutput IrlAgent::Tick(const io::Observation& obs, const io::Heard& hear
   Act(obs, out);
   out.command = motor_->Tick(obs);
   out.grasp_reports = grasp_reports_;
+  out.decisions = decisions_out_;
   out.phase = pending_ ? std::string("ask:") + ImpasseName(pending_->type)
                        : request_ ? "request:" + ToString(*request_) + " " + motor_->Phase() : "idle";
   out.trace = trace_;
@@ -952,10 +1124,18 @@ void IrlAgent::LoadState(const json& state) {
   }
   for (const auto& [key, m] : perc.affordances()) {
     if (m.method != "cnn") continue;
+    const std::string pair = "(" + key.first + ", " + key.second + ")";
     try {
       learning::AffordanceModel::Load(m.weights);
     } catch (const std::exception& e) {
-      jc::Fail("/perceptual/affordances", "the network of (" + key.first + ", " + key.second + ") does not load: " + e.what());
+      jc::Fail("/perceptual/affordances", "the network of " + pair + " does not load: " + e.what());
+    }
+    try {
+      for (const std::string& b : m.examples) learning::DecodeExample(b);
+      for (const std::string& b : m.failed_grasps) learning::DecodeExample(b);
+      for (const std::string& b : m.trust_nets) learning::TrustNet::Load(b);
+    } catch (const std::exception& e) {
+      jc::Fail("/perceptual/affordances", "the dataset or trust networks of " + pair + " do not load: " + e.what());
     }
   }
   std::map<std::pair<std::string, std::string>, std::string> parts;
@@ -974,6 +1154,7 @@ void IrlAgent::LoadState(const json& state) {
   perceptual_ = std::move(perc);
   part_words_ = std::move(parts);
   networks_.clear();
+  estimators_.clear();
 }
 
 json IrlAgent::KnowledgeReport() const {

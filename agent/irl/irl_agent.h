@@ -16,6 +16,7 @@
 #include <utility>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,11 @@
 #include "agent/irl/impasse.h"
 #include "agent/irl/skill_context.h"
 #include "agent/irl/skill_library.h"
+#include "agent/irl/trust_gate.h"
 #include "agent/knowledge/human.h"
 #include "agent/language/utterance_parser.h"
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/trust_uncertainty.h"
 #include "agent/memory/episodic_memory.h"
 #include "agent/memory/perceptual_memory.h"
 #include "agent/memory/procedural_memory.h"
@@ -54,6 +57,9 @@ struct IrlAgentConfig {
   std::string affordance_method = "cnn";
   std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
   int train_tuples = 1600;    // augmented tuples per training (thesis: 1600)
+  // Act or ask on grasps (issue 5): the trust method and its tau_thresh schedule. "none" (the
+  // default) trusts every grasp, as the agent of chapter 6 did.
+  TrustConfig trust;
 };
 
 // What the agent perceived this tick (from its own detectors).
@@ -134,10 +140,24 @@ class IrlAgent : public SkillContext {
   std::string CurrentHumanKey() const;
   const SceneObject* FindInScene(const std::string& word) const;
   std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
-  // Trains the network of (person, object) on the demonstrations; the bytes go to memory.
-  std::string TrainNetwork(const std::string& human_key, const std::string& object,
-                           const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
-                           nlohmann::json* report) const;
+  // The (I, L) example of demonstrations on object o as it lies now (the clean frame).
+  learning::TrainingExample DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
+                                                 const SceneObject& o) const;
+  // Learns (person, object) from a finished demonstration: a new network (first teaching), or
+  // with a trust method after an uncertain prediction the dataset grows by the new example and
+  // the network trains on it from its current weights; then the trust networks recalibrate.
+  // Returns the model for memory and fills the report (deterministic figures only).
+  memory::AffordanceModel LearnGrasp(const std::string& human_key, const std::string& object,
+                                     const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
+                                     bool refine, double now, nlohmann::json* report) const;
+  // The trust networks of a model, trained on its calibration set (held-out views of the
+  // dataset + sensed failed grasps); empty for a method that needs none.
+  std::vector<std::string> Recalibrate(const std::string& human_key, const std::string& object,
+                                       const learning::AffordanceModel& net, const memory::AffordanceModel& m,
+                                       nlohmann::json* report) const;
+  const learning::AffordanceModel& Network(const std::string& human_key, const std::string& object) const;
+  const learning::TrustEstimator& Estimator(const std::string& human_key, const std::string& object) const;
+  bt::Status TrustsGrasp(const std::string& human_key, const std::string& object, bool first);
   std::string HandWord() const;  // "your right hand"
   bool AtObservation() const;
   int EntityFor(memory::EntityKind kind, const std::string& name);
@@ -161,6 +181,7 @@ class IrlAgent : public SkillContext {
   Eigen::Isometry3d clean_X_BC_ = Eigen::Isometry3d::Identity();
   // Trained networks by (person, object), loaded from the perceptual memory's bytes once.
   mutable std::map<std::pair<std::string, std::string>, learning::AffordanceModel> networks_;
+  mutable std::map<std::pair<std::string, std::string>, std::unique_ptr<learning::TrustEstimator>> estimators_;
   bool scene_fresh_ = false;       // refreshed at the observation pose since the last motion
   double last_scene_s_ = -1.0;     // when the scene model was last refreshed
   std::string last_motion_ = "";   // label of the last motor program started
@@ -192,6 +213,18 @@ class IrlAgent : public SkillContext {
   std::map<std::string, int> asks_;             // questions per impasse item, this request
   // The part word said with a person's authorised demonstration ("by the head").
   std::map<std::pair<std::string, std::string>, std::string> part_words_;
+
+  // Act or ask (issue 5).
+  TrustGate gate_;
+  struct Decision {
+    std::string human, object;
+    double scene_s = -1.0;      // the scene model it was made on (last_scene_s_)
+    bool ask = false;
+    learning::ShapeImage shape;  // what the network saw
+  };
+  std::optional<Decision> decision_;              // the last decision (a failing branch re-asks it)
+  std::vector<io::GraspDecision> decisions_out_;  // made this tick
+  std::set<std::string> shown_this_request_;      // objects demonstrated during this request
 
   // Learned this episode (for the report).
   nlohmann::json learned_ = nlohmann::json::array();

@@ -18,11 +18,18 @@ json Control(const std::string& type, const std::string& name, json children) {
   return {{"type", type}, {"name", name}, {"parameters", json::object()}, {"children", children}};
 }
 
+// The act-or-ask gate of issue 5 (thesis 5.4.3, figure 7.4): succeeds when the trust method's
+// tau for the grasp the network chose is below tau_thresh, else fails with the impasse
+// uncertain_prediction (the agent asks for a demonstration).
+json TrustLeaf(const std::string& human) {
+  return Leaf("TrustsGrasp", "trusts_grasp", {{"human", human}, {"object", "?obj"}, {"impasse", "uncertain_prediction"}});
+}
+
 json HumanBranch(const std::string& human) {
   return Control("Sequence", human,
                  {Leaf("IsHuman", "is:" + human, {{"human", human}}),
                   Leaf("HasAffordance", "knows_grasp", {{"human", human}, {"object", "?obj"}}),
-                  Leaf("Grasp", "grasp", {{"human", human}, {"object", "?obj"}})});
+                  TrustLeaf(human), Leaf("Grasp", "grasp", {{"human", human}, {"object", "?obj"}})});
 }
 
 }  // namespace
@@ -39,6 +46,7 @@ const std::vector<LeafType>& LeafTypes() {
       {"IsHuman", false, {"human"}},
       {"HasAffordance", false, {"human", "object", "impasse"}},
       {"Delivered", false, {"location"}},
+      {"TrustsGrasp", true, {"human", "object", "impasse"}},
       {"Grasp", true, {"human", "object"}},
       {"MoveTo", true, {"location"}},
       {"OpenGripper", true, {}},
@@ -88,7 +96,7 @@ json PickupTemplate() {
       json::array({Control("Sequence", "default",
                            {Leaf("HasAffordance", "knows_grasp",
                                  {{"human", "?human"}, {"object", "?obj"}, {"impasse", "missing_affordance"}}),
-                            Leaf("Grasp", "grasp", {{"human", "?human"}, {"object", "?obj"}})})}));
+                            TrustLeaf("?human"), Leaf("Grasp", "grasp", {{"human", "?human"}, {"object", "?obj"}})})}));
   return Control("Fallback", "pickup(?obj)",
                  {Leaf("IsHolding", "holding", {{"object", "?obj"}}),
                   Control("Sequence", "do",

@@ -11,9 +11,17 @@
 //     Sequence do
 //       SeesObject{?obj}                               precondition
 //       Fallback grasp_by_preference                   one branch per person who taught a grasp
-//         Sequence human_1: IsHuman{human_1}, HasAffordance{human_1, ?obj}, Grasp{human_1, ?obj}
-//         Sequence default: HasAffordance{?human, ?obj} [impasse missing_affordance], Grasp{?human, ?obj}
+//         Sequence human_1: IsHuman{human_1}, HasAffordance{human_1, ?obj}, TrustsGrasp{human_1, ?obj}
+//                           [impasse uncertain_prediction], Grasp{human_1, ?obj}
+//         Sequence default: HasAffordance{?human, ?obj} [impasse missing_affordance],
+//                           TrustsGrasp{?human, ?obj} [impasse uncertain_prediction], Grasp{?human, ?obj}
 //       IsHolding{?obj}                                postcondition
+//
+// TrustsGrasp is the uncertainty-aware gate of issue 5 (thesis 5.4.3, figure 7.4): at the
+// observation pose it lets the trust method score the grasp the network chose and succeeds iff
+// tau < tau_thresh (so it is an action leaf: it runs while the arm returns to look). With no
+// trust method configured it always succeeds. A person's branch failing on it falls through to
+// the default branch, whose gate gives the same (cached) decision and raises the impasse.
 //
 // The default branch is the one that drives preference learning: it fails with a
 // missing-affordance impasse for a person who has not shown this object yet. A person's

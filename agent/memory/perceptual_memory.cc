@@ -121,9 +121,21 @@ json PerceptualMemory::ToJson() const {
                        {"midpoint_O", Vec(d.midpoint_O)}, {"height_m", d.height_m},
                        {"closing_O", d.closing_O}, {"time_s", d.time_s}});
     }
-    affordances.push_back({{"human", key.first}, {"object", key.second}, {"method", m.method},
-                           {"demos", demos}, {"learned_from", m.learned_from},
-                           {"weights_base64", Base64Encode(m.weights)}});
+    json a = {{"human", key.first}, {"object", key.second}, {"method", m.method},
+              {"demos", demos}, {"learned_from", m.learned_from},
+              {"weights_base64", Base64Encode(m.weights)}};
+    // The dataset and trust networks only when there are any (a state without trust decisions
+    // keeps its earlier form).
+    const auto put = [&](const char* k, const std::vector<std::string>& v) {
+      if (v.empty()) return;
+      json arr = json::array();
+      for (const std::string& b : v) arr.push_back(Base64Encode(b));
+      a[k] = arr;
+    };
+    put("examples_base64", m.examples);
+    put("failed_grasps_base64", m.failed_grasps);
+    put("trust_nets_base64", m.trust_nets);
+    affordances.push_back(a);
   }
   return {{"objects", objects}, {"affordances", affordances}};
 }
@@ -146,7 +158,8 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
   const json& affs = jc::Array(jc::Member(j, "affordances", ""), "/affordances");
   for (std::size_t i = 0; i < affs.size(); ++i) {
     const std::string p = "/affordances/" + std::to_string(i);
-    jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from", "weights_base64"}, p);
+    jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from", "weights_base64", "examples_base64",
+                       "failed_grasps_base64", "trust_nets_base64"}, p);
     AffordanceModel model;
     const std::string human = jc::String(affs[i], "human", p);
     const std::string object = jc::String(affs[i], "object", p);
@@ -161,6 +174,25 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     }
     if (model.method == "cnn" && model.weights.empty()) jc::Fail(p + "/weights_base64", "a cnn model needs its weights");
     model.learned_from = jc::String(affs[i], "learned_from", p);
+    const auto get = [&](const char* k, std::vector<std::string>* v) {
+      if (!affs[i].contains(k)) return;
+      const std::string q = p + "/" + k;
+      const json& arr = jc::Array(jc::Member(affs[i], k, p), q);
+      for (std::size_t e = 0; e < arr.size(); ++e) {
+        const std::string r = q + "/" + std::to_string(e);
+        if (!arr[e].is_string()) jc::Fail(r, "expected a base64 string");
+        try {
+          v->push_back(Base64Decode(arr[e].get<std::string>()));
+        } catch (const std::invalid_argument& ex) {
+          jc::Fail(r, ex.what());
+        }
+      }
+    };
+    get("examples_base64", &model.examples);
+    get("failed_grasps_base64", &model.failed_grasps);
+    get("trust_nets_base64", &model.trust_nets);
+    if (model.method != "cnn" && !(model.examples.empty() && model.trust_nets.empty() && model.failed_grasps.empty()))
+      jc::Fail(p, "only a cnn model has a dataset and trust networks");
     const json& demos = jc::Array(jc::Member(affs[i], "demos", p), p + "/demos");
     for (std::size_t k = 0; k < demos.size(); ++k) {
       const std::string q = p + "/demos/" + std::to_string(k);

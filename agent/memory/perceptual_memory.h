@@ -41,6 +41,14 @@ struct AffordanceModel {
   std::string method = "demonstrated_point";
   std::vector<AffordanceDemo> demos;
   std::string weights;  // "cnn": learning::AffordanceModel::Save() bytes (base64 in JSON)
+  // The agent's dataset for this model (issue 5; empty unless the agent decides with a trust
+  // method), as learning/example_codec.h bytes: the (I, L) example of every demonstration, and
+  // the shapes I of executed grasps it sensed failing (labels all 0). Base64 in JSON.
+  std::vector<std::string> examples;
+  std::vector<std::string> failed_grasps;
+  // The trust networks (learning::TrustNet::Save() bytes): gamma = 1, then gamma = 100 when
+  // the method is the weighted ensemble. Base64 in JSON.
+  std::vector<std::string> trust_nets;
   // The grasp the model gives in O: the mean of the authorised midpoints.
   std::optional<Eigen::Vector2d> GraspPoint_O() const;
   std::string learned_from;

@@ -114,10 +114,27 @@ struct GraspReport {
   double time_s = 0.0;
 };
 
+// An act-or-ask decision on a grasp (issue 5): the risk tau the agent's trust method gave the
+// grasp its affordance network chose, and what it did (ask iff tau >= threshold). The
+// testbench labels every decision counterfactually (runner/grasp_trial.h); the agent never
+// sees the labels.
+struct GraspDecision {
+  int index = 0;           // 0-based, in the episode
+  std::string object;      // the object's word
+  std::string human;       // whose preference ("human_1")
+  std::string method;      // the trust method ("trustnet", ...)
+  double tau = 0.0;        // in [0, 1], higher = riskier
+  double threshold = 0.0;  // tau_thresh in force
+  bool ask = false;
+  bool has_grasp = true;   // false: the network found no grasp pixel (tau = 1)
+  Grasp grasp;             // the grasp in B it would execute (m, rad)
+};
+
 struct AgentOutput {
   ArmCommand command;
   std::vector<Speech> speech;
   std::vector<GraspReport> grasp_reports;  // grasps finished this tick
+  std::vector<GraspDecision> decisions;    // act-or-ask decisions made this tick
   std::string phase;                       // human-readable phase, for the recording
   // The agent's trace for the recording timeline: one JSON object per entry (behaviour-tree
   // status changes, memory writes, learning events). Not read by operators or metrics.

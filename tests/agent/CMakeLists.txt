@@ -68,6 +68,7 @@ gtest_discover_tests(agent_knowledge_memory_tests)
 get_filename_component(IRL_AGENT_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../data" ABSOLUTE)
 add_executable(agent_irl_tests
   irl/skill_library_test.cc
+  irl/trust_gate_test.cc
   irl/explainer_test.cc
   irl/agent_state_test.cc
 )

@@ -3,6 +3,8 @@
 // last object was delivered). Every call is logged.
 #pragma once
 
+#include <deque>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/irl/skill_context.h"
+#include "agent/irl/trust_gate.h"
 #include "agent/knowledge/goal.h"
 
 namespace irl::agent::irl::testing {
@@ -23,6 +26,18 @@ class FakeSkillContext : public SkillContext {
   std::set<std::string> objects;  // object words known (and seen on the table)
   std::set<std::pair<std::string, std::string>> affordances;  // (person key, object)
   bool actions_succeed = true;
+  // TrustsGrasp: each new decision takes the next crafted tau and goes through the agent's
+  // own rule (TrustGate); the same decision is reused within a tick (a person's branch failing
+  // on it falls through to the default branch's gate), as IrlAgent does. No tau left = trusted.
+  TrustGate gate{[] {
+    TrustConfig c;
+    c.method = "map_value";
+    c.schedule = {{0, 0.5}};
+    return c;
+  }()};
+  std::deque<double> taus;
+  std::vector<GateDecision> decisions;
+  std::optional<double> decided_at;  // tick time of the last decision
 
   // The world.
   std::string holding;
@@ -59,8 +74,19 @@ class FakeSkillContext : public SkillContext {
     return false;
   }
 
-  bt::Status RunAction(const std::string& type, const nlohmann::json& params, double, bool first) override {
-    if (first) actions.push_back(type + params.dump());
+  bt::Status RunAction(const std::string& type, const nlohmann::json& params, double now_s, bool first) override {
+    if (first && type != "TrustsGrasp") actions.push_back(type + params.dump());  // gates: see `decisions`
+    // The gate is a decision, not a motion: actions_succeed does not apply to it.
+    if (type == "TrustsGrasp") {
+      if (decided_at && *decided_at == now_s && !decisions.empty()) {
+        return decisions.back().ask ? bt::Status::kFailure : bt::Status::kSuccess;
+      }
+      if (taus.empty()) return bt::Status::kSuccess;
+      decisions.push_back(gate.Decide(taus.front()));
+      taus.pop_front();
+      decided_at = now_s;
+      return decisions.back().ask ? bt::Status::kFailure : bt::Status::kSuccess;
+    }
     if (!actions_succeed) return bt::Status::kFailure;
     const auto s = [&](const char* k) { return params.value(k, std::string()); };
     if (type == "Grasp") {

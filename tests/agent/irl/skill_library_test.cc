@@ -85,6 +85,7 @@ TEST(SkillLibrary, PickupTemplateHasTheDocumentedShape) {
                        "pickup(?obj)", "pickup(?obj)/holding", "pickup(?obj)/do", "pickup(?obj)/do/sees",
                        "pickup(?obj)/do/grasp_by_preference", "pickup(?obj)/do/grasp_by_preference/default",
                        "pickup(?obj)/do/grasp_by_preference/default/knows_grasp",
+                       "pickup(?obj)/do/grasp_by_preference/default/trusts_grasp",
                        "pickup(?obj)/do/grasp_by_preference/default/grasp", "pickup(?obj)/do/post:holding"}));
   const json& knows = GraspByPreference(t)["children"][0]["children"][0];
   EXPECT_EQ(knows["type"], "HasAffordance");
@@ -124,16 +125,20 @@ TEST(SkillLibrary, AddHumanBranchInsertsBeforeDefaultAndIsIdempotent) {
   EXPECT_FALSE(AddHumanBranch(&t, "human_1"));
   EXPECT_FALSE(AddHumanBranch(&t, "human_2"));
   EXPECT_EQ(t, before);
-  // The branch: IsHuman, HasAffordance (no impasse: the default branch asks), Grasp.
+  // The branch: IsHuman, HasAffordance (no impasse: the default branch asks), the act-or-ask
+  // gate (issue 5), Grasp.
   const json& b = GraspByPreference(t)["children"][1];
   EXPECT_EQ(b["type"], "Sequence");
-  ASSERT_EQ(b["children"].size(), 3u);
+  ASSERT_EQ(b["children"].size(), 4u);
   EXPECT_EQ(b["children"][0]["type"], "IsHuman");
   EXPECT_EQ(b["children"][0]["parameters"], (json{{"human", "human_2"}}));
   EXPECT_EQ(b["children"][1]["type"], "HasAffordance");
   EXPECT_EQ(b["children"][1]["parameters"], (json{{"human", "human_2"}, {"object", "?obj"}}));
-  EXPECT_EQ(b["children"][2]["type"], "Grasp");
-  EXPECT_EQ(b["children"][2]["parameters"], (json{{"human", "human_2"}, {"object", "?obj"}}));
+  EXPECT_EQ(b["children"][2]["type"], "TrustsGrasp");
+  EXPECT_EQ(b["children"][2]["parameters"],
+            (json{{"human", "human_2"}, {"object", "?obj"}, {"impasse", "uncertain_prediction"}}));
+  EXPECT_EQ(b["children"][3]["type"], "Grasp");
+  EXPECT_EQ(b["children"][3]["parameters"], (json{{"human", "human_2"}, {"object", "?obj"}}));
 }
 
 TEST(SkillLibrary, AddHumanBranchOnAnotherTreeThrowsAndChangesNothing) {
@@ -424,6 +429,52 @@ TEST(Impasse, NamesRoundTrip) {
   }
   EXPECT_STREQ(ImpasseName(ImpasseType::kMissingAffordance), "missing_affordance");
   EXPECT_FALSE(ImpasseFromName("unknown").has_value());
+}
+
+}  // namespace
+}  // namespace irl::agent::irl
+
+namespace irl::agent::irl {
+namespace {
+
+// The act-or-ask gate on crafted tau (issue 5): below tau_thresh the agent grasps, at or above it
+// the request stops at the gate with the impasse uncertain_prediction, and nothing is grasped.
+TEST(RequestTreeTick, TheTrustGateActsBelowTheThresholdAndAsksAtOrAboveIt) {
+  const Memories m = WithGive(2);
+  const std::string gate_path =
+      "request:give(screwdriver)/give(screwdriver)/procedure/pickup(screwdriver)/do/grasp_by_preference/default/"
+      "trusts_grasp";
+  for (const double tau : {0.0, 0.49, 0.5, 0.51, 1.0}) {
+    FakeSkillContext ctx = KnowsEverything();
+    ctx.taus = {tau};
+    const TickResult r = TickOnce(kGiveScrewdriver, m, ctx);
+    ASSERT_EQ(ctx.decisions.size(), 1u) << tau;
+    EXPECT_DOUBLE_EQ(ctx.decisions[0].threshold, 0.5);
+    if (tau < 0.5) {
+      EXPECT_EQ(r.status, bt::Status::kSuccess) << tau;
+      EXPECT_FALSE(ctx.decisions[0].ask);
+      EXPECT_EQ(ctx.holding.empty() ? ctx.delivered_object : ctx.holding, "screwdriver");
+    } else {
+      EXPECT_EQ(r.status, bt::Status::kFailure) << tau;
+      EXPECT_TRUE(ctx.decisions[0].ask);
+      EXPECT_EQ(r.impasse, "uncertain_prediction") << tau;
+      EXPECT_EQ(r.path, gate_path);
+      for (const std::string& a : ctx.actions) EXPECT_EQ(a.rfind("Grasp", 0), std::string::npos) << a;
+    }
+  }
+}
+
+TEST(RequestTreeTick, APersonsGateFallsThroughToTheDefaultGateWithTheSameDecision) {
+  const Memories m = WithGive(2, {"human_1"});
+  FakeSkillContext ctx = KnowsEverything();
+  ctx.taus = {0.9, 0.1};  // the second would be trusted: it must not be drawn in this tick
+  const TickResult r = TickOnce(kGiveScrewdriver, m, ctx);
+  EXPECT_EQ(r.status, bt::Status::kFailure);
+  EXPECT_EQ(r.impasse, "uncertain_prediction");
+  EXPECT_EQ(r.path, "request:give(screwdriver)/give(screwdriver)/procedure/pickup(screwdriver)/do/"
+                    "grasp_by_preference/default/trusts_grasp");
+  ASSERT_EQ(ctx.decisions.size(), 1u) << "one decision, asked once";
+  EXPECT_EQ(ctx.taus.size(), 1u);
 }
 
 }  // namespace

@@ -1,0 +1,48 @@
+#include "agent/irl/trust_gate.h"
+
+#include <cmath>
+
+namespace irl::agent::irl {
+
+std::string ValidateTrustConfig(const TrustConfig& c) {
+  if (c.method != "none" && c.method != "map_value" && c.method != "trustnet" &&
+      c.method != "trustnet_weighted_ensemble") {
+    return "method: expected \"none\", \"map_value\", \"trustnet\" or \"trustnet_weighted_ensemble\"";
+  }
+  if (c.schedule.empty()) return "schedule: expected at least one step";
+  for (std::size_t k = 0; k < c.schedule.size(); ++k) {
+    const std::string at = "schedule/" + std::to_string(k);
+    if (k == 0 && c.schedule[0].from_decision != 0) return at + "/from_decision: the first step must start at 0";
+    if (k > 0 && c.schedule[k].from_decision <= c.schedule[k - 1].from_decision) {
+      return at + "/from_decision: expected more than the previous step's";
+    }
+    if (!std::isfinite(c.schedule[k].threshold)) return at + "/threshold: expected a finite number";
+  }
+  if (c.calibration_views < 1) return "calibration_views: expected at least 1";
+  if (c.trustnet_epochs < 1) return "trustnet_epochs: expected at least 1";
+  if (c.retrain_tuples < 1) return "retrain_tuples: expected at least 1";
+  if (c.retrain_epochs < 1) return "retrain_epochs: expected at least 1";
+  if (!(c.failed_grasp_weight > 0) || !std::isfinite(c.failed_grasp_weight)) return "failed_grasp_weight: expected > 0";
+  return "";
+}
+
+TrustGate::TrustGate(TrustConfig config) : config_(std::move(config)) {}
+
+double TrustGate::ThresholdAt(int index) const {
+  double t = config_.schedule.empty() ? 0.5 : config_.schedule.front().threshold;
+  for (const TrustScheduleStep& s : config_.schedule) {
+    if (index >= s.from_decision) t = s.threshold;
+  }
+  return t;
+}
+
+GateDecision TrustGate::Decide(double tau) {
+  GateDecision d;
+  d.index = decisions_++;
+  d.threshold = ThresholdAt(d.index);
+  d.tau = tau;
+  d.ask = tau >= d.threshold;
+  return d;
+}
+
+}  // namespace irl::agent::irl

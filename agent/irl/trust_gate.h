@@ -1,0 +1,65 @@
+// The act-or-ask rule of the uncertainty-aware pickup (issue 5; thesis 5.3, table 5.1, 5.4.3
+// and 7.3.1): for the grasp its affordance network chose, the agent's trust method gives a risk
+// tau in [0, 1] (higher = riskier) and the agent
+//   acts  iff tau <  tau_thresh   (a negative: no alarm)
+//   asks  iff tau >= tau_thresh   (a positive: the impasse uncertain_prediction),
+// the same rule as `irlbench metrics --threshold` (reports/trust_metrics.h).
+//
+// tau_thresh follows a schedule over the decisions of the episode (7.3.1: "start with a high
+// TPR, i.e. a low tau_thresh, then increase it progressively as the predictive and uncertainty
+// models improve"): piecewise constant, step k applies from decision from_decision[k] on
+// (decisions counted from 0). A schedule of one step is a fixed threshold.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace irl::agent::irl {
+
+struct TrustScheduleStep {
+  int from_decision = 0;   // the first decision (0-based) this threshold applies to
+  double threshold = 0.5;  // tau_thresh, finite
+};
+
+struct TrustConfig {
+  // "none" (every grasp is trusted, no decision is recorded), "map_value", "trustnet",
+  // "trustnet_weighted_ensemble" (agent/learning/trust_uncertainty.h).
+  std::string method = "none";
+  std::vector<TrustScheduleStep> schedule = {{0, 0.5}};  // from_decision strictly increasing, first 0
+  int calibration_views = 300;     // held-out views per (re)calibration (learning::CalibrationSet)
+  int trustnet_epochs = 40;
+  // After an uncertain prediction: the new demonstration joins the dataset and the network is
+  // trained on it from its current weights for this many tuples x epochs (7.3.1: "training on
+  // few epochs from the current weights"), then the trust networks are trained again.
+  int retrain_tuples = 800;
+  int retrain_epochs = 1;
+  double failed_grasp_weight = 5.0;  // weight of a sensed failed grasp in the calibration set
+  bool Enabled() const { return method != "none"; }
+};
+
+// Checks the configuration; returns "" or what is wrong ("schedule/1/from_decision: ...").
+std::string ValidateTrustConfig(const TrustConfig& config);
+
+struct GateDecision {
+  int index = 0;           // the decision's number in the episode (0-based)
+  double threshold = 0.0;  // tau_thresh in force
+  double tau = 0.0;
+  bool ask = false;        // tau >= threshold
+};
+
+class TrustGate {
+ public:
+  explicit TrustGate(TrustConfig config = {});
+  const TrustConfig& config() const { return config_; }
+  // tau_thresh for decision number `index`.
+  double ThresholdAt(int index) const;
+  // The next decision on a risk tau (the decision count advances).
+  GateDecision Decide(double tau);
+  int decisions() const { return decisions_; }
+
+ private:
+  TrustConfig config_;
+  int decisions_ = 0;
+};
+
+}  // namespace irl::agent::irl

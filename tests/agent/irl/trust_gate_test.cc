@@ -1,0 +1,71 @@
+// Tests of agent/irl/trust_gate.h: the act-or-ask rule (ask iff tau >= tau_thresh, the rule of
+// `irlbench metrics`), the piecewise-constant tau_thresh schedule, and the configuration checks.
+#include "agent/irl/trust_gate.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace irl::agent::irl {
+namespace {
+
+TrustConfig Schedule(std::vector<TrustScheduleStep> steps) {
+  TrustConfig c;
+  c.method = "trustnet";
+  c.schedule = std::move(steps);
+  return c;
+}
+
+TEST(TrustGate, AsksIffTauReachesTheThreshold) {
+  TrustGate gate(Schedule({{0, 0.3}}));
+  const GateDecision below = gate.Decide(0.2999999);
+  EXPECT_FALSE(below.ask);
+  EXPECT_EQ(below.index, 0);
+  EXPECT_DOUBLE_EQ(below.threshold, 0.3);
+  const GateDecision at = gate.Decide(0.3);
+  EXPECT_TRUE(at.ask) << "tau == tau_thresh is an alarm, as in reports/trust_metrics.h";
+  EXPECT_EQ(at.index, 1);
+  EXPECT_TRUE(gate.Decide(1.0).ask);
+  EXPECT_FALSE(gate.Decide(0.0).ask);
+  EXPECT_EQ(gate.decisions(), 4);
+}
+
+TEST(TrustGate, TheThresholdFollowsTheScheduleByDecisionNumber) {
+  TrustGate gate(Schedule({{0, 0.1}, {3, 0.3}, {5, 0.6}}));
+  const double expected[] = {0.1, 0.1, 0.1, 0.3, 0.3, 0.6, 0.6, 0.6};
+  const double tau = 0.2;  // asked while tau_thresh is 0.1, acted on afterwards
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_DOUBLE_EQ(gate.ThresholdAt(i), expected[i]) << i;
+    const GateDecision d = gate.Decide(tau);
+    EXPECT_EQ(d.index, i);
+    EXPECT_DOUBLE_EQ(d.threshold, expected[i]);
+    EXPECT_EQ(d.ask, i < 3) << i;
+  }
+}
+
+TEST(TrustGate, ConfigurationChecksNameTheKey) {
+  EXPECT_EQ(ValidateTrustConfig(TrustConfig{}), "");
+  EXPECT_EQ(ValidateTrustConfig(Schedule({{0, 0.1}, {4, 0.5}})), "");
+  TrustConfig c = Schedule({{1, 0.1}});
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule/0/from_decision"), std::string::npos);
+  c = Schedule({{0, 0.1}, {0, 0.2}});
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule/1/from_decision"), std::string::npos);
+  c = Schedule({{0, std::numeric_limits<double>::quiet_NaN()}});
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule/0/threshold"), std::string::npos);
+  c = Schedule({});
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule"), std::string::npos);
+  c = Schedule({{0, 0.5}});
+  c.method = "oracle";
+  EXPECT_NE(ValidateTrustConfig(c).find("method"), std::string::npos);
+  c.method = "map_value";
+  c.calibration_views = 0;
+  EXPECT_NE(ValidateTrustConfig(c).find("calibration_views"), std::string::npos);
+}
+
+TEST(TrustGate, NoMethodMeansNoDecisions) {
+  EXPECT_FALSE(TrustConfig{}.Enabled());
+  EXPECT_TRUE(Schedule({{0, 0.5}}).Enabled());
+}
+
+}  // namespace
+}  // namespace irl::agent::irl
