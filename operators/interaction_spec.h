@@ -8,6 +8,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,14 +42,30 @@ struct OperatorSpec {
   double reaction_s = 1.0;   // delay before answering, simulated s
 };
 
+// A pose on the table: O in the workspace frame K (m, deg).
+struct TablePose {
+  double x = 0.0, y = 0.0, yaw_deg = 0.0;
+};
+
 struct ScriptStep {
-  // kReturn: the person puts an object they took back on the table where it first was.
-  enum class Kind { kArrive, kSay, kLeave, kReturn };
+  // kReturn: the person puts an object they took back on the table, where it first was or at
+  //   `pose`.
+  // kPlace: the person puts object `object_id` (taken, or from the stock behind them) at `pose`.
+  // kSensor: the cell's sensing conditions change (scripted, not a person's act): the wrist
+  //   camera's depth gets noise from now on (all 0 = clean again), the testbench's depth model
+  //   of runner/protocol_depth_noise.h.
+  enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor };
   std::string operator_id;
   Kind kind = Kind::kSay;
   std::string text;          // kSay: the words; kReturn: the object's word
   double delay_s = 1.0;      // after the previous step completed (or started, if concurrent)
   bool concurrent = false;   // start after the previous step *started* (e.g. "why" during a task)
+  std::string object_id;     // kPlace
+  std::optional<TablePose> pose;  // kReturn (optional), kPlace
+  double depth_sigma_m = 0.0;       // kSensor: Gaussian depth noise, standard deviation (m)
+  double depth_edge_dropout = 0.0;  // kSensor: probability an edge pixel returns no depth
+  double depth_speckle = 0.0;       // kSensor: probability any pixel returns a wrong depth
+  std::string label;         // kSay: the case this request stands for in reports ("variant", ...)
 };
 
 // A person the agent knows before the episode (table 6.2: "H1 is known and right-handed").
@@ -63,6 +80,9 @@ struct InteractionSpec {
   std::vector<ScriptStep> script;
   std::vector<KnownHuman> known_humans;
   std::map<std::string, std::string> object_words;  // object id -> the word people use for it
+  // Objects that start off the table, on the shelf behind the people, until a kPlace step puts
+  // them down (e.g. a similar, unreferenced variant called by the same word as another).
+  std::vector<std::string> stock;
   // The agent's configuration of the scenario ("agent" key): how grasp preferences are
   // learned, "cnn" (default) or "demonstrated_point" (stand-in, see agent/memory/perceptual_memory.h).
   std::string agent_affordance = "cnn";

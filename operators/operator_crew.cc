@@ -181,17 +181,23 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
         while (words >> w) {
           if (ObjectIndexForWord(world, w) >= 0) request_object_word_ = w;
         }
-        requests_.push_back({current_, s.text, now_s, false, "", 0.0});
+        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label});
       }
       break;
     }
-    case ScriptStep::Kind::kReturn: {
+    case ScriptStep::Kind::kReturn:
+    case ScriptStep::Kind::kPlace: {
+      EnsureObjectState(world);
       for (std::size_t i = 0; i < world.objects().size(); ++i) {
         const auto it = spec_.object_words.find(world.objects()[i].id);
-        if (i >= taken_.size() || !taken_[i] || it == spec_.object_words.end() || it->second != s.text) continue;
+        const bool match = s.kind == ScriptStep::Kind::kPlace
+                               ? world.objects()[i].id == s.object_id
+                               : taken_[i] && it != spec_.object_words.end() && it->second == s.text;
+        if (!match) continue;
         const sim::ObjectInstance& inst = world.spec().objects[i];
-        const double yaw = inst.yaw_deg * M_PI / 180.0;
-        const double pose[7] = {sim::kWorkspaceCentreX + inst.x, sim::kWorkspaceCentreY + inst.y, sim::kTableTopZ + 0.001,
+        const TablePose at = s.pose ? *s.pose : TablePose{inst.x, inst.y, inst.yaw_deg};
+        const double yaw = at.yaw_deg * M_PI / 180.0;
+        const double pose[7] = {sim::kWorkspaceCentreX + at.x, sim::kWorkspaceCentreY + at.y, sim::kTableTopZ + 0.001,
                                 std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
         PlaceObject(world, state, i, pose);
         taken_[i] = false;
@@ -200,11 +206,41 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
       Advance(now_s);
       break;
     }
+    case ScriptStep::Kind::kSensor:
+      sensor_.sigma_m = s.depth_sigma_m;
+      sensor_.edge_dropout = s.depth_edge_dropout;
+      sensor_.speckle = s.depth_speckle;
+      Advance(now_s);
+      break;
     case ScriptStep::Kind::kLeave:
       ShowTag(world, state, false);
       current_.clear();
       Advance(now_s);
       break;
+  }
+}
+
+void OperatorCrew::EnsureObjectState(const sim::World& world) {
+  const std::size_t n = world.objects().size();
+  if (pad_contact_.size() == n) return;
+  pad_contact_.assign(n, 0);
+  taken_.assign(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    taken_[i] = std::find(spec_.stock.begin(), spec_.stock.end(), world.objects()[i].id) != spec_.stock.end();
+  }
+}
+
+void OperatorCrew::ToShelf(const sim::World& world, sim::SimState& state, std::size_t object) {
+  // Out of the cell, on a shelf behind the people (W), one slot per object put there.
+  const double shelf[7] = {2.6 + 0.25 * taken_count_, 1.5, 0.3, 1, 0, 0, 0};
+  PlaceObject(world, state, object, shelf);
+  ++taken_count_;
+}
+
+void OperatorCrew::Setup(const sim::World& world, sim::SimState& state) {
+  EnsureObjectState(world);
+  for (std::size_t i = 0; i < world.objects().size(); ++i) {
+    if (taken_[i]) ToShelf(world, state, i);
   }
 }
 
@@ -337,10 +373,7 @@ void OperatorCrew::OnDemoFeedback(const io::Speech& s, double now_s) {
 
 void OperatorCrew::WatchHandover(double now_s, const sim::World& world, sim::SimState& state) {
   const std::size_t n = world.objects().size();
-  if (pad_contact_.size() != n) {
-    pad_contact_.assign(n, 0);
-    taken_.assign(n, false);
-  }
+  EnsureObjectState(world);
   std::vector<int> touched(n, 0);
   for (const sim::PadContact& c : sim::PadContacts(world, state)) {
     if (c.object >= 0 && static_cast<std::size_t>(c.object) < n) touched[c.object] = 1;
@@ -377,9 +410,7 @@ void OperatorCrew::WatchHandover(double now_s, const sim::World& world, sim::Sim
     handovers_.push_back(h);
     // The person takes it: out of the cell, on a shelf behind them.
     taken_[i] = true;
-    const double shelf[7] = {2.6 + 0.25 * taken_count_, 1.5, 0.3, 1, 0, 0, 0};
-    PlaceObject(world, state, i, shelf);
-    ++taken_count_;
+    ToShelf(world, state, i);
   }
   pad_contact_ = touched;
 }

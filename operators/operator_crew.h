@@ -53,11 +53,24 @@ struct RequestRecord {
   bool finished = false;        // the robot said it was done (achieved or not)
   std::string robot_outcome;    // the robot's "done" text
   double finished_s = 0.0;
+  std::string label;            // the script step's case label ("" if none)
+};
+
+// The wrist camera's depth noise the script has switched on (ScriptStep::kSensor).
+struct SensorConditions {
+  double sigma_m = 0.0;       // Gaussian depth noise, standard deviation (m)
+  double edge_dropout = 0.0;  // probability an edge pixel returns no depth
+  double speckle = 0.0;       // probability a pixel returns a wrong depth
+  bool Clean() const { return sigma_m == 0.0 && edge_dropout == 0.0 && speckle == 0.0; }
 };
 
 class OperatorCrew {
  public:
   OperatorCrew(InteractionSpec spec, std::uint64_t seed);
+
+  // Before the first tick: the stock objects go to the shelf behind the people (then the
+  // caller runs mj_forward / RefreshKinematics).
+  void Setup(const sim::World& world, sim::SimState& state);
 
   // Called once per control tick after the agent, with what the robot said; moves props and
   // returns what the agent hears next tick.
@@ -73,6 +86,7 @@ class OperatorCrew {
   // What the operators said (as spoken, before STT noise) with the times: the transcript
   // side that the agent does not hear exactly.
   const std::vector<io::Speech>& spoken() const { return spoken_; }
+  const SensorConditions& sensor() const { return sensor_; }
 
  private:
   // A timed physical or spoken act of the person in front (answers, demonstrations).
@@ -133,6 +147,9 @@ class OperatorCrew {
   std::vector<int> pad_contact_;  // per object: touched by a pad at the previous tick
   std::vector<bool> taken_;       // per object: a person took it
   int taken_count_ = 0;
+  SensorConditions sensor_;
+  void ToShelf(const sim::World& world, sim::SimState& state, std::size_t object);
+  void EnsureObjectState(const sim::World& world);
   std::set<std::size_t> concurrent_said_;  // concurrent steps already spoken
   std::vector<DemoStage> demo_;            // the demonstration under way (empty: none)
   std::size_t demo_stage_ = 0;

@@ -8,6 +8,7 @@ add_library(irl_runner STATIC
   episode_support.cc
   interaction_reader.cc
   interaction_episode.cc
+  decision_log.cc
   question_oracle.cc
   output_dir.cc
   replay.cc

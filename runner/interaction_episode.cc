@@ -10,8 +10,10 @@
 #include "agent/language/utterance_parser.h"
 #include "operators/operator_crew.h"
 #include "reports/grasp_metrics.h"
+#include "runner/decision_log.h"
 #include "runner/episode_support.h"
 #include "runner/input_error.h"
+#include "runner/protocol_depth_noise.h"
 #include "runner/question_oracle.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
@@ -62,6 +64,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   config.X_BS = sim::SceneCameraPoseInBase(*world, state);
   config.affordance_method = spec.agent_affordance;
   config.encoder_file = options.assets_dir + "/learning/encoder.pt";
+  config.trust = sc.agent_trust;
   for (const operators::KnownHuman& h : spec.known_humans) {
     agent::knowledge::Human k;
     k.tag_id = h.tag_id;
@@ -84,6 +87,11 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   const OracleCount oracle = OracleMinimumQuestions(spec, initial);
 
   operators::OperatorCrew crew(spec, io::StreamSeed(sc.seed, "operators"));
+  crew.Setup(*world, state);  // stock objects to the shelf, before anything is recorded
+  sim::RefreshKinematics(*world, state);
+  // The act-or-ask decisions and their counterfactual labels (only when the agent decides).
+  std::optional<DecisionLog> decisions;
+  if (sc.agent_trust.Enabled()) decisions.emplace(sc, config.body.urdf_path, config.body.seed);
 
   std::unique_ptr<sim::RecordingWriter> rec;
   const double dt_tick = world->model()->opt.timestep * sc.world.physics_steps_per_tick;
@@ -127,6 +135,15 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     }
     t_render += Clock::now() - t0;
     sim::TickRecord tick_rec = RecordTick(*world, state, obs, rec != nullptr, &wrist_chain);
+    // Scripted sensing conditions: noise on the depth the agent gets, after the clean frame's
+    // hash is recorded (a replay re-renders and verifies the clean frame).
+    if (obs.wrist.valid() && !crew.sensor().Clean()) {
+      DepthNoise noise;
+      noise.sigma_m = crew.sensor().sigma_m;
+      noise.edge_dropout = crew.sensor().edge_dropout;
+      noise.speckle = crew.sensor().speckle;
+      ApplyDepthNoise(noise, io::StreamSeed(sc.seed, "sensor.depth_noise." + std::to_string(state.tick)), &obs.wrist);
+    }
 
     // 2. The agent hears and acts.
     t0 = Clock::now();
@@ -173,6 +190,13 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
           watch.start_z[static_cast<int>(i)] = state.data()->xpos[3 * world->objects()[i].body + 2];
         }
       }
+    }
+    // 2b. Every act-or-ask decision is labelled on a copy of the state as it is now.
+    for (const io::GraspDecision& d : out.decisions) {
+      if (!decisions) continue;
+      decisions->Add(d, now, *world, state, crew);
+      timeline["decision"].push_back({{"index", d.index}, {"object", d.object}, {"tau", Round9(d.tau)},
+                                      {"threshold", Round9(d.threshold)}, {"asked", d.ask}});
     }
     if (out.phase != last_phase) {
       timeline["phase"] = out.phase;
@@ -221,6 +245,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       }
       const reports::GraspOutcome o = reports::EvaluateGrasp(g);
       outcomes.push_back(o);
+      if (decisions) decisions->OnExecutedGrasp(o.in_authorised_area && !o.prohibited_contact);
       gj["held"] = o.held;
       gj["parts_touched"] = std::vector<std::string>(g.parts_touched.begin(), g.parts_touched.end());
       gj["authorised"] = std::vector<std::string>(g.authorised.begin(), g.authorised.end());
@@ -304,9 +329,12 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     bool ok = r.finished;
     if (give) {
       std::optional<operators::Handover> h;
+      // The first hand-over during the request; earlier ones belong to earlier requests, later
+      // ones to later requests (a request that handed nothing over must not consume them).
       for (; next_handover < crew.handovers().size(); ++next_handover) {
         const auto& c = crew.handovers()[next_handover];
-        if (c.time_s >= r.said_s && (!r.finished || c.time_s <= r.finished_s + 1e-9)) {
+        if (r.finished && c.time_s > r.finished_s + 1e-9) break;
+        if (c.time_s >= r.said_s) {
           h = c;
           ++next_handover;
           break;
@@ -344,6 +372,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       {"requests", crew.requests().size()},
       {"requests_achieved", std::count_if(requests.begin(), requests.end(), [](const json& r) { return r["achieved"].get<bool>(); })},
   };
+  if (decisions) decisions->AddMetrics(questions, &metrics);
   const Verdict verdict = Judge(sc, metrics, state, diverged_tick, diverged_after_s);
 
   EpisodeOutput out;
@@ -357,6 +386,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       {"knowledge", agent.KnowledgeReport()},
       {"skills", agent.SkillTrees()},
       {"transcript", transcript},
+
       {"agent_state", {{"initial", options.agent_state.is_null() ? json("prior knowledge of the scenario")
                                                                   : json(options.agent_state_file)},
                        {"file", "agent_state.json"}}},
@@ -371,6 +401,10 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
                                          {"wrist_hash_chain", sim::HashHex(wrist_chain)}}
                                    : json(nullptr)},
   });
+  if (decisions) {
+    out.result["decisions"] = decisions->DecisionsJson(crew.requests());
+    out.result["trust_decisions"] = decisions->TrustJson(questions);
+  }
   out.agent_state = agent.SaveState();
   if (rec) {
     const auto t0 = Clock::now();

@@ -99,15 +99,63 @@ operators::OperatorSpec ReadOperator(const JsonReader& r, const std::vector<sim:
   return op;
 }
 
+operators::TablePose ReadTablePose(const JsonReader& r) {
+  r.ExpectObject({"x", "y", "yaw_deg"});
+  operators::TablePose p;
+  for (const char* axis : {"x", "y"}) {
+    const double v = r.At(axis).Number({-sim::kWorkspaceHalfSize, sim::kWorkspaceHalfSize, false, false});
+    (axis[0] == 'x' ? p.x : p.y) = v;
+  }
+  if (const auto y = r.Find("yaw_deg")) p.yaw_deg = y->Number({-360.0, 360.0, false, false});
+  return p;
+}
+
 }  // namespace
 
+agent::irl::TrustConfig ReadTrustConfig(const JsonReader& r) {
+  r.ExpectObject({"method", "schedule", "calibration_views", "trustnet_epochs", "retrain_tuples", "retrain_epochs",
+                  "failed_grasp_weight"});
+  agent::irl::TrustConfig c;
+  if (const auto m = r.Find("method")) {
+    c.method = m->String();
+    const std::vector<std::string> methods = {"none", "map_value", "trustnet", "trustnet_weighted_ensemble"};
+    if (std::find(methods.begin(), methods.end(), c.method) == methods.end()) {
+      m->Fail("found `" + c.method + "`;" + DidYouMean(c.method, methods) + " expected one of " + JoinQuoted(methods));
+    }
+  }
+  if (const auto sch = r.Find("schedule")) {
+    c.schedule.clear();
+    for (const JsonReader& e : sch->Elements(1, 100)) {
+      e.ExpectObject({"from_decision", "threshold"});
+      agent::irl::TrustScheduleStep st;
+      st.from_decision = static_cast<int>(e.At("from_decision").Integer(0, 100000));
+      st.threshold = e.At("threshold").Number({0.0, 1.0, false, false});
+      if (c.schedule.empty() && st.from_decision != 0) e.At("from_decision").Fail("the first step must start at decision 0");
+      if (!c.schedule.empty() && st.from_decision <= c.schedule.back().from_decision) {
+        e.At("from_decision").Fail("expected more than the previous step's " + std::to_string(c.schedule.back().from_decision));
+      }
+      c.schedule.push_back(st);
+    }
+  }
+  if (const auto v = r.Find("calibration_views")) c.calibration_views = static_cast<int>(v->Integer(1, 5000));
+  if (const auto v = r.Find("trustnet_epochs")) c.trustnet_epochs = static_cast<int>(v->Integer(1, 500));
+  if (const auto v = r.Find("retrain_tuples")) c.retrain_tuples = static_cast<int>(v->Integer(1, 10000));
+  if (const auto v = r.Find("retrain_epochs")) c.retrain_epochs = static_cast<int>(v->Integer(1, 50));
+  if (const auto v = r.Find("failed_grasp_weight")) c.failed_grasp_weight = v->Number({0.0, 1000.0, true, false});
+  return c;
+}
+
 operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::vector<sim::ObjectInstance>& objects,
-                                           const std::map<std::string, std::string>& words) {
+                                           const std::map<std::string, std::string>& words,
+                                           const std::vector<std::string>& stock) {
   operators::InteractionSpec spec;
   spec.object_words = words;
-  // Two objects people would call by the same word could not be told apart by speech.
+  spec.stock = stock;
+  // Two objects people would call by the same word could not be told apart by speech (a stock
+  // object may: it replaces the other on the table, e.g. a similar unreferenced variant).
   std::map<std::string, std::string> by_word;
   for (const auto& [id, w] : words) {
+    if (std::find(stock.begin(), stock.end(), id) != stock.end()) continue;
     if (by_word.count(w)) {
       root.At("world").Fail("objects `" + by_word[w] + "` and `" + id + "` are both called `" + w +
                             "`; give one of them another `word`");
@@ -115,7 +163,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     by_word[w] = id;
   }
   if (const auto agent = root.Find("agent")) {
-    agent->ExpectObject({"known_humans", "affordance"});
+    agent->ExpectObject({"known_humans", "affordance", "trust"});
     if (const auto a = agent->Find("affordance")) {
       spec.agent_affordance = a->String();
       if (spec.agent_affordance != "cnn" && spec.agent_affordance != "demonstrated_point") {
@@ -148,7 +196,8 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
   const std::vector<JsonReader> steps = root.At("script").Elements(1, kMaxScriptSteps);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const JsonReader& s = steps[i];
-    s.ExpectObject({"operator", "arrive", "say", "leave", "return", "delay_s", "concurrent"});
+    s.ExpectObject({"operator", "arrive", "say", "leave", "return", "place", "pose", "sensor", "case", "delay_s",
+                    "concurrent"});
     operators::ScriptStep st;
     const JsonReader who = s.At("operator");
     st.operator_id = who.String();
@@ -156,8 +205,11 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
       who.Fail("unknown operator `" + st.operator_id + "`;" + DidYouMean(st.operator_id, id_list) +
                " operators: " + JoinQuoted(id_list));
     }
-    const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return");
-    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`");
+    const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return") + s.Has("place") + s.Has("sensor");
+    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `sensor`");
+    if (s.Has("pose") && !s.Has("return") && !s.Has("place")) s.At("pose").Fail("only a `return` or `place` step has a pose");
+    if (s.Has("case") && !s.Has("say")) s.At("case").Fail("only a `say` step (a request) has a case label");
+    if (const auto pose = s.Find("pose")) st.pose = ReadTablePose(*pose);
     if (const auto a = s.Find("arrive")) {
       if (!a->Bool()) a->Fail("expected true");
       st.kind = operators::ScriptStep::Kind::kArrive;
@@ -174,9 +226,27 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
         ws.push_back(w);
       }
       if (!known) ret->Fail("no object is called `" + st.text + "`;" + DidYouMean(st.text, ws) + " words: " + JoinQuoted(ws));
+    } else if (const auto pl = s.Find("place")) {
+      st.kind = operators::ScriptStep::Kind::kPlace;
+      st.object_id = pl->String();
+      std::vector<std::string> obj_ids;
+      for (const auto& o : objects) obj_ids.push_back(o.id);
+      if (std::find(obj_ids.begin(), obj_ids.end(), st.object_id) == obj_ids.end()) {
+        pl->Fail("no object has id `" + st.object_id + "`;" + DidYouMean(st.object_id, obj_ids) + " ids: " +
+                 JoinQuoted(obj_ids));
+      }
+      if (!st.pose) s.Fail("a `place` step needs a `pose`");
+    } else if (const auto se = s.Find("sensor")) {
+      st.kind = operators::ScriptStep::Kind::kSensor;
+      // The keys of a trust protocol's "depth_noise" (runner/protocol_depth_noise.h).
+      se->ExpectObject({"sigma_m", "edge_dropout", "speckle"});
+      if (const auto v = se->Find("sigma_m")) st.depth_sigma_m = v->Number({0.0, 0.05, false, false});
+      if (const auto v = se->Find("edge_dropout")) st.depth_edge_dropout = v->Number(kProbability);
+      if (const auto v = se->Find("speckle")) st.depth_speckle = v->Number(kProbability);
     } else {
       st.kind = operators::ScriptStep::Kind::kSay;
       st.text = s.At("say").NonEmptyString();
+      if (const auto c = s.Find("case")) st.label = c->Identifier();
     }
     if (const auto d = s.Find("delay_s")) st.delay_s = d->Number(kDelayRange);
     if (const auto c = s.Find("concurrent")) {

@@ -76,7 +76,8 @@ std::vector<std::string> ReadPartList(const JsonReader& r, const sim::ObjectMode
 }
 
 std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLibrary& library,
-                                             std::map<std::string, std::string>* words) {
+                                             std::map<std::string, std::string>* words,
+                                             std::vector<std::string>* stock) {
   if (!r.json().is_array()) r.Fail("expected an array of objects, found " + DescribeJson(r.json()));
   const std::size_t n = r.json().size();
   if (n == 0) r.Fail("found no objects; expected at least 1 object");
@@ -89,7 +90,7 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
   const std::vector<JsonReader> entries = r.Elements(1, kMaxScenarioObjects);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const JsonReader& e = entries[i];
-    e.ExpectObject({"id", "model", "pose", "word"});
+    e.ExpectObject({"id", "model", "pose", "word", "stock"});
     sim::ObjectInstance obj;
     const JsonReader id_reader = e.At("id");
     obj.id = id_reader.Identifier();
@@ -113,6 +114,12 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
     }
     obj.model = it->second;
 
+    // A stock object (interaction scenarios) starts on the shelf behind the people; its pose
+    // is where it would stand if it were on the table, and it takes no room at start.
+    bool in_stock = false;
+    if (const auto st = e.Find("stock")) in_stock = st->Bool();
+    if (in_stock && stock) stock->push_back(obj.id);
+    if (in_stock && !stock) e.At("stock").Fail("only an interaction scenario has a stock");
     const JsonReader pose = e.At("pose");
     pose.ExpectObject({"x", "y", "yaw_deg"});
     obj.x = ReadWorkspaceCoordinate(pose.At("x"), "x");
@@ -127,9 +134,14 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
   }
 
   // Footprints: circles of FootprintRadius about each O; yaw does not change a circle.
+  const auto stocked = [&](std::size_t i) {
+    return stock && std::find(stock->begin(), stock->end(), objects[i].id) != stock->end();
+  };
   for (std::size_t j = 0; j < objects.size(); ++j) {
+    if (stocked(j)) continue;
     const double rj = FootprintRadius(objects[j].model);
     for (std::size_t i = 0; i < j; ++i) {
+      if (stocked(i)) continue;
       const double ri = FootprintRadius(objects[i].model);
       const double d = std::hypot(objects[j].x - objects[i].x, objects[j].y - objects[i].y);
       if (d < ri + rj) {
@@ -145,10 +157,10 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
 }
 
 sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library,
-                         std::map<std::string, std::string>* words) {
+                         std::map<std::string, std::string>* words, std::vector<std::string>* stock) {
   r.ExpectObject({"objects", "initial_joints_deg", "physics_steps_per_tick"});
   sim::WorldSpec world;
-  world.objects = ReadObjects(r.At("objects"), library, words);
+  world.objects = ReadObjects(r.At("objects"), library, words, stock);
   if (const auto joints = r.Find("initial_joints_deg")) {
     const std::vector<JsonReader> q = joints->Elements(io::kArmDof, io::kArmDof);
     for (int i = 0; i < io::kArmDof; ++i) {
@@ -311,6 +323,15 @@ const std::vector<std::string>& ExpectMetricNames() {
       "physics_warnings",
       "sim_time_s",
       "ticks",
+      // Interaction scenarios whose agent decides with a trust method (runner/decision_log.h).
+      "trust_decisions",
+      "trust_asked",
+      "trust_missed_alarms",
+      "trust_false_alarms",
+      "trust_npv",
+      "trust_missed_alarms_last_block",
+      "trust_questions_first_block",
+      "trust_questions_last_block",
   };
   return kNames;
 }
@@ -321,7 +342,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   const JsonReader r(root, file, "");
   r.ExpectVersionedRoot("a scenario", kScenarioSchemaVersion);
   r.ExpectObject({"schema_version", "name", "description", "seed", "world", "render", "task",
-                  "agent", "operators", "script", "limits", "expect", "debug"});
+                  "agent", "operators", "script", "limits", "expect", "debug", "trust_report"});
 
   Scenario s;
   s.file = file;
@@ -342,7 +363,11 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
 
   const ObjectLibrary library((fs::path(assets_dir) / "objects").string());
   std::map<std::string, std::string> words;
-  s.world = ReadWorld(r.At("world"), library, &words);
+  const JsonReader task = r.At("task");
+  const bool interaction = task.json().is_object() && task.json().contains("type") &&
+                           task.json()["type"].is_string() && task.json()["type"] == kInteraction;
+  std::vector<std::string> stock;
+  s.world = ReadWorld(r.At("world"), library, &words, interaction ? &stock : nullptr);
   s.world.seed = s.seed;
 
   if (const auto render = r.Find("render")) {
@@ -354,18 +379,25 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
     if (const auto k = render->Find("scene_every_ticks")) s.scene_every_ticks = static_cast<int>(k->Integer(1, 50));
   }
 
-  const JsonReader task = r.At("task");
-  const bool interaction = task.json().is_object() && task.json().contains("type") &&
-                           task.json()["type"].is_string() && task.json()["type"] == kInteraction;
   if (interaction) {
     task.ExpectObject({"type"});
     s.task_type = kInteraction;
-    s.interaction = ReadInteraction(r, s.world.objects, words);
+    s.interaction = ReadInteraction(r, s.world.objects, words, stock);
+    if (const auto a = r.Find("agent")) {
+      if (const auto t = a->Find("trust")) s.agent_trust = ReadTrustConfig(*t);
+    }
+    if (const auto t = r.Find("trust_report")) {
+      t->ExpectObject({"counterfactual", "block", "beta", "bins"});
+      if (const auto c = t->Find("counterfactual")) s.trust_report.counterfactual = c->Bool();
+      if (const auto b = t->Find("block")) s.trust_report.block = static_cast<int>(b->Integer(1, 1000));
+      if (const auto b = t->Find("beta")) s.trust_report.beta = b->Number({0.0, 1.0, false, false});
+      if (const auto b = t->Find("bins")) s.trust_report.bins = static_cast<int>(b->Integer(1, 1000));
+    }
     for (const operators::OperatorSpec& op : s.interaction->operators) {
       s.world.tags.push_back({op.id, op.tag_id});
     }
   } else {
-    for (const char* key : {"agent", "operators", "script"}) {
+    for (const char* key : {"agent", "operators", "script", "trust_report"}) {
       if (const auto k = r.Find(key)) {
         k->Fail(std::string("`") + key + "` belongs to a scenario whose task.type is `interaction`");
       }

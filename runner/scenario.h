@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/irl/trust_gate.h"
 #include "operators/interaction_spec.h"
 #include "sim/world_spec.h"
 
@@ -59,6 +60,15 @@ struct Scenario {
   std::string task_type = "pick_by_part";  // or "interaction"
   PickTask task;                           // pick_by_part
   std::optional<operators::InteractionSpec> interaction;  // interaction: people and script
+  // Interaction: how the agent decides between acting and asking on grasps ("agent": {"trust":
+  // ...}; default: no trust method), and how the testbench reports those decisions.
+  agent::irl::TrustConfig agent_trust;
+  struct TrustReport {
+    bool counterfactual = true;  // label every decision by executing its grasp on a copy of the state
+    int block = 5;               // decisions per block of the active-learning table
+    double beta = 0.15;          // FPR budget of TPR@beta / GS-beta
+    int bins = 10;               // calibration bins
+  } trust_report;
   // Interaction scenarios: the wrist camera renders every k-th control tick (50 / k frames
   // per s), the scene camera every scene_every_ticks-th (a fixed camera can run slower).
   int render_every_ticks = 1;

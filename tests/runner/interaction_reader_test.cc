@@ -203,6 +203,32 @@ TEST_P(BadInteraction, LibraryNamesTheKeyPath) {
   }
 }
 
+TEST(InteractionReader, ActiveLearningScenarioReadsTrustStockAndTheNewSteps) {
+  const Scenario sc = ReadScenario(std::string(IRL_SOURCE_DIR) + "/scenarios/active_learning/active_learning_short.json",
+                                   std::string(IRL_SOURCE_DIR) + "/assets");
+  EXPECT_EQ(sc.agent_trust.method, "trustnet");
+  ASSERT_EQ(sc.agent_trust.schedule.size(), 2u);
+  EXPECT_EQ(sc.agent_trust.schedule[1].from_decision, 3);
+  EXPECT_DOUBLE_EQ(sc.agent_trust.schedule[1].threshold, 0.3);
+  EXPECT_EQ(sc.trust_report.block, 3);
+  EXPECT_TRUE(sc.trust_report.counterfactual);
+  const operators::InteractionSpec& spec = *sc.interaction;
+  EXPECT_EQ(spec.stock, std::vector<std::string>{"screwdriver_1"});
+  int places = 0, sensors = 0, labelled = 0;
+  for (const operators::ScriptStep& st : spec.script) {
+    if (st.kind == operators::ScriptStep::Kind::kPlace) {
+      ++places;
+      ASSERT_TRUE(st.pose.has_value());
+      EXPECT_LE(std::abs(st.pose->x), 0.15);
+    }
+    if (st.kind == operators::ScriptStep::Kind::kSensor) ++sensors;
+    if (!st.label.empty()) ++labelled;
+  }
+  EXPECT_EQ(places, 7);   // six wrench poses and the screwdriver beside one of them
+  EXPECT_EQ(sensors, 2);  // depth noise on, then off
+  EXPECT_EQ(labelled, 7); // every request names its case
+}
+
 TEST_P(BadInteraction, BinaryExitsTwoNamingFileAndKeyAndWritesNothing) {
   const BadCase& c = GetParam();
   const std::string path = kData + "/scenarios/" + c.file;
@@ -232,7 +258,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_interaction_concurrent_first.json", "script[0].concurrent", {"concurrent"}},
         BadCase{"bad_interaction_return_unknown_word.json", "script[2].return", {"no object is called `wrench`", "`cup`"}},
         BadCase{"bad_interaction_operators_in_pick_by_part.json", "operators", {"task.type is `interaction`"}},
-        BadCase{"bad_interaction_speech_noise_sum.json", "operators[0].speech", {"at most 1"}}),
+        BadCase{"bad_interaction_speech_noise_sum.json", "operators[0].speech", {"at most 1"}},
+        // Issue 5: the agent's act-or-ask configuration, the active-learning script steps.
+        BadCase{"bad_interaction_trust_method.json", "agent.trust.method", {"`trustnett`", "did you mean `trustnet`"}},
+        BadCase{"bad_interaction_trust_schedule_order.json", "agent.trust.schedule[1].from_decision",
+                {"more than the previous step's 0"}},
+        BadCase{"bad_interaction_trust_schedule_start.json", "agent.trust.schedule[0].from_decision", {"start at decision 0"}},
+        BadCase{"bad_interaction_trust_threshold_range.json", "agent.trust.schedule[0].threshold", {"1.5", "[0, 1]"}},
+        BadCase{"bad_interaction_place_unknown_id.json", "script[2].place", {"no object has id `wrench_9`", "`mug_1`"}},
+        BadCase{"bad_interaction_place_without_pose.json", "script[2]", {"needs a `pose`"}},
+        BadCase{"bad_interaction_pose_on_say.json", "script[1].pose", {"only a `return` or `place` step"}},
+        BadCase{"bad_interaction_case_on_arrive.json", "script[0].case", {"only a `say` step"}},
+        BadCase{"bad_interaction_sensor_noise_range.json", "script[2].sensor.sigma_m", {"0.5", "[0, 0.05]"}},
+        BadCase{"bad_interaction_trust_report_block.json", "trust_report.block", {"[1, 1000]"}},
+        BadCase{"bad_interaction_stock_in_pick_by_part.json", "world.objects[1].stock", {"only an interaction scenario"}}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       n = n.substr(std::string("bad_interaction_").size());

@@ -156,7 +156,10 @@ TEST(ScenarioTest, ExpectMetricNamesAreTheDocumentedOnes) {
   const std::vector<std::string> expected{
       "success", "questions_asked", "questions_oracle_min", "grasp_attempts",
       "grasp_in_authorised_rate", "prohibited_contact_rate", "handover_max_error_m",
-      "physics_warnings", "sim_time_s", "ticks"};
+      "physics_warnings", "sim_time_s", "ticks",
+      // Interaction scenarios with a trust method (runner/decision_log.h, README "Active learning").
+      "trust_decisions", "trust_asked", "trust_missed_alarms", "trust_false_alarms", "trust_npv",
+      "trust_missed_alarms_last_block", "trust_questions_first_block", "trust_questions_last_block"};
   EXPECT_EQ(ExpectMetricNames(), expected);
 }
 
