@@ -312,25 +312,53 @@ io::Grasp ToBaseGrasp(const GraspPixel& pixel, const io::RgbdFrame& frame, const
     throw std::invalid_argument("ToBaseGrasp: invalid depth frame");
   const int u0 = static_cast<int>(std::lround(pixel.image_px.x()));
   const int v0 = static_cast<int>(std::lround(pixel.image_px.y()));
-  // Local object top (highest point in the window) and the depth of the object pixel nearest
-  // to the grasp pixel (the surface point under the TCP).
-  double top = 0.0, depth = 0.0;
-  int best_d2 = std::numeric_limits<int>::max();
   const int r = options.window_px;
-  for (int dv = -r; dv <= r; ++dv)
-    for (int du = -r; du <= r; ++du) {
+  // Heights above the table plane (m) on the window grown by one pixel: 0 for no return, an
+  // out-of-image pixel or a point within the table margin (table).
+  const int side = 2 * r + 3;
+  std::vector<double> height(static_cast<std::size_t>(side) * side, 0.0);
+  std::vector<float> depth_at(height.size(), 0.0f);
+  for (int dv = -r - 1; dv <= r + 1; ++dv)
+    for (int du = -r - 1; du <= r + 1; ++du) {
       const int u = u0 + du, v = v0 + dv;
       if (u < 0 || u >= w || v < 0 || v >= h) continue;
       const float d = frame.depth[static_cast<std::size_t>(v) * w + u];
       if (!(d > 0.0f)) continue;
-      const double height = (X_BC * Deproject(u, v, d, k)).z() - options.table_z_B;
-      if (height <= options.table_margin_m) continue;
-      top = std::max(top, height);
-      if (du * du + dv * dv < best_d2) {
-        best_d2 = du * du + dv * dv;
-        depth = d;
-      }
+      const double z = (X_BC * Deproject(u, v, d, k)).z() - options.table_z_B;
+      if (z <= options.table_margin_m) continue;
+      const std::size_t i = static_cast<std::size_t>(dv + r + 1) * side + (du + r + 1);
+      height[i] = z;
+      depth_at[i] = d;
     }
+  // Local object top and the depth of the object pixel nearest to the grasp pixel (the surface
+  // point under the TCP). Robust (options.robust): a pixel's height is the median of its 3 x 3
+  // neighbourhood (table = 0), so an isolated wrong return (speckle) neither raises the top nor
+  // anchors (x, y); the anchor is the nearest object pixel whose own height is within
+  // outlier_m of that median. Otherwise the raw maximum and the raw nearest object pixel.
+  double top = 0.0, depth = 0.0;          // the result (robust, or raw when robust finds nothing)
+  double raw_top = 0.0, raw_depth = 0.0;  // the raw rule
+  int best_d2 = std::numeric_limits<int>::max(), raw_best_d2 = best_d2;
+  double nine[9];
+  for (int dv = -r; dv <= r; ++dv)
+    for (int du = -r; du <= r; ++du) {
+      const std::size_t i = static_cast<std::size_t>(dv + r + 1) * side + (du + r + 1);
+      if (!(depth_at[i] > 0.0f)) continue;  // not an object point
+      const int d2 = du * du + dv * dv;
+      raw_top = std::max(raw_top, height[i]);
+      if (d2 < raw_best_d2) raw_best_d2 = d2, raw_depth = depth_at[i];
+      if (!options.robust) continue;
+      int m = 0;
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b) nine[m++] = height[i + static_cast<std::ptrdiff_t>(a) * side + b];
+      std::nth_element(nine, nine + 4, nine + 9);
+      const double local = nine[4];
+      if (local <= options.table_margin_m) continue;                  // an isolated return
+      top = std::max(top, local);
+      if (std::abs(height[i] - local) > options.outlier_m) continue;  // a wrong return on the object
+      if (d2 < best_d2) best_d2 = d2, depth = depth_at[i];
+    }
+  if (!options.robust || !(top > 0.0)) top = raw_top;
+  if (!options.robust || !(depth > 0.0)) depth = raw_depth;
   if (depth <= 0.0) {  // no object point near: intersect the pixel's ray with the table plane
     const Eigen::Vector3d dir_B = X_BC.linear() * Deproject(pixel.image_px.x(), pixel.image_px.y(), 1.0, k);
     depth = std::abs(dir_B.z()) > 1e-9 ? (options.table_z_B - X_BC.translation().z()) / dir_B.z() : 0.5;

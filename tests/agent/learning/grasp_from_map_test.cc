@@ -177,6 +177,50 @@ TEST(ToBaseGrasp, PixelAndAngleMapToTheBaseFrame) {
   EXPECT_NEAR(ToBaseGrasp(g, flat, s.X_BC, h).z, s.table_z + 0.013, 1e-9);
 }
 
+// Speckle (isolated wrong returns, much nearer the camera) around the grasp pixel: the robust
+// height is the clean one within 2 mm, (x, y) too, while the raw rule (robust = false) climbs.
+TEST(ToBaseGrasp, SpeckleAboveTheObjectDoesNotRaiseTheGrasp) {
+  const Scene s = MakeScene();
+  ShapeOptions o;
+  o.table_z_B = s.table_z;
+  const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, o);
+  const Eigen::Vector3d target_B(s.centre.x(), s.centre.y(), s.table_z + 0.04);
+  const Eigen::Vector2d uv = *agent::ProjectToPixel(s.X_BC.inverse() * target_B, s.frame.intrinsics);
+  const Eigen::Vector2d crop = shape.ImageToCrop(uv.x(), uv.y());
+  const GraspPixel g = GraspFromMap(
+      shape, PeakAt(64, static_cast<int>(std::lround(crop.x())), static_cast<int>(std::lround(crop.y()))));
+  ASSERT_TRUE(g.valid);
+  GraspHeightOptions h;
+  h.table_z_B = s.table_z;
+  const io::Grasp clean = ToBaseGrasp(g, s.frame, s.X_BC, h);
+  GraspHeightOptions raw = h;
+  raw.robust = false;
+  const io::Grasp clean_raw = ToBaseGrasp(g, s.frame, s.X_BC, raw);
+  EXPECT_NEAR(clean.z, clean_raw.z, 1e-3);  // clean frame: the robust rule is the raw one
+  EXPECT_NEAR(clean.x, clean_raw.x, 1e-3);
+  EXPECT_NEAR(clean.y, clean_raw.y, 1e-3);
+  // Every 7th pixel of the window (isolated: no two neighbours), depth halved; the grasp pixel
+  // itself too, so that the raw (x, y) anchor is a wrong return.
+  io::RgbdFrame noisy = s.frame;
+  const int w = noisy.intrinsics.width;
+  const int u0 = static_cast<int>(std::lround(g.image_px.x())), v0 = static_cast<int>(std::lround(g.image_px.y()));
+  int speckles = 0;
+  for (int dv = -6; dv <= 6; ++dv)
+    for (int du = -6; du <= 6; ++du) {
+      if (((du + 13) + 3 * (dv + 13)) % 7 != 0 && !(du == 0 && dv == 0)) continue;
+      float& d = noisy.depth[static_cast<std::size_t>(v0 + dv) * w + u0 + du];
+      d *= 0.5f;
+      ++speckles;
+    }
+  ASSERT_GT(speckles, 15);
+  const io::Grasp robust = ToBaseGrasp(g, noisy, s.X_BC, h);
+  EXPECT_NEAR(robust.z, clean.z, 0.002);
+  EXPECT_NEAR(robust.x, clean.x, 0.002);
+  EXPECT_NEAR(robust.y, clean.y, 0.002);
+  const io::Grasp climbs = ToBaseGrasp(g, noisy, s.X_BC, raw);
+  EXPECT_GT(climbs.z, clean.z + 0.05);  // half of a return ~27 cm above the table
+}
+
 TEST(GestureFromBase, ProjectsFingertipsLikeCameraGeometry) {
   const Scene s = MakeScene();
   const Eigen::Vector3d thumb(0.8, -0.02, s.table_z + 0.03), index(0.78, -0.05, s.table_z + 0.03);
