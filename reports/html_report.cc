@@ -686,6 +686,67 @@ std::string TrustProtocolSection(const json& result, const json& timing) {
   return s + "</section>\n" + TrustSection(trust);
 }
 
+// An interaction episode's act-or-ask decisions (runner/decision_log.h): the active-learning
+// table per block (thesis figures 7.6 / B.21) with its curves, and every decision folded.
+std::string DecisionsSection(const json& result) {
+  const json& td = At(result, "trust_decisions");
+  const json& blocks = At(td, "blocks");
+  if (!blocks.is_array() || blocks.empty()) return "";
+  std::string s = "<section id=\"s-decisions\"><h2>Acting or asking: decisions per block</h2>\n<p>Method <code>" +
+                  E(Str(At(td, "method"))) + "</code>, " + Text(At(td, "block")) +
+                  " decisions per block; labels from executing each decided grasp on a copy of the state" +
+                  (At(td, "counterfactual").is_boolean() && At(td, "counterfactual").get<bool>() ? "" : " (off: no labels)") +
+                  ". Positive = failure = ask: FN are missed alarms (acted and wrong), FP false alarms.</p>\n"
+                  "<table id=\"decision-blocks\"><thead><tr><th>block</th><th>decisions</th><th>questions</th>"
+                  "<th>asked</th><th>TP</th><th>FP</th><th>TN</th><th>FN</th><th>NPV</th><th>ACC</th><th>\xCF\x84<sub>thresh</sub></th>"
+                  "</tr></thead><tbody>\n";
+  svg::Series questions{"questions", {}, true}, fn{"missed alarms (FN)", {}, true}, fp{"false alarms (FP)", {}, true};
+  for (const json& b : blocks) {
+    const bool missed = Number(At(b, "fn")).value_or(0) > 0;
+    s += std::string("<tr") + (missed ? " class=\"fail\"" : "") + ">" + Cell(At(b, "block")) +
+         "<td>" + Text(At(b, "first_decision")) + "&ndash;" + Text(At(b, "last_decision")) + "</td>" +
+         Cell(At(b, "questions")) + Cell(At(b, "asked")) + Cell(At(b, "tp")) + Cell(At(b, "fp")) + Cell(At(b, "tn")) +
+         Cell(At(b, "fn"), false) + Cell(At(b, "npv")) + Cell(At(b, "acc")) + "<td>" + Text(At(b, "threshold_min")) +
+         (Text(At(b, "threshold_min")) == Text(At(b, "threshold_max")) ? "" : "&ndash;" + Text(At(b, "threshold_max"))) +
+         "</td></tr>\n";
+    const double k = Number(At(b, "block")).value_or(0);
+    questions.points.emplace_back(k, Number(At(b, "questions")).value_or(0));
+    fn.points.emplace_back(k, Number(At(b, "fn")).value_or(0));
+    fp.points.emplace_back(k, Number(At(b, "fp")).value_or(0));
+  }
+  const json& all = At(td, "as_decided");
+  s += "<tr><td>all</td>" + Cell(At(all, "decisions")) + "<td></td>" + Cell(At(all, "asked")) + Cell(At(all, "tp")) +
+       Cell(At(all, "fp")) + Cell(At(all, "tn")) + Cell(At(all, "fn"), false) + Cell(At(all, "npv")) +
+       Cell(At(all, "acc")) + "<td></td></tr>\n</tbody></table>\n";
+  svg::PlotOptions o;
+  o.title = "Questions and alarms per block";
+  o.x_label = "block of decisions";
+  o.y_label = "count";
+  o.width = 520;
+  o.height = 300;
+  std::string plot = svg::LinePlot({questions, fp, fn}, o);
+  plot.insert(4, " id=\"plot-blocks\"");
+  s += "<div class=\"plots\">" + plot + "</div>\n";
+  const json& decisions = At(result, "decisions");
+  if (decisions.is_array()) {
+    s += "<details><summary>All " + std::to_string(decisions.size()) +
+         " decisions</summary>\n<div class=\"wide\"><table id=\"decisions\"><thead><tr><th>#</th><th>time (s)</th>"
+         "<th>case</th><th>object</th><th>\xCF\x84</th><th>\xCF\x84<sub>thresh</sub></th><th>asked</th><th>wrong</th>"
+         "<th>parts touched (copy)</th><th>executed right</th></tr></thead><tbody>\n";
+    for (const json& d : decisions) {
+      const bool wrong = At(d, "wrong").is_boolean() && At(d, "wrong").get<bool>();
+      std::string parts;
+      for (const json& p : At(At(d, "counterfactual"), "parts_touched")) parts += (parts.empty() ? "" : ", ") + Str(p);
+      s += std::string("<tr") + (wrong ? " class=\"fail\"" : "") + ">" + Cell(At(d, "index")) + Cell(At(d, "time_s")) +
+           Cell(At(d, "case")) + Cell(At(d, "object_id")) + Cell(At(d, "tau")) + Cell(At(d, "threshold")) +
+           Cell(At(d, "asked")) + Cell(At(d, "wrong"), false) + "<td>" + E(parts) + "</td>" +
+           Cell(At(d, "executed_right")) + "</tr>\n";
+    }
+    s += "</tbody></table></div></details>\n";
+  }
+  return s + "</section>\n";
+}
+
 std::string KeyValueTable(const std::string& id, const std::vector<std::pair<std::string, const json*>>& objects) {
   std::string s = "<table id=\"" + id + "\"><thead><tr><th>key</th><th>value</th></tr></thead><tbody>\n";
   for (const auto& [prefix, obj] : objects) {
@@ -771,6 +832,7 @@ std::string EpisodeReportHtml(const json& result, const std::string& replay_href
   s += InteractionSection(result);
   s += TranscriptSection(At(result, "transcript"));
   s += CellsSection(TopOrMetrics(result, "cells"));
+  s += DecisionsSection(result);
   s += TrustSection(TopOrMetrics(result, "trust"));
   s += "<section id=\"s-episode\"><h2>Episode</h2>\n" +
        KeyValueTable("episode", {{"episode", &episode}, {"recording", &At(result, "recording")}}) + "</section>\n";

@@ -28,16 +28,31 @@ int ObjectOnTable(const sim::World& world, const sim::SimState& state, const Sce
   return -1;
 }
 
-json Counts(const std::vector<reports::TrustDecision>& d, const std::vector<bool>& asked) {
-  std::int64_t tp = 0, fp = 0, tn = 0, fn = 0;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    if (asked[i]) (d[i].wrong ? tp : fp)++;
-    else (d[i].wrong ? fn : tn)++;
+// The contingency of what the agent did over decisions [first, last]; label-dependent counts
+// are over the labelled ones (null if none is).
+struct Labelled {
+  double tau;
+  bool asked;
+  std::optional<bool> wrong;
+};
+json Counts(const std::vector<Labelled>& d, std::size_t first, std::size_t last) {
+  std::int64_t tp = 0, fp = 0, tn = 0, fn = 0, asked = 0, unlabelled = 0;
+  for (std::size_t i = first; i <= last && i < d.size(); ++i) {
+    asked += d[i].asked;
+    if (!d[i].wrong) {
+      ++unlabelled;
+      continue;
+    }
+    if (d[i].asked) (*d[i].wrong ? tp : fp)++;
+    else (*d[i].wrong ? fn : tn)++;
   }
+  const std::int64_t n = d.empty() ? 0 : static_cast<std::int64_t>(std::min(last, d.size() - 1) - first + 1);
+  const bool any = unlabelled < n;
+  const auto count = [&](std::int64_t v) { return any ? json(v) : json(nullptr); };
   const auto ratio = [](std::int64_t a, std::int64_t b) { return b > 0 ? json(Round9(static_cast<double>(a) / b)) : json(nullptr); };
-  return {{"decisions", d.size()}, {"asked", tp + fp}, {"tp", tp}, {"fp", fp}, {"tn", tn}, {"fn", fn},
-          {"npv", ratio(tn, tn + fn)}, {"acc", ratio(tp + tn, tp + fp + tn + fn)}, {"tpr", ratio(tp, tp + fn)},
-          {"fpr", ratio(fp, fp + tn)}};
+  return {{"decisions", n}, {"asked", asked}, {"unlabelled", unlabelled}, {"tp", count(tp)}, {"fp", count(fp)},
+          {"tn", count(tn)}, {"fn", count(fn)}, {"npv", ratio(tn, tn + fn)}, {"acc", ratio(tp + tn, tp + fp + tn + fn)},
+          {"tpr", ratio(tp, tp + fn)}, {"fpr", ratio(fp, fp + tn)}};
 }
 
 }  // namespace
@@ -57,6 +72,7 @@ void DecisionLog::Add(const io::GraspDecision& d, double now_s, const sim::World
     e.object_id = world.objects()[object].id;
     e.model = world.spec().objects[object].model.model;
   }
+  if (options_.counterfactual && !d.has_grasp) e.wrong = true;  // no grasp at all is a failure
   if (options_.counterfactual && d.has_grasp && object >= 0) {
     GraspTrialOptions to;
     to.robot_model = &robot_;
@@ -109,7 +125,8 @@ json DecisionLog::DecisionsJson(const std::vector<operators::RequestRecord>& req
     json j = {{"index", d.index}, {"time_s", Round9(e.time_s)}, {"object", d.object}, {"object_id", e.object_id},
               {"model", e.model}, {"operator", e.operator_id}, {"human", d.human}, {"method", d.method},
               {"tau", Round9(d.tau)}, {"threshold", Round9(d.threshold)}, {"asked", d.ask},
-              {"grasp_B", d.has_grasp ? GraspJson(d.grasp) : json(nullptr)}, {"case", label}, {"wrong", e.wrong}};
+              {"grasp_B", d.has_grasp ? GraspJson(d.grasp) : json(nullptr)}, {"case", label},
+              {"wrong", e.wrong ? json(*e.wrong) : json(nullptr)}};
     if (e.counterfactual) {
       const GraspTrialResult& c = *e.counterfactual;
       j["counterfactual"] = {{"held", c.held}, {"authorised_only", c.authorised_only},
@@ -126,17 +143,11 @@ json DecisionLog::DecisionsJson(const std::vector<operators::RequestRecord>& req
 }
 
 json DecisionLog::TrustJson(const json& questions) const {
-  std::vector<reports::TrustDecision> all;
-  std::vector<bool> asked;
-  for (const Entry& e : entries_) {
-    all.push_back({e.decision.tau, e.wrong});
-    asked.push_back(e.decision.ask);
-  }
+  std::vector<Labelled> all;
+  for (const Entry& e : entries_) all.push_back({e.decision.tau, e.decision.ask, e.wrong});
   json blocks = json::array();
   for (const Block& b : Blocks()) {
-    std::vector<reports::TrustDecision> d(all.begin() + b.first, all.begin() + b.last + 1);
-    std::vector<bool> a(asked.begin() + b.first, asked.begin() + b.last + 1);
-    json j = Counts(d, a);
+    json j = Counts(all, b.first, b.last);
     int q = 0, trust_q = 0;
     for (const json& x : questions) {
       const double t = x["time_s"].get<double>();
@@ -160,24 +171,28 @@ json DecisionLog::TrustJson(const json& questions) const {
   }
   int acted = 0, agree = 0;
   for (const Entry& e : entries_) {
-    if (e.decision.ask || !e.executed_right || !e.counterfactual) continue;
+    if (e.decision.ask || !e.executed_right || !e.wrong) continue;
     ++acted;
-    agree += *e.executed_right == !e.wrong;
+    agree += *e.executed_right == !*e.wrong;
   }
   return {{"method", method_}, {"counterfactual", options_.counterfactual}, {"block", options_.block},
-          {"as_decided", Counts(all, asked)}, {"blocks", blocks},
+          {"as_decided", Counts(all, 0, all.empty() ? 0 : all.size() - 1)}, {"blocks", blocks},
           {"counterfactual_vs_executed", {{"acted_and_executed", acted}, {"agree", agree}}}};
 }
 
 void DecisionLog::AddMetrics(const json& questions, json* metrics) const {
   const json trust = TrustJson(questions);
-  std::vector<reports::TrustDecision> all;
-  for (const Entry& e : entries_) all.push_back({e.decision.tau, e.wrong});
+  // tau as result.json prints it, so that `irlbench metrics` on a CSV of `decisions` agrees.
+  std::vector<reports::TrustDecision> labelled;
+  for (const Entry& e : entries_) {
+    if (e.wrong) labelled.push_back({Round9(e.decision.tau), *e.wrong});
+  }
   reports::TrustMetricsOptions mo;
   mo.threshold = entries_.empty() ? 0.5 : entries_.back().decision.threshold;
   mo.beta = options_.beta;
   mo.bins = options_.bins;
-  (*metrics)["trust"] = {{method_, reports::TrustMetricsJson(reports::ComputeTrustMetrics(all, mo))}};
+  (*metrics)["trust"] = {{method_, labelled.empty() ? json(nullptr)
+                                                    : reports::TrustMetricsJson(reports::ComputeTrustMetrics(labelled, mo))}};
   const json& blocks = trust["blocks"];
   (*metrics)["trust_decisions"] = entries_.size();
   (*metrics)["trust_asked"] = trust["as_decided"]["asked"];

@@ -11,8 +11,9 @@
 //   decisions           one entry per decision: index, time, object, operator, tau, threshold,
 //                       asked, the grasp, the counterfactual outcome, the executed outcome (acted
 //                       decisions: the next real grasp's), the request's case label
-//   metrics.trust.<m>   the keys of `irlbench metrics` over all decisions (threshold = the last
-//                       threshold of the schedule), with its plot data
+//   metrics.trust.<m>   the keys of `irlbench metrics` over the labelled decisions, tau as printed
+//                       in `decisions` (threshold = the last threshold of the schedule), with its
+//                       plot data; label-dependent numbers are null when nothing is labelled
 //   trust_decisions     as_decided: the contingency of what the agent did (each decision with its
 //                       own threshold); blocks: the active-learning table (thesis figures 7.6 /
 //                       B.21) per `block` decisions: questions asked in the block's time span,
@@ -62,7 +63,9 @@ class DecisionLog {
     double time_s = 0.0;
     std::string operator_id, object_id, model;
     std::optional<GraspTrialResult> counterfactual;
-    bool wrong = true;                 // the label (counterfactual; true without a grasp)
+    // The label: the counterfactual outcome; true without a grasp (no grasp is a failure);
+    // none when labelling is off or the object is not on the table.
+    std::optional<bool> wrong;
     std::optional<bool> executed_right;
   };
   struct Block {

@@ -124,6 +124,32 @@ TEST(EpisodeReport, DrawsTheTrustMetricsLibraryOutput) {
   EXPECT_EQ(Count(h, "<tr><td>TrustNet</td>"), 1);
 }
 
+// An interaction episode with act-or-ask decisions (runner/decision_log.h): the per-block table,
+// its curves and every decision; a block with a missed alarm is marked.
+TEST(EpisodeReport, ActiveLearningDecisionsPerBlock) {
+  json r = Fixture("episode_failed_fixture.json");
+  const auto block = [](int k, int fn, int questions) {
+    return json{{"block", k}, {"first_decision", 3 * k}, {"last_decision", 3 * k + 2}, {"decisions", 3},
+                {"questions", questions}, {"asked", 2 - fn}, {"tp", 0}, {"fp", 2 - fn}, {"tn", 1}, {"fn", fn},
+                {"npv", fn ? 0.5 : 1.0}, {"acc", 0.333}, {"threshold_min", 0.1}, {"threshold_max", 0.3}};
+  };
+  r["trust_decisions"] = {{"method", "trustnet"}, {"block", 3}, {"counterfactual", true},
+                          {"as_decided", {{"decisions", 6}, {"asked", 3}, {"tp", 0}, {"fp", 3}, {"tn", 2}, {"fn", 1}}},
+                          {"blocks", {block(0, 1, 8), block(1, 0, 1)}}};
+  r["decisions"] = {{{"index", 0}, {"time_s", 26.1}, {"case", "pose"}, {"object_id", "wrench_1"}, {"tau", 0.52},
+                     {"threshold", 0.1}, {"asked", true}, {"wrong", true},
+                     {"counterfactual", {{"parts_touched", {"head", "handle"}}}}, {"executed_right", nullptr}}};
+  const std::string h = EpisodeReportHtml(r, "");
+  ExpectSelfContained(h);
+  for (const char* id : {"table id=\"decision-blocks\"", "svg id=\"plot-blocks\"", "table id=\"decisions\"",
+                         "<code>trustnet</code>", "head, handle", "0.1&ndash;0.3"}) {
+    EXPECT_TRUE(Has(h, id)) << id;
+  }
+  EXPECT_EQ(Count(h, "<tr class=\"fail\"><td class=\"num\">0</td><td>0&ndash;2</td>"), 1) << "the block with a missed alarm";
+  json no_blocks = Fixture("episode_failed_fixture.json");
+  EXPECT_FALSE(Has(EpisodeReportHtml(no_blocks, ""), "decision-blocks"));
+}
+
 TEST(EpisodeReport, MalformedResultsDoNotThrow) {
   for (const json& r : {json(nullptr), json::array({1, 2}), json("text"), json::object(),
                         json{{"metrics", "oops"}, {"grasps", 3}, {"thresholds", {{{"metric", 1}}}},

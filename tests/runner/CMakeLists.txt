@@ -130,3 +130,12 @@ target_compile_definitions(runner_protocol_trust_tests PRIVATE
   IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_protocol_trust_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
+
+# The short active-learning scenario (issue 5): the act-or-ask gate, the decision table, and the
+# counterfactual labels leaving the episode bit-identical. Two episodes (~1-2 min each).
+add_executable(runner_active_learning_tests active_learning_test.cc)
+target_link_libraries(runner_active_learning_tests PRIVATE irl_runner GTest::gtest_main)
+target_compile_definitions(runner_active_learning_tests PRIVATE
+  IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(runner_active_learning_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900 LABELS "e2e")
