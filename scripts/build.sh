@@ -3,7 +3,7 @@
 # Idempotent: a second run only rebuilds what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/deps.sh
+source scripts/deps.sh
 BUILD_TYPE="${IRL_BUILD_TYPE:-RelWithDebInfo}"
 if [ ! -f build/CMakeCache.txt ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE="$BUILD_TYPE"

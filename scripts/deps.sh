@@ -30,3 +30,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+
+# ccache (CMake uses it when installed): paths under the checkout are hashed relative to it and
+# the build directory is not hashed, so a fresh checkout elsewhere (CI) reuses the objects an
+# earlier build of the same sources left in the cache. Debug info then names paths relative to
+# the checkout.
+export CCACHE_BASEDIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export CCACHE_NOHASHDIR=1

@@ -25,7 +25,7 @@ case "$SECONDS_EACH" in
   ''|*[!0-9]*) echo "usage: scripts/fuzz.sh [SECONDS]" >&2; exit 2 ;;
 esac
 
-bash scripts/deps.sh
+source scripts/deps.sh
 start=$(date +%s)
 
 if [ ! -f build-fuzz/CMakeCache.txt ]; then

@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--sanitize" ]; then  # ASan + UBSan build of everything into build-asan/
   shift
-  bash scripts/deps.sh
+  source scripts/deps.sh
   start=$(date +%s)
   [ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIRL_SANITIZE=ON
   cmake --build build-asan -j"$(nproc)"
@@ -14,8 +14,11 @@ if [ "${1:-}" = "--sanitize" ]; then  # ASan + UBSan build of everything into bu
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
   # The result-schema and browser tests check report files, not memory safety: they run every
-  # scenario again (minutes each under the sanitizers) and are covered by the normal build.
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E '^(reports_result_schema|reports_browser)$' "$@"
+  # scenario again (minutes each under the sanitizers) and are covered by the normal build. The
+  # active-learning and trust-protocol end-to-end tests (several trainings and episodes each,
+  # 10+ min under ASan) run in the normal build too; the thesis episode stays in this one.
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" \
+    -E '^(reports_result_schema|reports_browser|ActiveLearning\..*|ProtocolTrust\..*)$' "$@"
   echo "sanitizer build + tests took $(( $(date +%s) - start )) s"
   exit 0
 fi
