@@ -130,7 +130,8 @@ std::optional<double> AveragePrecision(const std::vector<TrustDecision>& decisio
       tp_before = tp;
     }
   }
-  return ap;
+  // A sum of precision x recall steps: rounding can push a perfect ranking past 1 (1 + 2e-16).
+  return std::clamp(ap, 0.0, 1.0);
 }
 
 Contingency AtThreshold(const std::vector<TrustDecision>& decisions, double threshold) {

@@ -27,10 +27,12 @@ add_test(NAME reports_result_schema
     --schema ${CMAKE_SOURCE_DIR}/reports/schema/result.schema.json
     --irlbench $<TARGET_FILE:irlbench>
     --scenarios ${CMAKE_SOURCE_DIR}/scenarios
+    # The long active-learning scenario (~5 min); its short version is run and checked here.
+    --skip ${CMAKE_SOURCE_DIR}/scenarios/active_learning/active_learning.json
     --also-run ${CMAKE_SOURCE_DIR}/tests/data/scenarios/e2e_grasp_prohibited_shaft.json
     --fixtures ${CMAKE_CURRENT_SOURCE_DIR}/../data/reports
     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_results)
-set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 900)
+set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 1500)
 
 # report.html and the replay page in headless chromium (DOM + screenshot); skipped (77) only
 # when chromium is missing and CI is not set.

@@ -56,6 +56,8 @@ def main():
     ap.add_argument("--schema", required=True)
     ap.add_argument("--irlbench", required=True)
     ap.add_argument("--scenarios", required=True)
+    ap.add_argument("--skip", action="append", default=[],
+                    help="a scenario under --scenarios not to run (a long one another test covers)")
     ap.add_argument("--fixtures", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--extra", action="append", default=[], help="more result.json files")
@@ -82,8 +84,9 @@ def main():
     scenarios = []
     for root, _, files in os.walk(args.scenarios):
         for f in files:
-            if f.endswith(".json"):
-                scenarios.append(os.path.join(root, f))
+            path = os.path.join(root, f)
+            if f.endswith(".json") and os.path.abspath(path) not in [os.path.abspath(k) for k in args.skip]:
+                scenarios.append(path)
     scenarios.sort()
     scenarios += args.also_run
     if not scenarios:
