@@ -25,6 +25,27 @@ constexpr double kTagAboveTableM = 0.30;   // tag plate height when shown to the
 constexpr double kHoldBeforeSpeakingS = 0.8;
 constexpr double kHoldAfterSpeakingS = 0.6;
 
+constexpr double kPointClearanceM = 0.005;  // index tip above a tall object's top when pointing
+
+// The highest point of an object lying as its model stands (m above the table): each part's
+// centre height plus its vertical half-extent (lying cylinders and capsules: the radius).
+double TopHeight(const sim::ObjectModel& m) {
+  double top = 0.0;
+  for (const sim::PartModel& p : m.parts) {
+    const bool lying = std::abs(p.euler_deg[0]) > 45 || std::abs(p.euler_deg[1]) > 45;
+    double half = p.size[0];
+    switch (p.shape) {
+      case sim::PartShape::kBox: half = p.size[2]; break;
+      case sim::PartShape::kSphere: half = p.size[0]; break;
+      case sim::PartShape::kEllipsoid: half = p.size[2]; break;
+      case sim::PartShape::kCylinder: half = lying ? p.size[0] : p.size[1]; break;
+      case sim::PartShape::kCapsule: half = lying ? p.size[0] : p.size[1] + p.size[0]; break;
+    }
+    top = std::max(top, p.pos[2] + half);
+  }
+  return top;
+}
+
 // Words outside the robot's vocabulary that STT noise substitutes.
 const char* const kNoiseWords[] = {"crew", "drive", "gift", "wench", "french", "scroll", "hammock", "river"};
 
@@ -309,7 +330,9 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     if (obj < 0) return;
     const Eigen::Vector3d c = sim::BodyPose(world, state, world.objects()[obj].body).translation();
     DemoStage point;
-    point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + kPointAboveM) + Jitter(0.004);
+    // Above the object's top, or a tall object (a bulb) would hide the fingertip inside it.
+    const double above = std::max(kPointAboveM, TopHeight(world.spec().objects[obj].model) + kPointClearanceM);
+    point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + above) + Jitter(0.004);
     point.thumb_visible = false;
     point.phrase = "this is the " + q.about;
     demo_ = {point};
