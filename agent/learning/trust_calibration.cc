@@ -1,18 +1,111 @@
 // The calibration set of trust_net.h (torch-free): held-out views of the demonstrations labelled
 // by the affordance network's own decisions, and the executed-grasp outcomes.
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
+#include "agent/learning/synthetic_shapes.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
 
 namespace irl::agent::learning {
+namespace {
+
+// Chebyshev distance (crop pixels) of every pixel to the nearest object pixel of `pixels`
+// (8-connected breadth-first search), capped at `cap`.
+std::vector<int> ChebyshevDistance(const std::vector<std::uint8_t>& pixels, int n, int cap) {
+  std::vector<int> dist(pixels.size(), cap);
+  std::vector<int> frontier;
+  for (int i = 0; i < n * n; ++i)
+    if (pixels[i]) dist[i] = 0, frontier.push_back(i);
+  for (int d = 1; d < cap && !frontier.empty(); ++d) {
+    std::vector<int> next;
+    for (int j : frontier) {
+      const int r = j / n, c = j % n;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || rr >= n || cc < 0 || cc >= n) continue;
+          const int q = rr * n + cc;
+          if (dist[q] > d) dist[q] = d, next.push_back(q);
+        }
+    }
+    frontier.swap(next);
+  }
+  return dist;
+}
+
+// Keeps the largest 8-connected component of view.shape (first in row-major order on ties), as
+// ShapeFromDepth with keep_largest_component; dropped pixels lose their label and foreign flag.
+void KeepLargestComponent(TrainingExample& view, std::vector<std::uint8_t>& foreign) {
+  const int n = view.shape.size;
+  std::vector<int> comp(static_cast<std::size_t>(n) * n, -1), sizes, stack;
+  for (int i = 0; i < n * n; ++i) {
+    if (!view.shape.pixels[i] || comp[i] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    int sz = 0;
+    stack.push_back(i);
+    comp[i] = id;
+    while (!stack.empty()) {
+      const int j = stack.back();
+      stack.pop_back();
+      ++sz;
+      const int r = j / n, c = j % n;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || rr >= n || cc < 0 || cc >= n) continue;
+          const int q = rr * n + cc;
+          if (view.shape.pixels[q] && comp[q] < 0) comp[q] = id, stack.push_back(q);
+        }
+    }
+    sizes.push_back(sz);
+  }
+  if (sizes.size() <= 1) return;
+  const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (int i = 0; i < n * n; ++i)
+    if (comp[i] != best) view.shape.pixels[i] = 0, view.labels.labels[i] = 0, foreign[i] = 0;
+}
+
+}  // namespace
 
 bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap& labels) {
+  return DecisionWrong(shape, map, labels, DecisionRule{});
+}
+
+bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap& labels, const DecisionRule& rule,
+                   const std::vector<std::uint8_t>* foreign) {
   if (labels.size != shape.size || labels.labels.size() != shape.pixels.size())
     throw std::invalid_argument("DecisionWrong: label map and shape sizes differ");
+  if (foreign && foreign->size() != shape.pixels.size())
+    throw std::invalid_argument("DecisionWrong: foreign mask and shape sizes differ");
+  if (!(rule.authorised_tolerance_px >= 0.0) || !(rule.prohibited_clearance_px >= 0.0))
+    throw std::invalid_argument("DecisionWrong: tolerances must be >= 0");
   const GraspPixel g = GraspFromMap(shape, map);
-  return !g.valid || labels.at(g.col, g.row) != 1;
+  if (!g.valid) return true;
+  const int n = shape.size;
+  const std::size_t at = static_cast<std::size_t>(g.row) * n + g.col;
+  if (foreign && (*foreign)[at]) return true;  // on another object
+  const std::int8_t own = labels.labels[at];
+  if (own == -1) return true;
+  // The nearest authorised and prohibited pixels within the larger radius (crop pixels).
+  const double reach = std::max(rule.authorised_tolerance_px, rule.prohibited_clearance_px);
+  const int R = static_cast<int>(std::ceil(reach));
+  double near_auth = own == 1 ? 0.0 : std::numeric_limits<double>::infinity();
+  double near_proh = std::numeric_limits<double>::infinity();
+  for (int dr = -R; dr <= R; ++dr)
+    for (int dc = -R; dc <= R; ++dc) {
+      const int r = g.row + dr, c = g.col + dc;
+      if (r < 0 || r >= n || c < 0 || c >= n) continue;
+      const double d = std::sqrt(static_cast<double>(dr * dr + dc * dc));
+      const std::int8_t l = labels.at(c, r);
+      if (l == 1) near_auth = std::min(near_auth, d);
+      if (l == -1) near_proh = std::min(near_proh, d);
+    }
+  if (near_proh <= rule.prohibited_clearance_px) return true;
+  return !(near_auth <= rule.authorised_tolerance_px);
 }
 
 TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
@@ -40,6 +133,108 @@ TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip
   return out;
 }
 
+bool AddDistractor(TrainingExample& view, std::vector<std::uint8_t>& foreign, const CalibrationOptions& o,
+                   std::mt19937_64& rng) {
+  const int n = view.shape.size;
+  if (foreign.size() != view.shape.pixels.size()) foreign.assign(view.shape.pixels.size(), 0);
+  if (view.shape.ObjectPixels() == 0) return false;
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  // The distractor: a synthetic shape (its labels unused), scaled, at the crop centre.
+  PlacedShape d = RandomPretrainShape(rng, n);
+  const double scale = o.distractor_scale_min + (o.distractor_scale_max - o.distractor_scale_min) * u01(rng);
+  for (Primitive& p : d.primitives) p.centre *= scale, p.half *= scale;
+  const double c = (n - 1) / 2.0;
+  d.position = {c, c};
+  const TrainingExample raster = Rasterize(d, n, view.shape.metres_per_px);
+  std::vector<int> source;  // its pixels (row-major indices of the centred raster)
+  for (int i = 0; i < n * n; ++i)
+    if (raster.shape.pixels[i]) source.push_back(i);
+  const double angle = 2.0 * M_PI * u01(rng);
+  const int gap = std::min(o.distractor_max_gap_px, static_cast<int>(u01(rng) * (o.distractor_max_gap_px + 1)));
+  if (source.empty()) return false;
+  // Slide it in from `angle` (1 px steps from two crop widths away) until its Chebyshev distance
+  // to the object is gap + 1 or less (gap 0: 8-connected, touching).
+  const std::vector<int> dist = ChebyshevDistance(view.shape.pixels, n, 2 * n);
+  int off_c = 0, off_r = 0;
+  bool placed = false;
+  for (int t = 2 * n; t >= 0 && !placed; --t) {
+    off_c = static_cast<int>(std::lround(t * std::cos(angle)));
+    off_r = static_cast<int>(std::lround(t * std::sin(angle)));
+    int closest = 2 * n;
+    for (int i : source) {
+      const int r = i / n + off_r, cc = i % n + off_c;
+      if (r >= 0 && r < n && cc >= 0 && cc < n) closest = std::min(closest, dist[static_cast<std::size_t>(r) * n + cc]);
+    }
+    placed = closest <= gap + 1;
+  }
+  if (!placed) return false;
+  // Recentre on the centroid of everything seen (object + distractor, also outside the crop),
+  // as ShapeFromDepth centres its crop on all object pixels.
+  int shift_c = 0, shift_r = 0;
+  if (o.distractor_recentre) {
+    double sc = 0, sr = 0;
+    long m = 0;
+    for (int i = 0; i < n * n; ++i)
+      if (view.shape.pixels[i]) sc += i % n, sr += i / n, ++m;
+    for (int i : source) sc += i % n + off_c, sr += i / n + off_r, ++m;
+    shift_c = static_cast<int>(std::lround(c - sc / m));
+    shift_r = static_cast<int>(std::lround(c - sr / m));
+  }
+  TrainingExample out = Transform(view, 0.0, shift_c, shift_r);  // integer shift: exact
+  std::vector<std::uint8_t> moved(foreign.size(), 0);
+  for (int i = 0; i < n * n; ++i) {
+    if (!foreign[i]) continue;
+    const int r = i / n + shift_r, cc = i % n + shift_c;
+    if (r >= 0 && r < n && cc >= 0 && cc < n) moved[static_cast<std::size_t>(r) * n + cc] = 1;
+  }
+  for (int i : source) {
+    const int r = i / n + off_r + shift_r, cc = i % n + off_c + shift_c;
+    if (r < 0 || r >= n || cc < 0 || cc >= n) continue;
+    const std::size_t q = static_cast<std::size_t>(r) * n + cc;
+    if (out.shape.pixels[q]) continue;  // the object stays on top (they touch, they do not overlap)
+    out.shape.pixels[q] = 1;
+    out.labels.labels[q] = 0;
+    moved[q] = 1;
+  }
+  if (o.largest_component) KeepLargestComponent(out, moved);
+  view = std::move(out);
+  foreign = std::move(moved);
+  return true;
+}
+
+std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>& demos, int n, std::uint64_t seed,
+                                              const CalibrationOptions& options) {
+  if (demos.empty()) throw std::invalid_argument("CalibrationViews: no demonstration");
+  if (n < 0) throw std::invalid_argument("CalibrationViews: n < 0");
+  const CalibrationOptions& o = options;
+  if (!(o.distractor_fraction >= 0.0 && o.distractor_fraction <= 1.0) || o.distractor_max_gap_px < 0 ||
+      !(o.distractor_scale_min > 0.0 && o.distractor_scale_max >= o.distractor_scale_min) ||
+      !(o.authorised_tolerance_m >= 0.0) || !(o.prohibited_clearance_m >= 0.0))
+    throw std::invalid_argument("CalibrationViews: bad distractor or tolerance options");
+  std::mt19937_64 rng = io::MakeStream(seed, "trust.calibration");
+  std::mt19937_64 drng = io::MakeStream(seed, "trust.calibration.distractor");  // its own stream
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::vector<CalibrationView> out;
+  out.reserve(n);
+  for (int k = 0; k < n; ++k) {
+    CalibrationView v;
+    v.example = Augment(demos[k % demos.size()], o.augment, rng);
+    v.foreign.assign(v.example.shape.pixels.size(), 0);
+    if (u01(drng) < o.distractor_fraction) v.distractor = AddDistractor(v.example, v.foreign, o, drng);
+    if (o.border_flip > 0.0 || o.speckle > 0.0) {
+      v.example = AddShapeNoise(v.example, o.border_flip, o.speckle, rng);
+      for (std::size_t i = 0; i < v.foreign.size(); ++i) v.foreign[i] &= v.example.shape.pixels[i];
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+DecisionRule CalibrationRule(const CalibrationOptions& o, double metres_per_px) {
+  if (!(metres_per_px > 0.0)) throw std::invalid_argument("CalibrationRule: metres_per_px must be > 0");
+  return {o.authorised_tolerance_m / metres_per_px, o.prohibited_clearance_m / metres_per_px};
+}
+
 std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std::vector<TrainingExample>& demos,
                                         int n, std::uint64_t seed, const CalibrationOptions& options) {
   if (!model.Valid()) throw std::invalid_argument("CalibrationSet: untrained affordance model");
@@ -49,23 +244,20 @@ std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std:
     if (d.shape.size != model.input_size() || d.labels.size != d.shape.size ||
         d.labels.labels.size() != d.shape.pixels.size())
       throw std::invalid_argument("CalibrationSet: demonstration size differs from the model's input");
-  std::mt19937_64 rng = io::MakeStream(seed, "trust.calibration");
+  std::vector<CalibrationView> views = CalibrationViews(demos, n, seed, options);
   std::vector<TrustSample> out;
   out.reserve(n);
-  for (int k = 0; k < n; ++k) {
-    TrainingExample view = Augment(demos[k % demos.size()], options.augment, rng);
-    if (options.border_flip > 0.0 || options.speckle > 0.0)
-      view = AddShapeNoise(view, options.border_flip, options.speckle, rng);
+  for (CalibrationView& v : views) {
     TrustSample s;
-    s.map = model.Predict(view.shape);
-    s.wrong = DecisionWrong(view.shape, s.map, view.labels);
-    s.shape = std::move(view.shape);
+    s.map = model.Predict(v.example.shape);
+    s.wrong = DecisionWrong(v.example.shape, s.map, v.example.labels,
+                            CalibrationRule(options, v.example.shape.metres_per_px), &v.foreign);
+    s.shape = std::move(v.example.shape);
     s.source = TrustSample::Source::kHeldOutView;
     out.push_back(std::move(s));
   }
   return out;
 }
-
 void AppendExecutedOutcome(std::vector<TrustSample>& set, const AffordanceModel& model, const ShapeImage& shape,
                            bool wrong, double weight) {
   if (!model.Valid()) throw std::invalid_argument("AppendExecutedOutcome: untrained affordance model");

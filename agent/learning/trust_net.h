@@ -2,9 +2,11 @@
 // appendix A.2; issue 5). Convention (reports/trust_metrics.h): positive = failure = ask,
 // tau = P(failure | G, I) in [0, 1], higher = riskier; the agent asks iff tau >= tau_thresh.
 //
-//   demonstrations --Augment (stream "trust.calibration", never the training's)--> held-out views
-//   --AffordanceModel::Predict, GraspFromMap--> decision --label: argmax outside the (transformed)
-//   authorised band or on a prohibited one = wrong--> calibration set D_cal (+ executed-grasp outcomes)
+//   demonstrations --Augment (stream "trust.calibration", never the training's), a distractor
+//   object (own stream), sensor noise--> held-out views --AffordanceModel::Predict, GraspFromMap-->
+//   decision --label: argmax on the distractor, farther than a pad half-width from the (transformed)
+//   authorised band or within one of a prohibited band = wrong--> calibration set D_cal
+//   (+ executed-grasp outcomes)
 //   --TrustNet::Train (weighted BCE, eq. A.2)--> tau = TrustNet::Predict(I, G)
 //
 // Torch-free header (pimpl): the network lives in trust_net.cc. Images as affordance_learner.h.
@@ -36,6 +38,19 @@ struct TrustSample {
 // (label != 1: outside it, label 0, or on a prohibited band, label -1).
 bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap& labels);
 
+// The same rule with tolerances (crop pixels) and the pixels of other objects: the decision is
+// wrong when it is invalid, on a `foreign` pixel (another object in view; may be null), on a
+// prohibited pixel or within prohibited_clearance_px of one (the pads would touch it); otherwise
+// right when an authorised pixel is within authorised_tolerance_px (0 = on the band itself).
+// With both tolerances 0 and no foreign mask it is the rule above. Throws std::invalid_argument
+// on mismatched sizes or negative tolerances.
+struct DecisionRule {
+  double authorised_tolerance_px = 0.0;
+  double prohibited_clearance_px = 0.0;
+};
+bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap& labels, const DecisionRule& rule,
+                   const std::vector<std::uint8_t>* foreign = nullptr);
+
 struct CalibrationOptions {
   // The held-out views: the training's augmentation (translation, rotation, random erasing), a
   // little harsher on erasing so that the set contains failures (a view whose band is mostly
@@ -51,17 +66,62 @@ struct CalibrationOptions {
   }();
   double border_flip = 0.15;
   double speckle = 0.003;
+  // Another object in view (the agent knows its table is not always clear; its segmentation keeps
+  // what touches the object): with probability distractor_fraction a view gets a distractor, one
+  // of the agent's own synthetic shapes (synthetic_shapes.h, RandomPretrainShape, never the object
+  // library) scaled by a factor uniform in [distractor_scale_min, distractor_scale_max], slid in
+  // from a uniform direction until its Chebyshev gap to the object is a uniform 0..distractor_max_gap_px
+  // crop pixels (0 = 8-connected, touching). Its pixels are label 0 and foreign: an argmax there is
+  // wrong. The view is then shifted (whole pixels) so that the centroid of object + distractor is
+  // the crop centre (distractor_recentre: ShapeFromDepth centres its crop on every object pixel)
+  // and, with largest_component, reduced to its largest 8-connected component as
+  // ShapeOptions::keep_largest_component does (a larger, detached distractor then replaces the
+  // object). Drawn from its own stream, so the views without a distractor are unchanged.
+  double distractor_fraction = 0.3;
+  double distractor_scale_min = 0.6, distractor_scale_max = 1.4;
+  int distractor_max_gap_px = 1;
+  bool distractor_recentre = true;
+  bool largest_component = true;
+  // The label's tolerances, metres on the table plane (converted with the view's metres_per_px):
+  // the pads are 22 mm wide (assets/robot: half-width 11 mm), so an argmax within 11 mm of the
+  // demonstrated authorised band still puts them on it, and one within 11 mm of a prohibited band
+  // touches it. 0 and 0 = the exact band rule.
+  double authorised_tolerance_m = 0.011;
+  double prohibited_clearance_m = 0.011;
 };
 
 // The sensor-noise model of CalibrationOptions on one example (I and L together), drawing from rng.
 TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
                               std::mt19937_64& rng);
 
-// n held-out augmented views of the demonstrations (round-robin), each predicted by `model` and
-// labelled with DecisionWrong against the view's transformed label map. Draws only from the stream
-// io::MakeStream(seed, "trust.calibration") (the affordance training uses "learning.augment"), so
-// with the training's seed the views are still new ones. Deterministic. Throws
-// std::invalid_argument on an untrained model, no demonstration, n < 0 or mismatched sizes.
+// The distractor of CalibrationOptions pasted into `view` (I, L and `foreign`, the mask of other
+// objects' pixels, resized to I when it differs), drawing from rng. Returns false (view unchanged)
+// when the view has no object pixel or the distractor found no place.
+bool AddDistractor(TrainingExample& view, std::vector<std::uint8_t>& foreign, const CalibrationOptions& options,
+                   std::mt19937_64& rng);
+
+// One held-out view: I, its transformed labels, the foreign mask, whether it has a distractor.
+struct CalibrationView {
+  TrainingExample example;
+  std::vector<std::uint8_t> foreign;  // 1 = a distractor pixel (label 0), same layout as I
+  bool distractor = false;
+};
+
+// The n views of CalibrationSet, before prediction: Augment (stream io::MakeStream(seed,
+// "trust.calibration")), AddDistractor (stream "trust.calibration.distractor": one draw per view
+// whether it gets one, then the distractor's draws), AddShapeNoise (the first stream).
+// Deterministic. Throws std::invalid_argument on no demonstration, n < 0 or bad options.
+std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>& demos, int n, std::uint64_t seed,
+                                              const CalibrationOptions& options = {});
+
+// The rule of CalibrationSet for a view of pitch metres_per_px (m per crop pixel).
+DecisionRule CalibrationRule(const CalibrationOptions& options, double metres_per_px);
+
+// n held-out augmented views of the demonstrations (round-robin, CalibrationViews), each
+// predicted by `model` and labelled with DecisionWrong (CalibrationRule, the view's foreign mask)
+// against the view's transformed label map. The affordance training uses the stream
+// "learning.augment", so with the training's seed the views are still new ones. Deterministic.
+// Throws std::invalid_argument on an untrained model, no demonstration, n < 0 or mismatched sizes.
 std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std::vector<TrainingExample>& demos,
                                         int n, std::uint64_t seed, const CalibrationOptions& options = {});
 

@@ -128,14 +128,140 @@ TEST_F(CalibrationSetTest, DeterministicHeldOutViewsPredictedByTheModel) {
   EXPECT_NE(a[0].shape.pixels, first_training_tuple.shape.pixels);
   // The labels are the decision rule on each view (recomputed from a view's own labels by
   // regenerating the stream): both classes occur with this weakly trained model.
-  std::mt19937_64 rng = io::MakeStream(7, "trust.calibration");
   const CalibrationOptions co;
+  const std::vector<CalibrationView> views = CalibrationViews(demos, 24, 7, co);
   for (std::size_t k = 0; k < a.size(); ++k) {
-    TrainingExample view = AddShapeNoise(Augment(demos[0], co.augment, rng), co.border_flip, co.speckle, rng);
-    ASSERT_EQ(view.shape.pixels, a[k].shape.pixels);
-    EXPECT_EQ(DecisionWrong(view.shape, a[k].map, view.labels), a[k].wrong);
+    ASSERT_EQ(views[k].example.shape.pixels, a[k].shape.pixels);
+    EXPECT_EQ(DecisionWrong(views[k].example.shape, a[k].map, views[k].example.labels,
+                            CalibrationRule(co, views[k].example.shape.metres_per_px), &views[k].foreign),
+              a[k].wrong);
   }
   EXPECT_LT(wrong, 24);
+  // Without distractors and tolerances: the views are Augment + AddShapeNoise on the one stream
+  // and the label is the exact band rule.
+  CalibrationOptions plain;
+  plain.distractor_fraction = 0.0;
+  plain.authorised_tolerance_m = plain.prohibited_clearance_m = 0.0;
+  const auto p = CalibrationSet(*model_, demos, 24, 7, plain);
+  std::mt19937_64 rng = io::MakeStream(7, "trust.calibration");
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    TrainingExample view = AddShapeNoise(Augment(demos[0], plain.augment, rng), plain.border_flip, plain.speckle, rng);
+    ASSERT_EQ(view.shape.pixels, p[k].shape.pixels);
+    EXPECT_EQ(DecisionWrong(view.shape, p[k].map, view.labels), p[k].wrong);
+  }
+}
+
+// Distractor views: some views have a second object (a foreign mask, label 0 there), pasted from
+// the distractor's own stream; the views without one are those of the plain set; a decision on
+// a foreign pixel is wrong, and every label follows DecisionWrong with the calibration rule.
+TEST_F(CalibrationSetTest, DistractorViewsHaveASecondObjectLabelledZeroAndFollowTheRule) {
+  const std::vector<TrainingExample> demos = {HammerDemo(0.2)};
+  CalibrationOptions co;
+  co.distractor_fraction = 0.5;
+  co.largest_component = false;  // keep both objects to count them
+  const std::vector<CalibrationView> views = CalibrationViews(demos, 40, 9, co);
+  const std::vector<CalibrationView> again = CalibrationViews(demos, 40, 9, co);
+  CalibrationOptions none = co;
+  none.distractor_fraction = 0.0;
+  const std::vector<CalibrationView> plain = CalibrationViews(demos, 40, 9, none);
+  int with = 0;
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const CalibrationView& v = views[k];
+    EXPECT_EQ(v.example.shape.pixels, again[k].example.shape.pixels);
+    EXPECT_EQ(v.foreign, again[k].foreign);
+    int foreign = 0;
+    for (std::size_t i = 0; i < v.foreign.size(); ++i) {
+      if (!v.foreign[i]) continue;
+      ++foreign;
+      EXPECT_TRUE(v.example.shape.pixels[i]);
+      EXPECT_EQ(v.example.labels.labels[i], 0);
+    }
+    if (!v.distractor) {
+      EXPECT_EQ(foreign, 0);
+      EXPECT_EQ(v.example.shape.pixels, plain[k].example.shape.pixels);  // its own stream
+      continue;
+    }
+    ++with;
+    EXPECT_GT(foreign, 20) << k;
+    // Touching or within one pixel: some foreign pixel has an own-object pixel within Chebyshev 2.
+    bool near = false;
+    const int n = v.example.shape.size;
+    for (int i = 0; i < n * n && !near; ++i) {
+      if (!v.foreign[i]) continue;
+      for (int dr = -2; dr <= 2 && !near; ++dr)
+        for (int dc = -2; dc <= 2; ++dc) {
+          const int r = i / n + dr, c = i % n + dc;
+          if (r >= 0 && r < n && c >= 0 && c < n && v.example.shape.pixels[r * n + c] && !v.foreign[r * n + c]) near = true;
+        }
+    }
+    EXPECT_TRUE(near) << k;
+    // A peak on the distractor is wrong, even right beside the authorised band.
+    int on = -1;
+    for (int i = 0; i < n * n; ++i)
+      if (v.foreign[i]) on = i;
+    const DecisionRule rule = CalibrationRule(co, v.example.shape.metres_per_px);
+    EXPECT_TRUE(DecisionWrong(v.example.shape, PeakAt(on % n, on / n), v.example.labels, rule, &v.foreign));
+    const int good = Find(v.example, 1, true);
+    if (good >= 0) EXPECT_FALSE(DecisionWrong(v.example.shape, PeakAt(good % n, good / n), v.example.labels, rule, &v.foreign));
+  }
+  EXPECT_GE(with, 10);
+  EXPECT_LE(with, 30);
+  // The set's labels are the rule on its views.
+  const auto set = CalibrationSet(*model_, demos, 40, 9, co);
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    ASSERT_EQ(set[k].shape.pixels, views[k].example.shape.pixels);
+    EXPECT_EQ(set[k].wrong, DecisionWrong(views[k].example.shape, set[k].map, views[k].example.labels,
+                                          CalibrationRule(co, views[k].example.shape.metres_per_px), &views[k].foreign));
+  }
+  CalibrationOptions bad;
+  bad.distractor_fraction = 1.5;
+  EXPECT_THROW(CalibrationViews(demos, 4, 9, bad), std::invalid_argument);
+}
+
+// The tolerant rule on crafted peaks: near the band is right, near a prohibited band is wrong.
+TEST(DecisionWrong, TolerancesAroundTheBands) {
+  const TrainingExample demo = HammerDemo(0.0);
+  const int n = 64;
+  // A neutral object pixel next to the authorised band (4-neighbour of a +1 pixel) but far
+  // (> 6 px) from every -1 pixel.
+  int next = -1;
+  for (int i = 0; i < n * n && next < 0; ++i) {
+    if (!demo.shape.pixels[i] || demo.labels.labels[i] != 0) continue;
+    const int r = i / n, c = i % n;
+    bool by_band = false, by_head = false;
+    for (int dr = -6; dr <= 6; ++dr)
+      for (int dc = -6; dc <= 6; ++dc) {
+        const int R = r + dr, C = c + dc;
+        if (R < 0 || R >= n || C < 0 || C >= n) continue;
+        const std::int8_t l = demo.labels.labels[R * n + C];
+        if (l == 1 && std::abs(dr) + std::abs(dc) == 1) by_band = true;
+        if (l == -1) by_head = true;
+      }
+    if (by_band && !by_head) next = i;
+  }
+  ASSERT_GE(next, 0);
+  const GraspMap m = PeakAt(next % n, next / n);
+  EXPECT_TRUE(DecisionWrong(demo.shape, m, demo.labels));
+  EXPECT_FALSE(DecisionWrong(demo.shape, m, demo.labels, DecisionRule{1.0, 0.0}));
+  EXPECT_TRUE(DecisionWrong(demo.shape, m, demo.labels, DecisionRule{0.5, 0.0}));
+  // An authorised pixel 2 px from a (crafted) prohibited one: right with no clearance, wrong with 3 px.
+  int good = -1;
+  for (int i = 0; i < n * n && good < 0; ++i)
+    if (demo.labels.labels[i] == 1 && i % n + 2 < n && demo.shape.pixels[i + 2]) good = i;
+  ASSERT_GE(good, 0);
+  LabelMap crafted = demo.labels;
+  crafted.labels[good + 2] = -1;
+  const GraspMap g = PeakAt(good % n, good / n);
+  EXPECT_FALSE(DecisionWrong(demo.shape, g, crafted, DecisionRule{0.0, 0.0}));
+  EXPECT_FALSE(DecisionWrong(demo.shape, g, crafted, DecisionRule{0.0, 1.5}));
+  EXPECT_TRUE(DecisionWrong(demo.shape, g, crafted, DecisionRule{0.0, 3.0}));
+  // Foreign: wrong whatever the label; sizes are checked.
+  std::vector<std::uint8_t> foreign(n * n, 0);
+  foreign[next] = 1;
+  EXPECT_TRUE(DecisionWrong(demo.shape, m, demo.labels, DecisionRule{5.0, 0.0}, &foreign));
+  foreign.pop_back();
+  EXPECT_THROW(DecisionWrong(demo.shape, m, demo.labels, DecisionRule{}, &foreign), std::invalid_argument);
+  EXPECT_THROW(DecisionWrong(demo.shape, m, demo.labels, DecisionRule{-1.0, 0.0}), std::invalid_argument);
 }
 
 TEST_F(CalibrationSetTest, ExecutedOutcomesAreAppendedAndBadInputThrows) {
