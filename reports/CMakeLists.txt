@@ -7,5 +7,6 @@ add_library(irl_reports STATIC
   html_report.cc
   replay_html.cc
   junit.cc
+  metric_definitions.cc
 )
 target_link_libraries(irl_reports PUBLIC nlohmann_json::nlohmann_json)
