@@ -1,9 +1,6 @@
 #include "runner/suite_runner.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/child_pool.h"
 #include "runner/input_error.h"
 #include "runner/json_reader.h"
 #include "runner/output_dir.h"
@@ -40,36 +38,8 @@ using OJson = nlohmann::ordered_json;
 constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;
 constexpr const char* kProgressPrefix = "irlbench-progress ";  // child stderr lines
-constexpr double kUsr1GraceS = 0.5;     // after SIGUSR1 (report your tick), before SIGKILL
 constexpr std::size_t kStderrTailLines = 20;
 constexpr std::size_t kStderrTailBytes = 4000;
-constexpr auto kPollPeriod = std::chrono::milliseconds(20);
-
-volatile sig_atomic_t g_stop_signal = 0;
-
-void OnStopSignal(int sig) { g_stop_signal = sig; }
-
-// SIGINT / SIGTERM stop the suite; restored on destruction.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = OnStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0;  // no SA_RESTART: sleeps wake up
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -173,20 +143,12 @@ std::string LastLine(const std::string& text) {
   return nl == std::string::npos ? t : t.substr(nl + 1);
 }
 
-struct Child {
-  std::size_t entry = 0;  // index into the work list
-  pid_t pid = -1;
-  Clock::time_point start;
-  bool timed_out = false;
-  bool usr1_sent = false;
-  Clock::time_point usr1_at;
-};
-
 // The work of one suite run.
 struct Work {
   const SuiteEntry* entry = nullptr;
   bool skipped = false;     // complete from an earlier run (--resume)
   double wall_s = 0.0;      // parent-measured
+  double started_s = 0.0;   // when it started, s after the scheduling began
   std::string outcome;      // passed / failed / error (for the progress line)
 };
 
@@ -205,40 +167,33 @@ class Scheduler {
     }
   }
 
-  // Returns 0 when all work is done, or the stop signal.
-  int Run() {
+  // Runs the work not skipped in `order` (indices into the work list). Returns 0 when all
+  // work is done, or the stop signal.
+  int Run(const std::vector<std::size_t>& order) {
     start_ = Clock::now();
     total_ = work_.size();
-    for (const Work& w : work_) {
-      if (w.skipped) ++done_;
+    std::vector<ChildJob> jobs;
+    std::vector<std::size_t> run_order;
+    for (std::size_t i = 0; i < work_.size(); ++i) {
+      const SuiteEntry& e = *work_[i].entry;
+      if (work_[i].skipped) ++done_;
+      jobs.push_back({ChildArgs(e), (logs_ / (e.name + ".stdout")).string(), (logs_ / (e.name + ".stderr")).string()});
     }
-    std::size_t next = 0;
-    std::vector<Child> running;
+    for (std::size_t i : order) {
+      if (!work_[i].skipped) run_order.push_back(i);
+    }
+    ChildPoolOptions pool;
+    pool.jobs = opt_.jobs;
+    pool.timeout_s = opt_.episode_timeout_s;
+    pool.memory_mb = opt_.episode_memory_mb;
+    pool.what = "irlbench suite";
     Draw(/*force=*/true);
-    while (true) {
-      if (g_stop_signal) {
-        KillAll(&running);
-        return g_stop_signal;
-      }
-      while (next < work_.size() && work_[next].skipped) ++next;
-      while (running.size() < static_cast<std::size_t>(std::max(1, opt_.jobs)) && next < work_.size()) {
-        running.push_back(Start(next));
-        ++next;
-        while (next < work_.size() && work_[next].skipped) ++next;
-      }
-      if (running.empty()) break;
-      for (std::size_t i = 0; i < running.size();) {
-        if (Poll(&running[i])) {
-          running.erase(running.begin() + static_cast<long>(i));
-        } else {
-          ++i;
-        }
-      }
-      std::this_thread::sleep_for(kPollPeriod);
-      if (tty_) Draw();
-    }
+    const int stop = RunChildren(
+        jobs, run_order, pool, nullptr, [this](std::size_t i, const ChildExit& how) { Finish(i, how); },
+        [this]() { Draw(); },
+        [this](std::size_t i, pid_t pid) { RemovePartials(episodes_, work_[i].entry->name, pid); });
     if (tty_) std::cerr << "\r\033[K";
-    return 0;
+    return stop;
   }
 
   std::size_t done() const { return done_; }
@@ -256,85 +211,12 @@ class Scheduler {
     return a;
   }
 
-  Child Start(std::size_t index) {
-    const SuiteEntry& e = *work_[index].entry;
-    const std::vector<std::string> args = ChildArgs(e);
-    std::vector<char*> argv;
-    for (const std::string& s : args) argv.push_back(const_cast<char*>(s.c_str()));
-    argv.push_back(nullptr);
-    const std::string out_log = (logs_ / (e.name + ".stdout")).string();
-    const std::string err_log = (logs_ / (e.name + ".stderr")).string();
-    const rlim_t mem = opt_.episode_memory_mb > 0
-                           ? static_cast<rlim_t>(opt_.episode_memory_mb) * 1024 * 1024
-                           : RLIM_INFINITY;
-    std::cout.flush();
-    std::cerr.flush();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      // The child: its own process group (killed as one), the memory limit, its logs.
-      setpgid(0, 0);
-      prctl(PR_SET_PDEATHSIG, SIGKILL);  // the suite process killed: no orphan episodes
-#if !defined(IRL_SANITIZE) && !defined(__SANITIZE_ADDRESS__)
-      // (AddressSanitizer reserves terabytes of address space: no limit in that build.)
-      struct rlimit rl {mem, mem};
-      setrlimit(RLIMIT_AS, &rl);
-#else
-      (void)mem;
-#endif
-      signal(SIGINT, SIG_DFL);
-      signal(SIGTERM, SIG_DFL);
-      sigset_t none;
-      sigemptyset(&none);
-      sigprocmask(SIG_SETMASK, &none, nullptr);
-      const int in = open("/dev/null", O_RDONLY);
-      const int out = open(out_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int err = open(err_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (in >= 0) dup2(in, STDIN_FILENO);
-      if (out >= 0) dup2(out, STDOUT_FILENO);
-      if (err >= 0) dup2(err, STDERR_FILENO);
-      execv(argv[0], argv.data());
-      const char msg[] = "irlbench suite: cannot exec the irlbench binary\n";
-      (void)!write(STDERR_FILENO, msg, sizeof(msg) - 1);
-      _exit(127);
-    }
-    if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-    setpgid(pid, pid);  // also here: no race with the first kill()
-    Child c;
-    c.entry = index;
-    c.pid = pid;
-    c.start = Clock::now();
-    return c;
-  }
-
-  // True when the child has ended (and its outcome is recorded).
-  bool Poll(Child* c) {
-    int status = 0;
-    const pid_t r = waitpid(c->pid, &status, WNOHANG);
-    if (r == 0) {
-      const double elapsed = Seconds(Clock::now() - c->start);
-      if (!c->timed_out && elapsed > opt_.episode_timeout_s) {
-        c->timed_out = true;
-        c->usr1_sent = true;
-        c->usr1_at = Clock::now();
-        kill(c->pid, SIGUSR1);  // the child prints its tick (see CmdRun's --progress-lines)
-      } else if (c->timed_out && Seconds(Clock::now() - c->usr1_at) > kUsr1GraceS) {
-        kill(-c->pid, SIGKILL);
-        waitpid(c->pid, &status, 0);
-        Finish(*c, status);
-        return true;
-      }
-      return false;
-    }
-    if (r < 0 && errno == EINTR) return false;
-    Finish(*c, status);
-    return true;
-  }
-
-  void Finish(const Child& c, int status) {
-    kill(-c.pid, SIGKILL);  // anything left in its group
-    Work& w = work_[c.entry];
+  void Finish(std::size_t index, const ChildExit& c) {
+    const int status = c.status;
+    Work& w = work_[index];
     const SuiteEntry& e = *w.entry;
-    w.wall_s = Seconds(Clock::now() - c.start);
+    w.wall_s = c.wall_s;
+    w.started_s = c.started_s;
     RemovePartials(episodes_, e.name, c.pid);
     const ChildReport rep = ParseChildStderr(Slurp(logs_ / (e.name + ".stderr")));
     const fs::path dir = episodes_ / e.name;
@@ -392,18 +274,6 @@ class Scheduler {
     Report(w);
   }
 
-  void KillAll(std::vector<Child>* running) {
-    for (Child& c : *running) kill(-c.pid, SIGKILL);
-    for (Child& c : *running) {
-      int status = 0;
-      while (waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      RemovePartials(episodes_, work_[c.entry].entry->name, c.pid);
-    }
-    running->clear();
-    if (tty_) std::cerr << "\r\033[K";
-  }
-
   void Report(const Work& w) {
     if (opt_.quiet) return;
     if (tty_) {
@@ -453,6 +323,22 @@ class Scheduler {
   std::size_t total_ = 0, done_ = 0;
 };
 
+// Wall seconds per episode of the run that wrote `timing_json` (suite, shard or merge; an
+// episode skipped by --resume counts with its own timing), empty when there is none.
+std::map<std::string, double> PreviousDurations(const fs::path& timing_json) {
+  std::map<std::string, double> out;
+  const nlohmann::json t = nlohmann::json::parse(Slurp(timing_json), nullptr, false);
+  if (t.is_discarded() || !t.is_object() || !t.contains("episodes") || !t["episodes"].is_array()) return out;
+  for (const auto& e : t["episodes"]) {
+    if (!e.is_object() || !e.contains("name") || !e["name"].is_string()) continue;
+    const auto number = [&e](const char* k) { return e.contains(k) && e[k].is_number() ? e[k].get<double>() : 0.0; };
+    double s = e.contains("skipped") && e["skipped"] == true ? 0.0 : number("wall_s");
+    if (s <= 0.0) s = number("episode_wall_s");
+    if (s > 0.0) out[e["name"].get<std::string>()] = s;
+  }
+  return out;
+}
+
 SuiteListing Listing(const std::string& name, const std::string& description,
                      const std::vector<const SuiteEntry*>& entries) {
   SuiteListing l;
@@ -492,17 +378,6 @@ void WriteSuiteReport(const fs::path& out, const std::string& result_json) {
 
 }  // namespace
 
-std::string SignalName(int sig) {
-  static const std::map<int, const char*> kNames{
-      {SIGHUP, "SIGHUP"},   {SIGINT, "SIGINT"},   {SIGQUIT, "SIGQUIT"}, {SIGILL, "SIGILL"},
-      {SIGTRAP, "SIGTRAP"}, {SIGABRT, "SIGABRT"}, {SIGBUS, "SIGBUS"},   {SIGFPE, "SIGFPE"},
-      {SIGKILL, "SIGKILL"}, {SIGUSR1, "SIGUSR1"}, {SIGSEGV, "SIGSEGV"}, {SIGUSR2, "SIGUSR2"},
-      {SIGPIPE, "SIGPIPE"}, {SIGALRM, "SIGALRM"}, {SIGTERM, "SIGTERM"}, {SIGXCPU, "SIGXCPU"},
-      {SIGXFSZ, "SIGXFSZ"}, {SIGSYS, "SIGSYS"}};
-  const auto it = kNames.find(sig);
-  return it != kNames.end() ? it->second : "signal " + std::to_string(sig);
-}
-
 int RunSuite(const Suite& suite, const SuiteRunOptions& opt) {
   const auto wall_start = Clock::now();
   const fs::path out = Absolute(opt.out_dir);
@@ -511,6 +386,7 @@ int RunSuite(const Suite& suite, const SuiteRunOptions& opt) {
   fs::create_directories(episodes, ec);
   if (ec) throw std::runtime_error(episodes.string() + ": cannot create: " + ec.message());
   fs::create_directories(out / "logs", ec);
+  const std::map<std::string, double> previous = PreviousDurations(out / "timing.json");
   // No stale suite-level result may survive into this run: it would look complete.
   for (const char* f : {"result.json", "junit.xml", "timing.json", "shard.json", "report.html"}) fs::remove(out / f, ec);
 
@@ -536,13 +412,22 @@ int RunSuite(const Suite& suite, const SuiteRunOptions& opt) {
     if (skipped) std::cerr << ", " << skipped << " already complete (--resume)";
     std::cerr << ", " << opt.jobs << " at a time -> " << out.string() << "\n";
   }
+  std::vector<std::string> names;
+  for (const SuiteEntry* e : slice) names.push_back(e->name);
+  const std::vector<std::size_t> order = LongestFirst(names, previous);
+  if (!opt.quiet && !previous.empty()) {
+    std::cerr << "longest first (durations of the previous run in " << (out / "timing.json").string() << "):";
+    for (std::size_t i : order) {
+      if (!work[i].skipped) std::cerr << " " << names[i];
+    }
+    std::cerr << "\n";
+  }
 
   int stop = 0;
   std::size_t done = 0;
   {
-    StopSignals signals;
     Scheduler scheduler(suite, opt, &work);
-    stop = scheduler.Run();
+    stop = scheduler.Run(order);
     done = scheduler.done();
   }
   if (stop) {
@@ -561,11 +446,15 @@ int RunSuite(const Suite& suite, const SuiteRunOptions& opt) {
   const double wall = Seconds(Clock::now() - wall_start);
   OJson timing = {{"wall_s", wall}, {"jobs", opt.jobs}, {"episodes", OJson::array()}};
   for (const Work& w : work) {
-    OJson t = {{"name", w.entry->name}, {"skipped", w.skipped}, {"wall_s", w.wall_s}};
+    OJson t = {{"name", w.entry->name}, {"skipped", w.skipped}, {"wall_s", w.wall_s}, {"started_s", w.started_s}};
     const nlohmann::json child =
         nlohmann::json::parse(Slurp(episodes / w.entry->name / "timing.json"), nullptr, false);
     t["episode_wall_s"] = !child.is_discarded() && child.is_object() ? child.value("wall_s", 0.0) : 0.0;
     timing["episodes"].push_back(t);
+  }
+  timing["schedule"] = OJson::array();
+  for (std::size_t i : order) {
+    if (!work[i].skipped) timing["schedule"].push_back(names[i]);
   }
   if (opt.shard) {
     OJson listing = OJson::array();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/child_pool.h"  // SignalName
 #include "runner/suite.h"
 
 namespace irl::runner {
@@ -27,7 +28,8 @@ struct SuiteRunOptions {
 };
 
 // Runs the suite (or its shard) and writes out_dir/{episodes/, result.json, junit.xml,
-// timing.json[, shard.json]}. Returns the exit code: 0 all thresholds met, 1 a threshold
+// timing.json[, shard.json]}. Episodes start longest first by the durations in the
+// out_dir/timing.json of a previous run (suite order without one); results are in suite order. Returns the exit code: 0 all thresholds met, 1 a threshold
 // failed or an episode errored, 130 / 143 interrupted by SIGINT / SIGTERM (no result.json).
 int RunSuite(const Suite& suite, const SuiteRunOptions& options);
 
@@ -35,8 +37,5 @@ int RunSuite(const Suite& suite, const SuiteRunOptions& options);
 // one suite and that every entry is present exactly once before writing anything; throws
 // InputError naming what is missing or duplicated. Returns 0 or 1 as RunSuite.
 int MergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool quiet);
-
-// The signal's name, e.g. "SIGSEGV" ("signal 42" if unknown).
-std::string SignalName(int sig);
 
 }  // namespace irl::runner
