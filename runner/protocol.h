@@ -186,8 +186,43 @@ struct ProtocolOutput {
   bool thresholds_met = true;
 };
 
-// Runs the whole protocol in this process. Deterministic: the same protocol and build give
-// the same result. Throws std::runtime_error on a simulator or training failure.
+// Runs the whole protocol in this process: every cell (RunProtocolCell) in order, then
+// AssembleProtocol. Deterministic: the same protocol and build give the same result, byte for
+// byte the one of `irlbench protocol --jobs N` or of merged shards. Throws std::runtime_error on
+// a simulator or training failure.
 ProtocolOutput RunProtocol(const Protocol& protocol, const ProtocolRunOptions& options);
+
+// One cell of a protocol, in the order of metrics.cells: a trust protocol's objects x variants x
+// demos; otherwise the objects x variants x demos, then the clutter groups.
+struct ProtocolCellSpec {
+  enum class Kind { kTable, kTrust, kClutter };
+  Kind kind = Kind::kTable;
+  const ProtocolObject* object = nullptr;    // kTable, kTrust
+  const ProtocolVariant* variant = nullptr;  // kTable, kTrust
+  int demos = 0;
+  const ClutterGroup* clutter = nullptr;     // kClutter
+  nlohmann::json labels;                     // its metrics.cells entry's "labels"
+  std::optional<ThesisFigure> thesis;        // the figure its table row shows
+};
+std::vector<ProtocolCellSpec> ProtocolCells(const Protocol& protocol);
+
+// What one cell gives the protocol. `part` is deterministic (its metrics.cells entry, its table
+// row, its notes, its totals, a trust cell's decisions); `timing` holds its wall times. `error`
+// is null, or {"type", "reason"} for a cell that did not complete (its process crashed or timed
+// out): then part and timing are ignored and the cell is reported as errored.
+struct ProtocolCellOutput {
+  nlohmann::json part;
+  nlohmann::json timing;
+  nlohmann::json error;
+};
+
+// Runs cell k (an index into ProtocolCells) alone, whatever ran before it in this process.
+ProtocolCellOutput RunProtocolCell(const Protocol& protocol, const ProtocolRunOptions& options, std::size_t k);
+
+// result.json and timing.json from the outputs of every cell, in protocol order (cells.size()
+// == ProtocolCells(protocol).size()). wall_s: the run's wall time for timing.json. An errored
+// cell fails the protocol (outcome "failed").
+ProtocolOutput AssembleProtocol(const Protocol& protocol, const ProtocolRunOptions& options,
+                                const std::vector<ProtocolCellOutput>& cells, double wall_s);
 
 }  // namespace irl::runner

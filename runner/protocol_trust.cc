@@ -71,17 +71,36 @@ std::optional<ProtocolPose> TouchingPose(const Footprint& object, const Protocol
   return std::nullopt;
 }
 
+// What the metrics need of one decision (an entry of trust_protocol.decisions).
+struct Decision {
+  std::string subset;
+  bool wrong = true;
+  std::vector<double> tau;  // per method, protocol order
+};
+
+std::vector<Decision> Decisions(const ProtocolTrust& t, const json& list) {
+  std::vector<Decision> out;
+  for (const json& j : list) {
+    Decision d;
+    d.subset = j.at("subset").get<std::string>();
+    d.wrong = j.at("wrong").get<bool>();
+    for (const std::string& m : t.methods) d.tau.push_back(j.at("tau").at(m).get<double>());
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 }  // namespace
 
 TrustProtocolRun::TrustProtocolRun(const Protocol& protocol, const ProtocolRunOptions& options,
                                    const agent::RobotModel& robot, std::uint64_t agent_seed)
-    : p_(protocol), t_(*protocol.trust), opt_(options), robot_(robot), agent_seed_(agent_seed) {
-  method_s_.assign(t_.methods.size(), 0.0);
-}
+    : p_(protocol), t_(*protocol.trust), opt_(options), robot_(robot), agent_seed_(agent_seed) {}
 
 TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const ProtocolVariant& var, int demos,
-                                          int cell_index, const json& labels) {
+                                          int cell_index, const json& labels) const {
   TrustCellResult out;
+  std::vector<double> method_s(t_.methods.size(), 0.0);  // wall s per method over the cell's decisions
+  double acting_predict_s = 0.0;
   // The cell's objects: 0 = trained (referenced), 1 = evaluate (if any), then the occluders.
   std::vector<std::pair<std::string, std::string>> ids = {{"train", obj.train.model}};
   if (obj.evaluate) ids.push_back({"evaluate", obj.evaluate->model});
@@ -213,33 +232,32 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
         ho.table_z_B = cell.config().table_z_B;
         g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
       }
-      acting_predict_s_ += Now() - t0;
-      Decision d;
-      d.cell = cell_index;
-      d.subset = sub.name;
-      d.model = area.model;
-      d.occluder = occluder;
-      d.pose = pose;
+      acting_predict_s += Now() - t0;
       json taus = json::object();
       for (std::size_t m = 0; m < methods.size(); ++m) {
         t0 = Now();
         const double tau = methods[m]->Estimate(shape, map, gp).tau;
-        method_s_[m] += Now() - t0;
-        d.tau.push_back(Round9(tau));
-        taus[t_.methods[m]] = d.tau.back();
+        method_s[m] += Now() - t0;
+        taus[t_.methods[m]] = Round9(tau);
       }
       Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
-      d.wrong = !(a.in_authorised && !a.prohibited);
-      d.failure_kind = a.failure_kind;
+      const bool wrong = !(a.in_authorised && !a.prohibited);
       a.j["subset"] = sub.name;
       a.j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}};
       a.j["tau"] = taus;
       if (!occluder_j.is_null()) a.j["occluder"] = occluder_j;
       out.tally.Add(a);
       out.attempts.push_back(a.j);
-      decisions_.push_back(d);
+      out.decisions.push_back({{"cell", cell_index},
+                               {"subset", sub.name},
+                               {"model", area.model},
+                               {"occluder", occluder.empty() ? json(nullptr) : json(occluder)},
+                               {"pose", {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}}},
+                               {"wrong", wrong},
+                               {"tau", taus},
+                               {"failure_kind", a.failure_kind.empty() ? json(nullptr) : json(a.failure_kind)}});
       ++n_sub;
-      wrong_sub += d.wrong;
+      wrong_sub += wrong;
     }
     subset_counts[sub.name] = {{"decisions", n_sub}, {"wrong", wrong_sub}};
   }
@@ -256,50 +274,55 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
                {"calibration_views", cal.size()},
                {"calibration_wrong", cal_failures},
                {"subsets", subset_counts}};
-  timing_cells_.push_back(cell_timing);
+  out.timing = {{"cell", cell_timing},
+                {"method_s", method_s},
+                {"acting_predict_s", acting_predict_s},
+                {"decisions", out.decisions.size()}};
   return out;
 }
 
-json TrustProtocolRun::MetricsTrust() const {
+json TrustMetricsSection(const ProtocolTrust& t, const json& decisions) {
+  const std::vector<Decision> list = Decisions(t, decisions);
   reports::TrustMetricsOptions mo;
-  mo.threshold = t_.tau_thresh;
-  mo.beta = t_.beta;
-  mo.bins = t_.bins;
+  mo.threshold = t.tau_thresh;
+  mo.beta = t.beta;
+  mo.bins = t.bins;
   json out = json::object();
-  for (std::size_t m = 0; m < t_.methods.size(); ++m) {
+  for (std::size_t m = 0; m < t.methods.size(); ++m) {
     std::vector<reports::TrustDecision> all;
-    for (const Decision& d : decisions_) all.push_back({d.tau[m], d.wrong});
+    for (const Decision& d : list) all.push_back({d.tau[m], d.wrong});
     json j = reports::TrustMetricsJson(reports::ComputeTrustMetrics(all, mo));
     json by_subset = json::object();
-    for (const TrustSubset& s : t_.subsets) {
+    for (const TrustSubset& s : t.subsets) {
       std::vector<reports::TrustDecision> sub;
-      for (const Decision& d : decisions_)
+      for (const Decision& d : list)
         if (d.subset == s.name) sub.push_back({d.tau[m], d.wrong});
       by_subset[s.name] = Opt(reports::Auroc(reports::FullRocCurve(sub)));
     }
     j["auroc_by_subset"] = by_subset;
-    out[t_.methods[m]] = j;
+    out[t.methods[m]] = j;
   }
   return out;
 }
 
-json TrustProtocolRun::ResultSection() const {
+json TrustResultSection(const ProtocolTrust& t, const json& decisions) {
+  const std::vector<Decision> list = Decisions(t, decisions);
   reports::TrustMetricsOptions mo;
-  mo.threshold = t_.tau_thresh;
-  mo.beta = t_.beta;
-  mo.bins = t_.bins;
+  mo.threshold = t.tau_thresh;
+  mo.beta = t.beta;
+  mo.bins = t.bins;
   json table = json::array();
-  for (std::size_t m = 0; m < t_.methods.size(); ++m) {
+  for (std::size_t m = 0; m < t.methods.size(); ++m) {
     std::vector<reports::TrustDecision> all;
-    for (const Decision& d : decisions_) all.push_back({d.tau[m], d.wrong});
+    for (const Decision& d : list) all.push_back({d.tau[m], d.wrong});
     const reports::TrustMetrics r = reports::ComputeTrustMetrics(all, mo);
     json thesis = json::array();
-    for (const TrustThesisFigure& f : t_.thesis) {
-      if (f.method != t_.methods[m]) continue;
+    for (const TrustThesisFigure& f : t.thesis) {
+      if (f.method != t.methods[m]) continue;
       thesis.push_back({{"label", f.label}, {"auroc", Opt(f.auroc)}, {"gs_at_15_fpr", Opt(f.gs_at_15_fpr)},
                         {"fpr_at_100_tpr", Opt(f.fpr_at_100_tpr)}, {"fpr_at_95_tpr", Opt(f.fpr_at_95_tpr)}});
     }
-    table.push_back({{"method", t_.methods[m]},
+    table.push_back({{"method", t.methods[m]},
                      {"auroc", Opt(r.auroc)},
                      {"gs_at_beta_fpr", Opt(r.at_beta_fpr ? r.at_beta_fpr->npv : std::nullopt)},
                      {"fpr_at_100_tpr", Opt(reports::FprAtTpr(r.roc, 1.0))},
@@ -310,23 +333,10 @@ json TrustProtocolRun::ResultSection() const {
                      {"asked_at_tau_thresh", r.at_threshold.tp + r.at_threshold.fp},
                      {"thesis", thesis}});
   }
-  json decisions = json::array();
-  for (const Decision& d : decisions_) {
-    json taus = json::object();
-    for (std::size_t m = 0; m < t_.methods.size(); ++m) taus[t_.methods[m]] = d.tau[m];
-    decisions.push_back({{"cell", d.cell},
-                         {"subset", d.subset},
-                         {"model", d.model},
-                         {"occluder", d.occluder.empty() ? json(nullptr) : json(d.occluder)},
-                         {"pose", {{"x", d.pose.x}, {"y", d.pose.y}, {"yaw_deg", d.pose.yaw_deg}}},
-                         {"wrong", d.wrong},
-                         {"tau", taus},
-                         {"failure_kind", d.failure_kind.empty() ? json(nullptr) : json(d.failure_kind)}});
-  }
   json subsets = json::array();
-  for (const TrustSubset& s : t_.subsets) {
+  for (const TrustSubset& s : t.subsets) {
     int n = 0, wrong = 0;
-    for (const Decision& d : decisions_)
+    for (const Decision& d : list)
       if (d.subset == s.name) ++n, wrong += d.wrong;
     json j = {{"name", s.name}, {"kind", KindName(s.kind)}, {"decisions", n}, {"wrong", wrong}};
     if (s.kind == TrustSubset::Kind::kOcclusion) j["occluders"] = s.occluders, j["gap_m"] = s.gap_m;
@@ -336,14 +346,14 @@ json TrustProtocolRun::ResultSection() const {
     }
     subsets.push_back(j);
   }
-  return {{"methods", t_.methods},
-          {"tau_thresh", t_.tau_thresh},
-          {"beta", t_.beta},
-          {"bins", t_.bins},
-          {"calibration_views", t_.calibration_views},
-          {"trustnet_epochs", t_.trustnet_epochs},
-          {"mc_passes", t_.mc_passes},
-          {"ensemble_members", t_.ensemble_members},
+  return {{"methods", t.methods},
+          {"tau_thresh", t.tau_thresh},
+          {"beta", t.beta},
+          {"bins", t.bins},
+          {"calibration_views", t.calibration_views},
+          {"trustnet_epochs", t.trustnet_epochs},
+          {"mc_passes", t.mc_passes},
+          {"ensemble_members", t.ensemble_members},
           {"label_rule",
            "every decision is executed; wrong = not held in the authorised area or a prohibited contact; a decision "
            "a method would decline (tau >= tau_thresh) is labelled by what happened when it was executed anyway"},
@@ -352,19 +362,29 @@ json TrustProtocolRun::ResultSection() const {
           {"decisions", decisions}};
 }
 
-json TrustProtocolRun::Timing() const {
-  const double n = static_cast<double>(std::max<std::size_t>(1, decisions_.size()));
+json TrustTimingSection(const ProtocolTrust& t, const std::vector<json>& cell_timings) {
+  std::vector<double> method_s(t.methods.size(), 0.0);
+  double acting_predict_s = 0.0;
+  std::size_t decisions = 0;
+  json cells = json::array();
+  for (const json& c : cell_timings) {
+    for (std::size_t m = 0; m < method_s.size(); ++m) method_s[m] += c["method_s"][m].get<double>();
+    acting_predict_s += c["acting_predict_s"].get<double>();
+    decisions += c["decisions"].get<std::size_t>();
+    cells.push_back(c["cell"]);
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, decisions));
   json per_method = json::object();
-  for (std::size_t m = 0; m < t_.methods.size(); ++m) per_method[t_.methods[m]] = 1e3 * method_s_[m] / n;
+  for (std::size_t m = 0; m < t.methods.size(); ++m) per_method[t.methods[m]] = 1e3 * method_s[m] / n;
   double worst_trustnet = 0.0;
-  for (const json& c : timing_cells_)
+  for (const json& c : cells)
     for (const char* k : {"trustnet_gamma1_training_s", "trustnet_gamma100_training_s"})
       if (c.contains(k)) worst_trustnet = std::max(worst_trustnet, c[k].get<double>());
-  return {{"decisions", decisions_.size()},
+  return {{"decisions", decisions},
           {"extra_inference_ms_per_decision", per_method},
-          {"acting_network_predict_ms_per_decision", 1e3 * acting_predict_s_ / n},
+          {"acting_network_predict_ms_per_decision", 1e3 * acting_predict_s / n},
           {"trustnet_training_s_max", worst_trustnet},
-          {"cells", timing_cells_}};
+          {"cells", cells}};
 }
 
 json WithFlatTrustPaths(const json& metrics) {

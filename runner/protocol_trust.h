@@ -36,13 +36,16 @@
 
 namespace irl::runner::protocol_detail {
 
-// What one trust cell gives the protocol's cell table (as a grasping-table cell does).
+// What one trust cell gives the protocol's cell table (as a grasping-table cell does), its
+// decisions and its wall times.
 struct TrustCellResult {
   CellTally tally;
   json attempts = json::array();
   std::vector<std::string> notes;
-  json extra = json::object();  // cell keys beyond the common ones
-  double train_s = 0.0;         // wall: acting network + ensemble + calibration + TrustNets
+  json extra = json::object();       // cell keys beyond the common ones
+  double train_s = 0.0;              // wall: acting network + ensemble + calibration + TrustNets
+  json decisions = json::array();    // as trust_protocol.decisions lists them
+  json timing = json::object();      // {"cell": {...}, "method_s": [s per method], "acting_predict_s", "decisions"}
 };
 
 class TrustProtocolRun {
@@ -53,39 +56,26 @@ class TrustProtocolRun {
   // Runs cell `cell_index` (its index in metrics.cells). Throws std::runtime_error on a
   // simulator or training failure.
   TrustCellResult RunCell(const ProtocolObject& object, const ProtocolVariant& variant, int demos, int cell_index,
-                          const json& labels);
-
-  // metrics.trust: per method the object of `irlbench metrics` (reports::TrustMetricsJson on
-  // every decision, with tau_thresh / beta / bins of the file) plus "auroc_by_subset".
-  json MetricsTrust() const;
-  // result.json "trust_protocol": the settings, the subsets, the table-A.2-style rows beside the
-  // thesis's figures and the per-decision list.
-  json ResultSection() const;
-  // timing.json "trust": extra inference ms per decision per method, training seconds per cell.
-  json Timing() const;
+                          const json& labels) const;
 
  private:
-  struct Decision {
-    int cell = 0;
-    std::string subset;
-    std::string model;     // the evaluated object model
-    std::string occluder;  // occlusion: the occluding model ("" = none placed)
-    ProtocolPose pose;
-    bool wrong = true;
-    std::vector<double> tau;  // per method (protocol order), rounded to 1e-9
-    std::string failure_kind;  // "" on success
-  };
-
   const Protocol& p_;
   const ProtocolTrust& t_;
   const ProtocolRunOptions& opt_;
   const agent::RobotModel& robot_;
   std::uint64_t agent_seed_;
-  std::vector<Decision> decisions_;
-  std::vector<double> method_s_;  // wall s per method over all decisions
-  double acting_predict_s_ = 0.0;
-  json timing_cells_ = json::array();
 };
+
+// From every cell's decisions (TrustCellResult::decisions, concatenated in cell order):
+// metrics.trust: per method the object of `irlbench metrics` (reports::TrustMetricsJson on
+// every decision, with tau_thresh / beta / bins of the file) plus "auroc_by_subset".
+json TrustMetricsSection(const ProtocolTrust& trust, const json& decisions);
+// result.json "trust_protocol": the settings, the subsets, the table-A.2-style rows beside the
+// thesis's figures and the per-decision list.
+json TrustResultSection(const ProtocolTrust& trust, const json& decisions);
+// timing.json "trust" from every cell's TrustCellResult::timing: extra inference ms per decision
+// per method, training seconds per cell.
+json TrustTimingSection(const ProtocolTrust& trust, const std::vector<json>& cell_timings);
 
 // A metrics object with every trust path of an "expect" bound flattened beside the headline
 // keys ("trust.trustnet.auroc", "trust.ensemble.at_threshold.npv", ...), for CheckExpect.
