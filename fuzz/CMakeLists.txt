@@ -76,7 +76,8 @@ file(GLOB IRL_FUZZ_AGENT_SOURCES CONFIGURE_DEPENDS
   ${IRL_ROOT}/agent/*.cc ${IRL_ROOT}/agent/bt/*.cc ${IRL_ROOT}/agent/irl/*.cc ${IRL_ROOT}/agent/knowledge/*.cc
   ${IRL_ROOT}/agent/language/*.cc ${IRL_ROOT}/agent/memory/*.cc ${IRL_ROOT}/agent/motion/*.cc
   ${IRL_ROOT}/agent/perception/*.cc)
-foreach(f shape.cc synthetic_shapes.cc affordance_model.cc example_codec.cc trust_net.cc trust_calibration.cc
+# torch_unit.cc = affordance_model.cc + trust_net.cc (one parse of torch's headers).
+foreach(f shape.cc synthetic_shapes.cc cpu_kernels.cc torch_unit.cc example_codec.cc trust_calibration.cc
           trust_uncertainty.cc)
   if(EXISTS ${IRL_ROOT}/agent/learning/${f})
     list(APPEND IRL_FUZZ_AGENT_SOURCES ${IRL_ROOT}/agent/learning/${f})
@@ -86,8 +87,7 @@ add_library(irl_fuzz_agent STATIC ${IRL_FUZZ_AGENT_SOURCES})
 target_include_directories(irl_fuzz_agent PUBLIC ${IRL_ROOT} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(irl_fuzz_agent PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json urdfdom::urdfdom_model
                       ${OpenCV_LIBS} ${TORCH_LIBRARIES})
-set_source_files_properties(${IRL_ROOT}/agent/learning/affordance_model.cc ${IRL_ROOT}/agent/learning/trust_net.cc
-                            PROPERTIES COMPILE_OPTIONS "${TORCH_CXX_FLAGS}")
+set_source_files_properties(${IRL_ROOT}/agent/learning/torch_unit.cc PROPERTIES COMPILE_OPTIONS "${TORCH_CXX_FLAGS}")
 add_executable(agent_state_fuzzer agent_state_fuzzer.cc)
 target_link_libraries(agent_state_fuzzer PRIVATE irl_fuzz_agent)
 target_link_options(agent_state_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -4,16 +4,21 @@ find_package(Torch REQUIRED)
 
 add_library(irl_learning STATIC
   shape.cc
+  cpu_kernels.cc
   example_codec.cc
   synthetic_shapes.cc
-  affordance_model.cc
-  trust_net.cc
+  torch_unit.cc  # = affordance_model.cc + trust_net.cc, the files that include torch
   trust_calibration.cc
   trust_uncertainty.cc
 )
 target_link_libraries(irl_learning PUBLIC irl_io Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})
-# The compile options torch asks for (the C++11 ABI flag), for the one file that includes it.
-set_source_files_properties(affordance_model.cc trust_net.cc PROPERTIES COMPILE_OPTIONS "${TORCH_CXX_FLAGS}")
+# The compile options torch asks for (the C++11 ABI flag), for the one translation unit that
+# includes it. Its two files are listed for IDEs only (compiled through torch_unit.cc).
+# -Wno-subobject-linkage: GCC takes the included .cc files for headers and warns that their
+# classes use file-local types, which is what they are.
+set_source_files_properties(torch_unit.cc PROPERTIES COMPILE_OPTIONS "${TORCH_CXX_FLAGS};-Wno-subobject-linkage")
+target_sources(irl_learning PRIVATE affordance_model.cc trust_net.cc)
+set_source_files_properties(affordance_model.cc trust_net.cc PROPERTIES HEADER_FILE_ONLY ON)
 
 # Encoder pretraining on procedural shapes (scripts/pretrain_encoder.sh).
 add_executable(irl_pretrain_encoder pretrain_main.cc)

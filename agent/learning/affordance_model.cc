@@ -28,6 +28,7 @@
 #include <stdexcept>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/cpu_kernels.h"
 #include "agent/learning/synthetic_shapes.h"
 #include "sim/io/seed.h"
 
@@ -53,6 +54,7 @@ bool& Configured() {
 }
 
 void Configure(int threads) {
+  PinCpuKernels();
   at::set_num_threads(std::max(1, threads));
   at::globalContext().setDeterministicAlgorithms(true, /*warn_only=*/false);
   Configured() = true;

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "agent/learning/cpu_kernels.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
 
@@ -22,30 +23,31 @@ constexpr double kSpotSigma = 2.0;  // px, the argmax marker channel
 constexpr char kMagic[] = "IRLTRUSTNET\n";  // + u32 version, input size, gamma (millionths), length + archive
 constexpr std::uint32_t kVersion = 1;
 
-struct Layer {
+struct TrustLayer {
   const char* name;
   int in, out;  // channels (conv 3x3) or features (fc)
   bool conv;
 };
 // g* = global branch, l* = local branch, f* = classifier.
-constexpr Layer kLayers[] = {{"g1", 3, 8, true},  {"g2", 8, 16, true},  {"g3", 16, 16, true},
+constexpr TrustLayer kLayers[] = {{"g1", 3, 8, true},  {"g2", 8, 16, true},  {"g3", 16, 16, true},
                              {"l1", 2, 8, true},  {"l2", 8, 16, true},
                              {"f1", 32 + 32 + kScalars, 32, false}, {"f2", 32, 1, false}};
 constexpr int kLayerCount = sizeof(kLayers) / sizeof(kLayers[0]);
 
-struct Params {
+struct TrustParams {
   std::vector<torch::Tensor> w, b;
 };
 
-void Configure(int threads) {
+void ConfigureTrust(int threads) {
+  PinCpuKernels();
   at::set_num_threads(std::max(1, threads));
   at::globalContext().setDeterministicAlgorithms(true, /*warn_only=*/false);
 }
 
-Params InitParams(at::Generator& gen) {
-  Params p;
+TrustParams InitTrustParams(at::Generator& gen) {
+  TrustParams p;
   torch::NoGradGuard no_grad;
-  for (const Layer& l : kLayers) {
+  for (const TrustLayer& l : kLayers) {
     const int fan_in = l.conv ? l.in * 9 : l.in;
     auto w = l.conv ? torch::empty({l.out, l.in, 3, 3}) : torch::empty({l.out, l.in});
     const double bound = std::sqrt(6.0 / fan_in);  // He-uniform for ReLU
@@ -61,7 +63,7 @@ torch::Tensor Pool(const torch::Tensor& a) {  // [B,C,h,w] -> [B,2C]: mean and m
 }
 
 // Logit of tau for inputs: global [B,3,n,n], crop [B,2,16,16], scalars [B,6].
-torch::Tensor Forward(const Params& p, const torch::Tensor& global, const torch::Tensor& crop,
+torch::Tensor Forward(const TrustParams& p, const torch::Tensor& global, const torch::Tensor& crop,
                       const torch::Tensor& scalars) {
   torch::Tensor g = global;
   for (int i = 0; i < 3; ++i) g = torch::relu(torch::conv2d(g, p.w[i], p.b[i], 2, 1));
@@ -144,7 +146,7 @@ void CheckSizes(const ShapeImage& s, const GraspMap& m, int n, const char* what)
     throw std::invalid_argument(std::string(what) + ": shape/map size differs from " + std::to_string(n));
 }
 
-std::string ArchiveBytes(const Params& p) {
+std::string TrustArchiveBytes(const TrustParams& p) {
   torch::serialize::OutputArchive archive;
   for (int i = 0; i < kLayerCount; ++i) {
     archive.write(std::string(kLayers[i].name) + "_w", p.w[i].detach().clone());
@@ -183,7 +185,7 @@ double WeightedBce(const std::vector<double>& p, const std::vector<int>& wrong, 
 }
 
 struct TrustNet::Impl {
-  Params params;
+  TrustParams params;
   int input_size = 64;
   double gamma = 1.0;
 };
@@ -218,7 +220,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
     s.push_back(static_cast<float>(t.weight));
     r.failures += t.wrong;
   }
-  Configure(o.threads);
+  ConfigureTrust(o.threads);
   const std::uint64_t torch_seed = io::StreamSeed(o.seed, "trust.torch");
   torch::manual_seed(torch_seed);  // DESIGN.md §3; all draws below use the local generator
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(torch_seed);
@@ -227,8 +229,8 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   auto impl = std::make_shared<Impl>();
   impl->input_size = n;
   impl->gamma = o.gamma;
-  impl->params = InitParams(gen);
-  Params& p = impl->params;
+  impl->params = InitTrustParams(gen);
+  TrustParams& p = impl->params;
   const Inputs in = MakeInputs(shapes, maps, n);
   const long N = static_cast<long>(samples.size());
   const torch::Tensor ty = torch::from_blob(y.data(), {N}).clone();
@@ -285,7 +287,7 @@ double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map) const {
   if (!impl_) throw std::logic_error("TrustNet::Predict: untrained network");
   CheckSizes(shape, map, impl_->input_size, "TrustNet::Predict");
   static const bool configured = [] {  // one thread on any machine (a loaded network may never have trained here)
-    Configure(1);
+    ConfigureTrust(1);
     return true;
   }();
   (void)configured;
@@ -300,7 +302,7 @@ std::string TrustNet::Save() const {
   auto put32 = [&](std::uint32_t v) {
     for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
   };
-  const std::string archive = ArchiveBytes(impl_->params);
+  const std::string archive = TrustArchiveBytes(impl_->params);
   put32(kVersion);
   put32(static_cast<std::uint32_t>(impl_->input_size));
   put32(static_cast<std::uint32_t>(std::llround(impl_->gamma * 1e6)));
@@ -329,12 +331,12 @@ TrustNet TrustNet::Load(const std::string& bytes) {
   if (bytes.size() != magic + kHeader + length)
     throw std::runtime_error("TrustNet::Load: truncated or padded (" + std::to_string(bytes.size()) +
                              " bytes, header says " + std::to_string(magic + kHeader + length) + ")");
-  Configure(1);
+  ConfigureTrust(1);
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(0);
   auto impl = std::make_shared<Impl>();
   impl->input_size = static_cast<int>(size);
   impl->gamma = gamma * 1e-6;
-  impl->params = InitParams(gen);
+  impl->params = InitTrustParams(gen);
   try {
     torch::serialize::InputArchive archive;
     const std::string body = bytes.substr(magic + kHeader);

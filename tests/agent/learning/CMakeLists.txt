@@ -19,3 +19,15 @@ add_executable(agent_learning_trust_tests
 target_link_libraries(agent_learning_trust_tests PRIVATE irl_learning irl_reports GTest::gtest_main)
 target_compile_definitions(agent_learning_trust_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
 gtest_discover_tests(agent_learning_trust_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The kernel pinning (agent/learning/cpu_kernels.h): a probe that trains a small network and
+# prints its weights' hash, run by the test with different environments.
+add_executable(learning_kernels_probe kernels_probe.cc)
+target_link_libraries(learning_kernels_probe PRIVATE irl_learning)
+target_compile_definitions(learning_kernels_probe PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+add_executable(agent_learning_kernels_tests cpu_kernels_test.cc)
+target_link_libraries(agent_learning_kernels_tests PRIVATE irl_learning GTest::gtest_main)
+add_dependencies(agent_learning_kernels_tests learning_kernels_probe)
+target_compile_definitions(agent_learning_kernels_tests PRIVATE
+  KERNELS_PROBE_BIN="$<TARGET_FILE:learning_kernels_probe>")
+gtest_discover_tests(agent_learning_kernels_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
