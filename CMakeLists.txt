@@ -25,6 +25,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# lld links the test executables (each with libtorch, OpenCV, MuJoCo and full debug info) several
+# times faster than the default linker.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND EXISTS /usr/bin/ld.lld)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 # scripts/test.sh --sanitize: the whole tree (libraries, binary, tests) with AddressSanitizer
 # and UndefinedBehaviorSanitizer, built into build-asan/. Off by default; the normal build is
 # unchanged. UB checks do not recover, so the first report fails the test.

@@ -26,12 +26,17 @@ case "$SECONDS_EACH" in
 esac
 
 source scripts/deps.sh
+source scripts/phases.sh
 start=$(date +%s)
 
-if [ ! -f build-fuzz/CMakeCache.txt ]; then
-  cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
-fi
-cmake --build build-fuzz -j"$(nproc)"
+fuzz_build() {
+  if [ ! -f build-fuzz/CMakeCache.txt ]; then
+    cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  fi
+  cmake --build build-fuzz -j"$(nproc)"
+}
+irl_phase "fuzz build" fuzz_build
+fuzz_start=$(date +%s)
 
 # A real recording: the smoke scenario cut to 0.1 s of simulated time (5 ticks, ~17 kB).
 seeds=build-fuzz/seeds
@@ -107,6 +112,9 @@ for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metric
 done
 
 echo "fuzzing took $(( $(date +%s) - start )) s"
+if [ -n "${IRL_PHASE_LOG:-}" ]; then
+  printf 'fuzzing\t%s\t%s\n' "$(( $(date +%s) - fuzz_start ))" "${#failed[@]}" >> "$IRL_PHASE_LOG"
+fi
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: FAILED: ${failed[*]}" >&2
   exit 1

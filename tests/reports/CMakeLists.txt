@@ -20,19 +20,27 @@ target_link_libraries(render_report_fixture PRIVATE irl_reports)
 # Debian's python3 (python3-jsonschema is installed for it), not whatever python3 is first on PATH.
 find_program(IRL_SYSTEM_PYTHON3 python3 HINTS /usr/bin)
 
-# result.json of every scenario (run for real) and the crafted fixtures match
-# reports/schema/result.schema.json; broken results are rejected.
-add_test(NAME reports_result_schema
-  COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py
+# result.json of scenarios run for real and the crafted fixtures match
+# reports/schema/result.schema.json; broken results are rejected. The default tier runs the
+# smoke scenario and the prohibited-contact episode (the CI suite's results, interaction
+# episodes included, are validated by scripts/test.sh); the full tier runs every scenario.
+set(IRL_SCHEMA_ARGS
     --schema ${CMAKE_SOURCE_DIR}/reports/schema/result.schema.json
     --irlbench $<TARGET_FILE:irlbench>
-    --scenarios ${CMAKE_SOURCE_DIR}/scenarios
-    # The long active-learning scenario (~5 min); its short version is run and checked here.
-    --skip ${CMAKE_SOURCE_DIR}/scenarios/active_learning/active_learning.json
     --also-run ${CMAKE_SOURCE_DIR}/tests/data/scenarios/e2e_grasp_prohibited_shaft.json
-    --fixtures ${CMAKE_CURRENT_SOURCE_DIR}/../data/reports
+    --fixtures ${CMAKE_CURRENT_SOURCE_DIR}/../data/reports)
+add_test(NAME reports_result_schema
+  COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py ${IRL_SCHEMA_ARGS}
+    --scenarios ${CMAKE_SOURCE_DIR}/scenarios/smoke/pick_by_part.json
     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_results)
-set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 1500)
+set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 300)
+add_test(NAME reports_result_schema_all_scenarios
+  COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py ${IRL_SCHEMA_ARGS}
+    --scenarios ${CMAKE_SOURCE_DIR}/scenarios
+    # The long active-learning scenario: `scripts/test.sh --full` runs it once, after this.
+    --skip ${CMAKE_SOURCE_DIR}/scenarios/active_learning/active_learning.json
+    --work ${CMAKE_CURRENT_BINARY_DIR}/schema_results_all)
+set_tests_properties(reports_result_schema_all_scenarios PROPERTIES TIMEOUT 2400 LABELS "full")
 
 # report.html and the replay page in headless chromium (DOM + screenshot); skipped (77) only
 # when chromium is missing and CI is not set.

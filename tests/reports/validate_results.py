@@ -55,7 +55,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--schema", required=True)
     ap.add_argument("--irlbench", required=True)
-    ap.add_argument("--scenarios", required=True)
+    ap.add_argument("--scenarios", required=True, help="a folder of scenarios (all are run) or one scenario file")
     ap.add_argument("--skip", action="append", default=[],
                     help="a scenario under --scenarios not to run (a long one another test covers)")
     ap.add_argument("--fixtures", required=True)
@@ -82,7 +82,10 @@ def main():
 
     # 1. Every scenario, run for real.
     scenarios = []
-    for root, _, files in os.walk(args.scenarios):
+    # A single file: just that scenario (the default tier; the whole folder runs in --full).
+    walk = [(os.path.dirname(args.scenarios), [], [os.path.basename(args.scenarios)])] \
+        if os.path.isfile(args.scenarios) else os.walk(args.scenarios)
+    for root, _, files in walk:
         for f in files:
             path = os.path.join(root, f)
             if f.endswith(".json") and os.path.abspath(path) not in [os.path.abspath(k) for k in args.skip]:
