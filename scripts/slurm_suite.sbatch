@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# A Slurm job array running an irlbench suite as N shards (one array task per shard), then
-# a merge job that starts when every task has ended. The merged result.json / junit.xml are
-# byte-identical to an unsharded run. An example to adapt (partition, account, limits).
+# A Slurm job array running an irlbench suite (or a protocol: a file with "kind": "protocol")
+# as N shards (one array task per shard), then a merge job that starts when every task has
+# ended. The merged result.json / junit.xml are byte-identical to an unsharded run. An example
+# to adapt (partition, account, limits).
 #
 # Submit both jobs (from the repository, on a node that sees the shared file system):
 #   scripts/slurm_suite.sbatch --submit SUITE.json OUT_DIR SHARDS
@@ -24,7 +25,9 @@ set -euo pipefail
 if [ "${1:-}" = "--submit" ]; then
   [ $# -eq 4 ] || { echo "usage: $0 --submit SUITE.json OUT_DIR SHARDS" >&2; exit 2; }
   suite="$2"; out="$3"; shards="$4"
-  "${IRLBENCH:-build/irlbench}" suite "$suite" --out "$out" --list >/dev/null  # exit 2 if bad
+  cmd=suite
+  if grep -Eq '"kind"[[:space:]]*:[[:space:]]*"protocol"' "$suite"; then cmd=protocol; fi
+  "${IRLBENCH:-build/irlbench}" "$cmd" "$suite" --out "$out" --list >/dev/null  # exit 2 if bad
   jid=$(sbatch --parsable --array=1-"$shards" "$0" "$suite" "$out")
   mid=$(sbatch --parsable --dependency=afterany:"${jid%%;*}" --export=ALL,IRL_MERGE=1,IRL_SHARDS="$shards" \
         --job-name=irlbench-merge --cpus-per-task=1 "$0" "$suite" "$out")
@@ -43,11 +46,13 @@ if [ "${IRL_MERGE:-0}" = 1 ]; then
   exec "$irlbench" merge "${dirs[@]}" --out "$out"
 fi
 
+cmd=suite
+if grep -Eq '"kind"[[:space:]]*:[[:space:]]*"protocol"' "$suite"; then cmd=protocol; fi
 k="${SLURM_ARRAY_TASK_ID:?run as a job array: sbatch --array=1-N}"
 n="${IRL_SHARDS:-${SLURM_ARRAY_TASK_COUNT:-$(( SLURM_ARRAY_TASK_MAX - SLURM_ARRAY_TASK_MIN + 1 ))}}"
-# One episode per allocated core; a threshold failure (exit 1) is a result, not a job failure.
+# One episode (cell) per allocated core; a threshold failure (exit 1) is a result, not a job failure.
 rc=0
-"$irlbench" suite "$suite" --out "$out/shards/$k" --shard "$k/$n" \
+"$irlbench" "$cmd" "$suite" --out "$out/shards/$k" --shard "$k/$n" \
   --jobs "${SLURM_CPUS_PER_TASK:-1}" --resume --quiet || rc=$?
 [ "$rc" -le 1 ] && exit 0
 exit "$rc"
