@@ -4,7 +4,7 @@
 set -euo pipefail
 
 IRL_PACKAGES=(
-  build-essential cmake ninja-build pkg-config ccache lld git python3   # lld: faster links
+  build-essential cmake pkg-config ccache lld git python3   # lld: faster links (CMakeLists.txt)
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
   libosmesa6-dev                      # off-screen software GL
   libeigen3-dev liburdfdom-dev
