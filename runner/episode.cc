@@ -175,6 +175,8 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
     if (rec) {
       t0 = Clock::now();
       tick_rec.timeline = timeline.dump();
+      // The scripted operator only reads the state: nothing moves between sensing and stepping.
+      if (!out.done) sim::SetStepInput(*world, state, nullptr, out.command, &tick_rec);
       rec->Append(tick_rec);
       t_record += Clock::now() - t0;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -258,8 +259,10 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       watch.active = false;
     }
 
-    // 4. The people act.
+    // 4. The people act (what they move is the physics input of the recording).
     const std::size_t handovers_before = crew.handovers().size();
+    std::optional<sim::MovableState> before_operators;
+    if (rec) before_operators = sim::CaptureMovable(*world, state);
     pending = crew.Tick(now, *world, state, said);
     for (std::size_t i = handovers_before; i < crew.handovers().size(); ++i) {
       const operators::Handover& h = crew.handovers()[i];
@@ -267,25 +270,28 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
                               {"intended_hand", h.intended_hand}, {"error_m", Round9(h.error_m)}};
     }
     if (options.on_tick && !timeline.empty()) options.on_tick(state.tick, timeline.dump());
+
+    // The episode ends once the script is done and everyone has been quiet for a moment.
+    bool ending = false;
+    if (crew.script_done()) {
+      if (quiet_since < 0) quiet_since = now;
+      if (now - quiet_since >= kQuietEndS) {
+        end_reason = "script_done";
+        ending = true;
+      }
+    } else {
+      quiet_since = -1.0;
+    }
     if (rec) {
       t0 = Clock::now();
       tick_rec.timeline = timeline.dump();
+      if (!ending) sim::SetStepInput(*world, state, &*before_operators, out.command, &tick_rec);
       rec->Append(tick_rec);
       t_record += Clock::now() - t0;
     }
     wrist_frame = std::move(obs.wrist);
     scene_frame = std::move(obs.scene);
-
-    // The episode ends once the script is done and everyone has been quiet for a moment.
-    if (crew.script_done()) {
-      if (quiet_since < 0) quiet_since = now;
-      if (now - quiet_since >= kQuietEndS) {
-        end_reason = "script_done";
-        break;
-      }
-    } else {
-      quiet_since = -1.0;
-    }
+    if (ending) break;
 
     // 5. Act and step the physics.
     t0 = Clock::now();

@@ -10,6 +10,7 @@ add_library(irl_sim STATIC
   renderer.cc
   ground_truth.cc
   recording.cc
+  physics_replay.cc
   hash.cc
 )
 target_link_libraries(irl_sim PUBLIC irl_io mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::OSMESA)

@@ -72,7 +72,7 @@ class Reader {
 
 RecordingWriter::RecordingWriter(const World& world, const std::string& scenario_text,
                                  const std::string& meta)
-    : nq_(world.model()->nq), nmocap_(world.model()->nmocap) {
+    : nq_(world.model()->nq), nv_(world.model()->nv), nmocap_(world.model()->nmocap) {
   buf_.append(kMagic, sizeof(kMagic));
   Put(buf_, kRecordingVersion);
   PutStr(buf_, world.xml());
@@ -82,6 +82,7 @@ RecordingWriter::RecordingWriter(const World& world, const std::string& scenario
   Put(buf_, static_cast<std::int32_t>(nmocap_));
   Put(buf_, static_cast<std::int32_t>(world.image_width()));
   Put(buf_, static_cast<std::int32_t>(world.image_height()));
+  Put(buf_, static_cast<std::int32_t>(nv_));
 }
 
 void RecordingWriter::Append(const TickRecord& r) {
@@ -97,6 +98,23 @@ void RecordingWriter::Append(const TickRecord& r) {
   PutDoubles(buf_, r.mocap_quat);
   Put(buf_, r.wrist_hash);
   Put(buf_, r.scene_hash);
+  Put(buf_, static_cast<std::uint8_t>(r.stepped ? 1 : 0));
+  if (r.stepped) {
+    for (double q : r.command.position) Put(buf_, q);
+    Put(buf_, r.command.gripper_closing);
+    Put(buf_, static_cast<std::uint8_t>(r.edited ? 1 : 0));
+    if (r.edited) {
+      if (static_cast<int>(r.edit_qpos.size()) != nq_ || static_cast<int>(r.edit_qvel.size()) != nv_ ||
+          static_cast<int>(r.edit_mocap_pos.size()) != 3 * nmocap_ ||
+          static_cast<int>(r.edit_mocap_quat.size()) != 4 * nmocap_) {
+        throw SimError("RecordingWriter: the tick's edited state does not match the model's sizes");
+      }
+      PutDoubles(buf_, r.edit_qpos);
+      PutDoubles(buf_, r.edit_qvel);
+      PutDoubles(buf_, r.edit_mocap_pos);
+      PutDoubles(buf_, r.edit_mocap_quat);
+    }
+  }
   PutStr(buf_, r.timeline);
   ++count_;
 }
@@ -121,15 +139,16 @@ Recording ParseRecording(const std::string& bytes, const std::string& path) {
   Reader in(bytes, path);
   in.Get<std::uint64_t>("magic");
   const auto version = in.Get<std::uint32_t>("version");
-  if (version != kRecordingVersion) {
+  if (version < kOldestRecordingVersion || version > kRecordingVersion) {
     throw SimError(path + ": recording version " + std::to_string(version) +
-                   " is not supported (this irlbench reads version " +
-                   std::to_string(kRecordingVersion) + ")");
+                   " is not supported (this irlbench reads versions " +
+                   std::to_string(kOldestRecordingVersion) + " to " + std::to_string(kRecordingVersion) + ")");
   }
   if (stored != actual) {
     throw SimError(path + ": recording checksum mismatch (file corrupted, truncated or edited)");
   }
   Recording rec;
+  rec.version = version;
   rec.world_xml = in.GetStr("world_xml");
   rec.scenario_text = in.GetStr("scenario_text");
   rec.meta = in.GetStr("meta");
@@ -137,7 +156,9 @@ Recording ParseRecording(const std::string& bytes, const std::string& path) {
   rec.nmocap = in.Get<std::int32_t>("nmocap");
   rec.width = in.Get<std::int32_t>("width");
   rec.height = in.Get<std::int32_t>("height");
-  if (rec.nq <= 0 || rec.nq > 100000 || rec.nmocap < 0 || rec.nmocap > 10000) {
+  if (version >= 2) rec.nv = in.Get<std::int32_t>("nv");
+  if (rec.nq <= 0 || rec.nq > 100000 || rec.nmocap < 0 || rec.nmocap > 10000 || rec.nv < 0 ||
+      rec.nv > 100000) {
     throw SimError(path + ": recording header has implausible sizes");
   }
   for (;;) {
@@ -166,6 +187,24 @@ Recording ParseRecording(const std::string& bytes, const std::string& path) {
     r.mocap_quat = in.GetDoubles(4 * rec.nmocap, "mocap_quat");
     r.wrist_hash = in.Get<std::uint64_t>("wrist_hash");
     r.scene_hash = in.Get<std::uint64_t>("scene_hash");
+    if (version >= 2) {
+      const auto stepped = in.Get<std::uint8_t>("stepped");
+      if (stepped > 1) throw SimError(path + ": bad stepped flag at byte " + std::to_string(in.pos() - 1));
+      r.stepped = stepped == 1;
+      if (r.stepped) {
+        for (double& q : r.command.position) q = in.Get<double>("command");
+        r.command.gripper_closing = in.Get<double>("command");
+        const auto edited = in.Get<std::uint8_t>("edited");
+        if (edited > 1) throw SimError(path + ": bad edited flag at byte " + std::to_string(in.pos() - 1));
+        r.edited = edited == 1;
+        if (r.edited) {
+          r.edit_qpos = in.GetDoubles(rec.nq, "edited qpos");
+          r.edit_qvel = in.GetDoubles(rec.nv, "edited qvel");
+          r.edit_mocap_pos = in.GetDoubles(3 * rec.nmocap, "edited mocap_pos");
+          r.edit_mocap_quat = in.GetDoubles(4 * rec.nmocap, "edited mocap_quat");
+        }
+      }
+    }
     r.timeline = in.GetStr("timeline");
     rec.ticks.push_back(std::move(r));
   }
@@ -196,6 +235,42 @@ TickRecord CaptureTick(const World& world, const SimState& state) {
   r.mocap_pos.assign(d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
   r.mocap_quat.assign(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
   return r;
+}
+
+MovableState CaptureMovable(const World& world, const SimState& state) {
+  const mjModel* m = world.model();
+  const mjData* d = state.data();
+  MovableState s;
+  s.qpos.assign(d->qpos, d->qpos + m->nq);
+  s.qvel.assign(d->qvel, d->qvel + m->nv);
+  s.mocap_pos.assign(d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  s.mocap_quat.assign(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  return s;
+}
+
+namespace {
+// Bitwise: a moved body is an edit even when the change is below any tolerance.
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+}  // namespace
+
+void SetStepInput(const World& world, const SimState& state, const MovableState* before_operators,
+                  const io::ArmCommand& command, TickRecord* record) {
+  record->stepped = true;
+  record->command = command;
+  record->edited = false;
+  if (!before_operators) return;
+  MovableState now = CaptureMovable(world, state);
+  if (SameBits(now.qpos, before_operators->qpos) && SameBits(now.qvel, before_operators->qvel) &&
+      SameBits(now.mocap_pos, before_operators->mocap_pos) && SameBits(now.mocap_quat, before_operators->mocap_quat)) {
+    return;
+  }
+  record->edited = true;
+  record->edit_qpos = std::move(now.qpos);
+  record->edit_qvel = std::move(now.qvel);
+  record->edit_mocap_pos = std::move(now.mocap_pos);
+  record->edit_mocap_quat = std::move(now.mocap_quat);
 }
 
 void RestoreTick(const World& world, SimState& state, const TickRecord& r) {

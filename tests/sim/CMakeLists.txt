@@ -2,6 +2,7 @@ add_executable(sim_tests
   kinematics_parity_test.cc
   depth_test.cc
   recording_test.cc
+  physics_replay_test.cc
   world_test.cc
   deprojection_test.cc
   props_test.cc
