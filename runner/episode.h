@@ -14,6 +14,11 @@ namespace irl::runner {
 struct RunOptions {
   std::string assets_dir;  // for the agent's URDF
   bool record = true;      // build the recording
+  // Render every scheduled camera frame, whether or not the agent said it will look at it
+  // (io::AgentOutput::look). Off by default; benchmarks turn it on to measure what the
+  // agent's look saves. The agent behaves the same; only the frames rendered (and so the
+  // recording's frame hashes and result.json's wrist_hash_chain) differ.
+  bool render_unread_frames = false;
   // Optional: called at the start of every control tick with timeline "" and again, when
   // the tick's timeline entry is not empty, with that entry (JSON text). The suite's child
   // processes use it to report how far an episode got before a crash or a hang.

@@ -110,6 +110,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   std::string end_reason = "time_limit";
   std::uint64_t wrist_chain = sim::kFnvOffset;
   io::RgbdFrame wrist_frame, scene_frame;
+  io::Look look;  // the cameras the agent will read this tick (every camera on the first)
   double quiet_since = -1.0;
   const auto max_ticks = static_cast<std::int64_t>(std::ceil(sc.max_sim_time_s / dt_tick - 1e-9));
   double diverged_after_s = 0.0;
@@ -119,18 +120,19 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     if (options.on_tick) options.on_tick(state.tick, "");
     if (sc.debug && sc.debug->at_tick == state.tick) InjectFault(*sc.debug, *world, state);
     const double now = state.data()->time;
-    // 1. Sense (the cameras run at 50 / render_every_ticks frames per second).
+    // 1. Sense (the cameras run at 50 / render_every_ticks frames per second): a camera is
+    // rendered only when the agent said, on the last tick, that it will look at it.
     auto t0 = Clock::now();
     sim::RefreshKinematics(*world, state);
     io::Observation obs;
     obs.time_s = now;
     obs.tick = state.tick;
     obs.joints = sim::ReadJoints(*world, state);
-    if (sc.world.render.wrist && state.tick % sc.render_every_ticks == 0) {
+    if (sc.world.render.wrist && look.wrist && state.tick % sc.render_every_ticks == 0) {
       renderer->RenderInto(state, world->wrist_camera(), "wrist", &wrist_frame);
       obs.wrist = std::move(wrist_frame);
     }
-    if (sc.world.render.scene && state.tick % sc.scene_every_ticks == 0) {
+    if (sc.world.render.scene && look.scene && state.tick % sc.scene_every_ticks == 0) {
       renderer->RenderInto(state, world->scene_camera(), "scene", &scene_frame);
       obs.scene = std::move(scene_frame);
     }
@@ -152,6 +154,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     pending = io::Heard{};
     const io::AgentOutput out = agent.Tick(obs, heard);
     const auto dt_agent = Clock::now() - t0;
+    look = options.render_unread_frames ? io::Look{} : out.look;
     t_agent += dt_agent;
     agent_tick_s.push_back(Seconds(dt_agent));
 

@@ -198,9 +198,7 @@ void IrlAgent::Sense(const io::Observation& obs) {
     percepts_ = Percepts{percepts_.tag_ids, {}, {}, percepts_.left_hand_B, percepts_.right_hand_B};
     percepts_.tag_ids.clear();
     if (AtObservation()) percepts_.tag_ids = DetectTagIds(obs.wrist, X_BC);
-    const bool expect_fingers = pending_ && (pending_->type == ImpasseType::kUnknownObject ||
-                                             pending_->type == ImpasseType::kMissingAffordance ||
-                                             pending_->type == ImpasseType::kUncertainPrediction);
+    const bool expect_fingers = ExpectsFingers();
     // The scene model is refreshed twice a second at the observation pose.
     const bool want_scene = AtObservation() && (!scene_fresh_ || obs.time_s - last_scene_s_ >= 0.5);
     FingertipPositions f;
@@ -262,6 +260,24 @@ void IrlAgent::Sense(const io::Observation& obs) {
     percepts_.left_hand_B = h.left_B;
     percepts_.right_hand_B = h.right_B;
   }
+}
+
+bool IrlAgent::ExpectsFingers() const {
+  return pending_ && (pending_->type == ImpasseType::kUnknownObject ||
+                      pending_->type == ImpasseType::kMissingAffordance ||
+                      pending_->type == ImpasseType::kUncertainPrediction);
+}
+
+// What Sense() will read on the next tick; it reads the state Tick() leaves. A wrist frame
+// matters when tags or fingertips are looked for (AtObservation, ExpectsFingers) or when the
+// last frame's tags or fingertips are still held (a new frame clears them); the scene frame
+// only while something is held for a hand-over. A camera not asked for changes nothing.
+io::Look IrlAgent::NextLook() const {
+  io::Look look;
+  look.wrist = AtObservation() || ExpectsFingers() || !percepts_.tag_ids.empty() || percepts_.thumb_B ||
+               percepts_.index_B;
+  look.scene = !held_object_.empty();
+  return look;
 }
 
 const SceneObject* IrlAgent::FindInScene(const std::string& word) const {
@@ -1012,6 +1028,7 @@ io::AgentOutput IrlAgent::Tick(const io::Observation& obs, const io::Heard& hear
   out.phase = pending_ ? std::string("ask:") + ImpasseName(pending_->type)
                        : request_ ? "request:" + ToString(*request_) + " " + motor_->Phase() : "idle";
   out.trace = trace_;
+  out.look = NextLook();
   return out;
 }
 

@@ -124,6 +124,8 @@ class IrlAgent : public SkillContext {
   };
 
   void Sense(const io::Observation& obs);
+  bool ExpectsFingers() const;  // a pointing or grasp demonstration is awaited
+  io::Look NextLook() const;    // the cameras Sense() will read on the next tick
   void Identify(const io::Observation& obs, io::AgentOutput& out);
   void Listen(const io::Heard& heard, double now, io::AgentOutput& out);
   void HandleAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);

@@ -130,8 +130,17 @@ struct GraspDecision {
   Grasp grasp;             // the grasp in B it would execute (m, rad)
 };
 
+// The cameras the agent will read on the next tick (DESIGN.md §1: world.Sense(out.look)). A
+// camera it does not ask for is not rendered: that tick's observation has no frame of it
+// (an invalid RgbdFrame), exactly as on a tick between two frames of the camera's rate.
+struct Look {
+  bool wrist = true;
+  bool scene = true;
+};
+
 struct AgentOutput {
   ArmCommand command;
+  Look look;  // what the agent will look at next; by default every camera
   std::vector<Speech> speech;
   std::vector<GraspReport> grasp_reports;  // grasps finished this tick
   std::vector<GraspDecision> decisions;    // act-or-ask decisions made this tick
