@@ -28,6 +28,20 @@ print("give_h1_h2 timing.json: episode wall %.2f s (physics %.2f, render %.2f, a
       % (t["wall_s"], t["physics_s"], t["render_s"], t["agent_s"], t["ticks"], t["real_time_factor"],
          1e3 * t["agent_tick_p50_s"], 1e3 * t["agent_tick_p99_s"], 1e3 * t["agent_tick_max_s"]))
 PY
+# Episodes against bare physics: each thesis scenario's episode wall time over the bare physics of
+# the same ticks (its recorded commands and operators' edits re-stepped on the same compiled world,
+# nothing rendered, no agent; runner/tools/episode_ratio_main.cc). Targets: give_h1_h2 <= 3x,
+# every variation < 4x. First give_h1_h2 rendering every scheduled frame (the loop before the
+# agent said what it looks at), then all of them as they run by default, in one run.
+# give_reuse_state starts from the agent state of the scenario before it (give_h1_h2).
+thesis=(scenarios/thesis/give_h1_h2.json scenarios/thesis/give_reuse_state.json)
+for f in scenarios/thesis/*.json; do
+  case "$f" in */give_h1_h2.json|*/give_reuse_state.json) ;; *) thesis+=("$f") ;; esac
+done
+echo "episode / bare physics, every scheduled frame rendered:"
+./build/irlbench_episode_ratio --render-unread scenarios/thesis/give_h1_h2.json
+echo "episode / bare physics (default):"
+./build/irlbench_episode_ratio "${thesis[@]}"
 # Suite throughput: --jobs 2 vs --jobs 1 on the CI suite (target >= 1.8x), results identical.
 for j in 1 2; do
   start=$(date +%s.%N)

@@ -4,10 +4,13 @@
 //
 // Starting from the recorded first tick (qpos, mocap; qvel at rest, as every episode starts),
 // tick t applies its edit if it has one, applies its command and steps
-// spec().physics_steps_per_tick physics steps, exactly as the episode loop did. The episode
-// is deterministic, so the re-stepped state of tick t + 1 is expected to equal the recorded
-// one bit for bit; Step() compares it, so a caller can tell a faithful re-stepping (same
-// contacts, same solver work) from one that drifted. Scripted debug faults (test scenarios
+// spec().physics_steps_per_tick physics steps, as the episode loop did. Step() compares the
+// re-stepped state of tick t + 1 with the recorded one bit for bit and counts the matches. On
+// a bare world (tests/sim/physics_replay_test.cc) every tick matches; in a full episode the
+// re-stepped states differ from the recorded ones in the last bits from the first tick on
+// (something of mjData beyond qpos/qvel/mocap/ctrl that the sensing pass or the operators
+// leave is not re-created; not found yet), so the re-stepping runs the same ticks with the
+// same commands and edits but is not a bit-exact reproduction; the count says how far. Scripted debug faults (test scenarios
 // only) are not part of the recording and are not re-applied.
 //
 // No clock here (DESIGN.md §3): the caller times Step().
