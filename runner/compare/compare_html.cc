@@ -64,13 +64,19 @@ std::string DeltaPlot(const Comparison& c, const std::vector<reports::MetricKind
     if (!m->delta || *m->delta == 0.0) continue;
     if (std::find(kinds.begin(), kinds.end(), m->kind) == kinds.end()) continue;
     if (categories.size() >= kMaxBars) break;
-    categories.push_back((c.entries.size() > 1 ? e->name + ": " : "") + m->metric + (m->regression ? " (!)" : ""));
+    // The verdict leads the label (labels may be cut): x regression, ! worse, ~ within noise, + better.
+    const char* mark = m->regression                       ? "x "
+                       : m->verdict == Verdict::kWorse       ? "! "
+                       : m->verdict == Verdict::kWithinNoise ? "~ "
+                                                             : "+ ";
+    categories.push_back(mark + (c.entries.size() > 1 ? e->name + ": " : "") + m->metric);
     series.values.push_back(*m->delta);
   }
   if (categories.empty()) return "";
   reports::svg::PlotOptions o;
   o.title = title;
   o.y_label = "delta (new - base)";
+  o.x_label = "x regression, ! worse (tolerated), ~ within noise, + better";
   o.width = std::max<int>(480, std::min<int>(1100, 60 + 40 * static_cast<int>(categories.size())));
   o.height = 360;
   return "<figure>" + svg::BarChart(categories, {series}, o) + "</figure>\n";
