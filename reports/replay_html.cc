@@ -98,6 +98,8 @@ aside.timeline ul { margin: 4px 0; padding-left: 18px; } aside.timeline pre { ba
   white-space: pre-wrap; word-break: break-word; max-height: 320px; overflow: auto; }
 .badge { display: inline-block; padding: 0 8px; border-radius: 10px; font-size: 12px; color: #ffffff; margin-left: 6px; }
 .badge.ok { background: #1a7f37; } .badge.bad { background: #c62828; } .badge.none { background: #8c959f; }
+table.hashes { margin: 4px 0 8px; font-size: 12px; } table.hashes code { font-size: 12px; }
+table.hashes.mismatch td.match { color: #c62828; font-weight: 600; } table.hashes.ok td.match { color: #1a7f37; }
 button { font-size: 13px; }
 )css";
 
@@ -248,6 +250,18 @@ std::string PhaseStrip(const ReplayPageData& data) {
   return s + "</div>";
 }
 
+// The frame's wrist hashes: recorded while running, re-rendered now, and whether they match.
+std::string HashTable(const ReplayFrame& f) {
+  const char* cls = !f.hash_recorded() ? "none" : f.hash_matches() ? "ok" : "mismatch";
+  const std::string match = !f.hash_recorded() ? "not recorded (the run did not render the wrist camera here)"
+                            : f.hash_matches() ? "match"
+                                               : "MISMATCH";
+  return std::string("<table class=\"hashes ") + cls + "\"><tbody><tr><th>wrist hash recorded</th><td><code>" +
+         (f.hash_recorded() ? HashHex(f.recorded_hash) : std::string("-")) +
+         "</code></td><th>re-rendered</th><td><code>" + HashHex(f.rerendered_hash) + "</code></td><td class=\"match\">" +
+         match + "</td></tr></tbody></table>\n";
+}
+
 }  // namespace
 
 std::vector<std::string> DescribeTimelineEntry(const json& entry) {
@@ -301,6 +315,33 @@ std::string DescribeTimelineEntryLine(const std::string& entry_json_text) {
   return s;
 }
 
+std::string DataUri(const std::string& mime, const std::string& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string s = "data:" + mime + ";base64,";
+  s.reserve(s.size() + (bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const std::uint32_t v = static_cast<std::uint8_t>(bytes[i]) << 16 | static_cast<std::uint8_t>(bytes[i + 1]) << 8 |
+                            static_cast<std::uint8_t>(bytes[i + 2]);
+    for (int k = 18; k >= 0; k -= 6) s += kAlphabet[(v >> k) & 63];
+  }
+  if (i < bytes.size()) {  // 1 or 2 bytes left: pad with '='
+    const bool two = i + 1 < bytes.size();
+    const std::uint32_t v = static_cast<std::uint8_t>(bytes[i]) << 16 | (two ? static_cast<std::uint8_t>(bytes[i + 1]) << 8 : 0);
+    s += kAlphabet[(v >> 18) & 63];
+    s += kAlphabet[(v >> 12) & 63];
+    s += two ? kAlphabet[(v >> 6) & 63] : '=';
+    s += '=';
+  }
+  return s;
+}
+
+std::string HashHex(std::uint64_t hash) {
+  char b[24];
+  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(hash));
+  return b;
+}
+
 std::string ReplayPageHtml(const ReplayPageData& data) {
   std::string s = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                   "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
@@ -341,6 +382,7 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
   }
   if (n_events == 0) s += "<tr><td colspan=\"3\" class=\"muted\">Nothing happened in the replayed ticks.</td></tr>\n";
   s += "</tbody></table></div>\n";
+  if (!data.image_note.empty()) s += "<p class=\"muted\" id=\"image-note\">" + E(data.image_note) + "</p>\n";
   if (!data.depth_colorbar.empty()) {
     s += "<p class=\"muted\">Depth colour map: <img src=\"" + E(data.depth_colorbar) +
          "\" alt=\"depth colour bar\" width=\"256\" height=\"12\" style=\"vertical-align: middle\"> from " +
@@ -357,7 +399,9 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
   std::size_t ti = 0;
   std::string phase = data.initial_phase.empty() ? "(none yet)" : data.initial_phase;
   const std::set<std::int64_t> mismatched(data.mismatched_ticks.begin(), data.mismatched_ticks.end());
-  for (const ReplayFrameFiles& f : data.frames) {
+  const std::string image_size =
+      "\" width=\"" + std::to_string(data.image_width) + "\" height=\"" + std::to_string(data.image_height) + "\"";
+  for (const ReplayFrame& f : data.frames) {
     std::vector<const ReplayTickInfo*> since;
     const ReplayTickInfo* self = nullptr;
     while (ti < data.ticks.size() && data.ticks[ti].tick <= f.tick) {
@@ -376,16 +420,16 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
     s += "<section class=\"frame" + std::string(event ? " event" : "") + (bad ? " mismatch" : "") + "\" id=\"f-" + Tick6(f.tick) +
          "\" data-tick=\"" + std::to_string(f.tick) + "\" data-time=\"" + Seconds(time_s) + "\">\n<h3>tick " +
          std::to_string(f.tick) + " &#183; t = " + Seconds(time_s) + " s &#183; phase " + E(phase) +
-         (f.hash_recorded ? (f.hash_matches ? "<span class=\"badge ok\">wrist hash ok</span>"
-                                            : "<span class=\"badge bad\">wrist hash MISMATCH</span>")
-                          : "<span class=\"badge none\">no recorded wrist hash</span>") +
-         "</h3>\n<div class=\"images\">";
+         (f.hash_recorded() ? (f.hash_matches() ? "<span class=\"badge ok\">wrist hash ok</span>"
+                                                : "<span class=\"badge bad\">wrist hash MISMATCH</span>")
+                            : "<span class=\"badge none\">no recorded wrist hash</span>") +
+         "</h3>\n" + HashTable(f) + "<div class=\"images\">";
     const std::pair<const std::string*, const char*> images[] = {
         {&f.wrist_rgb, "wrist camera, RGB"}, {&f.wrist_depth, "wrist camera, depth (colour map)"}, {&f.scene_rgb, "scene camera, RGB"}};
     for (const auto& [href, caption] : images) {
       if (href->empty()) continue;
       s += "<figure><img src=\"" + E(*href) + "\" alt=\"" + E(std::string(caption) + " at tick " + std::to_string(f.tick)) +
-           "\" width=\"640\" height=\"360\" loading=\"lazy\"><figcaption>" + E(caption) + "</figcaption></figure>";
+           image_size + " loading=\"lazy\"><figcaption>" + E(caption) + "</figcaption></figure>";
     }
     s += "</div>\n<aside class=\"timeline\">";
     if (event) {

@@ -1,5 +1,6 @@
 #include "runner/replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,16 +90,23 @@ cv::Mat DepthColourBar() {
   return colour;
 }
 
-std::string WritePng(const cv::Mat& m, const std::string& dir, const std::string& name) {
-  WriteFileAtomic(dir + "/" + name, EncodePng(m, name));
-  return name;
-}
-
 cv::Mat Bgr(const io::RgbdFrame& f) {
   cv::Mat rgb(f.intrinsics.height, f.intrinsics.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   return bgr;
+}
+
+// An image of the replay page: shrunk by `shrink` in each dimension (pixel-area averaging),
+// lossy WebP at `quality`, as a data: URI. The page only shows it; hashes are taken before.
+std::string PageImage(const cv::Mat& bgr, int shrink, int quality) {
+  cv::Mat small = bgr;
+  if (shrink > 1) cv::resize(bgr, small, cv::Size(bgr.cols / shrink, bgr.rows / shrink), 0, 0, cv::INTER_AREA);
+  std::vector<unsigned char> buf;
+  if (!cv::imencode(".webp", small, buf, {cv::IMWRITE_WEBP_QUALITY, quality})) {
+    throw std::runtime_error("replay page: WebP encoding failed");
+  }
+  return reports::DataUri("image/webp", std::string(buf.begin(), buf.end()));
 }
 
 }  // namespace
@@ -139,6 +147,24 @@ ReplayReport Replay(const ReplayOptions& options) {
   if (world->model()->nq != rec.nq || world->model()->nmocap != rec.nmocap) {
     throw InputError(options.recording_path, "", "recorded sizes do not match its model");
   }
+  // The replay page is one file; its images are embedded (nothing is written beside it).
+  const bool html = !options.html_page.empty();
+  if (html) {
+    if (options.html_every < 1) throw InputError(options.html_page, "--html-every", "must be >= 1");
+    if (options.html_quality < 1 || options.html_quality > 100) {
+      throw InputError(options.html_page, "--html-quality", "must be in 1..100");
+    }
+    const int max_shrink = std::min(world->image_width(), world->image_height());
+    if (options.html_shrink < 1 || options.html_shrink > max_shrink) {
+      throw InputError(options.html_page, "--html-shrink", "must be in 1.." + std::to_string(max_shrink));
+    }
+    const std::filesystem::path page(options.html_page);
+    std::error_code ec;
+    if (std::filesystem::is_directory(page, ec)) throw InputError(options.html_page, "--html", "is a folder, not a page");
+    ec.clear();
+    if (!page.parent_path().empty()) std::filesystem::create_directories(page.parent_path(), ec);
+    if (ec) throw InputError(options.html_page, "--html", "cannot create its folder: " + ec.message());
+  }
   if (!options.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.out_dir, ec);
@@ -152,18 +178,6 @@ ReplayReport Replay(const ReplayOptions& options) {
       report.times_s.push_back(rec.ticks[t].time_s);
     }
     return report;
-  }
-  // The replay page's frames folder: PAGE minus its extension, plus "_frames".
-  const bool html = !options.html_page.empty();
-  std::string frames_dir, frames_href;
-  if (html) {
-    if (options.html_every < 1) throw InputError(options.html_page, "--html-every", "must be >= 1");
-    const std::filesystem::path page(options.html_page);
-    frames_href = page.stem().string() + "_frames";
-    frames_dir = (page.parent_path() / frames_href).string();
-    std::error_code ec;
-    std::filesystem::create_directories(frames_dir, ec);
-    if (ec) throw InputError(frames_dir, "--html", "cannot create the frames folder: " + ec.message());
   }
   reports::ReplayPageData page;
   const std::set<std::int64_t> extra(options.html_extra_ticks.begin(), options.html_extra_ticks.end());
@@ -181,6 +195,8 @@ ReplayReport Replay(const ReplayOptions& options) {
     const bool mismatch = r.wrist_hash != 0 && h != r.wrist_hash;
     if (mismatch) report.mismatched_ticks.push_back(t);
     ++report.ticks_checked;
+    report.recorded_hashes.push_back(r.wrist_hash);
+    report.rerendered_hashes.push_back(h);
     report.timeline.push_back(r.timeline);
     report.times_s.push_back(r.time_s);
     const bool page_frame = html && ((t - from) % options.html_every == 0 || r.timeline != "{}" || mismatch || t == to ||
@@ -193,18 +209,26 @@ ReplayReport Replay(const ReplayOptions& options) {
     }
     if (html) page.ticks.push_back({t, r.time_s, r.timeline});
     if (page_frame) {
-      reports::ReplayFrameFiles f;
+      reports::ReplayFrame f;
       f.tick = t;
-      f.wrist_rgb = frames_href + "/" + WritePng(Bgr(wrist), frames_dir, TickName("wrist_rgb", t));
-      f.wrist_depth = frames_href + "/" + WritePng(DepthColour(wrist), frames_dir, TickName("wrist_depth", t));
-      f.scene_rgb = frames_href + "/" + WritePng(Bgr(*scene), frames_dir, TickName("scene_rgb", t));
-      f.hash_recorded = r.wrist_hash != 0;
-      f.hash_matches = !mismatch;
-      page.frames.push_back(f);
+      f.wrist_rgb = PageImage(Bgr(wrist), options.html_shrink, options.html_quality);
+      f.wrist_depth = PageImage(DepthColour(wrist), options.html_shrink, options.html_quality);
+      f.scene_rgb = PageImage(Bgr(*scene), options.html_shrink, options.html_quality);
+      f.recorded_hash = r.wrist_hash;
+      f.rerendered_hash = h;
+      page.frames.push_back(std::move(f));
     }
   }
   if (html) {
-    page.depth_colorbar = frames_href + "/" + WritePng(DepthColourBar(), frames_dir, "depth_colorbar.png");
+    page.depth_colorbar = reports::DataUri("image/png", EncodePng(DepthColourBar(), "depth colour bar"));
+    page.image_width = world->image_width() / options.html_shrink;
+    page.image_height = world->image_height() / options.html_shrink;
+    const std::string rec_name = options.recording_label.empty() ? options.recording_path : options.recording_label;
+    page.image_note = "Images: WebP (quality " + std::to_string(options.html_quality) + ") at " +
+                      std::to_string(page.image_width) + " x " + std::to_string(page.image_height) + " px of the " +
+                      std::to_string(world->image_width()) + " x " + std::to_string(world->image_height()) +
+                      " px render, embedded in this page. The hashes are of the raw re-rendered frame, before "
+                      "compression. Lossless PNGs of any tick: irlbench replay " + rec_name + " --frame N --out DIR.";
     page.depth_near_m = kReplayDepthNearM;
     page.depth_far_m = kReplayDepthFarM;
     page.title = options.html_title;
@@ -214,13 +238,15 @@ ReplayReport Replay(const ReplayOptions& options) {
                        ? meta["scenario"].get<std::string>()
                        : std::filesystem::path(options.recording_path).filename().string();
     }
-    page.recording_path = options.recording_label.empty() ? options.recording_path : options.recording_label;
+    page.recording_path = rec_name;
     page.report_href = options.report_href;
     page.ticks_in_recording = report.ticks_in_recording;
     page.ticks_checked = report.ticks_checked;
     page.mismatched_ticks = report.mismatched_ticks;
     report.html_frames = static_cast<int>(page.frames.size());
-    WriteFileAtomic(options.html_page, reports::ReplayPageHtml(page));
+    const std::string html_text = reports::ReplayPageHtml(page);
+    WriteFileAtomic(options.html_page, html_text);
+    report.html_bytes = html_text.size();
     report.files_written.push_back(options.html_page);
   }
   return report;

@@ -1,6 +1,7 @@
 // Replay of a recording: re-renders ticks from the recorded state, checks each wrist frame
-// against the hash recorded while running, writes frames as PNG files and, optionally, a
-// replay page (a slider over frames with the timeline beside each frame).
+// against the hash recorded while running, writes lossless frames as PNG files and,
+// optionally, a self-contained replay page (a slider over WebP frames with the timeline and
+// the recorded and re-rendered wrist hashes beside each frame).
 #pragma once
 
 #include <cstdint>
@@ -18,9 +19,11 @@ struct ReplayOptions {
   std::string out_dir;               // where PNGs go; empty = verify only
   // false: read the timeline only (--events alone); nothing is re-rendered or checked.
   bool verify = true;
-  // Write a replay page here (HTML); its frames go to the folder <page minus .html>_frames/
-  // next to it (wrist RGB, wrist depth as a colour map, scene RGB). Empty = no page.
+  // Write a replay page here: one self-contained HTML file, its frames (wrist RGB, wrist depth
+  // as a colour map, scene RGB) embedded as lossy WebP. Empty = no page.
   std::string html_page;
+  int html_quality = 80;  // WebP quality of the page's images, 1..100
+  int html_shrink = 2;    // the page's images are the render's size divided by this (1 = full)
   // Frames on the page: every html_every-th tick of the range, plus every tick whose
   // timeline entry is not "{}", every mismatched tick and the range's last tick.
   int html_every = 5;
@@ -34,11 +37,16 @@ struct ReplayReport {
   std::int64_t ticks_in_recording = 0;
   std::int64_t ticks_checked = 0;
   std::vector<std::int64_t> mismatched_ticks;  // wrist hash differs from the recording
+  // FNV-1a 64 of the wrist RGB of each checked tick (the order of timeline): recorded while
+  // running (0 = not rendered then) and re-rendered here, of the raw frame.
+  std::vector<std::uint64_t> recorded_hashes;
+  std::vector<std::uint64_t> rerendered_hashes;
   std::vector<std::string> files_written;
   std::vector<std::string> timeline;           // timeline entries of the replayed ticks
   std::vector<double> times_s;                 // their simulated times
   std::int64_t first_tick = 0;                 // the tick of timeline[0]
   int html_frames = 0;                         // frames on the replay page
+  std::uint64_t html_bytes = 0;                // size of the replay page
 };
 
 // The depth range of the replay page's colour map (metres along the optical axis).

@@ -2,7 +2,9 @@
 # The browser test of the report pages (issue 6): loads report.html (a real failed episode,
 # a fixture with trust plots, a suite fixture) and the replay page in headless chromium,
 # checks the DOM for the expected tables and rendered SVG plots, takes screenshots and checks
-# they are not blank; checks that a recording with a wrong wrist hash is reported as a
+# they are not blank; steps through the replay page's frames with its player
+# (replay_player_check.html) and checks that the page is self-contained and small
+# (replay_page_check.py); checks that a recording with a wrong wrist hash is reported as a
 # mismatch on the command line and on its replay page.
 #
 #   browser_test.sh IRLBENCH RENDER_REPORT_FIXTURE SOURCE_DIR [PYTHON]
@@ -82,16 +84,25 @@ check_page episode_failed "$WORK/failed/report.html" "${EPISODE_IDS[@]}" "#outco
   "!script"
 check_page replay "$WORK/failed/replay.html" "#hash-check.ok" table#events:rows=3 section.frame:min=10 \
   "section.frame.event:min=3" svg#phase-strip:shapes=5 input#slider "img:min=30" "html.js" \
-  "!#hash-check.mismatch"
-# Every frame the page shows exists next to it.
-"$PY" - "$WORK/failed/replay.html" <<'EOF' || fail "replay page: missing frame files"
-import os, re, sys
-page = sys.argv[1]
-srcs = re.findall(r'<img src="([^"]+)"', open(page, encoding="utf-8").read())
-missing = [s for s in srcs if not os.path.isfile(os.path.join(os.path.dirname(page), s))]
-print(f"replay page: {len(srcs)} images, {len(missing)} missing {missing[:3]}")
-sys.exit(1 if missing or not srcs else 0)
-EOF
+  "table.hashes.ok:min=10" "!table.hashes.mismatch" "!#hash-check.mismatch"
+# The page is one file: every image embedded, nothing beside it, within the size budget.
+"$PY" "$HERE/replay_page_check.py" "$WORK/failed/replay.html" --max-bytes-per-frame 10000 || fail "replay page: not self-contained or too large"
+[ ! -e "$WORK/failed/replay_frames" ] || fail "a replay_frames folder was written beside the page"
+# Step through the frames with the player (next, prev, next event, slider, a link) in chromium.
+check_player() {
+  local name=$1 query=$2
+  echo "== $name: the player"
+  if ! chrome --allow-file-access-from-files --virtual-time-budget=20000 --dump-dom \
+      "file://$HERE/replay_player_check.html?$query" >"$WORK/$name.player.dom"; then
+    fail "$name: chromium --dump-dom of the player check failed or timed out"
+    tail -5 "$WORK/chromium.log"
+    return
+  fi
+  grep -o '<li class="[a-z]*">[^<]*' "$WORK/$name.player.dom" | sed 's/<li class="[a-z]*">/  /'
+  "$PY" "$HERE/dom_check.py" "$WORK/$name.player.dom" "#verdict.pass" "li.pass:min=20" "!li.fail" || fail "$name: the player"
+}
+FAILED_EVENT_TICK=$(grep -o '<section class="frame event" id="f-[0-9]*"' "$WORK/failed/replay.html" | tail -1 | grep -o '[0-9]*"$' | tr -d '"' | sed 's/^0*//')
+check_player replay "page=file://$WORK/failed/replay.html&expect=ok&tick=${FAILED_EVENT_TICK:-0}"
 grep -q 'href="replay.html"' "$WORK/failed/report.html" || fail "report.html does not link to replay.html"
 # The report's links to replay frames (each grasp, the failure tick) land on frames of the page.
 "$PY" - "$WORK/failed/report.html" "$WORK/failed/replay.html" <<'EOF' || fail "report -> replay frame links"
@@ -109,6 +120,8 @@ GRASP_TICK=$(grep "grasp of" "$WORK/events.txt" | head -1 | awk '{print $2}')
 "$IRLBENCH" replay "$WORK/failed/episode.rec" --frame "$GRASP_TICK" >"$WORK/frame.txt" 2>&1 || fail "replay --frame exited $?"
 grep -q "^tick $GRASP_TICK (t = .* s): {.*\"grasp\"" "$WORK/frame.txt" || { fail "--frame does not print the timeline entry"; cat "$WORK/frame.txt"; }
 grep -q "all wrist frames match" "$WORK/frame.txt" || fail "--frame did not check the wrist hash"
+grep -q "wrist hash: recorded [0-9a-f]\{16\}, re-rendered [0-9a-f]\{16\} (match)" "$WORK/frame.txt" ||
+  { fail "--frame does not print the recorded and re-rendered wrist hash"; cat "$WORK/frame.txt"; }
 
 # 3. A wrong recorded wrist hash is reported, never hidden: exit 1 and a mismatch banner.
 "$PY" "$HERE/tamper_recording.py" "$WORK/failed/episode.rec" "$WORK/tampered.rec" 10 || fail "tamper_recording.py"
@@ -116,7 +129,12 @@ grep -q "all wrist frames match" "$WORK/frame.txt" || fail "--frame did not chec
 rc=$?
 [ $rc -eq 1 ] || fail "replaying a recording with a wrong wrist hash exited $rc, expected 1"
 grep -q "MISMATCH.* 1 tick(s), first at tick 10" "$WORK/tampered.txt" || { fail "no mismatch line"; cat "$WORK/tampered.txt"; }
-check_page replay_tampered "$WORK/tampered/replay.html" "#hash-check.mismatch" "section.frame.mismatch" "#f-000010.mismatch"
+check_page replay_tampered "$WORK/tampered/replay.html" "#hash-check.mismatch" "section.frame.mismatch" "#f-000010.mismatch" \
+  "table.hashes.mismatch" "table.hashes.ok:min=4"
+grep -q "tick 10: wrist hash recorded [0-9a-f]\{16\}, re-rendered [0-9a-f]\{16\}" "$WORK/tampered.txt" ||
+  fail "the mismatch line does not give the recorded and re-rendered hashes"
+"$PY" "$HERE/replay_page_check.py" "$WORK/tampered/replay.html" || fail "tampered replay page: not self-contained"
+check_player replay_tampered "page=file://$WORK/tampered/replay.html&expect=mismatch&tick=10"
 
 # 4. Fixtures: a failed episode with trust / cells data (every plot kind) and a suite.
 mkdir -p "$WORK/fixture"

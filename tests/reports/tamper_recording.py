@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes a copy of an episode.rec whose recorded wrist hash at one tick is wrong, with a
-valid checksum, so that only the re-render check can catch it (layout: sim/recording.h).
+valid checksum, so that only the re-render check can catch it (layout: sim/recording.h,
+versions 1 and 2).
 
   tamper_recording.py IN.rec OUT.rec TICK
 """
@@ -20,12 +21,19 @@ def fnv1a64(data):
 def main(argv):
     src, dst, target = argv[1], argv[2], int(argv[3])
     data = bytearray(open(src, "rb").read())
+    (version,) = struct.unpack_from("<I", data, 8)
+    if version not in (1, 2):
+        sys.exit(f"{src}: recording version {version}: this script knows versions 1 and 2")
     pos = 8 + 4
     for _ in range(3):  # world_xml, scenario_text, meta
         (n,) = struct.unpack_from("<I", data, pos)
         pos += 4 + n
     nq, nmocap, _, _ = struct.unpack_from("<iiii", data, pos)
     pos += 16
+    nv = 0
+    if version >= 2:
+        (nv,) = struct.unpack_from("<i", data, pos)
+        pos += 4
     while data[pos] == ord("T"):
         (tick,) = struct.unpack_from("<q", data, pos + 1)
         hash_at = pos + 1 + 8 + 8 + 8 * (nq + 3 * nmocap + 4 * nmocap)
@@ -36,6 +44,15 @@ def main(argv):
             struct.pack_into("<Q", data, hash_at, h ^ 0x1)
             break
         pos = hash_at + 16
+        if version >= 2:  # u8 stepped [f64 command[7] | u8 edited [qpos, qvel, mocap_pos, mocap_quat]]
+            stepped = data[pos]
+            pos += 1
+            if stepped:
+                pos += 8 * 7
+                edited = data[pos]
+                pos += 1
+                if edited:
+                    pos += 8 * (nq + nv + 3 * nmocap + 4 * nmocap)
         (n,) = struct.unpack_from("<I", data, pos)
         pos += 4 + n
     else:

@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -128,6 +130,96 @@ TEST_F(SmokeRun, ReplayRejectsTamperedAndOutOfRange) {
   EXPECT_NE(r.output.find("outside the recording"), std::string::npos) << r.output;
 }
 
+// A copy of a recording whose recorded wrist hash at `tick` is flipped, with a valid checksum,
+// so that only the re-render check can catch it (layout: sim/recording.h, versions 1 and 2;
+// the C++ twin of tests/reports/tamper_recording.py).
+std::string WithWrongWristHash(std::string data, std::int64_t tick) {
+  auto get = [&](std::size_t at, auto v) {
+    std::memcpy(&v, data.data() + at, sizeof(v));
+    return v;
+  };
+  const std::uint32_t version = get(8, std::uint32_t{});
+  std::size_t pos = 8 + 4;
+  for (int i = 0; i < 3; ++i) pos += 4 + get(pos, std::uint32_t{});  // world_xml, scenario_text, meta
+  const std::int32_t nq = get(pos, std::int32_t{}), nmocap = get(pos + 4, std::int32_t{});
+  pos += 16;
+  const std::int32_t nv = version >= 2 ? get(pos, std::int32_t{}) : 0;
+  if (version >= 2) pos += 4;
+  while (data.at(pos) == 'T') {
+    const std::size_t hash_at = pos + 1 + 8 + 8 + 8 * static_cast<std::size_t>(nq + 7 * nmocap);
+    if (get(pos + 1, std::int64_t{}) == tick) {
+      data[hash_at] = static_cast<char>(data[hash_at] ^ 1);
+      std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64 of every byte before the checksum
+      for (std::size_t i = 0; i + 8 < data.size(); ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ULL;
+      std::memcpy(&data[data.size() - 8], &h, 8);
+      return data;
+    }
+    pos = hash_at + 16;
+    if (version >= 2 && data.at(pos++) == 1) {  // stepped: f64 command[7], u8 edited [state]
+      pos += 8 * 7;
+      if (data.at(pos++) == 1) pos += 8 * static_cast<std::size_t>(nq + nv + 7 * nmocap);
+    }
+    pos += 4 + get(pos, std::uint32_t{});
+  }
+  ADD_FAILURE() << "tick " << tick << " not in the recording";
+  return data;
+}
+
+// The replay page is one file: every image is a data: URI, nothing is written beside it.
+void ExpectSelfContainedPage(const fs::path& page) {
+  const std::string h = Slurp(page);
+  ASSERT_FALSE(h.empty()) << page;
+  std::size_t images = 0;
+  for (std::size_t at = h.find(" src=\""); at != std::string::npos; at = h.find(" src=\"", at + 1)) {
+    ++images;
+    EXPECT_EQ(h.compare(at + 6, 5, "data:"), 0) << "external image: " << h.substr(at, 80);
+  }
+  EXPECT_GT(images, 3u);
+  EXPECT_EQ(h.find("url("), std::string::npos);
+  EXPECT_EQ(h.find("_frames/"), std::string::npos);
+  EXPECT_EQ(h.find(".png\""), std::string::npos);
+  for (const auto& e : fs::directory_iterator(page.parent_path())) {
+    EXPECT_FALSE(e.is_directory()) << "written beside the page: " << e.path();
+  }
+}
+
+TEST_F(SmokeRun, ReplayPageIsSelfContainedAndSmall) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  const fs::path dir = TempDir("page");
+  const CmdResult r = Irlbench("replay " + (*dir_ / "episode.rec").string() + " --html " + (dir / "replay.html").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames embedded"), std::string::npos) << r.output;
+  ExpectSelfContainedPage(dir / "replay.html");
+  const std::string h = Slurp(dir / "replay.html");
+  int frames = 0;
+  for (std::size_t at = h.find("<section class=\"frame"); at != std::string::npos; at = h.find("<section class=\"frame", at + 1)) {
+    ++frames;
+  }
+  EXPECT_GT(frames, 10);
+  // The budget: <= 20 MB for the ~2000 frames of a 200 s episode, i.e. <= 10 kB a frame.
+  EXPECT_LE(fs::file_size(dir / "replay.html"), 10000u * frames + 200000u) << frames << " frames";
+  fs::remove_all(dir);
+}
+
+TEST_F(SmokeRun, ReplayPageOfATamperedRecordingShowsTheMismatch) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  const fs::path dir = TempDir("tampered");
+  fs::create_directories(dir);
+  { std::ofstream(dir / "tampered.rec", std::ios::binary) << WithWrongWristHash(Slurp(*dir_ / "episode.rec"), 10); }
+  const CmdResult r = Irlbench("replay " + (dir / "tampered.rec").string() + " --from 0 --to 20 --html " +
+                               (dir / "page" / "replay.html").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("MISMATCH: the re-rendered wrist frame differs from the recording at 1 tick(s), first at tick 10"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tick 10: wrist hash recorded "), std::string::npos) << r.output;
+  const std::string h = Slurp(dir / "page" / "replay.html");
+  EXPECT_NE(h.find("id=\"hash-check\" class=\"mismatch\""), std::string::npos);
+  EXPECT_NE(h.find("<section class=\"frame mismatch\" id=\"f-000010\""), std::string::npos);
+  EXPECT_NE(h.find("<table class=\"hashes mismatch\">"), std::string::npos);
+  ExpectSelfContainedPage(dir / "page" / "replay.html");
+  fs::remove_all(dir);
+}
+
 TEST(Cli, HelpListsSubcommands) {
   const CmdResult r = Irlbench("--help");
   EXPECT_EQ(r.exit_code, 0);
@@ -203,6 +295,9 @@ TEST(Cli, FailedThresholdExitsOne) {
   EXPECT_EQ(result["outcome"], "failed");
   EXPECT_EQ(result["metrics"]["prohibited_contact_rate"], 1.0);
   EXPECT_NE(r.output.find("prohibited_contact_rate = 1 > max 0"), std::string::npos) << r.output;
+  // A failed episode keeps one self-contained replay page, no folder of frames.
+  EXPECT_FALSE(fs::exists(out / "replay_frames"));
+  ExpectSelfContainedPage(out / "replay.html");
   fs::remove_all(out);
 }
 
