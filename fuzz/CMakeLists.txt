@@ -61,6 +61,13 @@ foreach(name scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics
                              IRL_TEST_DATA_DIR="${IRL_ROOT}/tests/data")
 endforeach()
 
+# Tolerance files of `irlbench compare` (runner/compare/tolerance_reader.cc) with the metric
+# table they match names against.
+add_executable(tolerance_fuzzer tolerance_fuzzer.cc ${IRL_ROOT}/runner/compare/tolerance_reader.cc
+               ${IRL_ROOT}/reports/metric_definitions.cc)
+target_link_libraries(tolerance_fuzzer PRIVATE irl_fuzz_readers)
+target_link_options(tolerance_fuzzer PRIVATE -fsanitize=fuzzer)
+
 # Protocol files (runner/protocol_reader.cc; issue 4): the reader alone, on the readers above.
 add_executable(protocol_fuzzer protocol_fuzzer.cc ${IRL_ROOT}/runner/protocol_reader.cc)
 target_link_libraries(protocol_fuzzer PRIVATE irl_fuzz_readers)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets of fuzz/ (scenario reader, object-file reader, recording reader,
 # suite reader, metrics CSV reader with the trust metrics of what it accepts, protocol reader,
-# IrlAgent::LoadState on agent-state files),
+# IrlAgent::LoadState on agent-state files, the tolerance files of `irlbench compare`),
 # each for SECONDS (default 60), built with clang + ASan + UBSan into build-fuzz/ (the normal
 # build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
@@ -66,6 +66,7 @@ declare -A CORPORA=(
   [metrics_csv_fuzzer]="tests/data/metrics"
   [protocol_fuzzer]="scenarios/protocols tests/data/protocols"
   [agent_state_fuzzer]="tests/data/agent_state tests/data/fuzz_regressions/agent_state"
+  [tolerance_fuzzer]="tests/data/compare/tolerance tests/data/fuzz_regressions/tolerance"
 )
 declare -A DICTS=(
   [scenario_fuzzer]="-dict=fuzz/json.dict"
@@ -75,6 +76,7 @@ declare -A DICTS=(
   [metrics_csv_fuzzer]="-dict=fuzz/csv.dict"
   [protocol_fuzzer]="-dict=fuzz/json.dict"
   [agent_state_fuzzer]="-dict=fuzz/json.dict"
+  [tolerance_fuzzer]="-dict=fuzz/json.dict"
 )
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
@@ -83,7 +85,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export TMPDIR="$PWD/build-fuzz/tmp"
 mkdir -p "$TMPDIR"
 failed=()
-for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer protocol_fuzzer agent_state_fuzzer; do
+for target in scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer protocol_fuzzer agent_state_fuzzer tolerance_fuzzer; do
   corpus="build-fuzz/corpus/$target"
   crashes="build-fuzz/crashes/$target"
   mkdir -p "$corpus" "$crashes"
