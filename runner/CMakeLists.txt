@@ -13,6 +13,7 @@ add_library(irl_runner STATIC
   output_dir.cc
   replay.cc
   suite.cc
+  child_pool.cc
   suite_runner.cc
   suite_result.cc
   grasp_trial.cc
@@ -21,8 +22,15 @@ add_library(irl_runner STATIC
   protocol_cell.cc
   protocol_depth_noise.cc
   protocol_trust.cc
+  compare/compare.cc
+  compare/compare_html.cc
+  compare/compare_output.cc
+  compare/identity.cc
+  compare/tolerance_reader.cc
+  cli/compare_command.cc
+  protocol_runner.cc
 )
-target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports
+target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 add_executable(irlbench main.cc)
@@ -42,3 +50,4 @@ add_executable(irlbench_trial_bench grasp_trial_bench_main.cc)
 target_link_libraries(irlbench_trial_bench PRIVATE irl_runner)
 target_compile_definitions(irlbench_trial_bench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
 set_target_properties(irlbench_trial_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_subdirectory(tools)

@@ -16,11 +16,13 @@
 #include "reports/html_report.h"
 #include "reports/replay_html.h"
 #include "reports/trust_metrics.h"
+#include "runner/cli/compare_command.h"
 #include "runner/episode.h"
 #include "runner/input_error.h"
 #include "runner/metrics_csv.h"
 #include "runner/output_dir.h"
 #include "runner/protocol.h"
+#include "runner/protocol_runner.h"
 #include "runner/replay.h"
 #include "runner/json_reader.h"
 #include "runner/scenario.h"
@@ -91,7 +93,7 @@ void InstallProgressReporting(irl::runner::RunOptions* opt) {
   };
 }
 
-// The replay page of a run (replay.html + replay_frames/) in its output folder, from the
+// The replay page of a run (replay.html, self-contained) in its output folder, from the
 // episode.rec just written there. Returns the page's link for report.html.
 std::string WriteRunReplayPage(const std::string& dir, const std::string& title, const nlohmann::json& result,
                                const std::string& assets) {
@@ -176,7 +178,8 @@ int CmdValidate(const std::string& file, const std::string& assets) {
 
 int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int64_t from,
               int64_t to, int render_threads, bool print_timeline, bool events,
-              const std::string& html, int html_every, const std::string& assets) {
+              const std::string& html, int html_every, int html_quality, int html_shrink,
+              const std::string& assets) {
   SetRenderThreads(render_threads);
   irl::runner::ReplayOptions opt;
   opt.recording_path = rec;
@@ -184,6 +187,8 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
   opt.out_dir = out;
   opt.html_page = html;
   opt.html_every = html_every;
+  opt.html_quality = html_quality;
+  opt.html_shrink = html_shrink;
   // --events alone lists the timeline without re-rendering (fast); anything else renders.
   opt.verify = !(events && !print_timeline && frame < 0 && out.empty() && html.empty());
   if (frame >= 0) {
@@ -202,6 +207,11 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
     const auto what = irl::reports::DescribeTimelineEntry(nlohmann::json::parse(r.timeline.front(), nullptr, false));
     if (what.empty()) std::cout << "  nothing happened at this tick\n";
     for (const std::string& w : what) std::cout << "  " << w << "\n";
+    if (!r.rerendered_hashes.empty()) {
+      const std::uint64_t rec_h = r.recorded_hashes.front(), now_h = r.rerendered_hashes.front();
+      std::cout << "  wrist hash: recorded " << (rec_h ? irl::reports::HashHex(rec_h) : "(none)") << ", re-rendered "
+                << irl::reports::HashHex(now_h) << (!rec_h ? "" : rec_h == now_h ? " (match)" : " (MISMATCH)") << "\n";
+    }
   }
   if (print_timeline) {
     for (std::size_t i = 0; i < r.timeline.size(); ++i) {
@@ -230,12 +240,18 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
   if (!out.empty()) std::cout << ", " << r.files_written.size() - (html.empty() ? 0 : 1) << " files in " << out;
   std::cout << "\n";
   if (!html.empty()) {
-    std::cout << "replay page: " << html << " (" << r.html_frames << " frames in its _frames folder)\n";
+    std::cout << "replay page: " << html << " (" << r.html_frames << " frames embedded, " << r.html_bytes
+              << " bytes)\n";
   }
   if (!r.mismatched_ticks.empty()) {
     std::cout << "MISMATCH: the re-rendered wrist frame differs from the recording at "
               << r.mismatched_ticks.size() << " tick(s), first at tick " << r.mismatched_ticks.front()
               << "\n";
+    for (std::size_t i = 0; i < r.mismatched_ticks.size() && i < 5; ++i) {
+      const std::size_t k = static_cast<std::size_t>(r.mismatched_ticks[i] - first);
+      std::cout << "  tick " << r.mismatched_ticks[i] << ": wrist hash recorded " << irl::reports::HashHex(r.recorded_hashes[k])
+                << ", re-rendered " << irl::reports::HashHex(r.rerendered_hashes[k]) << "\n";
+    }
     return kExitThreshold;
   }
   std::cout << "all wrist frames match the recorded hashes\n";
@@ -295,24 +311,11 @@ void PrintTrustTable(const nlohmann::json& result, const nlohmann::json& timing)
   }
 }
 
-// `irlbench protocol FILE --out DIR`: the thesis's grasping experiments (tables 4.2-4.6) in
-// this process; result.json ("kind": "protocol"), timing.json, report.html.
-int CmdProtocol(const std::string& file, const std::string& out, const std::string& assets, int render_threads,
-                int max_evaluations, bool quiet) {
-  const irl::runner::Protocol p = irl::runner::ReadProtocol(file, assets);  // validated before anything runs
-  SetRenderThreads(render_threads);
-  irl::runner::ProtocolRunOptions opt;
-  opt.assets_dir = assets;
-  opt.max_evaluations = max_evaluations;
-  if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "protocol: " << s << std::endl; };
-  const irl::runner::ProtocolOutput po = irl::runner::RunProtocol(p, opt);
-  irl::runner::OutputDir dir(out);
-  dir.Write("result.json", po.result.dump(2) + "\n");
-  dir.Write("timing.json", po.timing.dump(2) + "\n");
-  dir.Write("report.html", irl::reports::ProtocolReportHtml(po.result, po.timing));
-  dir.Commit();
+// A protocol's outcome on stdout (the cell tables beside the thesis, the trust table, the
+// thresholds); returns its exit code.
+int PrintProtocol(const irl::runner::ProtocolOutput& po, const std::string& out) {
   const auto& m = po.result["metrics"];
-  std::cout << "protocol " << p.name << ": " << (po.thresholds_met ? "passed" : "FAILED") << " ("
+  std::cout << "protocol " << po.result["protocol"]["name"].get<std::string>() << ": " << (po.thresholds_met ? "passed" : "FAILED") << " ("
             << m["grasp_attempts"].dump() << " grasps, grasp_in_authorised_rate " << m["grasp_in_authorised_rate"].dump()
             << ", prohibited_contact_rate " << m["prohibited_contact_rate"].dump() << ", wall "
             << po.timing["wall_s"].get<double>() << " s)\n";
@@ -334,6 +337,68 @@ int CmdProtocol(const std::string& file, const std::string& out, const std::stri
   }
   std::cout << "result: " << out << "/result.json, report: " << out << "/report.html\n";
   return po.thresholds_met ? kExitOk : kExitThreshold;
+}
+
+std::string SelfExe();
+
+// The options of `irlbench protocol` beyond the in-process ones.
+struct ProtocolCli {
+  irl::runner::ProtocolJobsOptions jobs;  // jobs.jobs == 0: in this process
+  std::string shard;
+  int cell = -1;   // hidden: run this one cell (a child of --jobs)
+  bool list = false;
+};
+
+// `irlbench protocol FILE --out DIR`: the thesis's grasping experiments (tables 4.2-4.6);
+// result.json ("kind": "protocol"), timing.json, report.html. In this process by default; with
+// --jobs N (or --shard / --resume) each cell runs in a child process (runner/protocol_runner.h).
+int CmdProtocol(const std::string& file, const std::string& out, const std::string& assets, int render_threads,
+                int max_evaluations, bool quiet, ProtocolCli cli) {
+  using irl::runner::InputError;
+  // Everything is validated before anything runs or is written.
+  if (!cli.shard.empty()) cli.jobs.shard = irl::runner::ParseShard(cli.shard);
+  if (cli.cell >= 0 && (cli.jobs.jobs > 0 || cli.jobs.shard || cli.jobs.resume)) {
+    throw InputError("--cell", "", "runs one cell in this process; it does not go with --jobs, --shard or --resume");
+  }
+  const irl::runner::Protocol p = irl::runner::ReadProtocol(file, assets);
+  const std::vector<irl::runner::ProtocolCellSpec> cells = irl::runner::ProtocolCells(p);
+  if (cli.list) {
+    std::cout << file << ": valid protocol '" << p.name << "', " << cells.size() << " cell(s)\n";
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (cli.jobs.shard && !irl::runner::InShard(k, *cli.jobs.shard)) continue;
+      std::cout << "  [" << k << "] " << cells[k].labels.dump() << "\n";
+    }
+    return kExitOk;
+  }
+  SetRenderThreads(render_threads);
+  irl::runner::ProtocolRunOptions opt;
+  opt.assets_dir = assets;
+  opt.max_evaluations = max_evaluations;
+  if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "protocol: " << s << std::endl; };
+  if (cli.cell >= 0) {
+    irl::runner::RunProtocolCellChild(p, opt, static_cast<std::size_t>(cli.cell), out);
+    return kExitOk;
+  }
+  if (cli.jobs.jobs > 0 || cli.jobs.shard || cli.jobs.resume) {
+    cli.jobs.jobs = std::max(1, cli.jobs.jobs);
+    cli.jobs.out_dir = out;
+    cli.jobs.assets_dir = assets;
+    cli.jobs.self_exe = SelfExe();
+    cli.jobs.protocol_arg = file;
+    cli.jobs.render_threads = render_threads;
+    cli.jobs.max_evaluations = max_evaluations;
+    cli.jobs.quiet = quiet;
+    const irl::runner::ProtocolJobsResult r = irl::runner::RunProtocolJobs(p, cli.jobs);
+    if (r.output) PrintProtocol(*r.output, out);
+    return r.exit_code;
+  }
+  const irl::runner::ProtocolOutput po = irl::runner::RunProtocol(p, opt);
+  irl::runner::OutputDir dir(out);
+  dir.Write("result.json", po.result.dump(2) + "\n");
+  dir.Write("timing.json", po.timing.dump(2) + "\n");
+  dir.Write("report.html", irl::reports::ProtocolReportHtml(po.result, po.timing));
+  dir.Commit();
+  return PrintProtocol(po, out);
 }
 
 std::string SelfExe() {
@@ -415,7 +480,8 @@ int main(int argc, char** argv) {
   bool suite_list = false;
   suite->add_flag("--list", suite_list, "validate the suite and its scenarios, list the entries (of the shard); run nothing");
 
-  auto* merge = app.add_subcommand("merge", "combine the outputs of `suite --shard K/N` runs into one suite result");
+  auto* merge = app.add_subcommand(
+      "merge", "combine the outputs of `suite --shard K/N` (or `protocol --shard K/N`) runs into one result");
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   bool merge_quiet = false;
@@ -451,9 +517,14 @@ int main(int argc, char** argv) {
   replay->add_flag("--events", events,
                    "list the ticks where something happened (one line each); alone, re-renders nothing");
   replay->add_option("--html", replay_html,
-                     "write a replay page PAGE (a slider over frames); its PNG frames go to <PAGE minus .html>_frames/");
+                     "write a replay page PAGE: one self-contained file, a slider over WebP frames with their hashes");
   replay->add_option("--html-every", html_every, "frames on the page: every K-th tick, plus every event tick")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
+  int html_quality = 80, html_shrink = 2;
+  replay->add_option("--html-quality", html_quality, "WebP quality of the page's images")
+      ->check(CLI::Range(1, 100))->capture_default_str();
+  replay->add_option("--html-shrink", html_shrink, "the page's images are the render's size divided by K (1 = full size)")
+      ->check(CLI::Range(1, 360))->capture_default_str();
 
   auto* metrics = app.add_subcommand(
       "metrics", "failure-prediction metrics (ROC, AUROC, AURC, NPV, ECE, ...) of a CSV of decisions tau,wrong; "
@@ -483,6 +554,25 @@ int main(int argc, char** argv) {
                        "evaluate only the first K evaluation poses (clutter: attempts) of each cell; 0 = all")
       ->check(CLI::Range(0, 100000));
   protocol->add_flag("--quiet", protocol_quiet, "no progress lines on stderr");
+  ProtocolCli protocol_cli;
+  protocol_cli.jobs.jobs = 0;
+  protocol->add_option("--jobs", protocol_cli.jobs.jobs,
+                       "cells at once, each in a child process (default: all in this process); results do not "
+                       "depend on it")
+      ->check(CLI::Range(1, 256));
+  protocol->add_option("--shard", protocol_cli.shard, "run the K-th of N slices (cells i with i % N == K-1), e.g. 1/2");
+  protocol->add_flag("--resume", protocol_cli.jobs.resume, "keep complete cells already in --out, run the others");
+  protocol->add_option("--cell-timeout", protocol_cli.jobs.cell_timeout_s, "wall-clock limit per cell process, s")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  protocol->add_option("--cell-memory-mb", protocol_cli.jobs.cell_memory_mb,
+                       "address-space limit per cell process, MB (0: none)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  protocol->add_flag("--list", protocol_cli.list, "validate the protocol, list its cells (of the shard); run nothing");
+  protocol->add_option("--cell", protocol_cli.cell, "run one cell, write its part (for --jobs)")
+      ->check(CLI::Range(0, 100000))->group("");
+
+  irl::runner::CompareCliArgs compare_args;
+  CLI::App* compare = irl::runner::AddCompareCommand(app, &compare_args);
 
   try {
     app.parse(argc, argv);
@@ -495,6 +585,7 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
+    if (*compare) return irl::runner::RunCompareCommand(compare_args);
     if (*run) {
       return CmdRun(run_file, run_out, assets, render_threads, !no_record, expect_json, progress_lines,
                     replay_page, agent_state);
@@ -503,15 +594,23 @@ int main(int argc, char** argv) {
       suite_opt.assets_dir = assets;
       return CmdSuite(suite_file, suite_opt, shard, suite_list);
     }
-    if (*merge) return irl::runner::MergeShards(merge_dirs, merge_out, merge_quiet);
+    if (*merge) {
+      if (irl::runner::IsProtocolShard(merge_dirs.front())) {
+        const irl::runner::ProtocolJobsResult r =
+            irl::runner::MergeProtocolShards(merge_dirs, merge_out, assets, merge_quiet);
+        return r.output ? PrintProtocol(*r.output, merge_out) : r.exit_code;
+      }
+      return irl::runner::MergeShards(merge_dirs, merge_out, merge_quiet);
+    }
     if (*validate) return CmdValidate(validate_file, assets);
     if (*metrics) return CmdMetrics(metrics_file, metrics_opt);
     if (*protocol) {
-      return CmdProtocol(protocol_file, protocol_out, assets, render_threads, protocol_max_eval, protocol_quiet);
+      return CmdProtocol(protocol_file, protocol_out, assets, render_threads, protocol_max_eval, protocol_quiet,
+                         protocol_cli);
     }
     if (*replay) {
       return CmdReplay(rec_file, rec_out, frame, from, to, render_threads, timeline, events, replay_html, html_every,
-                       assets);
+                       html_quality, html_shrink, assets);
     }
   } catch (const irl::runner::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

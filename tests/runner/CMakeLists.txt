@@ -91,6 +91,15 @@ target_compile_definitions(runner_interaction_episode_tests PRIVATE
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
 
+# The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
+# frame by frame and as the agent asks, the same behaviour and frames.
+add_executable(runner_camera_look_tests camera_look_test.cc)
+target_link_libraries(runner_camera_look_tests PRIVATE irl_runner GTest::gtest_main)
+target_compile_definitions(runner_camera_look_tests PRIVATE
+  IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300 LABELS "e2e")
+
 # The question oracle (runner/question_oracle.cc) on hand-built interaction specs, and the
 # interaction keys of a scenario (runner/interaction_reader.cc): each bad fixture
 # (tests/data/scenarios/bad_interaction_*.json) through the library and the binary.
@@ -139,3 +148,31 @@ target_compile_definitions(runner_active_learning_tests PRIVATE
   IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(runner_active_learning_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
+
+# `irlbench compare` (runner/compare/, runner/cli/compare_command.cc) on the hand-written result
+# folders of tests/data/compare/: each verdict, added/removed entries, protocol cells by labels,
+# Wilson and seed intervals, tolerance files (bad ones: exit 2, file and key named), identity mode,
+# kind and suite-name mismatches, compare.json against reports/schema/compare.schema.json
+# (python3-jsonschema) and byte-identical on a second run. In process and through the binary.
+add_executable(runner_compare_tests compare_test.cc)
+target_link_libraries(runner_compare_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(runner_compare_tests irlbench)
+target_compile_definitions(runner_compare_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(runner_compare_tests TEST_PREFIX "compare." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# Scale-out (docs/scale-out.md): two protocol shards merged, and `protocol --jobs 2` with a
+# crashed cell completed by --resume, give the in-process result.json byte for byte
+# (tests/data/protocols/scale_cells.json: 3 cells, 1 pose each); bad --shard / --cell / merge
+# input; longest-first scheduling of suites. ~35 s of CPU.
+add_executable(runner_scale_out_tests scale_out_test.cc)
+target_link_libraries(runner_scale_out_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(runner_scale_out_tests irlbench)
+target_compile_definitions(runner_scale_out_tests PRIVATE
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+gtest_discover_tests(runner_scale_out_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
