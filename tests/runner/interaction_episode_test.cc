@@ -8,6 +8,7 @@
 
 #include "runner/episode.h"
 #include "runner/scenario.h"
+#include "tests/runner/recorded_hashes.h"
 
 namespace irl::runner {
 namespace {
@@ -90,11 +91,12 @@ TEST(InteractionEpisode, ThesisGiveScenarioAsksExactlyWhatIsMissingAndReusesItFr
   }
   EXPECT_TRUE(explained);
 
-  // Deterministic: the same result.json and recording, byte for byte.
-  const EpisodeOutput b = RunThesis("give_h1_h2.json");
-  EXPECT_EQ(a.result.dump(), b.result.dump());
-  EXPECT_TRUE(a.recording == b.recording);
-  EXPECT_EQ(a.agent_state.dump(), b.agent_state.dump());
+  // Deterministic: the same result, recording and agent state as recorded, byte for byte, on
+  // every machine (tests/runner/recorded_hashes.h; a second run in the same process would not
+  // show drift across machines, and a run that differs from the last one fails here too).
+  test_support::ExpectRecordedHash("give_h1_h2.result", a.result.dump());
+  test_support::ExpectRecordedHash("give_h1_h2.recording", a.recording);
+  test_support::ExpectRecordedHash("give_h1_h2.agent_state", a.agent_state.dump());
 
   // A fresh episode from the saved state: nothing to ask, the wrench moved and turned.
   const EpisodeOutput c = RunThesis("give_reuse_state.json", a.agent_state);

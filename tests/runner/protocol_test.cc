@@ -17,6 +17,7 @@
 #include "runner/input_error.h"
 #include "runner/protocol.h"
 #include "tests/runner/irlbench_process.h"
+#include "tests/runner/recorded_hashes.h"
 
 namespace irl::runner {
 namespace {
@@ -186,13 +187,17 @@ TEST(ProtocolCli, BadInputExitsTwoAndWritesNothing) {
 
 // The CI protocol: >= 8/9 and no prohibited contact, and the binary's result.json equals the
 // in-process one (determinism). Fails if the learned grasps regress.
+// Through the binary, once: the in-process path gives the same bytes (scale_out_test.cc), and
+// the recorded hash shows the result is the one every run and machine gives.
 TEST(ProtocolCiShort, ReachesEightOfNineDeterministically) {
   const std::string file = std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_short.json";
-  const Protocol p = ReadProtocol(file, kAssets);
-  ProtocolRunOptions opt;
-  opt.assets_dir = kAssets;
-  const ProtocolOutput po = RunProtocol(p, opt);
-  const nlohmann::json& m = po.result["metrics"];
+  const fs::path out = Scratch("ci");
+  const auto r = Irlbench("protocol " + file + " --out " + out.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;  // 0: every threshold met
+  const std::string bytes = Slurp(out / "result.json");
+  const nlohmann::json result = nlohmann::json::parse(bytes);
+  const nlohmann::json timing = nlohmann::json::parse(Slurp(out / "timing.json"));
+  const nlohmann::json& m = result["metrics"];
   ASSERT_EQ(m["cells"].size(), 1u);
   const nlohmann::json& cell = m["cells"][0];
   EXPECT_EQ(cell["labels"]["object"], "socket_wrench");
@@ -201,18 +206,11 @@ TEST(ProtocolCiShort, ReachesEightOfNineDeterministically) {
   EXPECT_GE(cell["grasps_in_authorised"].get<int>(), 8) << cell.dump(2);
   EXPECT_EQ(cell["prohibited_contacts"].get<int>(), 0) << cell.dump(2);
   EXPECT_EQ(cell["gestures_detected"], cell["gestures_shown"]);
-  EXPECT_TRUE(po.thresholds_met);
-  EXPECT_EQ(po.result["kind"], "protocol");
-  EXPECT_EQ(po.result["tables"][0]["rows"][0]["thesis"], "81% (29/36)");
-  EXPECT_FALSE(po.result.dump().find("training_s") != std::string::npos);  // wall time only in timing.json
-  EXPECT_TRUE(po.timing["cells"][0]["training_s"].is_number());
-
-  const fs::path out = Scratch("ci");
-  const auto r = Irlbench("protocol " + file + " --out " + out.string() + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json again = nlohmann::json::parse(Slurp(out / "result.json"));
-  EXPECT_EQ(again, po.result);
-  EXPECT_TRUE(fs::exists(out / "timing.json"));
+  EXPECT_EQ(result["kind"], "protocol");
+  EXPECT_EQ(result["tables"][0]["rows"][0]["thesis"], "81% (29/36)");
+  EXPECT_EQ(bytes.find("training_s"), std::string::npos);  // wall time only in timing.json
+  EXPECT_TRUE(timing["cells"][0]["training_s"].is_number());
+  test_support::ExpectRecordedHash("ci_short.result", bytes);
   const std::string html = Slurp(out / "report.html");
   EXPECT_NE(html.find("id=\"thesis-table-4-2--subset-\""), std::string::npos);
   fs::remove_all(out);

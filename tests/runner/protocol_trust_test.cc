@@ -20,6 +20,7 @@
 #include "runner/protocol.h"
 #include "runner/protocol_depth_noise.h"
 #include "tests/runner/irlbench_process.h"
+#include "tests/runner/recorded_hashes.h"
 
 namespace irl::runner {
 namespace {
@@ -33,11 +34,18 @@ const std::string kAssets = IRL_ASSETS_DIR;
 const std::string kCiTrust = std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_trust.json";
 
 TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) {
+  // Through the binary, once: the in-process path gives the same bytes (scale_out_test.cc), and
+  // the recorded hash shows the result is the one every run and machine gives.
   const Protocol p = ReadProtocol(kCiTrust, kAssets);
-  ProtocolRunOptions opt;
-  opt.assets_dir = kAssets;
-  opt.max_evaluations = 2;
-  const ProtocolOutput po = RunProtocol(p, opt);
+  const fs::path out = fs::temp_directory_path() / ("irlbench_protocol_trust_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const auto r = Irlbench("protocol " + kCiTrust + " --out " + out.string() + " --max-evaluations 2 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;  // 0: every threshold met
+  const std::string bytes = Slurp(out / "result.json");
+  struct {
+    json result, timing;
+  } po{json::parse(bytes), json::parse(Slurp(out / "timing.json"))};
+  test_support::ExpectRecordedHash("ci_trust.result", bytes);
   const json& tp = po.result.at("trust_protocol");
   const json& decisions = tp.at("decisions");
   const std::vector<std::string>& methods = p.trust->methods;
@@ -91,7 +99,6 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   ASSERT_EQ(tp.at("table").size(), methods.size());
   EXPECT_EQ(tp["table"][1]["method"], "trustnet");
   EXPECT_EQ(tp["table"][1]["thesis"][0]["auroc"], 0.8);
-  EXPECT_TRUE(po.thresholds_met) << po.result["thresholds"].dump(2);
   bool saw_trust_bound = false;
   for (const json& t : po.result["thresholds"]) saw_trust_bound |= t["metric"] == "trust.map_value.at_threshold.acc";
   EXPECT_TRUE(saw_trust_bound);
@@ -99,15 +106,10 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   const json& tt = po.timing.at("trust");
   for (const std::string& m : methods) EXPECT_GE(tt.at("extra_inference_ms_per_decision").at(m).get<double>(), 0.0);
   EXPECT_GT(tt.at("trustnet_training_s_max").get<double>(), 0.0);
-  EXPECT_EQ(po.result.dump().find("_ms"), std::string::npos);
-  EXPECT_EQ(po.result.dump().find("training_s"), std::string::npos);
+  EXPECT_EQ(bytes.find("_ms"), std::string::npos);
+  EXPECT_EQ(bytes.find("training_s"), std::string::npos);
 
-  // The binary: the same bytes (determinism), the report's trust plots, the printed table.
-  const fs::path out = fs::temp_directory_path() / ("irlbench_protocol_trust_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  const auto r = Irlbench("protocol " + kCiTrust + " --out " + out.string() + " --max-evaluations 2 --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(Slurp(out / "result.json"), po.result.dump(2) + "\n");
+  // The report's trust plots, the printed table.
   const std::string html = Slurp(out / "report.html");
   for (const char* id : {"id=\"trust-table\"", "id=\"trust-subsets\"", "id=\"plot-sfpr\"", "id=\"plot-roc\"",
                          "id=\"plot-tau-trustnet\"", "id=\"plot-reliability-ensemble\"", "id=\"trust-decisions\""}) {
