@@ -52,7 +52,30 @@ done
 w1=$(cat "$out/wall_j1"); w2=$(cat "$out/wall_j2")
 same=$(cmp -s "$out/suite_j1/result.json" "$out/suite_j2/result.json" && echo identical || echo DIFFERENT)
 python3 -c "print('suite ci/suite.json: --jobs 1 %.1f s, --jobs 2 %.1f s, speed-up %.2fx (target >= 1.8), result.json %s' % ($w1, $w2, $w1 / $w2, '$same'))"
+# Protocol throughput, every cell a child process: --jobs 2 vs --jobs 1 (target >= 1.8x),
+# result.json identical. table_4_2.json with 3 evaluation poses per cell: 21 cells, enough work
+# for both cores.
+for j in 1 2; do
+  start=$(date +%s.%N)
+  ./build/irlbench protocol scenarios/protocols/table_4_2.json --out "$out/protocol_j$j" --jobs "$j" \
+      --max-evaluations 3 --quiet > /dev/null 2>&1 || true
+  end=$(date +%s.%N)
+  python3 -c "print($end - $start)" > "$out/pwall_j$j"
+done
+w1=$(cat "$out/pwall_j1"); w2=$(cat "$out/pwall_j2")
+same=$(cmp -s "$out/protocol_j1/result.json" "$out/protocol_j2/result.json" && echo identical || echo DIFFERENT)
+python3 -c "print('protocol table_4_2.json --max-evaluations 3: --jobs 1 %.1f s, --jobs 2 %.1f s, speed-up %.2fx (target >= 1.8), result.json %s' % ($w1, $w2, $w1 / $w2, '$same'))"
 rm -rf "$out"
+# Cold build of everything, tests included, without ccache (target <= 10 min on 2 cores), into a
+# scratch folder. IRL_BENCH_COLD_BUILD=0 skips it (it takes minutes).
+if [ "${IRL_BENCH_COLD_BUILD:-1}" = 1 ]; then
+  cold=$(mktemp -d)
+  start=$(date +%s)
+  CCACHE_DISABLE=1 cmake -S . -B "$cold" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+  CCACHE_DISABLE=1 cmake --build "$cold" -j"$(nproc)" > "$cold.log" 2>&1 || echo "cold build FAILED: $cold.log"
+  echo "cold build (no ccache, $(nproc) jobs, everything incl. tests): $(( $(date +%s) - start )) s (target <= 600)"
+  rm -rf "$cold" "$cold.log"
+fi
 # Affordance learning (agent/learning/, thesis 4.3), one intra-op thread: training time of one model
 # on 1600 augmented tuples (target <= 10 s), shape + inference + grasp per 640x360 image (target
 # <= 50 ms); then the pretrained-encoder ablation on 3 library footprints (all objects:
