@@ -58,12 +58,33 @@ def reason(out):
     return None
 
 
+def case_reason(out, case):
+    """The message GTEST_SKIP() printed inside case's [ RUN ] ... [  SKIPPED ] block."""
+    inside = False
+    for i, line in enumerate(out):
+        if line.startswith("[ RUN      ] " + case):
+            inside = True
+        elif inside and line.startswith("[  SKIPPED ]"):
+            return None
+        elif inside and re.search(r": Skipped$", line) and i + 1 < len(out) and out[i + 1].strip():
+            return out[i + 1].strip()
+    return None
+
+
 def main():
     if len(sys.argv) >= 3 and sys.argv[1] == "skipped":
+        # A whole test CTest skipped, or a GoogleTest case skipped inside an executable that
+        # runs as one CTest test.
         found = []
         for name, out, _, _ in blocks(sys.argv[2]):
-            if "\0skipped" in out or any(l.startswith("[  SKIPPED ]") for l in out):
+            if "\0skipped" in out:
                 found.append((name, reason(out) or "(no reason printed)"))
+            for i, line in enumerate(out):
+                m = re.match(r"^\[  SKIPPED \] (\S+)", line)
+                if m and "\0skipped" not in out and not re.search(r"\d+ tests?, listed below", line):
+                    found.append((f"{name}: {m.group(1)}", case_reason(out, m.group(1)) or "(no reason printed)"))
+        seen = set()
+        found = [f for f in found if not (f in seen or seen.add(f))]
         if found:
             print("skipped tests and why:")
             for name, why in found:

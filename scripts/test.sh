@@ -44,11 +44,13 @@ if [ "$mode" = sanitize ]; then
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:handle_segv=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
-  # Only the test executables built above: gtest_discover_tests registers an executable that
-  # was not built as TARGET_NOT_BUILT, and the script tests need targets not built here.
+  # Exactly the test executables built above (each is one CTest test named after it:
+  # tests/CMakeLists.txt); tests labelled full stay out.
   asan_run() {
-    IRL_TEST_PREFIX="asan: " irl_ctest build-asan/ctest.log build-asan -j"$(nproc)" -LE '^full$' \
-      -E '(_NOT_BUILT|^reports_result_schema|^reports_browser|^suite_parallel_two_shards)$' "$@"
+    local names=("${ASAN_TESTS[@]/irlbench}")
+    local re
+    re="^($(printf '%s\n' "${names[@]}" | grep . | paste -sd'|'))\$"
+    IRL_TEST_PREFIX="asan: " irl_ctest build-asan/ctest.log build-asan -j"$(nproc)" -LE '^full$' -R "$re" "$@"
   }
   irl_phase "sanitizer tests" asan_run "$@"
   asan_episode() {

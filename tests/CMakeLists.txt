@@ -1,12 +1,36 @@
+# GoogleTest is included here only: the subfolders use the gtest_discover_tests defined below
+# (an include(GoogleTest) in a subfolder would bring back the module's own).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# GoogleTest executables are asked for their tests when ctest runs, not right after each link, with
-# a 60 s limit instead of 5 s: a build on a loaded 2-core machine must not fail because a test
-# binary (which loads libtorch, OpenCV and MuJoCo) was slow to start.
+# How GoogleTest executables become CTest tests. Every process start loads libtorch, OpenCV and
+# MuJoCo (about 0.8 s of CPU on this project's machine, libtorch's operator registration
+# mostly), so one CTest test per GoogleTest case cost more in start-ups than most cases take.
+# - Executables of many small in-process cases run as ONE CTest test named after the
+#   executable (its output names the failing case; gtest's skip messages are reported by
+#   scripts/ctest_report.py).
+# - Executables whose cases are long or start processes of their own (listed here) keep one
+#   CTest test per case, so that ctest -j spreads them over the cores. They are asked for their
+#   cases when ctest runs (PRE_TEST), with a 60 s listing limit: a loaded machine must not fail
+#   the build because a binary was slow to start.
+set(IRL_GTEST_PER_CASE runner_cli_tests runner_suite_tests runner_bad_input_tests runner_compare_tests
+    runner_scale_out_tests runner_protocol_tests agent_learning_trust_tests)
 set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 function(gtest_discover_tests target)
-  _gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${ARGN})
+  if(target IN_LIST IRL_GTEST_PER_CASE)
+    _gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${ARGN})
+    return()
+  endif()
+  cmake_parse_arguments(arg "" "TEST_PREFIX;DISCOVERY_TIMEOUT" "PROPERTIES" ${ARGN})
+  add_test(NAME ${target} COMMAND ${target})
+  if(arg_PROPERTIES)
+    set_tests_properties(${target} PROPERTIES ${arg_PROPERTIES})
+  endif()
+  # The TIMEOUT given is per case; the whole executable gets at least 10 min.
+  get_test_property(${target} TIMEOUT timeout)
+  if(NOT timeout OR timeout LESS 600)
+    set_tests_properties(${target} PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 add_subdirectory(agent)

@@ -1,7 +1,5 @@
 # Agent tests (GoogleTest). Paths are relative to this file so the directory also builds
 # inside a scratch project; the URDF comes from the repository's assets/.
-find_package(GTest REQUIRED)
-include(GoogleTest)
 
 get_filename_component(IRL_AGENT_TEST_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/../../assets" ABSOLUTE)
 

@@ -1,7 +1,6 @@
 # Scenario and object-file reading (runner/scenario.cc, runner/object_library.cc,
 # runner/json_reader.cc). tests/data is a fake assets directory: tests/data/objects/ holds small
 # object models and tests/data/robot/ur10e_2f85.xml a placeholder robot.
-include(GoogleTest)
 
 add_executable(runner_scenario_tests
   scenario_test.cc
