@@ -403,9 +403,9 @@ ProtocolJobsResult MergeProtocolShards(const std::vector<std::string>& shard_dir
     Shard s;
     s.dir = dir;
     const JsonReader sh = r.At("shard");
-    sh.ExpectObject({"index", "count"});
-    s.count = static_cast<std::size_t>(sh.At("count").Integer(1, 10000));
-    s.index = static_cast<std::size_t>(sh.At("index").Integer(1, static_cast<std::int64_t>(s.count)));
+    const ShardSpec slice = ReadShardSlice(sh);
+    s.index = slice.index;
+    s.count = slice.count;
     const JsonReader pr = r.At("protocol");
     pr.ExpectObject({"file", "fnv1a64", "name", "cells", "max_evaluations", "source_text"});
     const std::string h = pr.At("fnv1a64").String();

@@ -164,6 +164,14 @@ Suite ReadSuite(const std::string& path, const std::string& assets_dir) {
   return suite;
 }
 
+ShardSpec ReadShardSlice(const JsonReader& shard) {
+  shard.ExpectObject({"index", "count"});
+  ShardSpec s;
+  s.count = static_cast<std::size_t>(shard.At("count").Integer(1, 10000));
+  s.index = static_cast<std::size_t>(shard.At("index").Integer(1, static_cast<std::int64_t>(s.count)));
+  return s;
+}
+
 ShardSpec ParseShard(const std::string& text) {
   const auto fail = [&text]() {
     throw InputError("--shard", "",

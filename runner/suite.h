@@ -49,6 +49,10 @@ struct ShardSpec {
 };
 ShardSpec ParseShard(const std::string& text);
 
+// The "shard": {"index": K, "count": N} object of a shard.json (suite or protocol), read with
+// the file's reader (InputError naming the key on anything else).
+ShardSpec ReadShardSlice(const JsonReader& shard);
+
 // Entry i (0-based, suite order) belongs to shard K/N when i % N == K - 1.
 inline bool InShard(std::size_t i, const ShardSpec& s) { return i % s.count == s.index - 1; }
 

@@ -508,9 +508,9 @@ int MergeShards(const std::vector<std::string>& shard_dirs, const std::string& o
     Shard s;
     s.dir = dir;
     const JsonReader sh = r.At("shard");
-    sh.ExpectObject({"index", "count"});
-    s.count = static_cast<std::size_t>(sh.At("count").Integer(1, 10000));
-    s.index = static_cast<std::size_t>(sh.At("index").Integer(1, static_cast<std::int64_t>(s.count)));
+    const ShardSpec slice = ReadShardSlice(sh);
+    s.index = slice.index;
+    s.count = slice.count;
     const JsonReader su = r.At("suite");
     su.ExpectObject({"file", "fnv1a64", "name", "description", "entries"});
     s.hash = su.At("fnv1a64").String();
