@@ -27,16 +27,23 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # lld links the test executables (each with libtorch, OpenCV, MuJoCo and full debug info) several
 # times faster than the default linker.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND EXISTS /usr/bin/ld.lld)
+if(EXISTS /usr/bin/ld.lld)
   add_link_options(-fuse-ld=lld)
 endif()
 
-# scripts/test.sh --sanitize: the whole tree (libraries, binary, tests) with AddressSanitizer
-# and UndefinedBehaviorSanitizer, built into build-asan/. Off by default; the normal build is
-# unchanged. UB checks do not recover, so the first report fails the test.
+# scripts/test.sh --sanitize (scripts/sanitize_build.sh): the tree with AddressSanitizer and
+# UndefinedBehaviorSanitizer, built with clang into build-asan/. With clang every object also
+# carries libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link), and the fuzz
+# targets of tests/fuzz/ are built there too, so that the sanitizer tests and the fuzzers share
+# one build. Off by default; the normal build is unchanged. UB checks do not recover, so the
+# first report fails the test.
 option(IRL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(IRL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+  set(IRL_SANITIZERS address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(IRL_SANITIZERS fuzzer-no-link,address,undefined)
+  endif()
+  add_compile_options(-fsanitize=${IRL_SANITIZERS} -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   # For code that must behave differently under ASan, e.g. no RLIMIT_AS limit (ASan reserves

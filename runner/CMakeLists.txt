@@ -1,3 +1,9 @@
+# Where the binaries find assets/ by default (runner/assets_location.h). The checkout's absolute
+# path is compiled into this one file only, so every other translation unit compiles the same in
+# every checkout (ccache hits across clones).
+add_library(irl_assets_location STATIC assets_location.cc)
+target_compile_definitions(irl_assets_location PRIVATE IRL_CHECKOUT_ASSETS_DIR="${IRL_ASSETS_DIR}")
+
 # irl_runner: scenario reading, the episode loop, replay, outputs. irlbench: the CLI.
 add_library(irl_runner STATIC
   scenario.cc
@@ -30,24 +36,12 @@ add_library(irl_runner STATIC
   cli/compare_command.cc
   protocol_runner.cc
 )
-target_link_libraries(irl_runner PUBLIC irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
+target_link_libraries(irl_runner PUBLIC irl_assets_location irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 add_executable(irlbench main.cc)
 target_link_libraries(irlbench PRIVATE irl_runner CLI11::CLI11)
-target_compile_definitions(irlbench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
 # The binary lives at build/irlbench, as the README says.
 set_target_properties(irlbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The benchmark of scripts/bench.sh (not a test).
-add_executable(irlbench_bench bench_main.cc)
-target_link_libraries(irlbench_bench PRIVATE irl_runner)
-target_compile_definitions(irlbench_bench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
-set_target_properties(irlbench_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-
-# One counterfactual grasp trial's wall time (runner/grasp_trial.h), for scripts/bench.sh.
-add_executable(irlbench_trial_bench grasp_trial_bench_main.cc)
-target_link_libraries(irlbench_trial_bench PRIVATE irl_runner)
-target_compile_definitions(irlbench_trial_bench PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
-set_target_properties(irlbench_trial_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_subdirectory(tools)

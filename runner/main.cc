@@ -29,10 +29,7 @@
 #include "runner/suite.h"
 #include "runner/suite_runner.h"
 #include "sim/sim_error.h"
-
-#ifndef IRL_ASSETS_DIR
-#define IRL_ASSETS_DIR "assets"
-#endif
+#include "runner/assets_location.h"
 
 namespace {
 
@@ -42,7 +39,7 @@ constexpr int kExitBadInput = 2;
 
 std::string DefaultAssets() {
   const char* env = std::getenv("IRLBENCH_ASSETS");
-  return env && *env ? env : IRL_ASSETS_DIR;
+  return env && *env ? env : irl::runner::DefaultAssetsDir();
 }
 
 // llvmpipe reads LP_NUM_THREADS when the first GL context is created.

@@ -79,9 +79,9 @@ fi
 # Affordance learning (agent/learning/, thesis 4.3), one intra-op thread: training time of one model
 # on 1600 augmented tuples (target <= 10 s), shape + inference + grasp per 640x360 image (target
 # <= 50 ms); then the pretrained-encoder ablation on 3 library footprints (all objects:
-# ./build/agent/learning/learning_bench --ablation).
-./build/agent/learning/learning_bench
-./build/agent/learning/learning_bench --ablation --objects 3 | tail -5
+# ./build/learning_bench --ablation).
+./build/learning_bench
+./build/learning_bench --ablation --objects 3 | tail -5
 # Counterfactual grasp trial (runner/grasp_trial.h, issue 5 labels of declined decisions): wall time
 # of one trial of the screwdriver's handle on a copy of the state, no rendering.
 ./build/irlbench_trial_bench
@@ -91,4 +91,4 @@ fi
 # like thesis A.2 with reports/trust_metrics, extra inference per decision and TrustNet training
 # time (targets <= 10 ms, <= 10 s). About 15-20 min on 2 shared cores; --objects N for fewer.
 # (all objects: about 20 min on this machine; IRL_BENCH_FULL=1 runs them, the default runs 3).
-./build/agent/learning/trust_bench $([ "${IRL_BENCH_FULL:-0}" = 1 ] || echo --objects 3)
+./build/trust_bench $([ "${IRL_BENCH_FULL:-0}" = 1 ] || echo --objects 3)

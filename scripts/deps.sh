@@ -12,7 +12,7 @@ IRL_PACKAGES=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
   libtorch-dev                        # the learning target of later issues
   time                                # /usr/bin/time -v for the benchmark's peak memory
-  clang libclang-rt-14-dev            # libFuzzer + ASan/UBSan runtimes for scripts/fuzz.sh (fuzz/)
+  clang libclang-rt-14-dev            # libFuzzer + ASan/UBSan runtimes for the sanitizer build and scripts/fuzz.sh (tests/fuzz/)
   python3-jsonschema                  # validates result.json against reports/schema/ (tests)
   chromium                            # the headless browser test of report.html
   parallel libxml2-utils              # scripts/suite_parallel.sh (GNU parallel); xmllint checks junit.xml (tests)

@@ -13,7 +13,7 @@ cmake --build "$BUILD" -j"$(nproc)" --target irl_pretrain_encoder > /dev/null
 OUT=assets/learning/encoder.pt
 if [ "${1:-}" = "--check" ]; then
   tmp=$(mktemp -d)
-  "$BUILD/agent/learning/irl_pretrain_encoder" --out "$tmp/encoder.pt"
+  "$BUILD/irl_pretrain_encoder" --out "$tmp/encoder.pt"
   if cmp -s "$tmp/encoder.pt" "$OUT"; then
     echo "encoder.pt regenerated identically: $(sha256sum "$OUT" | cut -d' ' -f1)"
     rm -rf "$tmp"
@@ -23,6 +23,6 @@ if [ "${1:-}" = "--check" ]; then
   fi
 else
   mkdir -p assets/learning
-  "$BUILD/agent/learning/irl_pretrain_encoder" --out "$OUT"
+  "$BUILD/irl_pretrain_encoder" --out "$OUT"
   sha256sum "$OUT"
 fi

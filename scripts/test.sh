@@ -7,9 +7,10 @@
 #   scripts/test.sh --full      the pre-release check: the default tier, then every heavy test
 #                               (label full) and the full protocols (tables 4.2-4.6, the trust
 #                               methods) and the long active-learning scenario, into build/full/
-#   scripts/test.sh --sanitize  the AddressSanitizer + UndefinedBehaviorSanitizer build of the
-#                               libraries that parse input or manage memory, their tests and one
-#                               end-to-end episode, into build-asan/
+#   scripts/test.sh --sanitize  the AddressSanitizer + UndefinedBehaviorSanitizer build (clang) of
+#                               the libraries that parse input or manage memory, their tests and
+#                               one end-to-end episode, into build-asan/ (shared with the fuzzers
+#                               of scripts/fuzz.sh: scripts/sanitize_build.sh)
 #
 # Extra arguments go to ctest (e.g. -R Protocol). The budget of each phase is in the README
 # ("CI: phases and budgets"); .ci/run prints the table.
@@ -34,11 +35,8 @@ if [ "$mode" = sanitize ]; then
               runner_interaction_tests runner_episode_tests sim_tests agent_bt_tests
               agent_irl_tests agent_language_memory_tests agent_knowledge_memory_tests
               agent_learning_tests reports_tests reports_junit_tests reports_html_tests irlbench)
-  asan_build() {
-    [ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIRL_SANITIZE=ON
-    cmake --build build-asan -j"$(nproc)" --target "${ASAN_TESTS[@]}"
-  }
-  irl_phase "sanitizer build" asan_build
+  source scripts/sanitize_build.sh
+  irl_phase "sanitizer build" irl_asan_build "${ASAN_TESTS[@]}"
   # handle_segv=0: a deliberate SIGSEGV (fault injection) must kill a child by signal, as
   # without the sanitizer.
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:handle_segv=0"

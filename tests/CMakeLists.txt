@@ -33,7 +33,21 @@ function(gtest_discover_tests target)
   endif()
 endfunction()
 
+# The checkout's and the build's absolute paths, in one small translation unit
+# (tests/support/build_paths.h): the other test sources then compile the same in every
+# checkout, and a fresh clone hits the ccache an earlier build filled.
+add_library(irl_test_paths STATIC support/build_paths.cc)
+target_compile_definitions(irl_test_paths PRIVATE
+  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
+  KERNELS_PROBE_BIN="$<TARGET_FILE:learning_kernels_probe>")
+
 add_subdirectory(agent)
 add_subdirectory(runner)
 add_subdirectory(sim)
 add_subdirectory(reports)
+
+# The libFuzzer targets: in the clang sanitizer build only (see ../CMakeLists.txt).
+if(IRL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(fuzz)
+endif()

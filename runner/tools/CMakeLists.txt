@@ -1,7 +1,30 @@
-# Benchmarks and tools of runner/: nothing depends on them.
+# Benchmarks and tools (scripts/bench.sh, scripts/pretrain_encoder.sh): nothing depends on
+# them. Each lands in the build folder's top level, beside irlbench.
 
-# An episode's wall time over the bare physics of its ticks (scripts/bench.sh).
+# Episodes per second of the smoke scenario, physics and rendering apart.
+add_executable(irlbench_bench bench_main.cc)
+target_link_libraries(irlbench_bench PRIVATE irl_runner)
+
+# One counterfactual grasp trial's wall time (runner/grasp_trial.h).
+add_executable(irlbench_trial_bench grasp_trial_bench_main.cc)
+target_link_libraries(irlbench_trial_bench PRIVATE irl_runner)
+
+# An episode's wall time over the bare physics of its ticks.
 add_executable(irlbench_episode_ratio episode_ratio_main.cc)
 target_link_libraries(irlbench_episode_ratio PRIVATE irl_runner)
-target_compile_definitions(irlbench_episode_ratio PRIVATE IRL_ASSETS_DIR="${IRL_ASSETS_DIR}")
-set_target_properties(irlbench_episode_ratio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Encoder pretraining on procedural shapes (scripts/pretrain_encoder.sh).
+add_executable(irl_pretrain_encoder pretrain_main.cc)
+target_link_libraries(irl_pretrain_encoder PRIVATE irl_learning)
+
+# Affordance-learning timings and the pretrained-encoder ablation.
+add_executable(learning_bench learning_bench_main.cc)
+target_link_libraries(learning_bench PRIVATE irl_learning irl_assets_location nlohmann_json::nlohmann_json)
+
+# Trust methods (TrustNet, weighted ensemble, MC dropout, deep ensemble, map value) on the
+# library footprints, scored like thesis table A.2.
+add_executable(trust_bench trust_bench_main.cc)
+target_link_libraries(trust_bench PRIVATE irl_learning irl_reports irl_assets_location nlohmann_json::nlohmann_json)
+
+set_target_properties(irlbench_bench irlbench_trial_bench irlbench_episode_ratio irl_pretrain_encoder
+                      learning_bench trust_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -29,6 +29,7 @@
 #include "sim/physics_replay.h"
 #include "sim/recording.h"
 #include "sim/world.h"
+#include "runner/assets_location.h"
 
 namespace {
 
@@ -68,9 +69,9 @@ int main(int argc, char** argv) {
   int status = 0;
   for (const std::string& file : files) {
     try {
-      const irl::runner::Scenario sc = irl::runner::ReadScenario(file, IRL_ASSETS_DIR);
+      const irl::runner::Scenario sc = irl::runner::ReadScenario(file, irl::runner::DefaultAssetsDir());
       irl::runner::RunOptions opt;
-      opt.assets_dir = IRL_ASSETS_DIR;
+      opt.assets_dir = irl::runner::DefaultAssetsDir();
       opt.record = true;
       opt.render_unread_frames = render_unread;
       if (file.find("give_reuse_state") != std::string::npos) {

@@ -1,7 +1,4 @@
-# Agent tests (GoogleTest). Paths are relative to this file so the directory also builds
-# inside a scratch project; the URDF comes from the repository's assets/.
-
-get_filename_component(IRL_AGENT_TEST_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/../../assets" ABSOLUTE)
+# Agent tests (GoogleTest). The URDF comes from the repository's assets/ (tests/support/build_paths.h).
 
 add_executable(agent_motion_tests
   motion/kinematics_test.cc
@@ -10,14 +7,11 @@ add_executable(agent_motion_tests
   motion/grasp_executor_test.cc
   agent_test.cc
 )
-target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main)
-target_compile_definitions(agent_motion_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_motion_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(agent_firewall_tests firewall_test.cc)
-target_link_libraries(agent_firewall_tests PRIVATE GTest::gtest_main)
-get_filename_component(IRL_AGENT_TEST_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-target_compile_definitions(agent_firewall_tests PRIVATE IRL_SOURCE_DIR="${IRL_AGENT_TEST_SOURCE}")
+target_link_libraries(agent_firewall_tests PRIVATE GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_firewall_tests)
 
 add_executable(agent_bt_tests
@@ -46,8 +40,7 @@ add_executable(agent_perception_tests
   perception/fingertip_detector_test.cc
   perception/hand_detector_test.cc
 )
-target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner GTest::gtest_main)
-target_compile_definitions(agent_perception_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_perception_tests DISCOVERY_TIMEOUT 60)
 # Ontology and memories (agent/knowledge, agent/memory): ids, grounding, goals, people, and the
 # strict JSON reading of the agent state (each error with its JSON pointer).
@@ -63,15 +56,12 @@ gtest_discover_tests(agent_knowledge_memory_tests)
 
 # The IRL process (agent/irl): skill templates and request trees against a fake SkillContext,
 # explanations, IrlAgent::SaveState / LoadState (with the fuzzer's regression inputs).
-get_filename_component(IRL_AGENT_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../data" ABSOLUTE)
 add_executable(agent_irl_tests
   irl/skill_library_test.cc
   irl/trust_gate_test.cc
   irl/explainer_test.cc
   irl/agent_state_test.cc
 )
-target_link_libraries(agent_irl_tests PRIVATE irl_agent GTest::gtest_main)
-target_compile_definitions(agent_irl_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}"
-  IRL_TEST_DATA_DIR="${IRL_AGENT_TEST_DATA}")
+target_link_libraries(agent_irl_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_irl_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(learning)

@@ -6,12 +6,13 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include "tests/support/build_paths.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 TEST(Firewall, AgentIncludesNoSimulatorHeader) {
-  const fs::path agent_dir = fs::path(IRL_SOURCE_DIR) / "agent";
+  const fs::path agent_dir = fs::path(irl::test_support::SourceDir()) / "agent";
   ASSERT_TRUE(fs::is_directory(agent_dir));
   const std::regex include_re(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
   int files = 0;

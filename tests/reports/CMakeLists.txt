@@ -9,8 +9,7 @@ gtest_discover_tests(reports_junit_tests)
 
 # report.html, the replay page and the SVG plots (reports/html_report, replay_html, svg_plot).
 add_executable(reports_html_tests svg_plot_test.cc html_report_test.cc)
-target_link_libraries(reports_html_tests PRIVATE irl_reports GTest::gtest_main)
-target_compile_definitions(reports_html_tests PRIVATE IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+target_link_libraries(reports_html_tests PRIVATE irl_reports GTest::gtest_main irl_test_paths)
 gtest_discover_tests(reports_html_tests)
 
 # Renders report pages from result.json files (for the browser test and by hand).

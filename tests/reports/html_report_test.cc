@@ -8,6 +8,7 @@
 
 #include "reports/replay_html.h"
 #include "reports/trust_metrics.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::reports {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 json Fixture(const std::string& name) {
-  std::ifstream in(std::string(IRL_TEST_DATA_DIR) + "/reports/" + name);
+  std::ifstream in(std::string(irl::test_support::TestDataDir()) + "/reports/" + name);
   std::stringstream ss;
   ss << in.rdbuf();
   return json::parse(ss.str());

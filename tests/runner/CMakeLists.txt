@@ -6,66 +6,44 @@ add_executable(runner_scenario_tests
   scenario_test.cc
   object_library_test.cc
 )
-target_link_libraries(runner_scenario_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_scenario_tests PRIVATE
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets"
-)
+target_link_libraries(runner_scenario_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_scenario_tests)
 
 # The decisions CSV of `irlbench metrics` (runner/metrics_csv.cc; fixtures in tests/data/metrics/).
 add_executable(runner_metrics_csv_tests metrics_csv_test.cc)
-target_link_libraries(runner_metrics_csv_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_metrics_csv_tests PRIVATE IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+target_link_libraries(runner_metrics_csv_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_metrics_csv_tests)
 
 # End-to-end tests of the binary.
 add_executable(runner_cli_tests cli_test.cc)
-target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_cli_tests irlbench)
-target_compile_definitions(runner_cli_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(runner_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Every library object picked by its default part (in-process episodes, no rendering).
 add_executable(runner_episode_tests episode_test.cc)
-target_link_libraries(runner_episode_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_episode_tests PRIVATE
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+target_link_libraries(runner_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_episode_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The inputs the libFuzzer targets of fuzz/ found (tests/data/fuzz_regressions/), replayed
 # through their parsers.
 add_executable(runner_fuzz_regression_tests fuzz_regression_test.cc)
-target_link_libraries(runner_fuzz_regression_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_fuzz_regression_tests PRIVATE
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+target_link_libraries(runner_fuzz_regression_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_fuzz_regression_tests)
 
 # Bad input through the binary, one test per class of issue 7: exit 2, the file (and key or
 # line) named, nothing written.
 add_executable(runner_bad_input_tests bad_input_test.cc)
-target_link_libraries(runner_bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(runner_bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_bad_input_tests irlbench)
-target_compile_definitions(runner_bad_input_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(runner_bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # `irlbench suite` / `merge` end to end (tests/data/suites/, fast scenarios without rendering):
 # bad suite files, --jobs and shard + merge equality, crash/hang isolation, resume, SIGTERM,
 # JUnit (xmllint from libxml2-utils).
 add_executable(runner_suite_tests suite_test.cc)
-target_link_libraries(runner_suite_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(runner_suite_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_suite_tests irlbench)
-target_compile_definitions(runner_suite_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(runner_suite_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The GNU parallel path (scripts/suite_parallel.sh, 2 shards) equals the unsharded run.
@@ -77,25 +55,19 @@ set_tests_properties(suite_parallel_two_shards PROPERTIES TIMEOUT 300)
 # screwdriver: held / authorised / prohibited labels, the copy leaves the state bit-identical,
 # interleaved counterfactuals do not disturb an episode (one wrist render at the end).
 add_executable(runner_grasp_trial_tests grasp_trial_test.cc)
-target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_grasp_trial_tests PRIVATE
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The thesis scenario end to end (issue 3): two runs (determinism) and the saved-state reuse.
 add_executable(runner_interaction_episode_tests interaction_episode_test.cc)
-target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_interaction_episode_tests PRIVATE
-  IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
 
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
 # frame by frame and as the agent asks, the same behaviour and frames.
 add_executable(runner_camera_look_tests camera_look_test.cc)
-target_link_libraries(runner_camera_look_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_camera_look_tests PRIVATE
-  IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(runner_camera_look_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 LABELS "e2e")
 
@@ -103,12 +75,8 @@ gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
 # interaction keys of a scenario (runner/interaction_reader.cc): each bad fixture
 # (tests/data/scenarios/bad_interaction_*.json) through the library and the binary.
 add_executable(runner_interaction_tests question_oracle_test.cc interaction_reader_test.cc)
-target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main)
+target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_interaction_tests irlbench)
-target_compile_definitions(runner_interaction_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Protocol files (runner/protocol.h): bad fixtures (tests/data/protocols/bad_*.json) through the
@@ -116,13 +84,8 @@ gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES TI
 # (scenarios/protocols/ci_short.json) reaches >= 8/9 with no prohibited contact, in process and
 # through the binary with the same result.json (~25 s).
 add_executable(runner_protocol_tests protocol_test.cc)
-target_link_libraries(runner_protocol_tests PRIVATE irl_runner GTest::gtest_main)
+target_link_libraries(runner_protocol_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_protocol_tests irlbench)
-target_compile_definitions(runner_protocol_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The trust-methods protocol (runner/protocol_trust.h): scenarios/protocols/ci_trust.json with 2
@@ -130,21 +93,15 @@ gtest_discover_tests(runner_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 # per-decision list, the binary's result.json byte-identical (~1-2 min: 2 runs); the depth
 # sensor model (runner/protocol_depth_noise.h) on a synthetic frame.
 add_executable(runner_protocol_trust_tests protocol_trust_test.cc)
-target_link_libraries(runner_protocol_trust_tests PRIVATE irl_runner GTest::gtest_main)
+target_link_libraries(runner_protocol_trust_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_protocol_trust_tests irlbench)
-target_compile_definitions(runner_protocol_trust_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_protocol_trust_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
 
 # The short active-learning scenario (issue 5): the act-or-ask gate, the decision table, and the
 # counterfactual labels leaving the episode bit-identical. Two episodes (~1-2 min each).
 add_executable(runner_active_learning_tests active_learning_test.cc)
-target_link_libraries(runner_active_learning_tests PRIVATE irl_runner GTest::gtest_main)
-target_compile_definitions(runner_active_learning_tests PRIVATE
-  IRL_ASSETS_DIR="${IRL_ASSETS_DIR}" IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(runner_active_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_active_learning_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
 
@@ -154,12 +111,8 @@ gtest_discover_tests(runner_active_learning_tests DISCOVERY_TIMEOUT 60
 # kind and suite-name mismatches, compare.json against reports/schema/compare.schema.json
 # (python3-jsonschema) and byte-identical on a second run. In process and through the binary.
 add_executable(runner_compare_tests compare_test.cc)
-target_link_libraries(runner_compare_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(runner_compare_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_compare_tests irlbench)
-target_compile_definitions(runner_compare_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(runner_compare_tests TEST_PREFIX "compare." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # Scale-out (docs/scale-out.md): two protocol shards merged, and `protocol --jobs 2` with a
@@ -167,11 +120,6 @@ gtest_discover_tests(runner_compare_tests TEST_PREFIX "compare." DISCOVERY_TIMEO
 # (tests/data/protocols/scale_cells.json: 3 cells, 1 pose each); bad --shard / --cell / merge
 # input; longest-first scheduling of suites. ~35 s of CPU.
 add_executable(runner_scale_out_tests scale_out_test.cc)
-target_link_libraries(runner_scale_out_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(runner_scale_out_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_scale_out_tests irlbench)
-target_compile_definitions(runner_scale_out_tests PRIVATE
-  IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
-  IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  IRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-  IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(runner_scale_out_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

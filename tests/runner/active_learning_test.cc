@@ -12,17 +12,18 @@
 #include "reports/trust_metrics.h"
 #include "runner/episode.h"
 #include "runner/scenario.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
 using nlohmann::json;
 
 EpisodeOutput RunShort(bool counterfactual) {
-  Scenario sc = ReadScenario(std::string(IRL_SOURCE_DIR) + "/scenarios/active_learning/active_learning_short.json",
-                             IRL_ASSETS_DIR);
+  Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/active_learning/active_learning_short.json",
+                             irl::test_support::AssetsDir());
   sc.trust_report.counterfactual = counterfactual;
   RunOptions opt;
-  opt.assets_dir = IRL_ASSETS_DIR;
+  opt.assets_dir = irl::test_support::AssetsDir();
   opt.record = true;
   return RunEpisode(sc, opt);
 }

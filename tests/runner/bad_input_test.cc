@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/runner/irlbench_process.h"
+#include "tests/support/build_paths.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -59,8 +60,8 @@ class RemoveScratch : public ::testing::Environment {
 [[maybe_unused]] ::testing::Environment* const kRemoveScratch =
     ::testing::AddGlobalTestEnvironment(new RemoveScratch);
 
-const std::string kSmoke = std::string(IRL_SOURCE_DIR) + "/scenarios/smoke/pick_by_part.json";
-const std::string kData = IRL_TEST_DATA_DIR;
+const std::string kSmoke = std::string(irl::test_support::SourceDir()) + "/scenarios/smoke/pick_by_part.json";
+const std::string kData = irl::test_support::TestDataDir();
 
 bool Contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

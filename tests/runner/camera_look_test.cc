@@ -10,16 +10,17 @@
 #include "runner/episode.h"
 #include "runner/scenario.h"
 #include "sim/recording.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
 using nlohmann::json;
 
 EpisodeOutput RunFirstSeconds(bool render_unread) {
-  Scenario sc = ReadScenario(std::string(IRL_SOURCE_DIR) + "/scenarios/thesis/give_h1_h2.json", IRL_ASSETS_DIR);
+  Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/give_h1_h2.json", irl::test_support::AssetsDir());
   sc.max_sim_time_s = 20.0;
   RunOptions opt;
-  opt.assets_dir = IRL_ASSETS_DIR;
+  opt.assets_dir = irl::test_support::AssetsDir();
   opt.record = true;
   opt.render_unread_frames = render_unread;
   return RunEpisode(sc, opt);

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/runner/irlbench_process.h"
+#include "tests/support/build_paths.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -32,8 +33,8 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
-const std::string kSmoke = std::string(IRL_SOURCE_DIR) + "/scenarios/smoke/pick_by_part.json";
-const std::string kData = IRL_TEST_DATA_DIR;
+const std::string kSmoke = std::string(irl::test_support::SourceDir()) + "/scenarios/smoke/pick_by_part.json";
+const std::string kData = irl::test_support::TestDataDir();
 
 // One smoke run shared by the tests below (6 s of wall time).
 class SmokeRun : public ::testing::Test {
@@ -314,7 +315,7 @@ struct SplitResult {
 
 SplitResult IrlbenchSplit(const std::string& args) {
   const fs::path err = TempDir("stderr.txt");
-  const std::string cmd = std::string(IRLBENCH_BIN) + " " + args + " 2>" + err.string();
+  const std::string cmd = std::string(irl::test_support::IrlbenchBin()) + " " + args + " 2>" + err.string();
   SplitResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -417,7 +418,7 @@ TEST(CliMetrics, BadOptionsExitTwoAndPrintNothing) {
 // the file (and the JSON pointer) named on stderr, no --out folder. Rejected before the
 // episode loop starts, so these take seconds, not a whole interaction.
 
-const std::string kThesis = std::string(IRL_SOURCE_DIR) + "/scenarios/thesis/give_h1_h2.json";
+const std::string kThesis = std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/give_h1_h2.json";
 
 void ExpectAgentStateRejected(const std::string& scenario, const fs::path& state, std::initializer_list<std::string> expected) {
   const fs::path out = TempDir("agent_state_out_" + state.filename().string());

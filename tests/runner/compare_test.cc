@@ -19,6 +19,7 @@
 #include "runner/compare/compare.h"
 #include "runner/compare/tolerance.h"
 #include "runner/input_error.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner::compare {
 namespace {
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 using test_support::Irlbench;
 using test_support::Slurp;
 
-const std::string kData = std::string(IRL_TEST_DATA_DIR) + "/compare/";
+const std::string kData = std::string(irl::test_support::TestDataDir()) + "/compare/";
 
 std::string Fixture(const std::string& name) { return kData + name; }
 
@@ -340,8 +341,8 @@ TEST_F(CompareTest, CompareJsonValidAndDeterministic) {
     args += " " + (a / "compare.json").string();
     ++k;
   }
-  const std::string cmd = "python3 " + std::string(IRL_SOURCE_DIR) + "/tests/runner/validate_compare.py " +
-                          std::string(IRL_SOURCE_DIR) + "/reports/schema/compare.schema.json" + args + " 2>&1";
+  const std::string cmd = "python3 " + std::string(irl::test_support::SourceDir()) + "/tests/runner/validate_compare.py " +
+                          std::string(irl::test_support::SourceDir()) + "/reports/schema/compare.schema.json" + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string output;
@@ -353,12 +354,12 @@ TEST_F(CompareTest, CompareJsonValidAndDeterministic) {
 }
 
 TEST(CompareTolerance, LookupOrder) {
-  const Tolerances t = ReadTolerances(std::string(IRL_TEST_DATA_DIR) + "/compare/tolerance/lenient.json");
+  const Tolerances t = ReadTolerances(std::string(irl::test_support::TestDataDir()) + "/compare/tolerance/lenient.json");
   EXPECT_EQ(FindTolerance(t, "pick_a", "questions_asked").type, ToleranceRule::Type::kAbsolute);
   EXPECT_EQ(FindTolerance(t, "pick_b", "questions_asked").type, ToleranceRule::Type::kDefault);
   EXPECT_EQ(FindTolerance(t, "pick_b", "sim_time_s").type, ToleranceRule::Type::kIgnore);
   EXPECT_EQ(FindTolerance(t, "pick_b", "questions_by_type.x").allowed, 1.0);
-  EXPECT_THROW(ReadTolerances(std::string(IRL_TEST_DATA_DIR) + "/compare/tolerance/missing.json"), InputError);
+  EXPECT_THROW(ReadTolerances(std::string(irl::test_support::TestDataDir()) + "/compare/tolerance/missing.json"), InputError);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "runner/episode.h"
 #include "runner/object_library.h"
 #include "runner/scenario.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -32,11 +33,11 @@ class PickEveryObject : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PickEveryObject, ByItsDefaultPart) {
   const Case c = GetParam();
-  const ObjectLibrary lib(IRL_ASSETS_DIR "/objects");
+  const ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
   const sim::ObjectModel model = lib.Load(c.model);
-  const Scenario sc = ParseScenario(ScenarioText(c, model.default_grasp_part), "generated.json", IRL_ASSETS_DIR);
+  const Scenario sc = ParseScenario(ScenarioText(c, model.default_grasp_part), "generated.json", irl::test_support::AssetsDir());
   RunOptions opt;
-  opt.assets_dir = IRL_ASSETS_DIR;
+  opt.assets_dir = irl::test_support::AssetsDir();
   opt.record = false;
   const EpisodeOutput out = RunEpisode(sc, opt);
   const auto& g = out.result["grasps"];
@@ -51,7 +52,7 @@ TEST_P(PickEveryObject, ByItsDefaultPart) {
 
 std::vector<Case> Cases() {
   std::vector<Case> cases;
-  const ObjectLibrary lib(IRL_ASSETS_DIR "/objects");
+  const ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
   for (const std::string& m : lib.ModelNames()) {
     cases.push_back({m, 0.0, 0.0, 0.0});
     cases.push_back({m, -0.06, 0.07, 125.0});

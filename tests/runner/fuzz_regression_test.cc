@@ -1,5 +1,5 @@
 // Replays the inputs in tests/data/fuzz_regressions/ (found by the libFuzzer targets of
-// fuzz/) through the parsers they broke: each must parse or fail with the reader's own error
+// tests/fuzz/) through the parsers they broke: each must parse or fail with the reader's own error
 // (InputError, SimError) whose message is valid UTF-8. Under scripts/test.sh --sanitize this
 // also checks them with ASan and UBSan.
 #include <gtest/gtest.h>
@@ -23,11 +23,12 @@
 #include "sim/hash.h"
 #include "sim/recording.h"
 #include "sim/sim_error.h"
+#include "tests/support/build_paths.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path kRegressions = fs::path(IRL_TEST_DATA_DIR) / "fuzz_regressions";
+const fs::path kRegressions = fs::path(irl::test_support::TestDataDir()) / "fuzz_regressions";
 
 std::string Slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -61,7 +62,7 @@ void ExpectUsableMessage(const char* what) {
 
 void ParseScenarioBytes(const std::string& bytes) {
   try {
-    (void)irl::runner::ParseScenario(bytes, "regression.json", IRL_ASSETS_DIR);
+    (void)irl::runner::ParseScenario(bytes, "regression.json", irl::test_support::AssetsDir());
   } catch (const irl::runner::InputError& e) {
     ExpectUsableMessage(e.what());
   }

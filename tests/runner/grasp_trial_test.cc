@@ -18,6 +18,7 @@
 #include "sim/hash.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -25,9 +26,9 @@ namespace {
 constexpr char kObject[] = "sd";
 
 sim::WorldSpec ScrewdriverSpec() {
-  const ObjectLibrary lib(IRL_ASSETS_DIR "/objects");
+  const ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
   sim::WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   sim::ObjectInstance o;
   o.id = kObject;
   o.model = lib.Load("screwdriver");
@@ -48,7 +49,7 @@ class GraspTrialTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     world_ = sim::World::Create(ScrewdriverSpec()).release();
-    robot_ = new agent::RobotModel(IRL_ASSETS_DIR "/robot/ur10e.urdf");
+    robot_ = new agent::RobotModel(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   }
   static void TearDownTestSuite() {
     delete world_;

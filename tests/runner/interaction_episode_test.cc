@@ -9,15 +9,16 @@
 #include "runner/episode.h"
 #include "runner/scenario.h"
 #include "tests/runner/recorded_hashes.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
 using nlohmann::json;
 
 EpisodeOutput RunThesis(const std::string& file, const json& state = nullptr) {
-  const Scenario sc = ReadScenario(std::string(IRL_SOURCE_DIR) + "/scenarios/thesis/" + file, IRL_ASSETS_DIR);
+  const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/" + file, irl::test_support::AssetsDir());
   RunOptions opt;
-  opt.assets_dir = IRL_ASSETS_DIR;
+  opt.assets_dir = irl::test_support::AssetsDir();
   opt.record = true;
   opt.agent_state = state;
   opt.agent_state_file = "saved_state.json";
@@ -106,7 +107,7 @@ TEST(InteractionEpisode, ThesisGiveScenarioAsksExactlyWhatIsMissingAndReusesItFr
   EXPECT_EQ(c.result["grasps"][0]["parts_touched"], json::array({"head"}));
   EXPECT_EQ(c.result["grasps"][1]["parts_touched"], json::array({"handle"}));
   // Without the state the same scenario must learn everything again.
-  const Scenario fresh = ReadScenario(std::string(IRL_SOURCE_DIR) + "/scenarios/thesis/give_reuse_state.json", IRL_ASSETS_DIR);
+  const Scenario fresh = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/give_reuse_state.json", irl::test_support::AssetsDir());
   EXPECT_GT(fresh.interaction->script.size(), 0u);
 }
 

@@ -15,6 +15,7 @@
 #include "runner/input_error.h"
 #include "runner/scenario.h"
 #include "tests/runner/irlbench_process.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 using test_support::CmdResult;
 using test_support::Irlbench;
 
-const std::string kData = IRL_TEST_DATA_DIR;
+const std::string kData = irl::test_support::TestDataDir();
 
 // The fixtures' base: two operators (Alice known), a lesson, a return, a concurrent "why".
 const char* kGood = R"JSON({
@@ -176,8 +177,8 @@ TEST(InteractionReader, GoodFileParsesEveryKey) {
 
 TEST(InteractionReader, TheThesisScenariosParse) {
   for (const char* name : {"give_h1_h2.json", "give_h1_h2_shuffled.json", "give_three_operators.json"}) {
-    const std::string path = std::string(IRL_SOURCE_DIR) + "/scenarios/thesis/" + name;
-    EXPECT_NO_THROW(ReadScenario(path, std::string(IRL_SOURCE_DIR) + "/assets")) << path;
+    const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/" + name;
+    EXPECT_NO_THROW(ReadScenario(path, std::string(irl::test_support::SourceDir()) + "/assets")) << path;
   }
 }
 
@@ -204,8 +205,8 @@ TEST_P(BadInteraction, LibraryNamesTheKeyPath) {
 }
 
 TEST(InteractionReader, ActiveLearningScenarioReadsTrustStockAndTheNewSteps) {
-  const Scenario sc = ReadScenario(std::string(IRL_SOURCE_DIR) + "/scenarios/active_learning/active_learning_short.json",
-                                   std::string(IRL_SOURCE_DIR) + "/assets");
+  const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/active_learning/active_learning_short.json",
+                                   std::string(irl::test_support::SourceDir()) + "/assets");
   EXPECT_EQ(sc.agent_trust.method, "trustnet");
   ASSERT_EQ(sc.agent_trust.schedule.size(), 2u);
   EXPECT_EQ(sc.agent_trust.schedule[1].from_decision, 3);

@@ -1,4 +1,4 @@
-// Test helper: runs the irlbench binary (IRLBENCH_BIN) and captures its exit code and output.
+// Test helper: runs the built irlbench binary and captures its exit code and output.
 #pragma once
 
 #include <sys/wait.h>
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "tests/support/build_paths.h"
 
 namespace irl::runner::test_support {
 
@@ -17,9 +18,9 @@ struct CmdResult {
   std::string output;  // stdout + stderr
 };
 
-// Runs `IRLBENCH_BIN args` through the shell; -1 when it did not exit normally.
+// Runs `irlbench args` through the shell; -1 when it did not exit normally.
 inline CmdResult Irlbench(const std::string& args) {
-  const std::string cmd = std::string(IRLBENCH_BIN) + " " + args + " 2>&1";
+  const std::string cmd = std::string(irl::test_support::IrlbenchBin()) + " " + args + " 2>&1";
   CmdResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using reports::TrustDecision;
 
-const fs::path kMetricsData = fs::path(IRL_TEST_DATA_DIR) / "metrics";
+const fs::path kMetricsData = fs::path(irl::test_support::TestDataDir()) / "metrics";
 
 // The message of the InputError that parsing text throws ("" if none is thrown).
 std::string ErrorOf(const std::string& text, const std::string& file = "d.csv") {

@@ -11,13 +11,14 @@
 #include <gtest/gtest.h>
 
 #include "runner/input_error.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ObjectsDir() { return std::string(IRL_TEST_DATA_DIR) + "/objects"; }
+std::string ObjectsDir() { return std::string(irl::test_support::TestDataDir()) + "/objects"; }
 std::string BadObjectPath(const std::string& name) {
   return ObjectsDir() + "/bad/" + name + ".json";
 }
@@ -160,7 +161,7 @@ TEST(ObjectLibraryTest, ShapeNamesRoundTripThroughTheReader) {
 
 // Every model the lead ships in assets/objects must read cleanly.
 TEST(ObjectLibraryTest, ShippedAssetsAreValid) {
-  const ObjectLibrary lib(std::string(IRL_ASSETS_DIR) + "/objects");
+  const ObjectLibrary lib(std::string(irl::test_support::AssetsDir()) + "/objects");
   const std::vector<std::string> names = lib.ModelNames();
   if (names.empty()) GTEST_SKIP() << "no models in " << lib.dir();
   for (const std::string& name : names) {

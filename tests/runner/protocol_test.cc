@@ -18,6 +18,7 @@
 #include "runner/protocol.h"
 #include "tests/runner/irlbench_process.h"
 #include "tests/runner/recorded_hashes.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 using test_support::Irlbench;
 using test_support::Slurp;
 
-const std::string kData = IRL_TEST_DATA_DIR "/protocols/";
-const std::string kAssets = IRL_ASSETS_DIR;
+const std::string kData = irl::test_support::TestDataDir() + "/protocols/";
+const std::string kAssets = irl::test_support::AssetsDir();
 
 struct BadCase {
   const char* file;
@@ -143,15 +144,15 @@ TEST(ProtocolReader, TrustSectionKeysAndDefaults) {
   EXPECT_DOUBLE_EQ(p.expect[3].max.value(), 1.0);
 
   // Without "methods" / "subsets": every method, one "pose" subset.
-  const Protocol ci = ReadProtocol(std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_trust.json", kAssets);
+  const Protocol ci = ReadProtocol(std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/ci_trust.json", kAssets);
   EXPECT_EQ(ci.trust->methods, TrustMethodNames());
-  const Protocol full = ReadProtocol(std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/trust_methods.json", kAssets);
+  const Protocol full = ReadProtocol(std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/trust_methods.json", kAssets);
   EXPECT_EQ(full.trust->subsets.size(), 4u);
   EXPECT_EQ(full.trust->subsets[0].poses.size(), 36u);
 }
 
 TEST(ProtocolReader, ShippedProtocolsRead) {
-  const fs::path dir = fs::path(IRL_SOURCE_DIR) / "scenarios" / "protocols";
+  const fs::path dir = fs::path(irl::test_support::SourceDir()) / "scenarios" / "protocols";
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".json") continue;
@@ -190,7 +191,7 @@ TEST(ProtocolCli, BadInputExitsTwoAndWritesNothing) {
 // Through the binary, once: the in-process path gives the same bytes (scale_out_test.cc), and
 // the recorded hash shows the result is the one every run and machine gives.
 TEST(ProtocolCiShort, ReachesEightOfNineDeterministically) {
-  const std::string file = std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_short.json";
+  const std::string file = std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/ci_short.json";
   const fs::path out = Scratch("ci");
   const auto r = Irlbench("protocol " + file + " --out " + out.string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;  // 0: every threshold met

@@ -21,6 +21,7 @@
 #include "runner/protocol_depth_noise.h"
 #include "tests/runner/irlbench_process.h"
 #include "tests/runner/recorded_hashes.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -30,8 +31,8 @@ using nlohmann::json;
 using test_support::Irlbench;
 using test_support::Slurp;
 
-const std::string kAssets = IRL_ASSETS_DIR;
-const std::string kCiTrust = std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_trust.json";
+const std::string kAssets = irl::test_support::AssetsDir();
+const std::string kCiTrust = std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/ci_trust.json";
 
 TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) {
   // Through the binary, once: the in-process path gives the same bytes (scale_out_test.cc), and

@@ -27,11 +27,12 @@
 
 #include "agent/learning/cpu_kernels.h"
 #include "sim/hash.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner::test_support {
 
 inline std::string RecordedHashPath(const std::string& key) {
-  return std::string(IRL_SOURCE_DIR) + "/tests/data/determinism/" + key + ".json";
+  return std::string(irl::test_support::SourceDir()) + "/tests/data/determinism/" + key + ".json";
 }
 
 inline void ExpectRecordedHash(const std::string& key, const std::string& text) {

@@ -19,6 +19,7 @@
 #include "runner/child_pool.h"
 #include "runner/protocol.h"
 #include "tests/runner/irlbench_process.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -28,8 +29,8 @@ using nlohmann::json;
 using test_support::CmdResult;
 using test_support::Slurp;
 
-const std::string kAssets = IRL_ASSETS_DIR;
-const std::string kProtocol = IRL_TEST_DATA_DIR "/protocols/scale_cells.json";
+const std::string kAssets = irl::test_support::AssetsDir();
+const std::string kProtocol = irl::test_support::TestDataDir() + "/protocols/scale_cells.json";
 const std::string kEval = " --max-evaluations 1";
 
 CmdResult Cli(const std::string& args) { return test_support::Irlbench("--assets " + kAssets + " " + args); }
@@ -88,7 +89,7 @@ TEST_F(ScaleOutTest, JobsShardsAndResumeGiveTheInProcessResultJson) {
 
   // Shards of another protocol (ci_short 2/2 has no cell: nothing runs) or a missing shard:
   // exit 2, both named, nothing written.
-  const std::string other = std::string(IRL_SOURCE_DIR) + "/scenarios/protocols/ci_short.json";
+  const std::string other = std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/ci_short.json";
   ASSERT_EQ(Cli("protocol " + other + " --out " + Dir("other") + " --shard 2/2").exit_code, 0);
   const CmdResult bad = Cli("merge " + Dir("s1") + " " + Dir("other") + " --out " + Dir("bad_merge"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
@@ -156,7 +157,7 @@ TEST_F(ScaleOutTest, BadShardCellAndJobsExitTwoWritingNothing) {
 // orders the episodes; result.json keeps suite order (its bytes do not depend on the order in
 // which independent child processes ran: suite_test.cc's --jobs 1 / 2 equality).
 TEST_F(ScaleOutTest, SuiteStartsTheLongestEpisodeFirst) {
-  const std::string suite = std::string(IRL_TEST_DATA_DIR) + "/suites/fast.json";
+  const std::string suite = std::string(irl::test_support::TestDataDir()) + "/suites/fast.json";
   const std::string out = Dir("suite");
   fs::create_directories(out);
   json episodes = json::array();

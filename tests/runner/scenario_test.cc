@@ -15,6 +15,7 @@
 
 #include "runner/input_error.h"
 #include "runner/json_reader.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::runner {
 namespace {
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-std::string DataDir() { return IRL_TEST_DATA_DIR; }
+std::string DataDir() { return irl::test_support::TestDataDir(); }
 std::string ScenarioPath(const std::string& name) { return DataDir() + "/scenarios/" + name; }
 
 // Reads `path` expecting an InputError; fails the test if none (or another exception) is thrown.

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
+#include "tests/support/build_paths.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -38,10 +39,10 @@ CmdResult Shell(const std::string& cmd) {
   return r;
 }
 
-const std::string kAssets = std::string(IRL_SOURCE_DIR) + "/assets";
+const std::string kAssets = std::string(irl::test_support::SourceDir()) + "/assets";
 
 CmdResult Irlbench(const std::string& args) {
-  return Shell(std::string(IRLBENCH_BIN) + " --assets " + kAssets + " " + args);
+  return Shell(std::string(irl::test_support::IrlbenchBin()) + " --assets " + kAssets + " " + args);
 }
 
 std::string Slurp(const fs::path& p) {
@@ -51,7 +52,7 @@ std::string Slurp(const fs::path& p) {
   return s.str();
 }
 
-std::string Suite(const std::string& name) { return std::string(IRL_TEST_DATA_DIR) + "/suites/" + name; }
+std::string Suite(const std::string& name) { return std::string(irl::test_support::TestDataDir()) + "/suites/" + name; }
 
 // Unique per process: CTest runs each test case as its own process, in parallel.
 class SuiteTest : public ::testing::Test {
@@ -294,7 +295,7 @@ TEST_F(SuiteTest, FailedThresholdsAndDivergenceAreFailuresWithValueAndBound) {
 
 TEST_F(SuiteTest, DivergenceEndsTheEpisodeAsFailedWithReasonAndTick) {
   const std::string out = Dir("run");
-  const CmdResult r = Irlbench("run " + std::string(IRL_TEST_DATA_DIR) + "/scenarios/fault_diverge.json --out " + out);
+  const CmdResult r = Irlbench("run " + std::string(irl::test_support::TestDataDir()) + "/scenarios/fault_diverge.json --out " + out);
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const json res = json::parse(Slurp(out + "/result.json"));
   EXPECT_EQ(res["outcome"], "failed");
@@ -327,7 +328,7 @@ TEST_F(SuiteTest, SigtermKillsChildrenAndLeavesNoResult) {
   const std::string log = Dir("log.txt");
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string cmd = std::string(IRLBENCH_BIN) + " --assets " + kAssets + " suite " +
+    const std::string cmd = std::string(irl::test_support::IrlbenchBin()) + " --assets " + kAssets + " suite " +
                             Suite("spin_only.json") + " --out " + out + " --jobs 2 > " + log + " 2>&1";
     execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
     _exit(127);

@@ -7,6 +7,5 @@ add_executable(sim_tests
   deprojection_test.cc
   props_test.cc
 )
-target_link_libraries(sim_tests PRIVATE irl_sim irl_agent GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE IRL_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+target_link_libraries(sim_tests PRIVATE irl_sim irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

@@ -10,6 +10,7 @@
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
@@ -33,7 +34,7 @@ ObjectInstance Box(double x, double y) {
 
 void CheckBoxTopCentre(const io::JointVector& q, double box_x, double box_y) {
   WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   spec.initial_joints = q;
   spec.objects = {Box(box_x, box_y)};
   auto world = World::Create(spec);
@@ -59,7 +60,7 @@ void CheckBoxTopCentre(const io::JointVector& q, double box_x, double box_y) {
   const double u = su / n, v = sv / n;
   const int ui = static_cast<int>(std::lround(u)), vi = static_cast<int>(std::lround(v));
   const double depth = f.depth[static_cast<std::size_t>(vi) * f.intrinsics.width + ui];
-  const agent::RobotModel robot(IRL_ASSETS_DIR "/robot/ur10e.urdf");
+  const agent::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   const Eigen::Isometry3d X_BC = agent::ForwardKinematics(robot, q, agent::Frame::kWristCamera);
   const Eigen::Vector3d p_B = agent::PixelToBase(ui, vi, depth, f.intrinsics, X_BC);
   // Ground truth: the box top centre, in B.
@@ -74,7 +75,7 @@ void CheckBoxTopCentre(const io::JointVector& q, double box_x, double box_y) {
 
 TEST(Deprojection, BoxTopFromTheObservationPose) {
   agent::AgentConfig config;
-  config.urdf_path = IRL_ASSETS_DIR "/robot/ur10e.urdf";
+  config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
   config.workspace_centre_B = Eigen::Vector3d(kWorkspaceCentreX, kWorkspaceCentreY, 0.0);
   const agent::RobotModel robot(config.urdf_path);
   CheckBoxTopCentre(agent::ObservationPose(robot, config), 0.08, -0.05);
@@ -82,7 +83,7 @@ TEST(Deprojection, BoxTopFromTheObservationPose) {
 
 TEST(Deprojection, BoxTopFromATiltedCamera) {
   agent::AgentConfig config;
-  config.urdf_path = IRL_ASSETS_DIR "/robot/ur10e.urdf";
+  config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
   config.workspace_centre_B = Eigen::Vector3d(kWorkspaceCentreX, kWorkspaceCentreY, 0.0);
   const agent::RobotModel robot(config.urdf_path);
   io::JointVector q = agent::ObservationPose(robot, config);

@@ -7,6 +7,7 @@
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
@@ -15,9 +16,9 @@ class DepthTest : public ::testing::Test {
  protected:
   void SetUp() override {
     WorldSpec spec;
-    spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
     agent::AgentConfig config;
-    config.urdf_path = IRL_ASSETS_DIR "/robot/ur10e.urdf";
+    config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
     config.workspace_centre_B = Eigen::Vector3d(kWorkspaceCentreX, kWorkspaceCentreY, 0.0);
     const agent::RobotModel robot(config.urdf_path);
     spec.initial_joints = agent::ObservationPose(robot, config);

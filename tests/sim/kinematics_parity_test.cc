@@ -8,16 +8,17 @@
 #include "agent/motion/robot_model.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
 
 TEST(KinematicsParity, UrdfFlangeMatchesMujocoSiteAt100Configurations) {
   WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   auto world = World::Create(spec);
   SimState state(*world);
-  const agent::RobotModel robot(IRL_ASSETS_DIR "/robot/ur10e.urdf");
+  const agent::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const io::JointVector lo = robot.LowerLimits(), hi = robot.UpperLimits();
@@ -46,10 +47,10 @@ TEST(KinematicsParity, UrdfFlangeMatchesMujocoSiteAt100Configurations) {
 
 TEST(KinematicsParity, TcpAndCameraFramesMatchTheModel) {
   WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   auto world = World::Create(spec);
   SimState state(*world);
-  const agent::RobotModel robot(IRL_ASSETS_DIR "/robot/ur10e.urdf");
+  const agent::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   const io::JointVector q{0.3, -1.7, 1.6, -1.4, -1.57, 0.4};
   for (int j = 0; j < io::kArmDof; ++j) state.data()->qpos[world->arm_qpos_adr()[j]] = q[j];
   RefreshKinematics(*world, state);

@@ -10,6 +10,7 @@
 #include "sim/recording.h"
 #include "sim/sim_error.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
@@ -50,7 +51,7 @@ class PhysicsReplayTest : public ::testing::Test {
  protected:
   void SetUp() override {
     WorldSpec spec;
-    spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
     world_ = World::Create(spec);
   }
   std::unique_ptr<const World> world_;

@@ -14,13 +14,14 @@
 #include "sim/sim_error.h"
 #include "sim/world.h"
 #include "sim/world_builder.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
 
 WorldSpec PropSpec() {
   WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   ObjectInstance o;
   o.id = "box";
   o.model.model = "box";
@@ -115,12 +116,12 @@ TEST(Props, TagTextureFoundNextToTheRobotFile) {
   const std::string xml = BuildWorldXml(PropSpec());
   EXPECT_NE(xml.find("file=\"aruco_4x4_50_3.png\""), std::string::npos);
   EXPECT_EQ(xml.find("/tags/"), std::string::npos) << "no folder in the MJCF";
-  EXPECT_EQ(TagTextureDir(PropSpec()), std::filesystem::path(IRL_ASSETS_DIR "/tags").lexically_normal());
+  EXPECT_EQ(TagTextureDir(PropSpec()), std::filesystem::path(irl::test_support::AssetsDir() + "/tags").lexically_normal());
   // A copy of the robot file in an assets folder without tags/.
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / "irl_props_test_assets" / "robot";
   fs::create_directories(dir);
-  fs::copy_file(IRL_ASSETS_DIR "/robot/ur10e_2f85.xml", dir / "ur10e_2f85.xml", fs::copy_options::overwrite_existing);
+  fs::copy_file(irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml", dir / "ur10e_2f85.xml", fs::copy_options::overwrite_existing);
   WorldSpec spec = PropSpec();
   spec.robot_mjcf_path = (dir / "ur10e_2f85.xml").string();
   try {
@@ -180,7 +181,7 @@ TEST(Props, RecordingKeepsPropPosesAndReplayRendersThem) {
   // textures), the recorded tick restored. Without the assets folder it says what is missing.
   EXPECT_THROW(World::FromXml(world->xml(), WorldSpec{}), SimError);
   WorldSpec assets;
-  assets.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  assets.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   auto replay_world = World::FromXml(world->xml(), assets);
   SimState replay(*replay_world);
   Renderer replay_renderer(*replay_world);

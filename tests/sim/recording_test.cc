@@ -7,6 +7,7 @@
 #include "sim/recording.h"
 #include "sim/sim_error.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
@@ -15,7 +16,7 @@ class RecordingTest : public ::testing::Test {
  protected:
   void SetUp() override {
     WorldSpec spec;
-    spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
     world_ = World::Create(spec);
     state_ = std::make_unique<SimState>(*world_);
     RecordingWriter w(*world_, "{\"scenario\": true}", "meta");

@@ -7,13 +7,14 @@
 #include "sim/sim_error.h"
 #include "sim/world.h"
 #include "sim/world_builder.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::sim {
 namespace {
 
 WorldSpec BaseSpec() {
   WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   return spec;
 }
 

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::irl {
 namespace {
@@ -20,7 +21,7 @@ using nlohmann::json;
 
 IrlAgentConfig Config() {
   IrlAgentConfig c;
-  c.body.urdf_path = std::string(IRL_ASSETS_DIR) + "/robot/ur10e.urdf";
+  c.body.urdf_path = std::string(::irl::test_support::AssetsDir()) + "/robot/ur10e.urdf";
   knowledge::Human alice;
   alice.tag_id = 1;
   alice.name = "Alice";
@@ -238,7 +239,7 @@ TEST_F(AgentState, CorruptTrees) {
 // Every input the agent-state fuzzer found: a clean load or a std::invalid_argument, and a
 // loaded state is usable (its trees expand and it saves and loads back identically).
 TEST(AgentStateFuzzRegressions, ReplayEveryInput) {
-  const fs::path dir = fs::path(IRL_TEST_DATA_DIR) / "fuzz_regressions" / "agent_state";
+  const fs::path dir = fs::path(::irl::test_support::TestDataDir()) / "fuzz_regressions" / "agent_state";
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no regression inputs yet";
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {

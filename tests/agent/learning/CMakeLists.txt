@@ -6,8 +6,7 @@ add_executable(agent_learning_tests
   model_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/../../../agent/motion/camera_geometry.cc
 )
-target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main)
-target_compile_definitions(agent_learning_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # Trust methods of irl_learning (trust_net.h, trust_uncertainty.h), scored with reports/trust_metrics.
@@ -16,18 +15,14 @@ add_executable(agent_learning_trust_tests
   trust_calibration_test.cc
   trust_uncertainty_test.cc
 )
-target_link_libraries(agent_learning_trust_tests PRIVATE irl_learning irl_reports GTest::gtest_main)
-target_compile_definitions(agent_learning_trust_tests PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+target_link_libraries(agent_learning_trust_tests PRIVATE irl_learning irl_reports GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_learning_trust_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The kernel pinning (agent/learning/cpu_kernels.h): a probe that trains a small network and
 # prints its weights' hash, run by the test with different environments.
 add_executable(learning_kernels_probe kernels_probe.cc)
-target_link_libraries(learning_kernels_probe PRIVATE irl_learning)
-target_compile_definitions(learning_kernels_probe PRIVATE IRL_ASSETS_DIR="${IRL_AGENT_TEST_ASSETS}")
+target_link_libraries(learning_kernels_probe PRIVATE irl_learning irl_test_paths)
 add_executable(agent_learning_kernels_tests cpu_kernels_test.cc)
-target_link_libraries(agent_learning_kernels_tests PRIVATE irl_learning GTest::gtest_main)
+target_link_libraries(agent_learning_kernels_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
 add_dependencies(agent_learning_kernels_tests learning_kernels_probe)
-target_compile_definitions(agent_learning_kernels_tests PRIVATE
-  KERNELS_PROBE_BIN="$<TARGET_FILE:learning_kernels_probe>")
 gtest_discover_tests(agent_learning_kernels_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

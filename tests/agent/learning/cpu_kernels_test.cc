@@ -12,12 +12,13 @@
 #include <string>
 
 #include "agent/learning/cpu_kernels.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::learning {
 namespace {
 
 std::string Probe(const std::string& env) {
-  const std::string cmd = "env " + env + " " KERNELS_PROBE_BIN " 2>&1";
+  const std::string cmd = "env " + env + " " + irl::test_support::KernelsProbeBin() + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 256> buf{};

@@ -8,11 +8,12 @@
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/cpu_kernels.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "tests/support/build_paths.h"
 
 int main() {
   using namespace irl::agent::learning;
   TrainOptions o;
-  o.encoder_file = std::string(IRL_ASSETS_DIR) + "/learning/encoder.pt";
+  o.encoder_file = std::string(irl::test_support::AssetsDir()) + "/learning/encoder.pt";
   o.use_pretrained = false;  // the whole network trains: every kernel kind is exercised
   o.tuples = 64;
   o.epochs = 1;

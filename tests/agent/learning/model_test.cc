@@ -8,11 +8,12 @@
 
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::learning {
 namespace {
 
-const std::string kEncoder = std::string(IRL_ASSETS_DIR) + "/learning/encoder.pt";
+const std::string kEncoder = std::string(irl::test_support::AssetsDir()) + "/learning/encoder.pt";
 
 // Hammer: handle 36 x 6 px along the object x axis, head bar 20 x 7 px at its +x end.
 // handle_end_label on the handle's far third (-x end), the opposite label on the head.
@@ -167,7 +168,7 @@ TEST(AffordanceModel, BadInputs) {
   TrainOptions o = Fast(1);
   o.encoder_file = "/nonexistent/encoder.pt";
   EXPECT_THROW(AffordanceModel::Train(demo, o), std::runtime_error);
-  o.encoder_file = std::string(IRL_ASSETS_DIR) + "/objects/cup.json";  // not a weight archive
+  o.encoder_file = std::string(irl::test_support::AssetsDir()) + "/objects/cup.json";  // not a weight archive
   EXPECT_THROW(AffordanceModel::Train(demo, o), std::runtime_error);
   EXPECT_THROW(AffordanceModel::Train({}, Fast(1)), std::invalid_argument);
   std::vector<TrainingExample> mixed = demo;

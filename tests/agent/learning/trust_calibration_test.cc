@@ -7,11 +7,12 @@
 #include "agent/learning/synthetic_shapes.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::learning {
 namespace {
 
-const std::string kEncoder = std::string(IRL_ASSETS_DIR) + "/learning/encoder.pt";
+const std::string kEncoder = std::string(irl::test_support::AssetsDir()) + "/learning/encoder.pt";
 
 TrainingExample HammerDemo(double yaw) {
   PlacedShape h = HammerShape(36, 6, 20, 7, 1, true);  // handle end +1, head -1

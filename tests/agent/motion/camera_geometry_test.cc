@@ -5,6 +5,7 @@
 #include <random>
 
 #include "agent/motion/kinematics.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent {
 namespace {
@@ -47,7 +48,7 @@ TEST(CameraGeometryTest, PixelCameraPixelRoundTrip) {
 }
 
 TEST(CameraGeometryTest, PixelToBaseUsesTheHandEyeFrame) {
-  const RobotModel model(std::string(IRL_ASSETS_DIR) + "/robot/ur10e.urdf");
+  const RobotModel model(std::string(irl::test_support::AssetsDir()) + "/robot/ur10e.urdf");
   const io::JointVector q = {0.1, -1.4, 1.5, -1.7, -1.5708, 0.3};
   const Eigen::Isometry3d X_BC = ForwardKinematics(model, q, Frame::kWristCamera);
   const io::Intrinsics k = TestIntrinsics();

@@ -8,11 +8,12 @@
 
 #include "agent/agent.h"
 #include "tests/agent/fake_plant.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent {
 namespace {
 
-const std::string kUrdfPath = std::string(IRL_ASSETS_DIR) + "/robot/ur10e.urdf";
+const std::string kUrdfPath = std::string(irl::test_support::AssetsDir()) + "/robot/ur10e.urdf";
 
 struct RunResult {
   std::set<std::string> phases;

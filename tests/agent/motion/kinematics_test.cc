@@ -10,11 +10,12 @@
 #include <string>
 
 #include "agent/motion/robot_model.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent {
 namespace {
 
-const std::string kUrdfPath = std::string(IRL_ASSETS_DIR) + "/robot/ur10e.urdf";
+const std::string kUrdfPath = std::string(irl::test_support::AssetsDir()) + "/robot/ur10e.urdf";
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);

@@ -14,6 +14,7 @@
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::perception {
 namespace {
@@ -26,9 +27,9 @@ struct Scene {
 };
 
 Scene RenderScene(const std::vector<std::tuple<std::string, double, double, double>>& objects) {
-  const runner::ObjectLibrary lib(IRL_ASSETS_DIR "/objects");
+  const runner::ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
   sim::WorldSpec spec;
-  spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+  spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   for (const auto& [model, x, y, yaw] : objects) {
     sim::ObjectInstance o;
     o.id = model;
@@ -39,7 +40,7 @@ Scene RenderScene(const std::vector<std::tuple<std::string, double, double, doub
     spec.objects.push_back(o);
   }
   AgentConfig config;
-  config.urdf_path = IRL_ASSETS_DIR "/robot/ur10e.urdf";
+  config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
   const RobotModel robot(config.urdf_path);
   spec.initial_joints = ObservationPose(robot, config);
   Scene s;

@@ -15,6 +15,7 @@
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::perception::testing {
 
@@ -28,9 +29,9 @@ struct RenderedCell {
   // objects: (library model, x, y in K, yaw deg). tags: (operator id, ArUco id).
   RenderedCell(const std::vector<std::tuple<std::string, double, double, double>>& objects,
                const std::vector<std::pair<std::string, int>>& tags = {}) {
-    const runner::ObjectLibrary lib(IRL_ASSETS_DIR "/objects");
+    const runner::ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
     sim::WorldSpec spec;
-    spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
     for (const auto& [model, x, y, yaw] : objects) {
       sim::ObjectInstance o;
       o.id = model;
@@ -42,7 +43,7 @@ struct RenderedCell {
     }
     for (const auto& [op, id] : tags) spec.tags.push_back({op, id});
     AgentConfig config;
-    config.urdf_path = IRL_ASSETS_DIR "/robot/ur10e.urdf";
+    config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
     const RobotModel robot(config.urdf_path);
     spec.initial_joints = ObservationPose(robot, config);
     world = sim::World::Create(spec);

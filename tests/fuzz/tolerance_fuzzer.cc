@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "runner/compare/tolerance.h"
 #include "runner/input_error.h"
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "runner/input_error.h"
 #include "runner/object_library.h"
 

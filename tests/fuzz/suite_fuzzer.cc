@@ -16,9 +16,10 @@
 #include <string>
 #include <system_error>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "runner/input_error.h"
 #include "runner/suite.h"
+#include "tests/support/build_paths.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -29,7 +30,7 @@ const fs::path& SuitePath() {
     const fs::path root = fs::temp_directory_path() / ("irl_suite_fuzz_" + std::to_string(getpid()));
     fs::remove_all(root);
     fs::create_directories(root / "suites");
-    const fs::path data = IRL_TEST_DATA_DIR;
+    const fs::path data = irl::test_support::TestDataDir();
     fs::create_directory_symlink(data / "scenarios", root / "scenarios");
     for (const auto& e : fs::directory_iterator(data / "suites")) {
       fs::create_symlink(e.path(), root / "suites" / e.path().filename());
@@ -53,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     f << text;
   }
   try {
-    const irl::runner::Suite s = irl::runner::ReadSuite(path.string(), IRL_ASSETS_DIR);
+    const irl::runner::Suite s = irl::runner::ReadSuite(path.string(), irl::test_support::AssetsDir());
     if (s.entries.size() > irl::runner::kMaxSuiteEntries) irl::fuzz::Bug("too many entries accepted");
   } catch (const irl::runner::InputError& e) {
     irl::fuzz::CheckMessage(e.what());

@@ -6,14 +6,15 @@
 #include <exception>
 #include <string>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "runner/input_error.h"
 #include "runner/scenario.h"
+#include "tests/support/build_paths.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const irl::runner::Scenario s = irl::runner::ParseScenario(text, "fuzz.json", IRL_ASSETS_DIR);
+    const irl::runner::Scenario s = irl::runner::ParseScenario(text, "fuzz.json", irl::test_support::AssetsDir());
     // A scenario that parses must satisfy what the README promises.
     if (s.world.objects.empty() || s.world.objects.size() > irl::runner::kMaxScenarioObjects) {
       irl::fuzz::Bug("accepted a scenario with " + std::to_string(s.world.objects.size()) +

@@ -26,6 +26,7 @@
 
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "runner/assets_location.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -239,7 +240,7 @@ int PartAt(const Object& o, const PlacedShape& placed, int col, int row) {
 
 int Ablation(const std::string& encoder, int max_objects, int threads) {
   const double mpp = 0.0035;  // ShapeOptions' default crop pitch at 0.55 m (stride 3, fx 469)
-  std::vector<Object> lib = LoadLibrary(fs::path(IRL_ASSETS_DIR) / "objects", mpp);
+  std::vector<Object> lib = LoadLibrary(fs::path(irl::runner::DefaultAssetsDir()) / "objects", mpp);
   if (max_objects > 0 && static_cast<int>(lib.size()) > max_objects) lib.resize(max_objects);
   struct Mode {
     const char* name;
@@ -314,7 +315,7 @@ int Ablation(const std::string& encoder, int max_objects, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string encoder = std::string(IRL_ASSETS_DIR) + "/learning/encoder.pt";
+  std::string encoder = std::string(irl::runner::DefaultAssetsDir()) + "/learning/encoder.pt";
   bool ablation = false;
   int objects = 0, threads = 1;
   for (int i = 1; i < argc; ++i) {

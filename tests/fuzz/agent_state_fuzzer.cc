@@ -15,13 +15,14 @@
 
 #include "agent/irl/irl_agent.h"
 #include "agent/irl/skill_library.h"
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
+#include "tests/support/build_paths.h"
 
 namespace {
 
 irl::agent::irl::IrlAgentConfig Config() {
   irl::agent::irl::IrlAgentConfig c;
-  c.body.urdf_path = std::string(IRL_ASSETS_DIR) + "/robot/ur10e.urdf";
+  c.body.urdf_path = std::string(irl::test_support::AssetsDir()) + "/robot/ur10e.urdf";
   irl::agent::knowledge::Human alice;
   alice.tag_id = 1;
   alice.name = "Alice";

@@ -37,6 +37,7 @@
 #include "agent/learning/trust_net.h"
 #include "agent/learning/trust_uncertainty.h"
 #include "reports/trust_metrics.h"
+#include "runner/assets_location.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -159,7 +160,7 @@ std::string Pct(const std::optional<double>& v) {
 
 int Run(const std::string& encoder, int max_objects, int calibration_n, double threshold, const std::string& csv_dir) {
   const double mpp = 0.0035;
-  const fs::path dir = fs::path(IRL_ASSETS_DIR) / "objects";
+  const fs::path dir = fs::path(irl::runner::DefaultAssetsDir()) / "objects";
   const std::map<std::string, std::vector<std::string>> variants = {
       {"socket_wrench", {"small_wrench"}}, {"pliers", {"new_pliers"}}, {"light_bulb", {"bulb1", "bulb2"}}};
   const std::set<std::string> variant_names = {"small_wrench", "new_pliers", "bulb1", "bulb2"};
@@ -372,7 +373,7 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string encoder = std::string(IRL_ASSETS_DIR) + "/learning/encoder.pt", csv;
+  std::string encoder = std::string(irl::runner::DefaultAssetsDir()) + "/learning/encoder.pt", csv;
   int objects = 0, calibration = 300;
   double threshold = 0.5;
   for (int i = 1; i < argc; ++i) {

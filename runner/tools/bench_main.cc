@@ -12,6 +12,7 @@
 #include "runner/scenario.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "runner/assets_location.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 int main(int argc, char** argv) {
   const std::string scenario = argc > 1 ? argv[1] : "scenarios/smoke/pick_by_part.json";
-  const std::string assets = argc > 2 ? argv[2] : IRL_ASSETS_DIR;
+  const std::string assets = argc > 2 ? argv[2] : irl::runner::DefaultAssetsDir();
   const int steps = 20000, frames = 200, repeats = 3;
   const irl::runner::Scenario sc = irl::runner::ReadScenario(scenario, assets);
   auto world = irl::sim::World::Create(sc.world);

@@ -13,14 +13,15 @@
 #include "runner/object_library.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
+#include "runner/assets_location.h"
 
 int main() {
   using namespace irl;
   using Clock = std::chrono::steady_clock;
   try {
-    const runner::ObjectLibrary lib(IRL_ASSETS_DIR "/objects");
+    const runner::ObjectLibrary lib(irl::runner::DefaultAssetsDir() + "/objects");
     sim::WorldSpec spec;
-    spec.robot_mjcf_path = IRL_ASSETS_DIR "/robot/ur10e_2f85.xml";
+    spec.robot_mjcf_path = irl::runner::DefaultAssetsDir() + "/robot/ur10e_2f85.xml";
     sim::ObjectInstance o;
     o.id = "sd";
     o.model = lib.Load("screwdriver");
@@ -33,7 +34,7 @@ int main() {
     double width = 0.0;
     sim::GraspForPart(*world, state, 0, "handle", &g, &width);
 
-    const agent::RobotModel robot(IRL_ASSETS_DIR "/robot/ur10e.urdf");
+    const agent::RobotModel robot(irl::runner::DefaultAssetsDir() + "/robot/ur10e.urdf");
     runner::GraspTrialOptions options;
     options.robot_model = &robot;
     options.preferences["screwdriver"] = {{"handle"}, {"shaft"}};
@@ -47,7 +48,7 @@ int main() {
     std::sort(walls.begin(), walls.end());
     const double wall = walls[walls.size() / 2];
     options.robot_model = nullptr;
-    options.urdf_path = IRL_ASSETS_DIR "/robot/ur10e.urdf";
+    options.urdf_path = irl::runner::DefaultAssetsDir() + "/robot/ur10e.urdf";
     const auto t0 = Clock::now();
     runner::CounterfactualGrasp(*world, state, g, options);
     const double wall_urdf = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -9,15 +9,16 @@
 #include <exception>
 #include <string>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "runner/input_error.h"
 #include "runner/protocol.h"
 #include "sim/world_spec.h"
+#include "tests/support/build_paths.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const irl::runner::Protocol p = irl::runner::ParseProtocol(text, "fuzz.json", IRL_ASSETS_DIR);
+    const irl::runner::Protocol p = irl::runner::ParseProtocol(text, "fuzz.json", irl::test_support::AssetsDir());
     if (p.objects.empty() && p.clutter.empty()) irl::fuzz::Bug("accepted a protocol without cells");
     if (p.demos.empty() || p.variants.empty() || p.evaluation_poses.empty()) {
       irl::fuzz::Bug("accepted a protocol with no demos, variants or evaluation poses");

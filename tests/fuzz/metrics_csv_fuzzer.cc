@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "reports/trust_metrics.h"
 #include "runner/input_error.h"
 #include "runner/metrics_csv.h"

@@ -11,7 +11,7 @@
 #include <exception>
 #include <string>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "sim/hash.h"
 #include "sim/recording.h"
 #include "sim/sim_error.h"
