@@ -34,6 +34,7 @@ add_library(irl_runner STATIC
   compare/identity.cc
   compare/tolerance_reader.cc
   cli/compare_command.cc
+  cli/validate_command.cc
   protocol_runner.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_assets_location irl_sim irl_agent irl_operators irl_reports CLI11::CLI11

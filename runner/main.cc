@@ -17,6 +17,7 @@
 #include "reports/replay_html.h"
 #include "reports/trust_metrics.h"
 #include "runner/cli/compare_command.h"
+#include "runner/cli/validate_command.h"
 #include "runner/episode.h"
 #include "runner/input_error.h"
 #include "runner/metrics_csv.h"
@@ -164,13 +165,6 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   if (!replay_href.empty()) std::cout << ", replay: " << out << "/" << replay_href;
   std::cout << "\n";
   return ep.thresholds_met ? kExitOk : kExitThreshold;
-}
-
-int CmdValidate(const std::string& file, const std::string& assets) {
-  const irl::runner::Scenario sc = irl::runner::ReadScenario(file, assets);
-  std::cout << file << ": valid scenario '" << sc.name << "' (" << sc.world.objects.size()
-            << " object(s), seed " << sc.seed << ")\n";
-  return kExitOk;
 }
 
 int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int64_t from,
@@ -486,9 +480,11 @@ int main(int argc, char** argv) {
   merge->add_option("--out", merge_out, "output folder")->required();
   merge->add_flag("--quiet", merge_quiet, "less output");
 
-  auto* validate = app.add_subcommand("validate", "check a scenario file without running it");
-  std::string validate_file;
-  validate->add_option("scenario", validate_file, "scenario file (JSON)")->required();
+  auto* validate = app.add_subcommand(
+      "validate", "check input files without running anything: scenario, suite (with its scenarios), protocol, "
+                  "agent state, decisions CSV (the kind is read from each file)");
+  std::vector<std::string> validate_files;
+  validate->add_option("files", validate_files, "the files to check")->required();
 
   auto* replay = app.add_subcommand("replay", "re-render recorded ticks, check their hashes, write frames as PNG");
   std::string rec_file, rec_out;
@@ -599,7 +595,7 @@ int main(int argc, char** argv) {
       }
       return irl::runner::MergeShards(merge_dirs, merge_out, merge_quiet);
     }
-    if (*validate) return CmdValidate(validate_file, assets);
+    if (*validate) return irl::runner::RunValidateCommand(validate_files, assets);
     if (*metrics) return CmdMetrics(metrics_file, metrics_opt);
     if (*protocol) {
       return CmdProtocol(protocol_file, protocol_out, assets, render_threads, protocol_max_eval, protocol_quiet,

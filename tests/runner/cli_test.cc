@@ -241,6 +241,36 @@ TEST(Cli, ValidateAcceptsTheSmokeScenario) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+// Every input file of the repository, of every kind, is valid; the kind is read from the file.
+TEST(Cli, ValidateAcceptsEveryInputKindOfTheRepository) {
+  const std::string src = irl::test_support::SourceDir();
+  std::string files;
+  int n = 0;
+  for (const std::string dir : {"/scenarios", "/ci"}) {
+    for (const auto& e : fs::recursive_directory_iterator(src + dir)) {
+      if (e.path().extension() == ".json") files += " " + e.path().string(), ++n;
+    }
+  }
+  files += " " + kData + "/agent_state/give_h1_h2.json " + kData + "/metrics/good_v2_mixed.csv";
+  const CmdResult r = Irlbench("validate" + files);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* kind : {"valid scenario", "valid suite", "valid protocol", "valid agent state",
+                           "valid decisions CSV"}) {
+    EXPECT_NE(r.output.find(kind), std::string::npos) << kind << " in:\n" << r.output;
+  }
+  EXPECT_GT(n, 20);
+}
+
+// One bad file among good ones: every file is checked, the bad one named with its key, exit 2.
+TEST(Cli, ValidateNamesTheBadFileAmongGoodOnes) {
+  const std::string bad_state = kData + "/agent_state/bad_version.json";
+  const CmdResult r = Irlbench("validate " + kSmoke + " " + bad_state + " " + kData + "/metrics/bad_empty.csv");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(kSmoke + ": valid scenario"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("error: " + bad_state + ": "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad_empty.csv"), std::string::npos) << r.output;
+}
+
 // One bad file per error class: exit 2, the key path in the message, nothing written.
 struct BadCase {
   const char* file;

@@ -1,0 +1,80 @@
+#include "runner/cli/validate_command.h"
+
+#include <iostream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/irl/irl_agent.h"
+#include "runner/input_error.h"
+#include "runner/json_reader.h"
+#include "runner/metrics_csv.h"
+#include "runner/protocol.h"
+#include "runner/scenario.h"
+#include "runner/suite.h"
+
+namespace irl::runner {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// An agent with no prior beyond its body, into which the state file is loaded as
+// `run --agent-state` loads it.
+void ValidateAgentState(const std::string& file, const std::string& text, const std::string& assets_dir) {
+  agent::irl::IrlAgentConfig config;
+  config.body.urdf_path = assets_dir + "/robot/ur10e.urdf";
+  agent::irl::IrlAgent agent(config);
+  try {
+    agent.LoadState(nlohmann::json::parse(text));
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::size_t colon = what.find(": ");
+    throw InputError(file, colon == std::string::npos ? "" : what.substr(0, colon),
+                     colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+}
+
+// Validates one file and returns its one-line description.
+std::string ValidateOne(const std::string& file, const std::string& assets_dir) {
+  if (EndsWith(file, ".csv")) {
+    const auto decisions = ReadMetricsCsv(file);
+    return "valid decisions CSV (" + std::to_string(decisions.size()) + " decision(s))";
+  }
+  const std::string text = ReadTextFile(file);
+  const Json root = ParseJsonText(text, file);
+  if (root.is_object() && root.contains("kind") && root["kind"] == "protocol") {
+    const Protocol p = ReadProtocol(file, assets_dir);
+    return "valid protocol '" + p.name + "'";
+  }
+  if (root.is_object() && root.contains("format") && root["format"] == "irlbench-agent-state") {
+    ValidateAgentState(file, text, assets_dir);
+    return "valid agent state";
+  }
+  if (root.is_object() && root.contains("entries")) {
+    const Suite s = ReadSuite(file, assets_dir);
+    return "valid suite '" + s.name + "' (" + std::to_string(s.entries.size()) + " entries, their scenarios read)";
+  }
+  const Scenario sc = ReadScenario(file, assets_dir);
+  return "valid scenario '" + sc.name + "' (" + std::to_string(sc.world.objects.size()) + " object(s), seed " +
+         std::to_string(sc.seed) + ")";
+}
+
+}  // namespace
+
+int RunValidateCommand(const std::vector<std::string>& files, const std::string& assets_dir) {
+  bool all_valid = true;
+  for (const std::string& file : files) {
+    try {
+      const std::string description = ValidateOne(file, assets_dir);
+      std::cout << file << ": " << description << "\n";
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      all_valid = false;
+    }
+  }
+  return all_valid ? 0 : 2;
+}
+
+}  // namespace irl::runner
