@@ -1,8 +1,13 @@
 // Test helper: renders report pages from result.json files (fixtures or real runs).
 //   render_report_fixture episode RESULT.json OUT.html [REPLAY_HREF]
 //   render_report_fixture suite SUITE_RESULT.json OUT.html [NAME=EPISODE_RESULT.json ...]
+//   render_report_fixture protocol RESULT.json OUT.html [TIMING.json]
+//   render_report_fixture suite-out SUITE_OUT/result.json OUT.html
 // In the suite page, an entry NAME given here links to NAME/report.html and, when failed,
-// NAME/replay.html; the others have no link.
+// NAME/replay.html; the others have no link. suite-out renders a suite's --out folder as
+// `irlbench suite` does: each entry's SUITE_OUT/episodes/NAME/result.json, linked to its
+// report.html and replay.html when they exist.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -36,7 +41,9 @@ void Save(const std::string& path, const std::string& text) {
 int main(int argc, char** argv) {
   if (argc < 4) {
     std::cerr << "usage: " << argv[0] << " episode RESULT.json OUT.html [REPLAY_HREF]\n"
-              << "       " << argv[0] << " suite SUITE_RESULT.json OUT.html [NAME=RESULT.json ...]\n";
+              << "       " << argv[0] << " suite SUITE_RESULT.json OUT.html [NAME=RESULT.json ...]\n"
+              << "       " << argv[0] << " protocol RESULT.json OUT.html [TIMING.json]\n"
+              << "       " << argv[0] << " suite-out SUITE_OUT/result.json OUT.html\n";
     return 2;
   }
   try {
@@ -56,6 +63,23 @@ int main(int argc, char** argv) {
       for (const auto& e : episodes) ran.insert(e.first);
       auto href = [&ran](const std::string& file) {
         return [&ran, file](const std::string& n) { return ran.count(n) ? n + "/" + file : std::string(); };
+      };
+      Save(argv[3], irl::reports::SuiteReportHtml(result, episodes, href("report.html"), href("replay.html")));
+    } else if (mode == "protocol") {
+      Save(argv[3], irl::reports::ProtocolReportHtml(result, argc > 4 ? Load(argv[4]) : nlohmann::json()));
+    } else if (mode == "suite-out") {
+      namespace fs = std::filesystem;
+      const fs::path dir = fs::path(argv[2]).parent_path();
+      std::vector<std::pair<std::string, nlohmann::json>> episodes;
+      for (const auto& e : result.value("entries", nlohmann::json::array())) {
+        const std::string name = e.value("name", "");
+        const fs::path file = dir / "episodes" / name / "result.json";
+        episodes.emplace_back(name, fs::exists(file) ? Load(file.string()) : nlohmann::json(nullptr));
+      }
+      auto href = [&dir](const std::string& file) {
+        return [&dir, file](const std::string& n) {
+          return fs::exists(dir / "episodes" / n / file) ? "episodes/" + n + "/" + file : std::string();
+        };
       };
       Save(argv[3], irl::reports::SuiteReportHtml(result, episodes, href("report.html"), href("replay.html")));
     } else {
