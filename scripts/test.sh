@@ -44,8 +44,11 @@ if [ "$mode" = sanitize ]; then
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
   # Exactly the test executables built above (each is one CTest test named after it:
   # tests/CMakeLists.txt); tests labelled full stay out.
+  # The bad interaction fixtures go through the library under the sanitizers; through the
+  # binary (two processes per fixture) only in the normal build: the binary adds no reader.
   asan_run() {
     local names=("${ASAN_TESTS[@]/irlbench}")
+    export GTEST_FILTER='-ErrorClasses/BadInteraction.Binary*'
     local re
     re="^($(printf '%s\n' "${names[@]}" | grep . | paste -sd'|'))\$"
     IRL_TEST_PREFIX="asan: " irl_ctest build-asan/ctest.log build-asan -j"$(nproc)" -LE '^full$' -R "$re" "$@"

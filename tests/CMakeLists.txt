@@ -3,6 +3,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The longest tests carry a COST (their wall time in s on this project's 2-core machine) where
+# they are defined: a fresh clone has no CTest cost data from an earlier run, and ctest -j would
+# otherwise start them in definition order (the browser test last) and end with one core idle.
+#
 # How GoogleTest executables become CTest tests. Every process start loads libtorch, OpenCV and
 # MuJoCo (about 0.8 s of CPU on this project's machine, libtorch's operator registration
 # mostly), so one CTest test per GoogleTest case cost more in start-ups than most cases take.
@@ -15,13 +19,39 @@ include(GoogleTest)
 #   the build because a binary was slow to start.
 set(IRL_GTEST_PER_CASE runner_cli_tests runner_suite_tests runner_bad_input_tests runner_compare_tests
     runner_scale_out_tests runner_protocol_tests agent_learning_trust_tests)
+# Suites of those executables whose cases share one expensive set-up (SetUpTestSuite: a smoke
+# episode, trained networks) run as one CTest test each, "<executable>.<Suite>", so that the
+# set-up runs once and not once per case. Entries are executable:Suite:COST.
+set(IRL_GTEST_SHARED_SUITES runner_cli_tests:SmokeRun:50 runner_bad_input_tests:BadRecording:15
+    agent_learning_trust_tests:TrainedMethods:45 agent_learning_trust_tests:CalibrationSetTest:10)
 set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 function(gtest_discover_tests target)
+  cmake_parse_arguments(arg "" "TEST_PREFIX;DISCOVERY_TIMEOUT" "PROPERTIES" ${ARGN})
   if(target IN_LIST IRL_GTEST_PER_CASE)
-    _gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${ARGN})
+    set(shared "")
+    foreach(entry ${IRL_GTEST_SHARED_SUITES})
+      string(REPLACE ":" ";" pair "${entry}")
+      list(GET pair 0 exe)
+      list(GET pair 1 suite)
+      list(GET pair 2 cost)
+      if(exe STREQUAL target)
+        list(APPEND shared ${suite})
+        add_test(NAME ${target}.${suite} COMMAND ${target} --gtest_filter=${suite}.*)
+        if(arg_PROPERTIES)
+          set_tests_properties(${target}.${suite} PROPERTIES ${arg_PROPERTIES})
+        endif()
+        set_tests_properties(${target}.${suite} PROPERTIES COST ${cost})
+      endif()
+    endforeach()
+    if(shared)
+      list(TRANSFORM shared APPEND ".*")
+      list(JOIN shared ":" excluded)
+      _gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${excluded}" ${ARGN})
+    else()
+      _gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${ARGN})
+    endif()
     return()
   endif()
-  cmake_parse_arguments(arg "" "TEST_PREFIX;DISCOVERY_TIMEOUT" "PROPERTIES" ${ARGN})
   add_test(NAME ${target} COMMAND ${target})
   if(arg_PROPERTIES)
     set_tests_properties(${target} PROPERTIES ${arg_PROPERTIES})

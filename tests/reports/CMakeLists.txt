@@ -32,7 +32,7 @@ add_test(NAME reports_result_schema
   COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py ${IRL_SCHEMA_ARGS}
     --scenarios ${CMAKE_SOURCE_DIR}/scenarios/smoke/pick_by_part.json
     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_results)
-set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 300)
+set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 300 COST 35)
 add_test(NAME reports_result_schema_all_scenarios
   COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py ${IRL_SCHEMA_ARGS}
     --scenarios ${CMAKE_SOURCE_DIR}/scenarios
@@ -46,4 +46,4 @@ set_tests_properties(reports_result_schema_all_scenarios PROPERTIES TIMEOUT 2400
 add_test(NAME reports_browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.sh $<TARGET_FILE:irlbench>
     $<TARGET_FILE:render_report_fixture> ${CMAKE_SOURCE_DIR} ${IRL_SYSTEM_PYTHON3})
-set_tests_properties(reports_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(reports_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 COST 50)

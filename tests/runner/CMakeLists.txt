@@ -18,7 +18,7 @@ gtest_discover_tests(runner_metrics_csv_tests)
 add_executable(runner_cli_tests cli_test.cc)
 target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_cli_tests irlbench)
-gtest_discover_tests(runner_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(runner_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 12 TIMEOUT 300)
 
 # Every library object picked by its default part (in-process episodes, no rendering).
 add_executable(runner_episode_tests episode_test.cc)
@@ -62,14 +62,14 @@ gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TI
 add_executable(runner_interaction_episode_tests interaction_episode_test.cc)
 target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 900 LABELS "e2e")
+  PROPERTIES COST 35 TIMEOUT 900 LABELS "e2e")
 
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
 # frame by frame and as the agent asks, the same behaviour and frames.
 add_executable(runner_camera_look_tests camera_look_test.cc)
 target_link_libraries(runner_camera_look_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 300 LABELS "e2e")
+  PROPERTIES COST 22 TIMEOUT 300 LABELS "e2e")
 
 # The question oracle (runner/question_oracle.cc) on hand-built interaction specs, and the
 # interaction keys of a scenario (runner/interaction_reader.cc): each bad fixture
@@ -77,7 +77,7 @@ gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
 add_executable(runner_interaction_tests question_oracle_test.cc interaction_reader_test.cc)
 target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_interaction_tests irlbench)
-gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 TIMEOUT 300)
 
 # Protocol files (runner/protocol.h): bad fixtures (tests/data/protocols/bad_*.json) through the
 # reader and the binary, the shipped protocols read, and the CI protocol
@@ -98,12 +98,17 @@ add_dependencies(runner_protocol_trust_tests irlbench)
 gtest_discover_tests(runner_protocol_trust_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "e2e")
 
-# The short active-learning scenario (issue 5): the act-or-ask gate, the decision table, and the
-# counterfactual labels leaving the episode bit-identical. Two episodes (~1-2 min each).
+# The short active-learning scenario: the act-or-ask gate, the decision table, and the
+# counterfactual labels leaving the episode bit-identical: against the recorded hash of an
+# unlabelled run in the default tier (one episode, ~1 min), against a second episode in the full
+# tier.
 add_executable(runner_active_learning_tests active_learning_test.cc)
 target_link_libraries(runner_active_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
-gtest_discover_tests(runner_active_learning_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 900 LABELS "e2e")
+add_test(NAME runner_active_learning_tests COMMAND runner_active_learning_tests --gtest_filter=-ActiveLearningFull.*)
+set_tests_properties(runner_active_learning_tests PROPERTIES TIMEOUT 900 LABELS "e2e" COST 60)
+add_test(NAME runner_active_learning_tests_both_runs
+  COMMAND runner_active_learning_tests --gtest_filter=ActiveLearningFull.*)
+set_tests_properties(runner_active_learning_tests_both_runs PROPERTIES TIMEOUT 900 LABELS "full")
 
 # `irlbench compare` (runner/compare/, runner/cli/compare_command.cc) on the hand-written result
 # folders of tests/data/compare/: each verdict, added/removed entries, protocol cells by labels,

@@ -3,15 +3,24 @@
 // the operator's demonstrations and the counterfactual labels. Checks the decision table and
 // that labelling every decision on a copy of the state leaves the episode bit-identical to a
 // run without labels. Prints the per-block table (CI logs show it).
+//
+// The default tier runs the labelled episode once and compares what labels must not change
+// (recording, agent state, result without the labels) with the recorded hash of an unlabelled
+// run (tests/data/determinism/active_learning_short_unlabelled.json, made by
+// scripts/record_hashes.sh from RunShort(false)). ActiveLearningFull (label full) runs both
+// episodes and compares them directly.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "reports/trust_metrics.h"
 #include "runner/episode.h"
 #include "runner/scenario.h"
+#include "sim/hash.h"
+#include "tests/runner/recorded_hashes.h"
 #include "tests/support/build_paths.h"
 
 namespace irl::runner {
@@ -41,7 +50,22 @@ json WithoutLabels(json r) {
   return r;
 }
 
+// What the labels must leave unchanged, as one text: the recording's hash, the agent state and
+// result.json without the labels.
+std::string UnlabelledPart(const EpisodeOutput& e) {
+  return sim::HashHex(sim::Fnv1a64(e.recording.data(), e.recording.size())) + "\n" + e.agent_state.dump() + "\n" +
+         WithoutLabels(e.result).dump();
+}
+
+bool Recording() {
+  const char* record = std::getenv("IRL_RECORD_HASHES");
+  return record != nullptr && std::string(record) == "1";
+}
+
 TEST(ActiveLearning, ShortScenarioDecidesAsksLearnsAndItsLabelsDoNotDisturbTheEpisode) {
+  if (Recording()) {
+    test_support::ExpectRecordedHash("active_learning_short_unlabelled", UnlabelledPart(RunShort(false)));
+  }
   const EpisodeOutput a = RunShort(true);
   const json& r = a.result;
   const json& m = r["metrics"];
@@ -110,7 +134,13 @@ TEST(ActiveLearning, ShortScenarioDecidesAsksLearnsAndItsLabelsDoNotDisturbTheEp
   EXPECT_LT(blocks.back()["questions"].get<int>(), blocks.front()["questions"].get<int>());
   EXPECT_EQ(blocks.back()["fn"].get<int>(), 0);
 
-  // Labels on copies of the state leave the episode bit-identical.
+  // Labels on copies of the state leave the episode bit-identical to the recorded unlabelled run.
+  if (!Recording()) test_support::ExpectRecordedHash("active_learning_short_unlabelled", UnlabelledPart(a));
+}
+
+// Both episodes, compared directly (label full).
+TEST(ActiveLearningFull, LabelsOnCopiesLeaveTheEpisodeBitIdentical) {
+  const EpisodeOutput a = RunShort(true);
   const EpisodeOutput b = RunShort(false);
   EXPECT_EQ(a.recording, b.recording) << "the recording changed when decisions were labelled";
   EXPECT_EQ(WithoutLabels(a.result), WithoutLabels(b.result));

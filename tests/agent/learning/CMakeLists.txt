@@ -7,7 +7,7 @@ add_executable(agent_learning_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/../../../agent/motion/camera_geometry.cc
 )
 target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
-gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 22 TIMEOUT 120)
 
 # Trust methods of irl_learning (trust_net.h, trust_uncertainty.h), scored with reports/trust_metrics.
 add_executable(agent_learning_trust_tests
@@ -16,7 +16,7 @@ add_executable(agent_learning_trust_tests
   trust_uncertainty_test.cc
 )
 target_link_libraries(agent_learning_trust_tests PRIVATE irl_learning irl_reports GTest::gtest_main irl_test_paths)
-gtest_discover_tests(agent_learning_trust_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(agent_learning_trust_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 18 TIMEOUT 300)
 
 # The kernel pinning (agent/learning/cpu_kernels.h): a probe that trains a small network and
 # prints its weights' hash, run by the test with different environments.
