@@ -64,3 +64,10 @@ add_subdirectory(runner)
 
 enable_testing()
 add_subdirectory(tests)
+
+# cmake --install: the binary, its assets and the manual under a prefix. The binary finds
+# <prefix>/share/irlbench/assets relative to itself (runner/assets_location.h).
+install(TARGETS irlbench RUNTIME DESTINATION bin)
+install(DIRECTORY assets/ DESTINATION share/irlbench/assets)
+install(DIRECTORY docs/ DESTINATION share/doc/irlbench/docs)
+install(FILES README.md DESTINATION share/doc/irlbench)

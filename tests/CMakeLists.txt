@@ -77,6 +77,11 @@ add_subdirectory(runner)
 add_subdirectory(sim)
 add_subdirectory(reports)
 
+# cmake --install into a temporary prefix, and the installed binary runs the smoke scenario.
+add_test(NAME install_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_smoke PROPERTIES TIMEOUT 300)
+
 # The libFuzzer targets: in the clang sanitizer build only (see ../CMakeLists.txt).
 if(IRL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_subdirectory(fuzz)
