@@ -42,6 +42,9 @@ if(IRL_SANITIZE)
   set(IRL_SANITIZERS address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     set(IRL_SANITIZERS fuzzer-no-link,address,undefined)
+    # Line tables are all a sanitizer report's stack needs (file:line); full debug info would
+    # only make the sanitizer build's compiles and links slower.
+    add_compile_options(-gline-tables-only)
   endif()
   add_compile_options(-fsanitize=${IRL_SANITIZERS} -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
