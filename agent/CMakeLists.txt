@@ -32,7 +32,13 @@ add_library(irl_agent STATIC
   irl/trust_gate.cc
   irl/explainer.cc
   irl/perception_io.cc
+  irl/object_frame.cc
   irl/irl_agent.cc
+  irl/scene_model.cc
+  irl/dialogue.cc
+  irl/grasp_learning.cc
+  irl/agent_leaves.cc
+  irl/agent_state.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
   perception/tag_detector.cc

@@ -8,6 +8,12 @@
 // (hand-eye, the calibrated scene camera), what it senses (io::Observation) and hears
 // (io::Heard), and its prior knowledge (table 6.2: pickup and putin as trees, the people
 // in its database). Frames: B = robot base (metres, radians).
+//
+// The members are defined by job: irl_agent.cc (construction, requests and their tree, the
+// tick), scene_model.cc (sensing, the scene model, where to look), dialogue.cc (questions,
+// identification, listening, answers, explanations), grasp_learning.cc (grasps from the
+// learned preferences, training from demonstrations), agent_leaves.cc (the skill leaves'
+// conditions and actions), agent_state.cc (state save/load, reports).
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,338 @@
+// IrlAgent's dialogue (thesis 3.3, 6.2.1): the question text of each impasse, identifying
+// the person by their tag, listening (keyboard entries, speech), the answers that teach it
+// (goal, procedure step, object by pointing, grasp demonstrations) and the explanations.
+#include "agent/irl/irl_agent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
+#include "agent/irl/explainer.h"
+#include "agent/irl/object_frame.h"
+#include "agent/knowledge/goal.h"
+
+namespace irl::agent::irl {
+using nlohmann::json;
+
+namespace {
+
+constexpr double kPointingRadiusM = 0.06;     // the pointed-at object is within this (xy) of the index tip
+
+}  // namespace
+
+void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::AgentOutput& out) {
+  std::string text;
+  const std::string task_obj =
+      request_ && !request_->args.empty() ? request_->task + " the " + request_->args[0] : about;
+  switch (type) {
+    case ImpasseType::kUnknownHuman:
+      text = current_tag_ < 0 ? "Hello! Please show me your tag."
+                              : "Hello! I do not know you yet. Please type your name and your dominant hand.";
+      break;
+    case ImpasseType::kUnknownGoal:
+      text = "I do not know how to " + about + ". What is the goal of " + about + "?";
+      break;
+    case ImpasseType::kUnknownObject:
+      text = "I do not know what a " + about + " is. Please point at the " + about + ".";
+      break;
+    case ImpasseType::kUnknownProcedureStep: {
+      const memory::SkillRecord* s = procedural_.Find(about);
+      text = s && !s->steps.empty() ? "What should I do next to " + task_obj + "?"
+                                    : "What is the first step to " + task_obj + "?";
+      break;
+    }
+    case ImpasseType::kMissingAffordance:
+      text = "Please show me where to take the " + about + ", and where not to.";
+      break;
+    case ImpasseType::kUnclearSpeech:
+      text = "Sorry, I did not understand. Can you repeat?";
+      break;
+    case ImpasseType::kUncertainPrediction:
+      text = "I am not sure where to take the " + about + ". Please show me.";
+      break;
+  }
+  io::Speech s;
+  s.speaker = "robot";
+  s.text = text;
+  s.time_s = now;
+  s.act = "ask";
+  s.question = ImpasseName(type);
+  s.about = about;
+  out.speech.push_back(s);
+  if (type != ImpasseType::kUnclearSpeech) {
+    Pending p;
+    p.type = type;
+    p.about = about;
+    p.asked_s = now;
+    pending_ = p;
+  }
+  Trace({{"question", ImpasseName(type)}, {"about", about}});
+}
+
+void IrlAgent::Identify(const io::Observation& obs, io::AgentOutput& out) {
+  for (int id : percepts_.tag_ids) {
+    if (id == current_tag_) continue;
+    current_tag_ = id;
+    Trace({{"identified", "human_" + std::to_string(id)}});
+    const knowledge::Human* h = semantic_.FindHuman(id);
+    if (h && h->Characterised()) {
+      Say("Hello " + h->name + ".", "greet", obs.time_s, out, h->Key());
+    } else if (!pending_ || pending_->type != ImpasseType::kUnknownHuman) {
+      Ask(ImpasseType::kUnknownHuman, "human_" + std::to_string(id), obs.time_s, out);
+    }
+    break;
+  }
+}
+
+void IrlAgent::Listen(const io::Heard& heard, double now, io::AgentOutput& out) {
+  for (const io::KeyboardEntry& k : heard.keyboard) {
+    if (!pending_ || pending_->type != ImpasseType::kUnknownHuman || current_tag_ < 0) continue;
+    if (k.field == "name") pending_->name = k.value;
+    if (k.field == "dominant_hand" && (k.value == "left" || k.value == "right")) pending_->dominant_hand = k.value;
+    if (!pending_->name.empty() && !pending_->dominant_hand.empty()) {
+      knowledge::Human h;
+      h.tag_id = current_tag_;
+      h.name = pending_->name;
+      h.dominant_hand = pending_->dominant_hand;
+      semantic_.UpsertHuman(h, Learned(now));
+      learned_.push_back({{"kind", "human"}, {"human", h.Key()}, {"name", h.name},
+                          {"dominant_hand", h.dominant_hand}, {"time_s", now}});
+      Trace({{"memory", "semantic"}, {"write", "human " + h.Key() + " = " + h.name + ", " + h.dominant_hand + "-handed"}});
+      pending_.reset();
+      Say("Nice to meet you, " + h.name + ".", "greet", now, out, h.Key());
+    }
+  }
+  for (const io::Speech& s : heard.speech) {
+    const language::ParsedUtterance u = parser_.Parse(s);
+    Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
+    if (u.intent == language::Intent::kRepeat) {
+      Ask(ImpasseType::kUnclearSpeech, u.repeat_reason, now, out);
+      continue;
+    }
+    if (u.intent == language::Intent::kWhy || u.intent == language::Intent::kWhat ||
+        u.intent == language::Intent::kHow) {
+      Say(Explain(u.intent), "explain", now, out, language::IntentName(u.intent));
+      continue;
+    }
+    if (pending_) {
+      HandleAnswer(u, now, out);
+      continue;
+    }
+    if (u.intent == language::Intent::kCommand && !u.verb.empty()) {
+      Request r;
+      r.task = u.verb;
+      r.args = u.objects;
+      if (r.args.empty() && !u.location.empty()) r.args.push_back(u.location);
+      r.human_key = CurrentHumanKey();
+      queue_.push_back(r);
+      last_request_text_ = u.text;
+      Trace({{"request", ToString(r)}});
+    } else {
+      Ask(ImpasseType::kUnclearSpeech, "not a request", now, out);
+    }
+  }
+}
+
+void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out) {
+  Pending& p = *pending_;
+  const auto reask = [&]() {
+    const ImpasseType t = p.type;
+    const std::string about = p.about;
+    Ask(t, about, now, out);
+  };
+  switch (p.type) {
+    case ImpasseType::kUnknownHuman:
+      reask();  // answered at the keyboard, not by speech
+      return;
+    case ImpasseType::kUnknownGoal: {
+      if (u.intent != language::Intent::kGoalStatement || u.objects.empty() || u.location.empty()) return reask();
+      const std::string rel = u.relation == "on" ? "On" : "In";
+      knowledge::Goal g{{{rel, {u.objects[0], u.location}}}};
+      std::map<std::string, std::string> bind;
+      if (request_ && !request_->args.empty()) bind["?obj"] = request_->args[0];
+      const knowledge::Goal general = knowledge::Generalise(g, bind);
+      semantic_.SetTaskGoal(p.about, general);
+      const int task = semantic_.AddConcept(memory::ConceptKind::kTask, p.about, {p.about}, Learned(now));
+      const int loc = semantic_.AddConcept(memory::ConceptKind::kLocation, u.location, {u.location}, "prior");
+      semantic_.Relate(task, "goal_of", loc);
+      if (!procedural_.Find(p.about)) procedural_.Add({p.about, {"?obj"}, false, {}, nullptr, Learned(now)});
+      learned_.push_back({{"kind", "goal"}, {"task", p.about}, {"goal", knowledge::ToString(general)}, {"time_s", now}});
+      Trace({{"memory", "semantic"}, {"write", "goal of " + p.about + " = " + knowledge::ToString(general)}});
+      Say("I see: the goal of " + p.about + " is " + knowledge::ToString(knowledge::Bind(general, bind)) + ".",
+          "say", now, out);
+      pending_.reset();
+      RebuildTree();
+      return;
+    }
+    case ImpasseType::kUnknownProcedureStep: {
+      if (u.intent != language::Intent::kCommand || u.verb.empty() || !procedural_.Find(u.verb) || u.verb == p.about) {
+        return reask();
+      }
+      knowledge::SkillStep step{u.verb, u.objects};
+      if (step.args.empty() && !u.location.empty()) step.args.push_back(u.location);
+      if (request_) {
+        for (auto& a : step.args) {
+          if (!request_->args.empty() && a == request_->args[0]) a = "?obj";
+        }
+      }
+      memory::SkillRecord* task = procedural_.FindMutable(p.about);
+      if (!task) return reask();
+      task->steps.push_back(step);
+      learned_.push_back({{"kind", "procedure_step"}, {"task", p.about}, {"step", knowledge::ToString(step)},
+                          {"index", task->steps.size() - 1}, {"time_s", now}});
+      Trace({{"memory", "procedural"}, {"write", p.about + " += " + knowledge::ToString(step)}});
+      Say("OK, " + u.text + ".", "say", now, out);
+      pending_.reset();
+      RebuildTree();
+      return;
+    }
+    case ImpasseType::kUnknownObject: {
+      const bool names_it = std::find(u.objects.begin(), u.objects.end(), p.about) != u.objects.end();
+      if (!names_it) return reask();
+      const SceneObject* best = nullptr;
+      double best_d = kPointingRadiusM;
+      if (percepts_.index_B) {
+        for (const SceneObject& o : scene_) {
+          const double d = (o.proto.centroid_B.head<2>() - percepts_.index_B->head<2>()).norm();
+          if (d < best_d) {
+            best_d = d;
+            best = &o;
+          }
+        }
+      }
+      if (!best) {
+        Say("I cannot see where you are pointing.", "say", now, out);
+        return reask();
+      }
+      const knowledge::ObjectAppearance a = AppearanceOf(best->proto);
+      perceptual_.LearnAppearance(p.about, a);
+      semantic_.AddConcept(memory::ConceptKind::kObject, p.about, {p.about}, Learned(now));
+      const int e = EntityFor(memory::EntityKind::kPhysicalObject, p.about);
+      working_.SetLocation(e, best->proto.centroid_B);
+      learned_.push_back({{"kind", "object"}, {"object", p.about},
+                          {"appearance", {{"mean_rgb", {a.mean_rgb[0], a.mean_rgb[1], a.mean_rgb[2]}},
+                                          {"height_m", a.height_m}, {"length_m", a.length_m}, {"width_m", a.width_m}}},
+                          {"time_s", now}});
+      Trace({{"memory", "perceptual"}, {"write", "appearance of " + p.about}});
+      scene_fresh_ = false;  // recognise again with the new model
+      for (SceneObject& o : scene_) {
+        if (&o == best) o.word = p.about;
+      }
+      Say("Thank you, I will remember the " + p.about + ".", "say", now, out);
+      pending_.reset();
+      RebuildTree();
+      return;
+    }
+    case ImpasseType::kMissingAffordance:
+    case ImpasseType::kUncertainPrediction: {
+      const SceneObject* o = FindInScene(p.about);
+      if (u.intent == language::Intent::kYes) {
+        bool any = false;
+        for (const auto& d : p.demos) any = any || d.authorised;
+        if (!any || !o) return reask();
+        const std::string human = CurrentHumanKey();
+        json train_report = nullptr;
+        const bool refine = p.type == ImpasseType::kUncertainPrediction;
+        const memory::AffordanceModel m = LearnGrasp(human, p.about, p.demos, *o, refine, now, &train_report);
+        networks_.erase({human, p.about});
+        estimators_.erase({human, p.about});
+        if (m.method == "cnn") {
+          Trace({{"learning", refine ? "affordance network, refined" : "affordance network"}, {"human", human},
+                 {"object", p.about}, {"report", train_report}});
+        }
+        perceptual_.SetAffordance(human, p.about, m);
+        shown_this_request_.insert(p.about);  // the next grasp of it in this request follows the lesson
+        if (!p.part_word.empty()) part_words_[{human, p.about}] = p.part_word;
+        memory::SkillRecord* pickup = procedural_.FindMutable("pickup");
+        const bool added = AddHumanBranch(&pickup->tree, human);
+        learned_.push_back({{"kind", "affordance"}, {"human", human}, {"object", p.about},
+                            {"method", m.method}, {"part_word", p.part_word}, {"asked", ImpasseName(p.type)},
+                            {"demonstrations", p.demos.size()}, {"training", train_report}, {"time_s", now}});
+        Trace({{"memory", "perceptual"}, {"write", "affordance (" + human + ", " + p.about + ")"}});
+        if (added) Trace({{"memory", "procedural"}, {"write", "pickup: branch " + human}});
+        Say("Thank you, I will take the " + p.about + " like this.", "say", now, out);
+        pending_.reset();
+        RebuildTree();
+        return;
+      }
+      const bool authorised = u.intent == language::Intent::kCommand;
+      const bool prohibited = u.intent == language::Intent::kNo;
+      if (!authorised && !prohibited) return reask();
+      if (!o || !percepts_.thumb_B || !percepts_.index_B) {
+        Say("I cannot see your fingers on the " + p.about + ". Please show me again.", "say", now, out, "retry");
+        return;
+      }
+      memory::AffordanceDemo d;
+      d.authorised = authorised;
+      d.thumb_B = *percepts_.thumb_B;
+      d.index_B = *percepts_.index_B;
+      d.midpoint_O = ToObjectFrame(o->proto, 0.5 * (d.thumb_B + d.index_B));
+      d.height_m = 0.5 * (d.thumb_B.z() + d.index_B.z()) - config_.body.table_z_B;
+      const Eigen::Vector3d dir = d.index_B - d.thumb_B;
+      d.closing_O = std::atan2(dir.y(), dir.x()) - o->proto.heading_rad;
+      d.time_s = now;
+      p.demos.push_back(d);
+      if (authorised && !u.part.empty()) p.part_word = u.part;
+      Trace({{"demonstration", authorised ? "authorised" : "prohibited"}, {"object", p.about},
+             {"midpoint_O", {d.midpoint_O.x(), d.midpoint_O.y()}}});
+      Say(authorised ? "I see, here." : "I see, not there.", "say", now, out);
+      return;
+    }
+    case ImpasseType::kUnclearSpeech:
+      return;
+  }
+}
+
+std::string IrlAgent::Explain(language::Intent intent) const {
+  ExplanationInput in;
+  if (request_) {
+    in.request_text = last_request_text_;
+    in.task = request_->task;
+    in.object = request_->args.empty() ? "" : request_->args[0];
+    if (const memory::SkillRecord* s = procedural_.Find(request_->task)) {
+      for (const auto& st : s->steps) {
+        std::vector<std::string> args = st.args;
+        for (auto& a : args) {
+          if (a == "?obj") a = in.object;
+        }
+        in.procedure.push_back(knowledge::ToString(knowledge::SkillStep{st.skill, args}));
+      }
+    }
+    if (const auto g = semantic_.TaskGoal(request_->task)) {
+      in.goal = knowledge::ToString(knowledge::Bind(*g, {{"?obj", in.object}}));
+    }
+  }
+  if (tree_) {
+    // The deepest running node, and its ancestors.
+    const bt::Node* deepest = nullptr;
+    int depth = -1;
+    bt::ForEachNode(tree_->root(), [&](const bt::Node& n, int d) {
+      if (n.IsRunning() && d > depth) {
+        deepest = &n;
+        depth = d;
+      }
+    });
+    for (const bt::Node* n = deepest; n; n = n->parent()) in.running_path.insert(in.running_path.begin(), n->name());
+  }
+  if (const knowledge::Human* h = CurrentHuman()) {
+    in.person_name = h->name;
+    in.dominant_hand = h->dominant_hand;
+  }
+  if (!last_grasp_human_.empty()) {
+    const int tag = std::atoi(last_grasp_human_.substr(6).c_str());
+    if (const knowledge::Human* h = semantic_.FindHuman(tag)) in.preference_owner = h->name;
+    in.preference_part = last_grasp_part_;
+  }
+  if (pending_) {
+    in.pending_question = ImpasseName(pending_->type);
+    in.pending_about = pending_->about;
+  }
+  switch (intent) {
+    case language::Intent::kWhy: return ExplainWhy(in);
+    case language::Intent::kHow: return ExplainHow(in);
+    default: return ExplainWhat(in);
+  }
+}
+
+}  // namespace irl::agent::irl

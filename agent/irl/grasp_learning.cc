@@ -1,0 +1,200 @@
+// IrlAgent's grasp preferences (thesis 4.3, 5, 7.2): the grasp for a (person, object)
+// from the learned network or the demonstrated-point stand-in, the networks and trust
+// estimators loaded from perceptual memory, and learning from demonstrations (training,
+// refining, recalibrating the trust networks). Frames: B = robot base, O = object, m, rad.
+#include "agent/irl/irl_agent.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "agent/irl/object_frame.h"
+#include "agent/learning/example_codec.h"
+#include "agent/learning/trust_net.h"
+#include "sim/io/seed.h"
+
+namespace irl::agent::irl {
+using nlohmann::json;
+
+std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const std::string& object) const {
+  const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+  const SceneObject* o = FindInScene(object);
+  if (!m || !o) return std::nullopt;
+  if (m->method == "cnn") {
+    learning::ShapeOptions so;
+    so.table_z_B = config_.body.table_z_B;
+    const learning::ShapeImage shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o->proto.centroid_px);
+    const learning::GraspPixel px = learning::GraspFromMap(shape, Network(human_key, object).Predict(shape));
+    if (!px.valid) return std::nullopt;
+    learning::GraspHeightOptions ho;
+    ho.table_z_B = config_.body.table_z_B;
+    io::Grasp g = learning::ToBaseGrasp(px, clean_frame_, clean_X_BC_, ho);
+    // The network says where; how the fingers pinched says how: the jaws close along the
+    // demonstrated thumb -> index line (in the object frame), which the PCA of the map
+    // cannot tell on a round part such as the wrench's head.
+    Eigen::Vector2d dir(0, 0);
+    for (const memory::AffordanceDemo& d : m->demos) {
+      if (d.authorised) dir += Eigen::Vector2d(std::cos(2.0 * d.closing_O), std::sin(2.0 * d.closing_O));
+    }
+    if (dir.norm() > 1e-9) g.theta = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
+    return g;
+  }
+  // Stand-in affordance (perceptual_memory.h): the mean authorised point and closing
+  // direction, in the object frame, re-applied to the object as it lies now.
+  Eigen::Vector2d mid(0, 0), dir(0, 0);
+  double height = 0.0;
+  int n = 0;
+  for (const memory::AffordanceDemo& d : m->demos) {
+    if (!d.authorised) continue;
+    mid += d.midpoint_O;
+    height += d.height_m;
+    const double a = 2.0 * d.closing_O;  // axial mean: theta and theta + pi grip alike
+    dir += Eigen::Vector2d(std::cos(a), std::sin(a));
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  mid /= n;
+  height /= n;
+  const Eigen::Vector2d p = FromObjectFrame(o->proto, mid);
+  io::Grasp g;
+  g.x = p.x();
+  g.y = p.y();
+  g.z = config_.body.table_z_B + height;
+  g.theta = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
+  return g;
+}
+
+const learning::AffordanceModel& IrlAgent::Network(const std::string& human_key, const std::string& object) const {
+  auto it = networks_.find({human_key, object});
+  if (it == networks_.end()) {
+    const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+    if (!m || m->method != "cnn") throw std::logic_error("IrlAgent::Network: no network for " + human_key + ", " + object);
+    it = networks_.emplace(std::make_pair(human_key, object), learning::AffordanceModel::Load(m->weights)).first;
+  }
+  return it->second;
+}
+
+const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key, const std::string& object) const {
+  auto it = estimators_.find({human_key, object});
+  if (it == estimators_.end()) {
+    const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+    std::unique_ptr<learning::TrustEstimator> e;
+    const std::string& method = config_.trust.method;
+    const std::size_t nets = m ? m->trust_nets.size() : 0;
+    if (method == "trustnet" && nets >= 1) {
+      e = learning::MakeTrustNetEstimator(learning::TrustNet::Load(m->trust_nets[0]));
+    } else if (method == "trustnet_weighted_ensemble" && nets >= 2) {
+      e = learning::MakeWeightedTrustNetEnsemble(learning::TrustNet::Load(m->trust_nets[0]),
+                                                 learning::TrustNet::Load(m->trust_nets[1]));
+    } else {
+      // map_value, or a model taught before the trust networks existed (a loaded state): the
+      // map's own value at the chosen pixel, the baseline that needs no extra network.
+      e = learning::MakeMapValueEstimator();
+    }
+    it = estimators_.emplace(std::make_pair(human_key, object), std::move(e)).first;
+  }
+  return *it->second;
+}
+
+learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
+                                                         const SceneObject& o) const {
+  // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
+  // map from the demonstrated fingertip positions.
+  learning::ShapeOptions so;
+  so.table_z_B = config_.body.table_z_B;
+  learning::TrainingExample ex;
+  ex.shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o.proto.centroid_px);
+  std::vector<learning::FingertipGesture> gestures;
+  for (const memory::AffordanceDemo& d : demos) {
+    gestures.push_back(learning::GestureFromBase(d.thumb_B, d.index_B, d.authorised, clean_frame_.intrinsics, clean_X_BC_));
+  }
+  ex.labels = learning::MakeLabelMap(ex.shape, gestures);
+  return ex;
+}
+
+std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, const std::string& object,
+                                               const learning::AffordanceModel& net, const memory::AffordanceModel& m,
+                                               json* report) const {
+  const TrustConfig& tc = config_.trust;
+  if (tc.method != "trustnet" && tc.method != "trustnet_weighted_ensemble") return {};
+  // The calibration set comes only from what the agent knows (thesis 7.2, issue 5): held-out
+  // augmented views of its demonstrations, labelled by where the network's grasp falls on the
+  // demonstrated label map, plus the grasps it executed and sensed failing.
+  std::vector<learning::TrainingExample> examples;
+  for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
+  const std::string key = human_key + "." + object + "." + std::to_string(m.examples.size());
+  std::vector<learning::TrustSample> cal = learning::CalibrationSet(
+      net, examples, tc.calibration_views, io::StreamSeed(config_.body.seed, "agent.trust.calibration." + key));
+  for (const std::string& b : m.failed_grasps) {
+    learning::AppendExecutedOutcome(cal, net, learning::DecodeExample(b).shape, true, tc.failed_grasp_weight);
+  }
+  int failures = 0;
+  for (const learning::TrustSample& t : cal) failures += t.wrong ? 1 : 0;
+  std::vector<std::string> nets;
+  json trained = json::array();
+  const std::vector<double> gammas = tc.method == "trustnet" ? std::vector<double>{1.0} : std::vector<double>{1.0, 100.0};
+  for (double gamma : gammas) {
+    learning::TrustNetOptions to;
+    to.gamma = gamma;
+    to.epochs = tc.trustnet_epochs;
+    to.seed = io::StreamSeed(config_.body.seed, "agent.trust.net." + key + "." + std::to_string(static_cast<int>(gamma)));
+    learning::TrustNetReport tr;
+    nets.push_back(learning::TrustNet::Train(cal, to, &tr).Save());
+    trained.push_back({{"gamma", gamma}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
+                       {"last_epoch_loss", tr.last_epoch_loss}});
+  }
+  *report = {{"calibration_views", tc.calibration_views}, {"failed_grasps", m.failed_grasps.size()},
+             {"samples", cal.size()}, {"wrong", failures}, {"trust_nets", trained}};
+  return nets;
+}
+
+memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const std::string& object,
+                                             const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
+                                             bool refine, double now, json* report) const {
+  const memory::AffordanceModel* old = perceptual_.Affordance(human_key, object);
+  refine = refine && old && old->method == "cnn" && config_.affordance_method == "cnn";
+  memory::AffordanceModel m;
+  if (refine) m = *old;
+  m.demos.insert(m.demos.end(), demos.begin(), demos.end());
+  m.learned_from = Learned(now);
+  *report = nullptr;
+  if (config_.affordance_method != "cnn") {
+    m.method = "demonstrated_point";
+    m.demos = demos;
+    return m;
+  }
+  m.method = "cnn";
+  const learning::TrainingExample ex = DemonstrationExample(demos, o);
+  std::vector<learning::TrainingExample> examples;
+  for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
+  examples.push_back(ex);
+  if (config_.trust.Enabled()) m.examples.push_back(learning::EncodeExample(ex));
+  learning::TrainOptions to;
+  to.tuples = config_.train_tuples;
+  to.encoder_file = config_.encoder_file;
+  to.seed = io::StreamSeed(config_.body.seed, "agent.affordance." + human_key + "." + object +
+                                                  (refine ? "." + std::to_string(examples.size()) : std::string()));
+  learning::AffordanceModel current;
+  if (refine) {
+    // Thesis 7.3.1: a few epochs from the current weights, on every example so far.
+    current = Network(human_key, object);
+    to.init_from = &current;
+    to.tuples = config_.trust.retrain_tuples;
+    to.epochs = config_.trust.retrain_epochs;
+  }
+  learning::TrainReport tr;
+  const learning::AffordanceModel net = learning::AffordanceModel::Train(examples, to, &tr);
+  m.weights = net.Save();
+  // Deterministic figures only (the wall time goes to no result).
+  *report = {{"tuples", to.tuples}, {"epochs", to.epochs}, {"from_current_weights", refine},
+             {"examples", examples.size()}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
+             {"last_epoch_loss", tr.last_epoch_loss}, {"authorised_pixels", ex.labels.Count(1)},
+             {"prohibited_pixels", ex.labels.Count(-1)}, {"object_pixels", ex.shape.ObjectPixels()}};
+  if (config_.trust.Enabled()) {
+    json cal = nullptr;
+    m.trust_nets = Recalibrate(human_key, object, net, m, &cal);
+    if (!cal.is_null()) (*report)["calibration"] = cal;
+  }
+  return m;
+}
+
+}  // namespace irl::agent::irl
