@@ -4,9 +4,19 @@ add_library(irl_reports STATIC
   trust_metrics.cc
   expectation.cc
   svg_plot.cc
-  html_report.cc
-  replay_html.cc
+  timeline_description.cc
   junit.cc
   metric_definitions.cc
+  html/json_fields.cc
+  html/page.cc
+  html/table.cc
+  html/metric_tables.cc
+  html/cells_section.cc
+  html/trust_section.cc
+  html/decisions_section.cc
+  html/episode_report.cc
+  html/suite_report.cc
+  html/protocol_report.cc
+  html/replay_page.cc
 )
 target_link_libraries(irl_reports PUBLIC nlohmann_json::nlohmann_json)

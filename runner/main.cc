@@ -13,8 +13,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "reports/html_report.h"
-#include "reports/replay_html.h"
+#include "reports/html/episode_report.h"
+#include "reports/html/protocol_report.h"
+#include "reports/html/replay_page.h"
+#include "reports/timeline_description.h"
 #include "reports/trust_metrics.h"
 #include "runner/cli/compare_command.h"
 #include "runner/cli/validate_command.h"
@@ -149,7 +151,7 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   // A failed episode (or any, with --replay-html) gets its replay page; report.html links it.
   std::string replay_href;
   if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result, assets);
-  dir.Write("report.html", irl::reports::EpisodeReportHtml(ep.result, replay_href));
+  dir.Write("report.html", irl::reports::html::EpisodeReportHtml(ep.result, replay_href));
   dir.Commit();
   const auto& m = ep.result["metrics"];
   std::cout << "scenario " << sc.name << ": " << (ep.thresholds_met ? "passed" : "FAILED")
@@ -200,8 +202,8 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
     for (const std::string& w : what) std::cout << "  " << w << "\n";
     if (!r.rerendered_hashes.empty()) {
       const std::uint64_t rec_h = r.recorded_hashes.front(), now_h = r.rerendered_hashes.front();
-      std::cout << "  wrist hash: recorded " << (rec_h ? irl::reports::HashHex(rec_h) : "(none)") << ", re-rendered "
-                << irl::reports::HashHex(now_h) << (!rec_h ? "" : rec_h == now_h ? " (match)" : " (MISMATCH)") << "\n";
+      std::cout << "  wrist hash: recorded " << (rec_h ? irl::reports::html::HashHex(rec_h) : "(none)") << ", re-rendered "
+                << irl::reports::html::HashHex(now_h) << (!rec_h ? "" : rec_h == now_h ? " (match)" : " (MISMATCH)") << "\n";
     }
   }
   if (print_timeline) {
@@ -240,8 +242,8 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
               << "\n";
     for (std::size_t i = 0; i < r.mismatched_ticks.size() && i < 5; ++i) {
       const std::size_t k = static_cast<std::size_t>(r.mismatched_ticks[i] - first);
-      std::cout << "  tick " << r.mismatched_ticks[i] << ": wrist hash recorded " << irl::reports::HashHex(r.recorded_hashes[k])
-                << ", re-rendered " << irl::reports::HashHex(r.rerendered_hashes[k]) << "\n";
+      std::cout << "  tick " << r.mismatched_ticks[i] << ": wrist hash recorded " << irl::reports::html::HashHex(r.recorded_hashes[k])
+                << ", re-rendered " << irl::reports::html::HashHex(r.rerendered_hashes[k]) << "\n";
     }
     return kExitThreshold;
   }
@@ -387,7 +389,7 @@ int CmdProtocol(const std::string& file, const std::string& out, const std::stri
   irl::runner::OutputDir dir(out);
   dir.Write("result.json", po.result.dump(2) + "\n");
   dir.Write("timing.json", po.timing.dump(2) + "\n");
-  dir.Write("report.html", irl::reports::ProtocolReportHtml(po.result, po.timing));
+  dir.Write("report.html", irl::reports::html::ProtocolReportHtml(po.result, po.timing));
   dir.Commit();
   return PrintProtocol(po, out);
 }

@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/html_report.h"
+#include "reports/html/protocol_report.h"
 #include "runner/child_pool.h"
 #include "runner/input_error.h"
 #include "runner/json_reader.h"
@@ -166,7 +166,7 @@ void RemovePartials(const fs::path& cells, const std::string& name, pid_t pid) {
 // Writes DIR/{timing.json, report.html, result.json (last)} of an assembled protocol.
 void WriteAssembled(const fs::path& out, const ProtocolOutput& po) {
   WriteFileAtomic((out / "timing.json").string(), po.timing.dump(2) + "\n");
-  WriteFileAtomic((out / "report.html").string(), reports::ProtocolReportHtml(po.result, po.timing));
+  WriteFileAtomic((out / "report.html").string(), reports::html::ProtocolReportHtml(po.result, po.timing));
   WriteFileAtomic((out / "result.json").string(), po.result.dump(2) + "\n");
 }
 

@@ -13,7 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "reports/replay_html.h"
+#include "reports/html/replay_page.h"
 #include "runner/input_error.h"
 #include "runner/output_dir.h"
 #include "sim/hash.h"
@@ -106,7 +106,7 @@ std::string PageImage(const cv::Mat& bgr, int shrink, int quality) {
   if (!cv::imencode(".webp", small, buf, {cv::IMWRITE_WEBP_QUALITY, quality})) {
     throw std::runtime_error("replay page: WebP encoding failed");
   }
-  return reports::DataUri("image/webp", std::string(buf.begin(), buf.end()));
+  return reports::html::DataUri("image/webp", std::string(buf.begin(), buf.end()));
 }
 
 }  // namespace
@@ -179,7 +179,7 @@ ReplayReport Replay(const ReplayOptions& options) {
     }
     return report;
   }
-  reports::ReplayPageData page;
+  reports::html::ReplayPageData page;
   const std::set<std::int64_t> extra(options.html_extra_ticks.begin(), options.html_extra_ticks.end());
   for (std::int64_t t = 0; html && t < from; ++t) {  // the phase the range starts in
     const nlohmann::json j = nlohmann::json::parse(rec.ticks[t].timeline, nullptr, false);
@@ -209,7 +209,7 @@ ReplayReport Replay(const ReplayOptions& options) {
     }
     if (html) page.ticks.push_back({t, r.time_s, r.timeline});
     if (page_frame) {
-      reports::ReplayFrame f;
+      reports::html::ReplayFrame f;
       f.tick = t;
       f.wrist_rgb = PageImage(Bgr(wrist), options.html_shrink, options.html_quality);
       f.wrist_depth = PageImage(DepthColour(wrist), options.html_shrink, options.html_quality);
@@ -220,7 +220,7 @@ ReplayReport Replay(const ReplayOptions& options) {
     }
   }
   if (html) {
-    page.depth_colorbar = reports::DataUri("image/png", EncodePng(DepthColourBar(), "depth colour bar"));
+    page.depth_colorbar = reports::html::DataUri("image/png", EncodePng(DepthColourBar(), "depth colour bar"));
     page.image_width = world->image_width() / options.html_shrink;
     page.image_height = world->image_height() / options.html_shrink;
     const std::string rec_name = options.recording_label.empty() ? options.recording_path : options.recording_label;
@@ -244,7 +244,7 @@ ReplayReport Replay(const ReplayOptions& options) {
     page.ticks_checked = report.ticks_checked;
     page.mismatched_ticks = report.mismatched_ticks;
     report.html_frames = static_cast<int>(page.frames.size());
-    const std::string html_text = reports::ReplayPageHtml(page);
+    const std::string html_text = reports::html::ReplayPageHtml(page);
     WriteFileAtomic(options.html_page, html_text);
     report.html_bytes = html_text.size();
     report.files_written.push_back(options.html_page);

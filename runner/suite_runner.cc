@@ -25,7 +25,7 @@
 #include "runner/input_error.h"
 #include "runner/json_reader.h"
 #include "runner/output_dir.h"
-#include "reports/html_report.h"
+#include "reports/html/suite_report.h"
 #include "runner/suite_result.h"
 
 namespace irl::runner {
@@ -371,7 +371,7 @@ void WriteSuiteReport(const fs::path& out, const std::string& result_json) {
     return fs::exists(out / "episodes" / name / file) ? "episodes/" + name + "/" + file : std::string();
   };
   WriteFileAtomic((out / "report.html").string(),
-                  reports::SuiteReportHtml(
+                  reports::html::SuiteReportHtml(
                       suite, episodes, [&](const std::string& n) { return link(n, "report.html"); },
                       [&](const std::string& n) { return link(n, "replay.html"); }));
 }

@@ -7,8 +7,10 @@ add_executable(reports_junit_tests junit_test.cc)
 target_link_libraries(reports_junit_tests PRIVATE irl_reports GTest::gtest_main)
 gtest_discover_tests(reports_junit_tests)
 
-# report.html, the replay page and the SVG plots (reports/html_report, replay_html, svg_plot).
-add_executable(reports_html_tests svg_plot_test.cc html_report_test.cc)
+# The HTML pages (reports/html/: report.html of runs, suites and protocols, the replay page,
+# their table builder), the timeline descriptions and the SVG plots.
+add_executable(reports_html_tests svg_plot_test.cc timeline_description_test.cc html/table_test.cc
+  html/episode_report_test.cc html/suite_report_test.cc html/protocol_report_test.cc html/replay_page_test.cc)
 target_link_libraries(reports_html_tests PRIVATE irl_reports GTest::gtest_main irl_test_paths)
 gtest_discover_tests(reports_html_tests)
 

@@ -18,7 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/html_report.h"
+#include "reports/html/episode_report.h"
+#include "reports/html/protocol_report.h"
+#include "reports/html/suite_report.h"
 
 namespace {
 
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
     const std::string mode = argv[1];
     const nlohmann::json result = Load(argv[2]);
     if (mode == "episode") {
-      Save(argv[3], irl::reports::EpisodeReportHtml(result, argc > 4 ? argv[4] : ""));
+      Save(argv[3], irl::reports::html::EpisodeReportHtml(result, argc > 4 ? argv[4] : ""));
     } else if (mode == "suite") {
       std::vector<std::pair<std::string, nlohmann::json>> episodes;
       for (int i = 4; i < argc; ++i) {
@@ -64,9 +66,9 @@ int main(int argc, char** argv) {
       auto href = [&ran](const std::string& file) {
         return [&ran, file](const std::string& n) { return ran.count(n) ? n + "/" + file : std::string(); };
       };
-      Save(argv[3], irl::reports::SuiteReportHtml(result, episodes, href("report.html"), href("replay.html")));
+      Save(argv[3], irl::reports::html::SuiteReportHtml(result, episodes, href("report.html"), href("replay.html")));
     } else if (mode == "protocol") {
-      Save(argv[3], irl::reports::ProtocolReportHtml(result, argc > 4 ? Load(argv[4]) : nlohmann::json()));
+      Save(argv[3], irl::reports::html::ProtocolReportHtml(result, argc > 4 ? Load(argv[4]) : nlohmann::json()));
     } else if (mode == "suite-out") {
       namespace fs = std::filesystem;
       const fs::path dir = fs::path(argv[2]).parent_path();
@@ -81,7 +83,7 @@ int main(int argc, char** argv) {
           return fs::exists(dir / "episodes" / n / file) ? "episodes/" + n + "/" + file : std::string();
         };
       };
-      Save(argv[3], irl::reports::SuiteReportHtml(result, episodes, href("report.html"), href("replay.html")));
+      Save(argv[3], irl::reports::html::SuiteReportHtml(result, episodes, href("report.html"), href("replay.html")));
     } else {
       throw std::runtime_error("unknown mode " + mode);
     }

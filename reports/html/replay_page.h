@@ -1,5 +1,4 @@
-// The replay page of an episode (irlbench replay --html PAGE) and the one-line descriptions
-// of timeline entries (irlbench replay --events).
+// The replay page of an episode (irlbench replay --html PAGE).
 //
 // The page is one self-contained static HTML file that works from file:// with no network:
 // every frame is embedded as a data: URI (lossy WebP; lossless PNGs come from `irlbench replay
@@ -16,18 +15,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-namespace irl::reports {
-
-// Short descriptions of one timeline entry (a JSON object written by the runner), one per
-// thing that happened: phase change, speech heard/said, instruction, grasp outcome,
-// failure, and any other key (later issues add questions, impasses, trust decisions) as
-// "key: compact JSON". Empty for "{}".
-std::vector<std::string> DescribeTimelineEntry(const nlohmann::json& entry);
-
-// The descriptions joined with "; " (for one line per tick).
-std::string DescribeTimelineEntryLine(const std::string& entry_json_text);
+namespace irl::reports::html {
 
 struct ReplayTickInfo {
   std::int64_t tick = 0;
@@ -75,4 +63,4 @@ std::string DataUri(const std::string& mime, const std::string& bytes);
 // The hash as the page and the CLI print it: 16 lower-case hex digits.
 std::string HashHex(std::uint64_t hash);
 
-}  // namespace irl::reports
+}  // namespace irl::reports::html

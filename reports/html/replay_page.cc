@@ -1,55 +1,23 @@
-#include "reports/replay_html.h"
+#include "reports/html/replay_page.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
+#include <utility>
 
+#include <nlohmann/json.hpp>
+
+#include "reports/html/page.h"
+#include "reports/html/table.h"
 #include "reports/svg_plot.h"
+#include "reports/timeline_description.h"
 
-namespace irl::reports {
+namespace irl::reports::html {
 namespace {
 
 using nlohmann::json;
-
-std::string E(const std::string& s) { return svg::Escape(s); }
-
-std::string Quote(const json& j, std::size_t max_chars = 100) {
-  std::string t = j.is_string() ? j.get<std::string>() : j.dump();
-  if (t.size() > max_chars) t = t.substr(0, max_chars - 3) + "...";
-  return "\"" + t + "\"";
-}
-
-std::string StrOf(const json& j, const char* key, const std::string& fallback = "?") {
-  if (!j.is_object()) return fallback;
-  const auto it = j.find(key);
-  if (it == j.end()) return fallback;
-  return it->is_string() ? it->get<std::string>() : it->dump();
-}
-
-bool Flag(const json& j, const char* key) {
-  if (!j.is_object()) return false;
-  const auto it = j.find(key);
-  return it != j.end() && it->is_boolean() && it->get<bool>();
-}
-
-std::string Parts(const json& j, const char* key) {
-  std::string s;
-  if (j.is_object() && j.contains(key) && j[key].is_array()) {
-    for (const json& p : j[key]) s += (s.empty() ? "" : ", ") + (p.is_string() ? p.get<std::string>() : p.dump());
-  }
-  return "[" + s + "]";
-}
-
-std::string Speech(const json& s, bool heard) {
-  std::string conf;
-  if (s.is_object() && s.contains("confidence") && s["confidence"].is_number()) {
-    conf = " (confidence " + svg::Num(s["confidence"].get<double>(), 3) + ")";
-  }
-  return (heard ? "agent heard " : "") + StrOf(s, "speaker") + (heard ? conf + ": " : " said: ") +
-         Quote(s.is_object() && s.contains("text") ? s["text"] : json(""));
-}
 
 std::string Tick6(std::int64_t t) {
   char b[32];
@@ -61,11 +29,6 @@ std::string Seconds(double t) {
   char b[32];
   std::snprintf(b, sizeof(b), "%.2f", t);
   return b;
-}
-
-json Parse(const std::string& text) {
-  json j = json::parse(text, nullptr, false);
-  return j.is_discarded() ? json{{"unparsed", text}} : j;
 }
 
 constexpr const char* kCss = R"css(
@@ -190,7 +153,7 @@ std::string PhaseStrip(const ReplayPageData& data) {
   }
   for (const ReplayTickInfo& t : data.ticks) {
     if (t.timeline == "{}") continue;
-    const json j = Parse(t.timeline);
+    const json j = ParseTimelineEntry(t.timeline);
     if (j.is_object() && j.contains("phase") && j["phase"].is_string()) {
       if (!segments.empty()) segments.back().to = t.time_s;
       const std::string p = j["phase"].get<std::string>();
@@ -217,18 +180,18 @@ std::string PhaseStrip(const ReplayPageData& data) {
     char geo[160];
     std::snprintf(geo, sizeof(geo), "x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\"", x0, top, std::max(x1 - x0, 0.5), bar_h);
     s += std::string("<rect ") + geo + " fill=\"" + PhaseColour(colour_of[g.phase]) +
-         "\" fill-opacity=\"0.9\" stroke=\"#ffffff\"><title>" + E(g.phase + ": " + Seconds(g.from) + " - " + Seconds(g.to) + " s") +
+         "\" fill-opacity=\"0.9\" stroke=\"#ffffff\"><title>" + Escape(g.phase + ": " + Seconds(g.from) + " - " + Seconds(g.to) + " s") +
          "</title></rect>";
     if (x1 - x0 > g.phase.size() * 5.6 + 6) {
       char pos[64];
       std::snprintf(pos, sizeof(pos), "x=\"%.1f\" y=\"%d\"", (x0 + x1) / 2, top + bar_h / 2 + 4);
-      s += std::string("<text ") + pos + " text-anchor=\"middle\">" + E(g.phase) + "</text>";
+      s += std::string("<text ") + pos + " text-anchor=\"middle\">" + Escape(g.phase) + "</text>";
     }
   }
   for (const auto& [t, what] : markers) {
     char geo[160];
     std::snprintf(geo, sizeof(geo), "x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\"", X(t), top - 8, X(t), top + bar_h + 4);
-    s += std::string("<line ") + geo + " stroke=\"#c62828\" stroke-width=\"2\"><title>" + E(Seconds(t) + " s: " + what) +
+    s += std::string("<line ") + geo + " stroke=\"#c62828\" stroke-width=\"2\"><title>" + Escape(Seconds(t) + " s: " + what) +
          "</title></line>";
   }
   // Time axis.
@@ -237,7 +200,7 @@ std::string PhaseStrip(const ReplayPageData& data) {
     char geo[200];
     std::snprintf(geo, sizeof(geo), "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\" stroke=\"#333333\"/><text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">",
                   X(v), top + bar_h, X(v), top + bar_h + 5, X(v), top + bar_h + 16);
-    s += std::string(geo) + E(svg::Num(v)) + " s</text>";
+    s += std::string(geo) + Escape(svg::Num(v)) + " s</text>";
   }
   s += "<text x=\"" + std::to_string(left) + "\" y=\"12\">phases (bars) and events (red marks) over simulated time</text>";
   s += "</svg>\n<div id=\"phase-legend\">";
@@ -245,7 +208,7 @@ std::string PhaseStrip(const ReplayPageData& data) {
   for (const auto& [phase, i] : colour_of) legend.emplace_back(i, phase);
   std::sort(legend.begin(), legend.end());
   for (const auto& [i, phase] : legend) {
-    s += "<span><i style=\"background: " + PhaseColour(i) + "\"></i>" + E(phase) + "</span>";
+    s += "<span><i style=\"background: " + PhaseColour(i) + "\"></i>" + Escape(phase) + "</span>";
   }
   return s + "</div>";
 }
@@ -256,64 +219,17 @@ std::string HashTable(const ReplayFrame& f) {
   const std::string match = !f.hash_recorded() ? "not recorded (the run did not render the wrist camera here)"
                             : f.hash_matches() ? "match"
                                                : "MISMATCH";
-  return std::string("<table class=\"hashes ") + cls + "\"><tbody><tr><th>wrist hash recorded</th><td><code>" +
-         (f.hash_recorded() ? HashHex(f.recorded_hash) : std::string("-")) +
-         "</code></td><th>re-rendered</th><td><code>" + HashHex(f.rerendered_hash) + "</code></td><td class=\"match\">" +
-         match + "</td></tr></tbody></table>\n";
+  Table table("", {}, std::string("hashes ") + cls);
+  table.NoHead().OneLine().Add(Row()
+                                   .Th("wrist hash recorded")
+                                   .TdHtml("<code>" + (f.hash_recorded() ? HashHex(f.recorded_hash) : std::string("-")) + "</code>")
+                                   .Th("re-rendered")
+                                   .TdHtml("<code>" + HashHex(f.rerendered_hash) + "</code>")
+                                   .Td(match, "match"));
+  return table.Html() + "\n";
 }
 
 }  // namespace
-
-std::vector<std::string> DescribeTimelineEntry(const json& entry) {
-  std::vector<std::string> out;
-  if (!entry.is_object()) {
-    if (!entry.is_null()) out.push_back("entry: " + entry.dump());
-    return out;
-  }
-  // A fixed order: a failure first, then what was heard, done and said, then the new phase.
-  if (entry.contains("failure")) {
-    const json& f = entry["failure"];
-    out.push_back("FAILURE " + StrOf(f, "reason", f.is_string() ? f.get<std::string>() : "?") +
-                  (f.is_object() && f.contains("detail") ? ": " + StrOf(f, "detail") : ""));
-  }
-  if (entry.contains("heard") && entry["heard"].is_array()) {
-    for (const json& s : entry["heard"]) out.push_back(Speech(s, true));
-  }
-  if (entry.contains("instruction")) {
-    const json& i = entry["instruction"];
-    out.push_back("instruction: " + StrOf(i, "object") + " by its " + StrOf(i, "part") +
-                  (i.is_object() && i.contains("grasp_B") ? " (grasp given)" : ""));
-  }
-  if (entry.contains("grasp")) {
-    const json& g = entry["grasp"];
-    std::string s = "grasp of " + StrOf(g, "object") + " (target " + StrOf(g, "target_part") + "): ";
-    s += Flag(g, "held") ? "held" : "NOT held";
-    s += Flag(g, "in_authorised_area") ? ", in authorised area" : ", NOT in authorised area";
-    if (Flag(g, "prohibited_contact")) s += ", PROHIBITED contact";
-    s += "; touched " + Parts(g, "parts_touched");
-    if (g.is_object() && g.contains("agent_sensed_success")) s += Flag(g, "agent_sensed_success") ? "; agent: success" : "; agent: failure";
-    out.push_back(s);
-  }
-  if (entry.contains("said") && entry["said"].is_array()) {
-    for (const json& s : entry["said"]) out.push_back(Speech(s, false));
-  }
-  if (entry.contains("phase")) out.push_back("phase -> " + StrOf(entry, "phase"));
-  static const std::set<std::string> kKnown = {"failure", "phase", "heard", "said", "instruction", "grasp"};
-  for (auto it = entry.begin(); it != entry.end(); ++it) {
-    if (kKnown.count(it.key())) continue;
-    std::string v = it.value().dump();
-    if (v.size() > 160) v = v.substr(0, 157) + "...";
-    out.push_back(it.key() + ": " + v);
-  }
-  return out;
-}
-
-std::string DescribeTimelineEntryLine(const std::string& entry_json_text) {
-  if (entry_json_text.empty() || entry_json_text == "{}") return "";
-  std::string s;
-  for (const std::string& d : DescribeTimelineEntry(Parse(entry_json_text))) s += (s.empty() ? "" : "; ") + d;
-  return s;
-}
 
 std::string DataUri(const std::string& mime, const std::string& bytes) {
   static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -345,11 +261,11 @@ std::string HashHex(std::uint64_t hash) {
 std::string ReplayPageHtml(const ReplayPageData& data) {
   std::string s = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                   "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-                  E("irlbench replay: " + data.title) + "</title>\n<style>" + kCss + "</style>\n</head>\n<body>\n";
-  s += "<h1>Replay: " + E(data.title) + "</h1>\n<p class=\"muted\">Recording <code>" + E(data.recording_path) + "</code>, " +
+                  Escape("irlbench replay: " + data.title) + "</title>\n<style>" + kCss + "</style>\n</head>\n<body>\n";
+  s += "<h1>Replay: " + Escape(data.title) + "</h1>\n<p class=\"muted\">Recording <code>" + Escape(data.recording_path) + "</code>, " +
        std::to_string(data.ticks_in_recording) + " control ticks; " + std::to_string(data.frames.size()) +
        " frames on this page (every k-th tick and every tick where something happened), re-rendered from the recorded state.";
-  if (!data.report_href.empty()) s += " <a id=\"report-link\" href=\"" + E(data.report_href) + "\">Back to the report</a>.";
+  if (!data.report_href.empty()) s += " <a id=\"report-link\" href=\"" + Escape(data.report_href) + "\">Back to the report</a>.";
   s += "</p>\n";
   if (data.mismatched_ticks.empty()) {
     s += "<div id=\"hash-check\" class=\"ok\">All " + std::to_string(data.ticks_checked) +
@@ -369,22 +285,20 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
   // Events.
   std::set<std::int64_t> frame_ticks;
   for (const auto& f : data.frames) frame_ticks.insert(f.tick);
-  s += "<h2>Events</h2>\n<div id=\"events-box\"><table id=\"events\"><thead><tr><th>tick</th><th>time (s)</th><th>what happened</th>"
-       "</tr></thead><tbody>\n";
-  int n_events = 0;
+  Table events("events", {"tick", "time (s)", "what happened"});
+  events.WhenEmpty("Nothing happened in the replayed ticks.");
   for (const ReplayTickInfo& t : data.ticks) {
     if (t.timeline == "{}" || t.timeline.empty()) continue;
-    ++n_events;
     const std::string tick = std::to_string(t.tick);
-    s += "<tr><td class=\"num\">" +
-         (frame_ticks.count(t.tick) ? "<a href=\"#f-" + Tick6(t.tick) + "\">" + tick + "</a>" : tick) + "</td><td class=\"num\">" +
-         Seconds(t.time_s) + "</td><td>" + E(DescribeTimelineEntryLine(t.timeline)) + "</td></tr>\n";
+    events.Add(Row()
+                   .TdHtml(frame_ticks.count(t.tick) ? "<a href=\"#f-" + Tick6(t.tick) + "\">" + tick + "</a>" : tick, "num")
+                   .TdHtml(Seconds(t.time_s), "num")
+                   .Td(DescribeTimelineEntryLine(t.timeline)));
   }
-  if (n_events == 0) s += "<tr><td colspan=\"3\" class=\"muted\">Nothing happened in the replayed ticks.</td></tr>\n";
-  s += "</tbody></table></div>\n";
-  if (!data.image_note.empty()) s += "<p class=\"muted\" id=\"image-note\">" + E(data.image_note) + "</p>\n";
+  s += "<h2>Events</h2>\n<div id=\"events-box\">" + events.Html() + "</div>\n";
+  if (!data.image_note.empty()) s += "<p class=\"muted\" id=\"image-note\">" + Escape(data.image_note) + "</p>\n";
   if (!data.depth_colorbar.empty()) {
-    s += "<p class=\"muted\">Depth colour map: <img src=\"" + E(data.depth_colorbar) +
+    s += "<p class=\"muted\">Depth colour map: <img src=\"" + Escape(data.depth_colorbar) +
          "\" alt=\"depth colour bar\" width=\"256\" height=\"12\" style=\"vertical-align: middle\"> from " +
          svg::Num(data.depth_near_m) + " m (left) to " + svg::Num(data.depth_far_m) +
          " m (right), clipped; black = no return.</p>\n";
@@ -407,7 +321,7 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
     while (ti < data.ticks.size() && data.ticks[ti].tick <= f.tick) {
       const ReplayTickInfo& t = data.ticks[ti++];
       if (t.timeline != "{}" && !t.timeline.empty()) {
-        const json j = Parse(t.timeline);
+        const json j = ParseTimelineEntry(t.timeline);
         if (j.is_object() && j.contains("phase") && j["phase"].is_string()) phase = j["phase"].get<std::string>();
         if (t.tick == f.tick) self = &t;
         else since.push_back(&t);
@@ -419,7 +333,7 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
     const double time_s = self ? self->time_s : 0.0;
     s += "<section class=\"frame" + std::string(event ? " event" : "") + (bad ? " mismatch" : "") + "\" id=\"f-" + Tick6(f.tick) +
          "\" data-tick=\"" + std::to_string(f.tick) + "\" data-time=\"" + Seconds(time_s) + "\">\n<h3>tick " +
-         std::to_string(f.tick) + " &#183; t = " + Seconds(time_s) + " s &#183; phase " + E(phase) +
+         std::to_string(f.tick) + " &#183; t = " + Seconds(time_s) + " s &#183; phase " + Escape(phase) +
          (f.hash_recorded() ? (f.hash_matches() ? "<span class=\"badge ok\">wrist hash ok</span>"
                                                 : "<span class=\"badge bad\">wrist hash MISMATCH</span>")
                             : "<span class=\"badge none\">no recorded wrist hash</span>") +
@@ -428,21 +342,21 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
         {&f.wrist_rgb, "wrist camera, RGB"}, {&f.wrist_depth, "wrist camera, depth (colour map)"}, {&f.scene_rgb, "scene camera, RGB"}};
     for (const auto& [href, caption] : images) {
       if (href->empty()) continue;
-      s += "<figure><img src=\"" + E(*href) + "\" alt=\"" + E(std::string(caption) + " at tick " + std::to_string(f.tick)) +
-           image_size + " loading=\"lazy\"><figcaption>" + E(caption) + "</figcaption></figure>";
+      s += "<figure><img src=\"" + Escape(*href) + "\" alt=\"" + Escape(std::string(caption) + " at tick " + std::to_string(f.tick)) +
+           image_size + " loading=\"lazy\"><figcaption>" + Escape(caption) + "</figcaption></figure>";
     }
     s += "</div>\n<aside class=\"timeline\">";
     if (event) {
       s += "<strong>At this tick:</strong><ul>";
-      for (const std::string& d : DescribeTimelineEntry(Parse(self->timeline))) s += "<li>" + E(d) + "</li>";
-      s += "</ul><pre>" + E(Parse(self->timeline).dump(2)) + "</pre>";
+      for (const std::string& d : DescribeTimelineEntry(ParseTimelineEntry(self->timeline))) s += "<li>" + Escape(d) + "</li>";
+      s += "</ul><pre>" + Escape(ParseTimelineEntry(self->timeline).dump(2)) + "</pre>";
     } else {
       s += "<span class=\"muted\">Nothing new at this tick.</span>";
     }
     if (!since.empty()) {
       s += "<strong>Since the previous frame:</strong><ul>";
       for (const ReplayTickInfo* t : since) {
-        s += "<li>tick " + std::to_string(t->tick) + ": " + E(DescribeTimelineEntryLine(t->timeline)) + "</li>";
+        s += "<li>tick " + std::to_string(t->tick) + ": " + Escape(DescribeTimelineEntryLine(t->timeline)) + "</li>";
       }
       s += "</ul>";
     }
@@ -453,4 +367,4 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
   return s;
 }
 
-}  // namespace irl::reports
+}  // namespace irl::reports::html
