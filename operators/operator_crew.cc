@@ -8,6 +8,7 @@
 
 #include "sim/ground_truth.h"
 #include "sim/io/seed.h"
+#include "sim/state_edit.h"
 #include "sim/world_builder.h"
 #include "sim/world_spec.h"
 
@@ -56,15 +57,6 @@ bool IsQuestionText(const std::string& text) {
     if (text == w || text.rfind(w + " ", 0) == 0) return true;
   }
   return false;
-}
-
-// Puts free body `object` at pose (x y z qw qx qy qz, W) at rest.
-void PlaceObject(const sim::World& world, sim::SimState& state, std::size_t object, const double pose[7]) {
-  mjData* d = state.data();
-  const int adr = world.objects()[object].qpos_adr;
-  for (int k = 0; k < 7; ++k) d->qpos[adr + k] = pose[k];
-  const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[world.objects()[object].body]];
-  for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
 }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
@@ -218,9 +210,8 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
         const sim::ObjectInstance& inst = world.spec().objects[i];
         const TablePose at = s.pose ? *s.pose : TablePose{inst.x, inst.y, inst.yaw_deg};
         const double yaw = at.yaw_deg * M_PI / 180.0;
-        const double pose[7] = {sim::kWorkspaceCentreX + at.x, sim::kWorkspaceCentreY + at.y, sim::kTableTopZ + 0.001,
-                                std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
-        PlaceObject(world, state, i, pose);
+        const Eigen::Vector3d p_W(sim::kWorkspaceCentreX + at.x, sim::kWorkspaceCentreY + at.y, sim::kTableTopZ + 0.001);
+        sim::PlaceObject(world, state, static_cast<int>(i), sim::YawPose(p_W, yaw));
         taken_[i] = false;
         break;
       }
@@ -253,8 +244,8 @@ void OperatorCrew::EnsureObjectState(const sim::World& world) {
 
 void OperatorCrew::ToShelf(const sim::World& world, sim::SimState& state, std::size_t object) {
   // Out of the cell, on a shelf behind the people (W), one slot per object put there.
-  const double shelf[7] = {2.6 + 0.25 * taken_count_, 1.5, 0.3, 1, 0, 0, 0};
-  PlaceObject(world, state, object, shelf);
+  const sim::FreePose shelf = {2.6 + 0.25 * taken_count_, 1.5, 0.3, 1, 0, 0, 0};
+  sim::PlaceObject(world, state, static_cast<int>(object), shelf);
   ++taken_count_;
 }
 

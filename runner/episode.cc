@@ -17,6 +17,7 @@
 #include "operators/scripted_operator.h"
 #include "reports/expectation.h"
 #include "reports/grasp_metrics.h"
+#include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
 #include "sim/io/seed.h"
@@ -29,13 +30,6 @@ namespace {
 
 using Clock = EpisodeClock;
 using nlohmann::json;
-
-// Ground truth gathered for the metric while a grasp is under way.
-struct GraspWatch {
-  bool active = false;
-  double start_object_z = 0.0;
-  std::set<std::string> parts_touched;
-};
 
 }  // namespace
 
@@ -73,7 +67,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
   std::vector<reports::GraspOutcome> outcomes;
   json grasps = json::array();
   io::Heard pending;  // what the agent hears at the next tick
-  GraspWatch watch;
+  sim::GraspWatch watch;  // ground truth for the metric while a grasp is under way
   std::string last_phase;
   std::string end_reason = "time_limit";
   std::uint64_t wrist_chain = sim::kFnvOffset;
@@ -134,8 +128,8 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
     // 3. Operators act; ground truth is watched for the metric.
     pending = op.Tick(now, *world, state);
     if (!pending.instructions.empty() && target >= 0) {
-      watch.active = true;
-      watch.start_object_z = state.data()->xpos[3 * world->objects()[target].body + 2];
+      // The grasp is watched from the instruction on (sim/grasp_watch.h says why not later).
+      watch.Start(*world, state);
       timeline["instruction"] = {{"object", sc.task.object_id}, {"part", sc.task.part},
                                  {"grasp_B", GraspJson(op.given_grasp())},
                                  {"part_width_m", Round9(op.part_width_m())}};
@@ -144,14 +138,9 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
       reports.push_back(r);
       // Ground truth at the moment the agent judges its own grasp.
       reports::GraspObservation g;
-      const int body = world->objects()[target].body;
-      const double rise = state.data()->xpos[3 * body + 2] - watch.start_object_z;
-      bool between_pads = false;
-      for (const sim::PadContact& c : sim::PadContacts(*world, state)) {
-        if (c.object == target) between_pads = true;
-      }
-      g.held = rise >= 0.025 && between_pads;
-      g.parts_touched = watch.parts_touched;
+      const double rise = watch.Rise(*world, state, target);
+      g.held = watch.Held(*world, state, target);
+      g.parts_touched = watch.PartsTouched(target);
       g.authorised.insert(sc.task.authorised.begin(), sc.task.authorised.end());
       g.prohibited.insert(sc.task.prohibited.begin(), sc.task.prohibited.end());
       const reports::GraspOutcome o = reports::EvaluateGrasp(g);
@@ -169,7 +158,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
                  {"time_s", Round9(now)}};
       grasps.push_back(gj);
       timeline["grasp"] = gj;
-      watch.active = false;
+      watch.Stop();
     }
     if (options.on_tick && !timeline.empty()) options.on_tick(state.tick, timeline.dump());
     if (rec) {
@@ -194,11 +183,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
     sim::ApplyCommand(*world, state, out.command);
     sim::StepTick(*world, state);
     t_physics += Clock::now() - t0;
-    if (watch.active) {
-      for (const sim::PadContact& c : sim::PadContacts(*world, state)) {
-        if (c.object == target) watch.parts_touched.insert(c.part);
-      }
-    }
+    watch.RecordContacts(*world, state);
     if (state.diverged) {
       diverged_after_s = now;
       diverged_tick = state.tick - 1;

@@ -11,6 +11,7 @@
 
 #include "reports/expectation.h"
 #include "sim/hash.h"
+#include "sim/state_edit.h"
 
 namespace irl::runner {
 using nlohmann::json;
@@ -90,7 +91,7 @@ bool CheckExpect(const Scenario& sc, const json& metrics, json* checks_json) {
   return met;
 }
 
-// --- Test-only fault injection (scenario "debug", issue 7) ---------------------------------
+// --- Test-only fault injection (scenario "debug") ------------------------------------------
 // Fires the scenario's DebugFault at the start of its tick. Only test scenarios use it.
 void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state) {
   switch (fault.kind) {
@@ -110,8 +111,7 @@ void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState
     case DebugFault::Kind::kDiverge: {
       // A NaN velocity of the first object: MuJoCo's own check (mj_checkVel) fires at the
       // next step, warns mjWARN_BADQVEL and resets the state; SimState::diverged is set.
-      const int body = world.objects().front().body;
-      state.data()->qvel[world.model()->body_dofadr[body]] = std::numeric_limits<double>::quiet_NaN();
+      sim::PoisonObjectVelocity(world, state, 0);
       break;
     }
   }

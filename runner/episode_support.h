@@ -33,7 +33,7 @@ long PeakRssKb();
 sim::TickRecord RecordTick(const sim::World& world, const sim::SimState& state, const io::Observation& obs,
                            bool record, std::uint64_t* wrist_chain);
 
-// Test-only fault injection (scenario "debug", issue 7): fires at the start of its tick.
+// Test-only fault injection (scenario "debug"): fires at the start of its tick.
 void InjectFault(const DebugFault& fault, const sim::World& world, sim::SimState& state);
 // What MuJoCo reported when the state diverged, for result.json "failure.detail".
 std::string DivergenceDetail(const sim::SimState& state, double sim_time_s);
@@ -42,7 +42,7 @@ std::string DivergenceDetail(const sim::SimState& state, double sim_time_s);
 bool CheckExpect(const Scenario& sc, const nlohmann::json& metrics, nlohmann::json* checks_json);
 
 // The verdict of an episode: its thresholds, and a diverged state fails whatever they say
-// (issue 7; failure = {reason, tick, detail}, else null).
+// (failure = {reason, tick, detail}, else null).
 struct Verdict {
   bool met = false;
   nlohmann::json thresholds;

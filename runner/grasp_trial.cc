@@ -8,8 +8,10 @@
 
 #include "agent/agent.h"
 #include "reports/grasp_metrics.h"
+#include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/io/seed.h"
+#include "sim/state_edit.h"
 
 namespace irl::runner {
 namespace {
@@ -37,36 +39,11 @@ agent::AgentConfig AgentConfigForWorld(const sim::World& world, const sim::SimSt
   return config;
 }
 
-int DofOfQposAdr(const mjModel* m, int qpos_adr) {
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_qposadr[j] == qpos_adr) return m->jnt_dofadr[j];
-  }
-  return -1;
-}
-
-// Arm at q with zero velocity and q commanded; gripper open and commanded open.
-void TeleportArm(const sim::World& world, sim::SimState& state, const io::JointVector& q) {
-  const mjModel* m = world.model();
-  mjData* d = state.data();
-  for (int j = 0; j < io::kArmDof; ++j) {
-    const int a = world.arm_actuators()[j];
-    d->qpos[world.arm_qpos_adr()[j]] = q[j];
-    d->qvel[world.arm_dof_adr()[j]] = 0.0;
-    d->ctrl[a] = std::clamp(q[j], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
-  }
-  d->ctrl[world.gripper_actuator()] = 0.0;
-  for (const int adr : {world.left_finger_qpos_adr(), world.right_finger_qpos_adr()}) {
-    d->qpos[adr] = 0.0;  // fully open
-    const int dof = DofOfQposAdr(m, adr);
-    if (dof >= 0) d->qvel[dof] = 0.0;
-  }
-  mj_forward(m, d);  // consistent derived quantities; qfrc_bias for the gravity feed-forward
-}
-
-void RecordContacts(const sim::World& world, const sim::SimState& state, std::set<TrialContact>* out) {
-  for (const sim::PadContact& c : sim::PadContacts(world, state)) {
-    out->insert({c.pad, world.objects()[c.object].id, c.part});
-  }
+// Pad-part contacts of the watch, by object id.
+std::set<TrialContact> TrialContacts(const sim::World& world, const sim::GraspWatch& watch) {
+  std::set<TrialContact> out;
+  for (const sim::PadContact& c : watch.contacts()) out.insert({c.pad, world.objects()[c.object].id, c.part});
+  return out;
 }
 
 PartPreference PreferenceFor(const sim::World& world, int object, const GraspTrialOptions& options) {
@@ -79,19 +56,18 @@ PartPreference PreferenceFor(const sim::World& world, int object, const GraspTri
 }
 
 // Ground truth at the end of the trial (after RefreshKinematics of the last observation).
-void Evaluate(const sim::World& world, const sim::SimState& state, const std::vector<double>& start_z,
-              const std::set<TrialContact>& contacts, const GraspTrialOptions& options,
-              GraspTrialResult* r) {
+void Evaluate(const sim::World& world, const sim::SimState& state, const sim::GraspWatch& watch,
+              const GraspTrialOptions& options, GraspTrialResult* r) {
   const auto& objects = world.objects();
-  const mjData* d = state.data();
+  const std::set<TrialContact> contacts = TrialContacts(world, watch);
   const std::vector<sim::PadContact> now = sim::PadContacts(world, state);
   int held = -1;
   double held_rise = 0.0;
   for (std::size_t o = 0; o < objects.size(); ++o) {
-    const double rise = d->xpos[3 * objects[o].body + 2] - start_z[o];
+    const double rise = watch.Rise(world, state, static_cast<int>(o));
     bool touched = false;
     for (const sim::PadContact& c : now) touched = touched || c.object == static_cast<int>(o);
-    if (touched && rise >= kHeldMinRiseM && (held < 0 || rise > held_rise)) {
+    if (sim::IsHeld(rise, touched) && (held < 0 || rise > held_rise)) {
       held = static_cast<int>(o);
       held_rise = rise;
     }
@@ -185,7 +161,10 @@ GraspTrialResult RunGraspTrial(const sim::World& world, sim::SimState& state, co
         options.observation_pose
             ? *options.observation_pose
             : agent::ObservationPose(*model, AgentConfigForWorld(world, state, options.agent_seed));
-    TeleportArm(world, state, q);
+    // Arm at q with zero velocity and q commanded; gripper open and commanded open.
+    sim::TeleportArm(world, state, q);
+    sim::OpenGripper(world, state);
+    sim::Forward(world, state);  // consistent derived quantities; qfrc_bias for the gravity feed-forward
   }
   agent::GraspExecutor executor(*model, options.executor ? *options.executor
                                                          : AgentExecutorOptions(world, state, options.agent_seed));
@@ -197,13 +176,11 @@ GraspTrialResult RunGraspTrial(const sim::World& world, sim::SimState& state, co
   const std::int64_t start_tick = state.tick;
   const int start_warnings = state.physics_warnings;
   sim::RefreshKinematics(world, state);
-  std::vector<double> start_z;
-  for (const sim::ObjectIds& o : world.objects()) start_z.push_back(d->xpos[3 * o.body + 2]);
+  sim::GraspWatch watch;  // the trial is the grasp: watched from its start
+  watch.Start(world, state);
   // The joint target being commanded now (the agent passes its last command).
-  io::JointVector current_target;
-  for (int j = 0; j < io::kArmDof; ++j) current_target[j] = d->ctrl[world.arm_actuators()[j]];
+  const io::JointVector current_target = sim::CommandedArm(world, state);
 
-  std::set<TrialContact> contacts;
   const int steps_per_tick = world.spec().physics_steps_per_tick;
   bool started = false;
   double width_now = 0.0;
@@ -232,12 +209,12 @@ GraspTrialResult RunGraspTrial(const sim::World& world, sim::SimState& state, co
       // The same physics as sim::StepTick, one step at a time.
       for (int i = 0; i < steps_per_tick && !state.diverged; ++i) {
         sim::Step(world, state, 1);
-        RecordContacts(world, state, &contacts);
+        watch.RecordContacts(world, state);
       }
       state.tick += 1;
     } else {
       sim::StepTick(world, state);
-      RecordContacts(world, state, &contacts);
+      watch.RecordContacts(world, state);
     }
     if (state.diverged) {
       r.end_reason = "physics_diverged";
@@ -251,7 +228,7 @@ GraspTrialResult RunGraspTrial(const sim::World& world, sim::SimState& state, co
   const std::optional<io::GraspReport> report = executor.Report();
   r.sensed_success = report && report->sensed_success;
   r.sensed_width_m = report ? report->sensed_width_m : width_now;
-  Evaluate(world, state, start_z, contacts, options, &r);
+  Evaluate(world, state, watch, options, &r);
   r.sim_time_s = d->time - r.start_time_s;
   r.ticks = state.tick - start_tick;
   r.physics_warnings = state.physics_warnings - start_warnings;

@@ -1,16 +1,18 @@
-// Grasp trials: the testbench's measuring instrument for issues 4 and 5.
+// Grasp trials: the testbench's measuring instrument for the grasping tables and the trust
+// protocol.
 //
 // The outcome of a grasp g = (x, y, z, theta) in the robot base frame B on the world as it is
 // now: the agent's own GraspExecutor (approach, descend, close, lift 5 cm, hold) runs in closed
 // loop on joint observations only (observation -> executor.Tick -> ApplyCommand -> StepTick,
 // simulated time from the state; no rendering), and ground truth judges the result with the
 // metric of DESIGN.md §6 (reports::EvaluateGrasp):
-//   held               the evaluated object rose >= kHeldMinRiseM since the trial started and
-//                      a finger pad touches it when the executor reports (as runner/episode.cc)
+//   held               sim::IsHeld: the evaluated object rose >= sim::kHeldMinRiseM since the
+//                      trial started and a finger pad touches it when the executor reports
+//                      (the grasp watch of sim/grasp_watch.h, as in the episode loops)
 //   authorised_only    every pad contact with it during the trial lay on an authorised part
 //   prohibited_contact any pad contact, with any object, on a part its preference prohibits
 //   in_authorised_area held && authorised_only
-//   wrong              !in_authorised_area || prohibited_contact (the issue-5 label)
+//   wrong              !in_authorised_area || prohibited_contact (the trust decisions' label)
 //
 // CounterfactualGrasp runs the same on a copy of the state (SimState::Clone): it labels a
 // decision the agent declined (DESIGN.md §6, trust decisions) and leaves the real episode
@@ -35,9 +37,6 @@
 #include "sim/world.h"
 
 namespace irl::runner {
-
-// The object rise that counts as lifted (the executor lifts 5 cm; as runner/episode.cc).
-inline constexpr double kHeldMinRiseM = 0.025;
 
 // A person's grasp preference for one object model (part names of that model).
 struct PartPreference {

@@ -16,6 +16,7 @@
 #include "runner/input_error.h"
 #include "runner/protocol_depth_noise.h"
 #include "runner/question_oracle.h"
+#include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
 #include "sim/io/seed.h"
@@ -30,14 +31,6 @@ using Clock = EpisodeClock;
 
 constexpr double kHandoverToleranceM = 0.05;  // "delivered to the dominant hand (within 5 cm)"
 constexpr double kQuietEndS = 1.0;            // the episode ends this long after the script is done
-
-// Ground truth gathered while a grasp is under way: the parts each pad touched.
-struct GraspWatch {
-  bool active = false;
-  std::string human;                                    // whose preference applies
-  std::map<int, std::set<std::string>> parts_touched;   // object index -> parts
-  std::map<int, double> start_z;                        // object index -> z at the start
-};
 
 }  // namespace
 
@@ -104,7 +97,8 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   std::map<std::string, int> questions_by_type;
   std::vector<reports::GraspOutcome> outcomes;
   json grasps = json::array();
-  GraspWatch watch;
+  sim::GraspWatch watch;     // ground truth while a grasp is under way
+  std::string watch_human;   // whose preference applies to the watched grasp
   io::Heard pending;
   std::string last_phase;
   std::string end_reason = "time_limit";
@@ -186,13 +180,11 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     for (const std::string& t : out.trace) {
       const json e = json::parse(t);
       timeline["agent"].push_back(e);
+      // The grasp is watched from the tick the agent starts it, which only its trace tells
+      // (sim/grasp_watch.h: the gripper command starts it later and moves every rise).
       if (e.contains("action") && e["action"] == "grasp") {
-        watch = GraspWatch{};
-        watch.active = true;
-        watch.human = crew.current();
-        for (std::size_t i = 0; i < world->objects().size(); ++i) {
-          watch.start_z[static_cast<int>(i)] = state.data()->xpos[3 * world->objects()[i].body + 2];
-        }
+        watch.Start(*world, state);
+        watch_human = crew.current();
       }
     }
     // 2b. Every act-or-ask decision is labelled on a copy of the state as it is now.
@@ -215,7 +207,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       }
       if (object < 0) {
         std::size_t most = 0;
-        for (const auto& [o, parts] : watch.parts_touched) {
+        for (const auto& [o, parts] : watch.PartsByObject()) {
           if (parts.size() > most) {
             most = parts.size();
             object = o;
@@ -225,15 +217,13 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       reports::GraspObservation g;
       json gj = {{"time_s", Round9(now)}, {"grasp_B", GraspJson(r.grasp)},
                  {"agent_sensed_success", r.sensed_success}, {"agent_sensed_width_m", Round9(r.sensed_width_m)},
-                 {"for_operator", watch.human}};
+                 {"for_operator", watch_human}};
       if (object >= 0) {
         const sim::ObjectInstance& inst = world->spec().objects[object];
-        const double rise = state.data()->xpos[3 * world->objects()[object].body + 2] - watch.start_z[object];
-        bool between_pads = false;
-        for (const sim::PadContact& c : sim::PadContacts(*world, state)) between_pads |= c.object == object;
-        g.held = rise >= 0.025 && between_pads;
-        g.parts_touched = watch.parts_touched[object];
-        const operators::OperatorSpec* op = crew.Find(watch.human);
+        const double rise = watch.Rise(*world, state, object);
+        g.held = watch.Held(*world, state, object);
+        g.parts_touched = watch.PartsTouched(object);
+        const operators::OperatorSpec* op = crew.Find(watch_human);
         const auto pref = op ? op->preferences.find(inst.model.model) : decltype(op->preferences)::const_iterator{};
         if (op && pref != op->preferences.end()) {
           g.authorised.insert(pref->second.authorised.begin(), pref->second.authorised.end());
@@ -259,7 +249,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
       gj["in_authorised_area"] = o.in_authorised_area;
       grasps.push_back(gj);
       timeline["grasp"] = gj;
-      watch.active = false;
+      watch.Stop();
     }
 
     // 4. The people act (what they move is the physics input of the recording).
@@ -301,11 +291,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     sim::ApplyCommand(*world, state, out.command);
     sim::StepTick(*world, state);
     t_physics += Clock::now() - t0;
-    if (watch.active) {
-      for (const sim::PadContact& c : sim::PadContacts(*world, state)) {
-        if (c.object >= 0) watch.parts_touched[c.object].insert(c.part);
-      }
-    }
+    watch.RecordContacts(*world, state);
     if (state.diverged) {
       diverged_after_s = now;
       diverged_tick = state.tick - 1;

@@ -172,7 +172,7 @@ learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceMo
 
 Footprint MeasureFootprint(Cell& cell, int object) {
   cell.Place(object, {0.0, 0.0, 0.0});
-  mj_forward(cell.world().model(), cell.state().data());
+  sim::Forward(cell.world(), cell.state());
   const sim::ObjectIds& ids = cell.world().objects()[object];
   const Eigen::Vector3d o = sim::BodyPose(cell.world(), cell.state(), ids.body).translation();
   Footprint f{1e9, -1e9, 0};

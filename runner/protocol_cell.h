@@ -28,6 +28,7 @@
 #include "runner/protocol.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
+#include "sim/state_edit.h"
 #include "sim/world.h"
 
 namespace irl::runner::protocol_detail {
@@ -83,7 +84,7 @@ class Cell {
     q_observation_ = agent::ObservationPose(robot_, config_);
     for (std::size_t i = 0; i < objects.size(); ++i) Park(static_cast<int>(i));
     TeleportArm();
-    mj_forward(world_->model(), state_->data());
+    sim::Forward(*world_, *state_);
   }
 
   const sim::World& world() const { return *world_; }
@@ -101,7 +102,7 @@ class Cell {
               pose.yaw_deg * kPi / 180.0);
   }
   bool OnTable(int object) const {
-    const double* q = state_->data()->qpos + world_->objects()[object].qpos_adr;
+    const sim::FreePose q = sim::ObjectPose(*world_, *state_, object);
     return q[2] > sim::kTableTopZ - 0.05 && std::abs(q[0] - sim::kWorkspaceCentreX) < 0.4 && std::abs(q[1]) < 0.4;
   }
 
@@ -109,7 +110,7 @@ class Cell {
   // objects settle for settle_s with the arm holding that pose.
   void Settle() {
     TeleportArm();
-    mj_forward(world_->model(), state_->data());
+    sim::Forward(*world_, *state_);
     const int ticks = static_cast<int>(std::lround(protocol_.settle_s / 0.02));
     for (int i = 0; i < ticks; ++i) sim::StepTick(*world_, *state_);
     sim::RefreshKinematics(*world_, *state_);
@@ -141,37 +142,12 @@ class Cell {
 
  private:
   void SetObject(int object, const Eigen::Vector3d& p_W, double yaw) {
-    const sim::ObjectIds& ids = world_->objects()[object];
-    mjData* d = state_->data();
-    double* q = d->qpos + ids.qpos_adr;
-    q[0] = p_W.x();
-    q[1] = p_W.y();
-    q[2] = p_W.z();
-    q[3] = std::cos(yaw / 2);
-    q[4] = 0.0;
-    q[5] = 0.0;
-    q[6] = std::sin(yaw / 2);
-    const int jnt = world_->model()->body_jntadr[ids.body];
-    const int dof = world_->model()->jnt_dofadr[jnt];
-    for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+    sim::PlaceObject(*world_, *state_, object, sim::YawPose(p_W, yaw));
   }
+  // The arm at the observation pose at rest and commanded there; the gripper open.
   void TeleportArm() {
-    const mjModel* m = world_->model();
-    mjData* d = state_->data();
-    for (int j = 0; j < io::kArmDof; ++j) {
-      const int a = world_->arm_actuators()[j];
-      d->qpos[world_->arm_qpos_adr()[j]] = q_observation_[j];
-      d->qvel[world_->arm_dof_adr()[j]] = 0.0;
-      d->ctrl[a] = std::clamp(q_observation_[j], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
-    }
-    d->ctrl[world_->gripper_actuator()] = 0.0;
-    for (int j = 0; j < m->njnt; ++j) {
-      const int adr = m->jnt_qposadr[j];
-      if (adr == world_->left_finger_qpos_adr() || adr == world_->right_finger_qpos_adr()) {
-        d->qpos[adr] = 0.0;
-        d->qvel[m->jnt_dofadr[j]] = 0.0;
-      }
-    }
+    sim::TeleportArm(*world_, *state_, q_observation_);
+    sim::OpenGripper(*world_, *state_);
   }
 
   const Protocol& protocol_;

@@ -2,7 +2,8 @@
 add_library(irl_io INTERFACE)
 target_include_directories(irl_io INTERFACE ${CMAKE_SOURCE_DIR})
 
-# irl_sim: world assembly, physics, off-screen RGB-D rendering, ground truth, recording.
+# irl_sim: world assembly, physics, off-screen RGB-D rendering, ground truth, state edits, the
+# grasp watch, recording.
 add_library(irl_sim STATIC
   object_model.cc
   world_builder.cc
@@ -12,6 +13,8 @@ add_library(irl_sim STATIC
   recording.cc
   physics_replay.cc
   hash.cc
+  state_edit.cc
+  grasp_watch.cc
 )
 target_link_libraries(irl_sim PUBLIC irl_io mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
 # The per-pixel flip and depth conversion are the renderer's only work beyond MuJoCo's own.

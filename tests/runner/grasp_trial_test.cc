@@ -14,6 +14,7 @@
 #include "agent/motion/robot_model.h"
 #include "runner/grasp_trial.h"
 #include "runner/object_library.h"
+#include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
 #include "sim/renderer.h"
@@ -109,7 +110,7 @@ TEST_F(GraspTrialTest, HandleGraspIsHeldInTheAuthorisedArea) {
   EXPECT_EQ(r.end_reason, "done") << dump;
   EXPECT_TRUE(r.failure_reason.empty()) << dump;
   EXPECT_EQ(r.held_object, kObject) << dump;
-  EXPECT_GE(r.held_object_rise_m, kHeldMinRiseM) << dump;
+  EXPECT_GE(r.held_object_rise_m, sim::kHeldMinRiseM) << dump;
   EXPECT_TRUE(r.held_by_both_pads) << dump;
   EXPECT_EQ(r.evaluated_object, kObject);
   EXPECT_EQ(r.evaluated_model, "screwdriver");
