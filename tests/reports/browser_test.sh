@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The browser test of the report pages (issue 6): loads report.html (a real failed episode,
+# The browser test of the report pages: loads report.html (a real failed episode,
 # a fixture with trust plots, a suite fixture) and the replay page in headless chromium,
 # checks the DOM for the expected tables and rendered SVG plots, takes screenshots and checks
 # they are not blank; steps through the replay page's frames with its player
