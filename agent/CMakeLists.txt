@@ -28,6 +28,7 @@ add_library(irl_agent STATIC
   knowledge/goal.cc
   knowledge/object_appearance.cc
   irl/impasse.cc
+  irl/skill_leaves.cc
   irl/skill_library.cc
   irl/trust_gate.cc
   irl/explainer.cc

@@ -1,11 +1,10 @@
-// IrlAgent's side of the skill leaves (skill_library.h): the conditions it checks against
+// IrlAgent's side of the skill leaves (skill_leaves.h): the conditions it checks against
 // its memories and percepts, and the actions it runs on its motors (grasp, move to the
 // hand, release, retreat) and the act-or-ask gate of the trust method.
 // Frames: B = robot base, m.
 #include "agent/irl/irl_agent.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "agent/knowledge/goal.h"
 #include "agent/learning/example_codec.h"
@@ -20,165 +19,175 @@ constexpr double kLookForHandS = 3.0;         // MoveTo(hand) fails if the hand 
 
 }  // namespace
 
-bool IrlAgent::CheckCondition(const std::string& type, const json& params, double now_s) {
-  const auto str = [&](const char* k) { return params.contains(k) ? params[k].get<std::string>() : std::string(); };
-  if (type == "KnowsHuman") {
-    const knowledge::Human* h = CurrentHuman();
-    return h && h->Characterised();
-  }
-  if (type == "KnowsGoal") return semantic_.TaskGoal(str("task")).has_value();
-  if (type == "KnowsObject") return perceptual_.Appearance(str("object")) != nullptr;
-  if (type == "GoalHolds") {
-    const auto g = knowledge::ParseGoal(str("goal"));
-    if (!g) return false;
-    for (const auto& p : g->conjunction) {
-      std::vector<int> args;
-      for (const auto& a : p.args) {
-        const memory::Entity* e = working_.FindEntity(a);
-        if (!e) return false;
-        args.push_back(e->id);
-      }
-      if (!working_.Holds(p.name, args)) return false;
-    }
-    return true;
-  }
-  if (type == "IsHolding") return !held_object_.empty() && held_object_ == str("object");
-  if (type == "IsHoldingSomething") return !held_object_.empty();
-  if (type == "SeesObject") return FindInScene(str("object")) != nullptr;
-  if (type == "IsHuman") return CurrentHumanKey() == str("human");
-  if (type == "HasAffordance") return perceptual_.Affordance(str("human"), str("object")) != nullptr;
-  if (type == "Delivered") return !delivered_to_.empty() && delivered_to_ == str("location");
-  throw std::logic_error("unknown condition type " + type);
+// --- Conditions ------------------------------------------------------------------------------
+
+bool IrlAgent::KnowsHuman() {
+  const knowledge::Human* h = CurrentHuman();
+  return h && h->Characterised();
 }
 
-bt::Status IrlAgent::RunAction(const std::string& type, const json& params, double now, bool first) {
-  const auto str = [&](const char* k) { return params.contains(k) ? params[k].get<std::string>() : std::string(); };
+bool IrlAgent::KnowsGoal(const std::string& task) { return semantic_.TaskGoal(task).has_value(); }
+
+bool IrlAgent::KnowsObject(const std::string& object) { return perceptual_.Appearance(object) != nullptr; }
+
+bool IrlAgent::GoalHolds(const std::string& goal) {
+  const auto g = knowledge::ParseGoal(goal);
+  if (!g) return false;
+  for (const auto& p : g->conjunction) {
+    std::vector<int> args;
+    for (const auto& a : p.args) {
+      const memory::Entity* e = working_.FindEntity(a);
+      if (!e) return false;
+      args.push_back(e->id);
+    }
+    if (!working_.Holds(p.name, args)) return false;
+  }
+  return true;
+}
+
+bool IrlAgent::IsHolding(const std::string& object) { return !held_object_.empty() && held_object_ == object; }
+
+bool IrlAgent::IsHoldingSomething() { return !held_object_.empty(); }
+
+bool IrlAgent::SeesObject(const std::string& object) { return FindInScene(object) != nullptr; }
+
+bool IrlAgent::IsHuman(const std::string& human) { return CurrentHumanKey() == human; }
+
+bool IrlAgent::HasAffordance(const std::string& human, const std::string& object) {
+  return perceptual_.Affordance(human, object) != nullptr;
+}
+
+bool IrlAgent::Delivered(const std::string& location) { return !delivered_to_.empty() && delivered_to_ == location; }
+
+// --- Actions ---------------------------------------------------------------------------------
+
+bt::Status IrlAgent::Grasp(const std::string& human, const std::string& object, double now, bool first) {
   const io::Observation& obs = last_obs_;
-  if (type == "TrustsGrasp") return TrustsGrasp(str("human"), str("object"), first);
-  if (type == "Grasp") {
-    const std::string object = str("object");
-    if (first) {
-      action_stage_ = 0;
-      if (!AtObservation()) {
-        motor_->MoveJoints(q_observation_, obs, "to_observation");
-        last_motion_ = "to_observation";
-        scene_fresh_ = false;
-      }
-    }
-    if (action_stage_ == 0) {
-      if (!AtObservation() || !scene_fresh_) return bt::Status::kRunning;
-      const std::optional<io::Grasp> g = GraspFor(str("human"), object);
-      if (!g) return bt::Status::kFailure;
-      episodic_.RecordBeforeAction(working_, "pickup(" + object + ")", now);
-      motor_->Grasp(*g, obs);
-      last_motion_ = "grasp";
+  if (first) {
+    action_stage_ = 0;
+    if (!AtObservation()) {
+      motor_->MoveJoints(q_observation_, obs, "to_observation");
+      last_motion_ = "to_observation";
       scene_fresh_ = false;
-      action_stage_ = 1;
-      last_grasp_human_ = str("human");
-      const auto it = part_words_.find({last_grasp_human_, object});
-      last_grasp_part_ = it == part_words_.end() ? "" : it->second;
-      Trace({{"action", "grasp"}, {"object", object}, {"human", last_grasp_human_},
-             {"grasp_B", {g->x, g->y, g->z, g->theta}}});
-      return bt::Status::kRunning;
     }
-    if (motor_->Busy()) return bt::Status::kRunning;
-    const auto& report = motor_->grasp_report();
-    if (report) grasp_reports_.push_back(*report);
-    if (report && !report->sensed_success && decision_ && decision_->object == object &&
-        decision_->human == str("human")) {
-      // A sensed failure joins the calibration set of the next recalibration (issue 5).
-      if (const memory::AffordanceModel* m = perceptual_.Affordance(decision_->human, object); m && m->method == "cnn") {
-        memory::AffordanceModel updated = *m;
-        learning::TrainingExample e;
-        e.shape = decision_->shape;
-        updated.failed_grasps.push_back(learning::EncodeExample(e));
-        perceptual_.SetAffordance(decision_->human, object, updated);
-        Trace({{"memory", "perceptual"}, {"write", "failed grasp of " + object + " kept for calibration"}});
-      }
-    }
-    if (!report || !report->sensed_success) return bt::Status::kFailure;
-    held_object_ = object;
-    delivered_to_.clear();
-    const int e = EntityFor(memory::EntityKind::kPhysicalObject, object);
-    working_.Assert("In", {e, EntityFor(memory::EntityKind::kLocation, "gripper")}, now);
-    Trace({{"memory", "working"}, {"write", "In(" + object + ", gripper)"}});
-    return bt::Status::kSuccess;
   }
-  if (type == "MoveTo") {
-    const std::string loc = str("location");
-    if (first) {
-      action_stage_ = -1;  // waiting to see the hand
-      move_started_s_ = now;
-    }
-    if (action_stage_ == -1) {
-      const knowledge::Human* h = CurrentHuman();
-      std::optional<Eigen::Vector3d> hand;
-      if (loc == "hand" && h) hand = h->dominant_hand == "left" ? percepts_.left_hand_B : percepts_.right_hand_B;
-      if (!hand) {
-        // The scene camera may not have a fresh frame yet: look for the hand for a while.
-        return now - move_started_s_ < kLookForHandS ? bt::Status::kRunning : bt::Status::kFailure;
-      }
-      action_stage_ = 0;
-      target_B_ = *hand + Eigen::Vector3d(0, 0, io::kHandoverAboveHandM);
-      Eigen::Isometry3d up = motor_->CommandedTcp();
-      up.translation().z() += kLiftBeforeMoveM;
-      episodic_.RecordBeforeAction(working_, "putin(" + loc + ")", now);
-      if (!motor_->MoveTcp(up, obs, "lift")) return bt::Status::kFailure;
-      last_motion_ = "lift";
-      Trace({{"action", "move_to"}, {"location", loc},
-             {"target_B", {target_B_.x(), target_B_.y(), target_B_.z()}}});
-      return bt::Status::kRunning;
-    }
-    if (motor_->Busy()) return bt::Status::kRunning;
-    if (action_stage_ == 0) {
-      Eigen::Isometry3d X = motor_->CommandedTcp();
-      X.translation() = target_B_;
-      // Keep the tool top-down; try turning about z_B if the first orientation is out of reach.
-      bool ok = false;
-      for (int k = 0; k < 12 && !ok; ++k) {
-        Eigen::Isometry3d Xk = X;
-        Xk.linear() = Eigen::AngleAxisd(k * M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X.linear();
-        ok = motor_->MoveTcp(Xk, obs, "to_hand");
-      }
-      if (!ok) return bt::Status::kFailure;
-      last_motion_ = "to_hand";
-      action_stage_ = 1;
-      return bt::Status::kRunning;
-    }
-    return bt::Status::kSuccess;
+  if (action_stage_ == 0) {
+    if (!AtObservation() || !scene_fresh_) return bt::Status::kRunning;
+    const std::optional<io::Grasp> g = GraspFor(human, object);
+    if (!g) return bt::Status::kFailure;
+    episodic_.RecordBeforeAction(working_, "pickup(" + object + ")", now);
+    motor_->Grasp(*g, obs);
+    last_motion_ = "grasp";
+    scene_fresh_ = false;
+    action_stage_ = 1;
+    last_grasp_human_ = human;
+    const auto it = part_words_.find({last_grasp_human_, object});
+    last_grasp_part_ = it == part_words_.end() ? "" : it->second;
+    Trace({{"action", "grasp"}, {"object", object}, {"human", last_grasp_human_},
+           {"grasp_B", {g->x, g->y, g->z, g->theta}}});
+    return bt::Status::kRunning;
   }
-  if (type == "OpenGripper") {
-    if (first) {
-      motor_->Gripper(0.0, obs);
-      return bt::Status::kRunning;
+  if (motor_->Busy()) return bt::Status::kRunning;
+  const auto& report = motor_->grasp_report();
+  if (report) grasp_reports_.push_back(*report);
+  if (report && !report->sensed_success && decision_ && decision_->object == object &&
+      decision_->human == human) {
+    // A sensed failure joins the calibration set of the next recalibration.
+    if (const memory::AffordanceModel* m = perceptual_.Affordance(decision_->human, object); m && m->method == "cnn") {
+      memory::AffordanceModel updated = *m;
+      learning::TrainingExample e;
+      e.shape = decision_->shape;
+      updated.failed_grasps.push_back(learning::EncodeExample(e));
+      perceptual_.SetAffordance(decision_->human, object, updated);
+      Trace({{"memory", "perceptual"}, {"write", "failed grasp of " + object + " kept for calibration"}});
     }
-    if (motor_->Busy()) return bt::Status::kRunning;
-    const std::string obj = held_object_;
-    if (!obj.empty()) {
-      const int e = EntityFor(memory::EntityKind::kPhysicalObject, obj);
-      working_.Retract("In", {e, EntityFor(memory::EntityKind::kLocation, "gripper")});
-      working_.Assert("In", {e, EntityFor(memory::EntityKind::kLocation, "hand")}, now);
-      Trace({{"memory", "working"}, {"write", "In(" + obj + ", hand)"}});
-    }
-    held_object_.clear();
-    delivered_to_ = "hand";
-    return bt::Status::kSuccess;
   }
-  if (type == "Retreat") {
-    if (first) {
-      motor_->MoveJoints(q_observation_, obs, "retreat");
-      last_motion_ = "retreat";
-      scene_fresh_ = false;
-      return bt::Status::kRunning;
-    }
-    return motor_->Busy() ? bt::Status::kRunning : bt::Status::kSuccess;
+  if (!report || !report->sensed_success) return bt::Status::kFailure;
+  held_object_ = object;
+  delivered_to_.clear();
+  const int e = EntityFor(memory::EntityKind::kPhysicalObject, object);
+  working_.Assert("In", {e, EntityFor(memory::EntityKind::kLocation, "gripper")}, now);
+  Trace({{"memory", "working"}, {"write", "In(" + object + ", gripper)"}});
+  return bt::Status::kSuccess;
+}
+
+bt::Status IrlAgent::MoveTo(const std::string& loc, double now, bool first) {
+  const io::Observation& obs = last_obs_;
+  if (first) {
+    action_stage_ = -1;  // waiting to see the hand
+    move_started_s_ = now;
   }
-  throw std::logic_error("unknown action type " + type);
+  if (action_stage_ == -1) {
+    const knowledge::Human* h = CurrentHuman();
+    std::optional<Eigen::Vector3d> hand;
+    if (loc == "hand" && h) hand = h->dominant_hand == "left" ? percepts_.left_hand_B : percepts_.right_hand_B;
+    if (!hand) {
+      // The scene camera may not have a fresh frame yet: look for the hand for a while.
+      return now - move_started_s_ < kLookForHandS ? bt::Status::kRunning : bt::Status::kFailure;
+    }
+    action_stage_ = 0;
+    target_B_ = *hand + Eigen::Vector3d(0, 0, io::kHandoverAboveHandM);
+    Eigen::Isometry3d up = motor_->CommandedTcp();
+    up.translation().z() += kLiftBeforeMoveM;
+    episodic_.RecordBeforeAction(working_, "putin(" + loc + ")", now);
+    if (!motor_->MoveTcp(up, obs, "lift")) return bt::Status::kFailure;
+    last_motion_ = "lift";
+    Trace({{"action", "move_to"}, {"location", loc},
+           {"target_B", {target_B_.x(), target_B_.y(), target_B_.z()}}});
+    return bt::Status::kRunning;
+  }
+  if (motor_->Busy()) return bt::Status::kRunning;
+  if (action_stage_ == 0) {
+    Eigen::Isometry3d X = motor_->CommandedTcp();
+    X.translation() = target_B_;
+    // Keep the tool top-down; try turning about z_B if the first orientation is out of reach.
+    bool ok = false;
+    for (int k = 0; k < 12 && !ok; ++k) {
+      Eigen::Isometry3d Xk = X;
+      Xk.linear() = Eigen::AngleAxisd(k * M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X.linear();
+      ok = motor_->MoveTcp(Xk, obs, "to_hand");
+    }
+    if (!ok) return bt::Status::kFailure;
+    last_motion_ = "to_hand";
+    action_stage_ = 1;
+    return bt::Status::kRunning;
+  }
+  return bt::Status::kSuccess;
+}
+
+bt::Status IrlAgent::OpenGripper(double now, bool first) {
+  const io::Observation& obs = last_obs_;
+  if (first) {
+    motor_->Gripper(0.0, obs);
+    return bt::Status::kRunning;
+  }
+  if (motor_->Busy()) return bt::Status::kRunning;
+  const std::string obj = held_object_;
+  if (!obj.empty()) {
+    const int e = EntityFor(memory::EntityKind::kPhysicalObject, obj);
+    working_.Retract("In", {e, EntityFor(memory::EntityKind::kLocation, "gripper")});
+    working_.Assert("In", {e, EntityFor(memory::EntityKind::kLocation, "hand")}, now);
+    Trace({{"memory", "working"}, {"write", "In(" + obj + ", hand)"}});
+  }
+  held_object_.clear();
+  delivered_to_ = "hand";
+  return bt::Status::kSuccess;
+}
+
+bt::Status IrlAgent::Retreat(double now, bool first) {
+  const io::Observation& obs = last_obs_;
+  if (first) {
+    motor_->MoveJoints(q_observation_, obs, "retreat");
+    last_motion_ = "retreat";
+    scene_fresh_ = false;
+    return bt::Status::kRunning;
+  }
+  return motor_->Busy() ? bt::Status::kRunning : bt::Status::kSuccess;
 }
 
 void IrlAgent::HaltAction(const std::string& type, double now_s) {}
 
-bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& object, bool first) {
+bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& object, double now, bool first) {
   if (!config_.trust.Enabled()) return bt::Status::kSuccess;
   const memory::AffordanceModel* m = perceptual_.Affordance(human, object);
   // Nothing to score (the stand-in), or the person has just shown it during this request.

@@ -116,7 +116,7 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
                                                json* report) const {
   const TrustConfig& tc = config_.trust;
   if (tc.method != "trustnet" && tc.method != "trustnet_weighted_ensemble") return {};
-  // The calibration set comes only from what the agent knows (thesis 7.2, issue 5): held-out
+  // The calibration set comes only from what the agent knows (thesis 7.2): held-out
   // augmented views of its demonstrations, labelled by where the network's grasp falls on the
   // demonstrated label map, plus the grasps it executed and sensed failing.
   std::vector<learning::TrainingExample> examples;

@@ -1,20 +1,32 @@
 #include "agent/irl/impasse.h"
 
+#include <array>
+#include <cstddef>
+
 namespace irl::agent::irl {
 
+namespace {
+
+// The name of each impasse type, in enum order: what the trees' "impasse" parameters, the
+// questions' "question" field and result.json's questions by type say.
+constexpr std::array<const char*, 7> kImpasseNames = {
+    "unknown_human",      "unknown_goal",   "unknown_object",      "unknown_procedure_step",
+    "missing_affordance", "unclear_speech", "uncertain_prediction"};
+static_assert(kImpasseNames.size() == static_cast<std::size_t>(ImpasseType::kUncertainPrediction) + 1,
+              "one name per impasse type");
+
+}  // namespace
+
 const std::vector<std::string>& ImpasseNames() {
-  static const std::vector<std::string> names = {
-      "unknown_human",          "unknown_goal",       "unknown_object", "unknown_procedure_step",
-      "missing_affordance",     "unclear_speech",     "uncertain_prediction"};
+  static const std::vector<std::string> names(kImpasseNames.begin(), kImpasseNames.end());
   return names;
 }
 
-const char* ImpasseName(ImpasseType type) { return ImpasseNames()[static_cast<int>(type)].c_str(); }
+const char* ImpasseName(ImpasseType type) { return kImpasseNames[static_cast<std::size_t>(type)]; }
 
 std::optional<ImpasseType> ImpasseFromName(const std::string& name) {
-  const auto& names = ImpasseNames();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<ImpasseType>(i);
+  for (std::size_t i = 0; i < kImpasseNames.size(); ++i) {
+    if (name == kImpasseNames[i]) return static_cast<ImpasseType>(i);
   }
   return std::nullopt;
 }

@@ -16,7 +16,7 @@ enum class ImpasseType {
   kUnknownProcedureStep,  // the next step of a task                 -> "pickup screwdriver"
   kMissingAffordance,     // where this person wants this object taken -> grasp demonstration
   kUnclearSpeech,         // a word outside the vocabulary or low STT confidence -> repeat
-  kUncertainPrediction,   // the trust method says the grasp is risky -> demonstration (issue 5)
+  kUncertainPrediction,   // the trust method says the grasp is risky -> demonstration
 };
 
 // "unknown_human", "unknown_goal", "unknown_object", "unknown_procedure_step",

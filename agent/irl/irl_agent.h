@@ -63,7 +63,7 @@ struct IrlAgentConfig {
   std::string affordance_method = "cnn";
   std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
   int train_tuples = 1600;    // augmented tuples per training (thesis: 1600)
-  // Act or ask on grasps (issue 5): the trust method and its tau_thresh schedule. "none" (the
+  // Act or ask on grasps: the trust method and its tau_thresh schedule. "none" (the
   // default) trusts every grasp, as the agent of chapter 6 did.
   TrustConfig trust;
 };
@@ -104,10 +104,22 @@ class IrlAgent : public SkillContext {
   // The explanation of the current behaviour (what / why / how), as the agent would say it.
   std::string Explain(language::Intent intent) const;
 
-  // SkillContext.
-  bool CheckCondition(const std::string& type, const nlohmann::json& params, double now_s) override;
-  bt::Status RunAction(const std::string& type, const nlohmann::json& params, double now_s,
-                       bool first) override;
+  // SkillContext: the skill leaves (skill_leaves.h) on this agent (agent_leaves.cc).
+  bool KnowsHuman() override;
+  bool KnowsGoal(const std::string& task) override;
+  bool KnowsObject(const std::string& object) override;
+  bool GoalHolds(const std::string& goal) override;
+  bool IsHolding(const std::string& object) override;
+  bool IsHoldingSomething() override;
+  bool SeesObject(const std::string& object) override;
+  bool IsHuman(const std::string& human) override;
+  bool HasAffordance(const std::string& human, const std::string& object) override;
+  bool Delivered(const std::string& location) override;
+  bt::Status TrustsGrasp(const std::string& human, const std::string& object, double now_s, bool first) override;
+  bt::Status Grasp(const std::string& human, const std::string& object, double now_s, bool first) override;
+  bt::Status MoveTo(const std::string& location, double now_s, bool first) override;
+  bt::Status OpenGripper(double now_s, bool first) override;
+  bt::Status Retreat(double now_s, bool first) override;
   void HaltAction(const std::string& type, double now_s) override;
 
   const memory::SemanticMemory& semantic() const { return semantic_; }
@@ -165,7 +177,6 @@ class IrlAgent : public SkillContext {
                                        nlohmann::json* report) const;
   const learning::AffordanceModel& Network(const std::string& human_key, const std::string& object) const;
   const learning::TrustEstimator& Estimator(const std::string& human_key, const std::string& object) const;
-  bt::Status TrustsGrasp(const std::string& human_key, const std::string& object, bool first);
   std::string HandWord() const;  // "your right hand"
   bool AtObservation() const;
   int EntityFor(memory::EntityKind kind, const std::string& name);
@@ -222,7 +233,7 @@ class IrlAgent : public SkillContext {
   // The part word said with a person's authorised demonstration ("by the head").
   std::map<std::pair<std::string, std::string>, std::string> part_words_;
 
-  // Act or ask (issue 5).
+  // Act or ask on grasps (trust_gate.h).
   TrustGate gate_;
   struct Decision {
     std::string human, object;

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "agent/bt/leaves.h"
+#include "agent/irl/impasse.h"
 #include "agent/knowledge/goal.h"
 
 namespace irl::agent::irl {
@@ -18,11 +18,11 @@ json Control(const std::string& type, const std::string& name, json children) {
   return {{"type", type}, {"name", name}, {"parameters", json::object()}, {"children", children}};
 }
 
-// The act-or-ask gate of issue 5 (thesis 5.4.3, figure 7.4): succeeds when the trust method's
+// The act-or-ask gate (thesis 5.4.3, figure 7.4): succeeds when the trust method's
 // tau for the grasp the network chose is below tau_thresh, else fails with the impasse
 // uncertain_prediction (the agent asks for a demonstration).
 json TrustLeaf(const std::string& human) {
-  return Leaf("TrustsGrasp", "trusts_grasp", {{"human", human}, {"object", "?obj"}, {"impasse", "uncertain_prediction"}});
+  return Leaf("TrustsGrasp", "trusts_grasp", {{"human", human}, {"object", "?obj"}, {"impasse", ImpasseName(ImpasseType::kUncertainPrediction)}});
 }
 
 json HumanBranch(const std::string& human) {
@@ -34,58 +34,9 @@ json HumanBranch(const std::string& human) {
 
 }  // namespace
 
-const std::vector<LeafType>& LeafTypes() {
-  static const std::vector<LeafType> types = {
-      {"KnowsHuman", false, {"impasse"}},
-      {"KnowsGoal", false, {"task", "impasse"}},
-      {"KnowsObject", false, {"object", "impasse"}},
-      {"GoalHolds", false, {"goal", "task", "impasse"}},
-      {"IsHolding", false, {"object"}},
-      {"IsHoldingSomething", false, {}},
-      {"SeesObject", false, {"object"}},
-      {"IsHuman", false, {"human"}},
-      {"HasAffordance", false, {"human", "object", "impasse"}},
-      {"Delivered", false, {"location"}},
-      {"TrustsGrasp", true, {"human", "object", "impasse"}},
-      {"Grasp", true, {"human", "object"}},
-      {"MoveTo", true, {"location"}},
-      {"OpenGripper", true, {}},
-      {"Retreat", true, {}},
-  };
-  return types;
-}
-
 bt::NodeRegistry MakeRegistry(SkillContext& ctx) {
   bt::NodeRegistry registry;
-  for (const LeafType& leaf : LeafTypes()) {
-    const std::string type = leaf.type;
-    const std::vector<std::string> keys = leaf.keys;
-    auto check = [keys](const json& params) {
-      for (auto it = params.begin(); it != params.end(); ++it) {
-        bool ok = false;
-        for (const auto& k : keys) ok = ok || it.key() == k;
-        if (!ok) throw bt::ParameterError(it.key(), "unknown parameter");
-        if (!it->is_string()) throw bt::ParameterError(it.key(), "expected a string");
-      }
-    };
-    if (leaf.action) {
-      registry.Register(type, [&ctx, type, check](const std::string& name, const json& params) {
-        check(params);
-        bt::Action::Callbacks cb;
-        cb.on_start = [&ctx, type, params](double now) { return ctx.RunAction(type, params, now, true); };
-        cb.on_running = [&ctx, type, params](double now) { return ctx.RunAction(type, params, now, false); };
-        cb.on_halted = [&ctx, type](double now) { ctx.HaltAction(type, now); };
-        return std::make_unique<bt::Action>(name, cb, type, params);
-      });
-    } else {
-      registry.Register(type, [&ctx, type, check](const std::string& name, const json& params) {
-        check(params);
-        return std::make_unique<bt::Condition>(
-            name, [&ctx, type, params](double now) { return ctx.CheckCondition(type, params, now); }, type,
-            params);
-      });
-    }
-  }
+  RegisterSkillLeaves(&registry, ctx);
   return registry;
 }
 
@@ -95,7 +46,7 @@ json PickupTemplate() {
       "Fallback", "grasp_by_preference",
       json::array({Control("Sequence", "default",
                            {Leaf("HasAffordance", "knows_grasp",
-                                 {{"human", "?human"}, {"object", "?obj"}, {"impasse", "missing_affordance"}}),
+                                 {{"human", "?human"}, {"object", "?obj"}, {"impasse", ImpasseName(ImpasseType::kMissingAffordance)}}),
                             TrustLeaf("?human"), Leaf("Grasp", "grasp", {{"human", "?human"}, {"object", "?obj"}})})}));
   return Control("Fallback", "pickup(?obj)",
                  {Leaf("IsHolding", "holding", {{"object", "?obj"}}),
@@ -109,7 +60,7 @@ json PutinTemplate() {
                  {Leaf("Delivered", "delivered", {{"location", "?loc"}}),
                   Control("Sequence", "do",
                           {Leaf("IsHoldingSomething", "holding"),
-                           Leaf("KnowsHuman", "knows_receiver", {{"impasse", "unknown_human"}}),
+                           Leaf("KnowsHuman", "knows_receiver", {{"impasse", ImpasseName(ImpasseType::kUnknownHuman)}}),
                            Leaf("MoveTo", "move_to", {{"location", "?loc"}}), Leaf("OpenGripper", "release"),
                            Leaf("Retreat", "retreat"), Leaf("Delivered", "post:delivered", {{"location", "?loc"}})})});
 }
@@ -200,14 +151,14 @@ json RequestTree(const Request& request, const memory::ProceduralMemory& procedu
                  const memory::SemanticMemory& semantic) {
   const memory::SkillRecord* skill = procedures.Find(request.task);
   json children = json::array();
-  children.push_back(Leaf("KnowsHuman", "knows_human", {{"impasse", "unknown_human"}}));
+  children.push_back(Leaf("KnowsHuman", "knows_human", {{"impasse", ImpasseName(ImpasseType::kUnknownHuman)}}));
   const bool learned = !skill || !skill->prior;
   if (learned) {
-    children.push_back(Leaf("KnowsGoal", "knows_goal", {{"task", request.task}, {"impasse", "unknown_goal"}}));
+    children.push_back(Leaf("KnowsGoal", "knows_goal", {{"task", request.task}, {"impasse", ImpasseName(ImpasseType::kUnknownGoal)}}));
   }
   for (const std::string& a : request.args) {
     if (IsLocationSymbol(a)) continue;
-    children.push_back(Leaf("KnowsObject", "knows:" + a, {{"object", a}, {"impasse", "unknown_object"}}));
+    children.push_back(Leaf("KnowsObject", "knows:" + a, {{"object", a}, {"impasse", ImpasseName(ImpasseType::kUnknownObject)}}));
   }
   const auto goal = semantic.TaskGoal(request.task);
   if (skill) {
@@ -220,7 +171,7 @@ json RequestTree(const Request& request, const memory::ProceduralMemory& procedu
     children.push_back(Leaf("GoalHolds", "goal_reached",
                             {{"goal", knowledge::ToString(knowledge::Bind(*goal, bindings))},
                              {"task", request.task},
-                             {"impasse", "unknown_procedure_step"}}));
+                             {"impasse", ImpasseName(ImpasseType::kUnknownProcedureStep)}}));
   }
   return Control("Sequence", "request:" + ToString(request), children);
 }

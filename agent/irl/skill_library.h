@@ -17,7 +17,7 @@
 //                           TrustsGrasp{?human, ?obj} [impasse uncertain_prediction], Grasp{?human, ?obj}
 //       IsHolding{?obj}                                postcondition
 //
-// TrustsGrasp is the uncertainty-aware gate of issue 5 (thesis 5.4.3, figure 7.4): at the
+// TrustsGrasp is the uncertainty-aware gate (thesis 5.4.3, figure 7.4): at the
 // observation pose it lets the trust method score the grasp the network chose and succeeds iff
 // tau < tau_thresh (so it is an action leaf: it runs while the arm returns to look). With no
 // trust method configured it always succeeds. A person's branch failing on it falls through to
@@ -36,21 +36,15 @@
 
 #include "agent/bt/node_registry.h"
 #include "agent/irl/skill_context.h"
+#include "agent/irl/skill_leaves.h"
 #include "agent/knowledge/skill_step.h"
 #include "agent/memory/procedural_memory.h"
 #include "agent/memory/semantic_memory.h"
 
 namespace irl::agent::irl {
 
-struct LeafType {
-  std::string type;
-  bool action = false;            // action or condition
-  std::vector<std::string> keys;  // allowed parameter keys
-};
-// Every leaf type of the agent's trees.
-const std::vector<LeafType>& LeafTypes();
-
-// A registry knowing the built-in control nodes and every leaf type, bound to ctx.
+// A registry knowing the built-in control nodes and every leaf type (skill_leaves.h), bound
+// to ctx.
 bt::NodeRegistry MakeRegistry(SkillContext& ctx);
 
 // Prior skill templates (table 6.2).

@@ -57,6 +57,7 @@ gtest_discover_tests(agent_knowledge_memory_tests)
 # The IRL process (agent/irl): skill templates and request trees against a fake SkillContext,
 # explanations, IrlAgent::SaveState / LoadState (with the fuzzer's regression inputs).
 add_executable(agent_irl_tests
+  irl/skill_leaves_test.cc
   irl/skill_library_test.cc
   irl/trust_gate_test.cc
   irl/explainer_test.cc

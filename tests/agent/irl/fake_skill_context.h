@@ -1,6 +1,6 @@
 // A SkillContext for tests: conditions are answered from sets of known facts, actions
 // succeed at once (or fail on request) and change a tiny world (what is held, where the
-// last object was delivered). Every call is logged.
+// last object was delivered). Every call is logged as "Type{parameters}".
 #pragma once
 
 #include <deque>
@@ -45,71 +45,102 @@ class FakeSkillContext : public SkillContext {
   std::string delivered;         // location of the last release
   std::string delivered_object;  // what was released there
 
-  std::vector<std::string> conditions;  // "KnowsHuman{...}" in call order
-  std::vector<std::string> actions;
+  std::vector<std::string> conditions;  // "KnowsHuman{}" in call order (the symbols it was asked)
+  std::vector<std::string> actions;     // "Grasp{"human":...,"object":...}" on the first tick of a run
   std::vector<std::string> halted;
 
-  bool CheckCondition(const std::string& type, const nlohmann::json& params, double) override {
-    conditions.push_back(type + params.dump());
-    const auto s = [&](const char* k) { return params.value(k, std::string()); };
-    if (type == "KnowsHuman") return human_known;
-    if (type == "KnowsGoal") return goals.count(s("task")) > 0;
-    if (type == "KnowsObject" || type == "SeesObject") return objects.count(s("object")) > 0;
-    if (type == "IsHolding") return !holding.empty() && holding == s("object");
-    if (type == "IsHoldingSomething") return !holding.empty();
-    if (type == "IsHuman") return s("human") == current_human;
-    if (type == "HasAffordance") return affordances.count({s("human"), s("object")}) > 0;
-    if (type == "Delivered") return !delivered.empty() && delivered == s("location");
-    if (type == "GoalHolds") {
-      const auto g = knowledge::ParseGoal(s("goal"));
-      if (!g) return false;
-      for (const auto& p : g->conjunction) {
-        if (p.name != "In" || p.args.size() != 2 || p.args[0] != delivered_object || p.args[1] != delivered) {
-          return false;
-        }
+  bool KnowsHuman() override {
+    Log("KnowsHuman", {});
+    return human_known;
+  }
+  bool KnowsGoal(const std::string& task) override {
+    Log("KnowsGoal", {{"task", task}});
+    return goals.count(task) > 0;
+  }
+  bool KnowsObject(const std::string& object) override {
+    Log("KnowsObject", {{"object", object}});
+    return objects.count(object) > 0;
+  }
+  bool SeesObject(const std::string& object) override {
+    Log("SeesObject", {{"object", object}});
+    return objects.count(object) > 0;
+  }
+  bool IsHolding(const std::string& object) override {
+    Log("IsHolding", {{"object", object}});
+    return !holding.empty() && holding == object;
+  }
+  bool IsHoldingSomething() override {
+    Log("IsHoldingSomething", {});
+    return !holding.empty();
+  }
+  bool IsHuman(const std::string& human) override {
+    Log("IsHuman", {{"human", human}});
+    return human == current_human;
+  }
+  bool HasAffordance(const std::string& human, const std::string& object) override {
+    Log("HasAffordance", {{"human", human}, {"object", object}});
+    return affordances.count({human, object}) > 0;
+  }
+  bool Delivered(const std::string& location) override {
+    Log("Delivered", {{"location", location}});
+    return !delivered.empty() && delivered == location;
+  }
+  bool GoalHolds(const std::string& goal) override {
+    Log("GoalHolds", {{"goal", goal}});
+    const auto g = knowledge::ParseGoal(goal);
+    if (!g) return false;
+    for (const auto& p : g->conjunction) {
+      if (p.name != "In" || p.args.size() != 2 || p.args[0] != delivered_object || p.args[1] != delivered) {
+        return false;
       }
-      return true;
     }
-    unknown_types.push_back(type);
-    return false;
+    return true;
   }
 
-  bt::Status RunAction(const std::string& type, const nlohmann::json& params, double now_s, bool first) override {
-    if (first && type != "TrustsGrasp") actions.push_back(type + params.dump());  // gates: see `decisions`
-    // The gate is a decision, not a motion: actions_succeed does not apply to it.
-    if (type == "TrustsGrasp") {
-      if (decided_at && *decided_at == now_s && !decisions.empty()) {
-        return decisions.back().ask ? bt::Status::kFailure : bt::Status::kSuccess;
-      }
-      if (taus.empty()) return bt::Status::kSuccess;
-      decisions.push_back(gate.Decide(taus.front()));
-      taus.pop_front();
-      decided_at = now_s;
+  // The gate is a decision, not a motion: actions_succeed does not apply to it, and it is not
+  // logged in `actions` (see `decisions`).
+  bt::Status TrustsGrasp(const std::string&, const std::string&, double now_s, bool) override {
+    if (decided_at && *decided_at == now_s && !decisions.empty()) {
       return decisions.back().ask ? bt::Status::kFailure : bt::Status::kSuccess;
     }
-    if (!actions_succeed) return bt::Status::kFailure;
-    const auto s = [&](const char* k) { return params.value(k, std::string()); };
-    if (type == "Grasp") {
-      if (!affordances.count({s("human"), s("object")})) return bt::Status::kFailure;
-      holding = s("object");
-      delivered.clear();
-      delivered_object.clear();
-    } else if (type == "MoveTo") {
-      moved_to = s("location");
-    } else if (type == "OpenGripper") {
-      delivered = moved_to;
-      delivered_object = holding;
-      holding.clear();
-    } else if (type != "Retreat") {
-      unknown_types.push_back(type);
-      return bt::Status::kFailure;
-    }
+    if (taus.empty()) return bt::Status::kSuccess;
+    decisions.push_back(gate.Decide(taus.front()));
+    taus.pop_front();
+    decided_at = now_s;
+    return decisions.back().ask ? bt::Status::kFailure : bt::Status::kSuccess;
+  }
+  bt::Status Grasp(const std::string& human, const std::string& object, double, bool first) override {
+    if (first) actions.push_back("Grasp" + nlohmann::json{{"human", human}, {"object", object}}.dump());
+    if (!actions_succeed || !affordances.count({human, object})) return bt::Status::kFailure;
+    holding = object;
+    delivered.clear();
+    delivered_object.clear();
     return bt::Status::kSuccess;
   }
-
+  bt::Status MoveTo(const std::string& location, double, bool first) override {
+    if (first) actions.push_back("MoveTo" + nlohmann::json{{"location", location}}.dump());
+    if (!actions_succeed) return bt::Status::kFailure;
+    moved_to = location;
+    return bt::Status::kSuccess;
+  }
+  bt::Status OpenGripper(double, bool first) override {
+    if (first) actions.push_back("OpenGripper{}");
+    if (!actions_succeed) return bt::Status::kFailure;
+    delivered = moved_to;
+    delivered_object = holding;
+    holding.clear();
+    return bt::Status::kSuccess;
+  }
+  bt::Status Retreat(double, bool first) override {
+    if (first) actions.push_back("Retreat{}");
+    return actions_succeed ? bt::Status::kSuccess : bt::Status::kFailure;
+  }
   void HaltAction(const std::string& type, double) override { halted.push_back(type); }
 
-  std::vector<std::string> unknown_types;  // leaf types the fake does not know (a test error)
+ private:
+  void Log(const char* type, const nlohmann::json& symbols) {
+    conditions.push_back(type + (symbols.is_null() ? std::string("{}") : symbols.dump()));
+  }
 };
 
 }  // namespace irl::agent::irl::testing

@@ -312,7 +312,6 @@ TickResult TickOnce(const Request& r, const Memories& m, FakeSkillContext& ctx) 
     break;
   }
   tree.RemoveObserver(&rec);
-  EXPECT_TRUE(ctx.unknown_types.empty());
   return out;
 }
 
