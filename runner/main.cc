@@ -18,6 +18,7 @@
 #include "reports/html/replay_page.h"
 #include "reports/timeline_description.h"
 #include "reports/trust_metrics.h"
+#include "runner/exit_codes.h"
 #include "runner/cli/compare_command.h"
 #include "runner/cli/validate_command.h"
 #include "runner/episode.h"
@@ -36,9 +37,10 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitThreshold = 1;
-constexpr int kExitBadInput = 2;
+using irl::runner::kExitBadInput;
+using irl::runner::kExitFailed;
+using irl::runner::kExitInternal;
+using irl::runner::kExitOk;
 
 std::string DefaultAssets() {
   const char* env = std::getenv("IRLBENCH_ASSETS");
@@ -166,7 +168,7 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   std::cout << "result: " << out << "/result.json, report: " << out << "/report.html";
   if (!replay_href.empty()) std::cout << ", replay: " << out << "/" << replay_href;
   std::cout << "\n";
-  return ep.thresholds_met ? kExitOk : kExitThreshold;
+  return ep.thresholds_met ? kExitOk : kExitFailed;
 }
 
 int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int64_t from,
@@ -245,7 +247,7 @@ int CmdReplay(const std::string& rec, const std::string& out, int64_t frame, int
       std::cout << "  tick " << r.mismatched_ticks[i] << ": wrist hash recorded " << irl::reports::html::HashHex(r.recorded_hashes[k])
                 << ", re-rendered " << irl::reports::html::HashHex(r.rerendered_hashes[k]) << "\n";
     }
-    return kExitThreshold;
+    return kExitFailed;
   }
   std::cout << "all wrist frames match the recorded hashes\n";
   return kExitOk;
@@ -329,7 +331,7 @@ int PrintProtocol(const irl::runner::ProtocolOutput& po, const std::string& out)
     std::cout << "  [" << (t["passed"].get<bool>() ? "ok" : "FAIL") << "] " << t["message"].get<std::string>() << "\n";
   }
   std::cout << "result: " << out << "/result.json, report: " << out << "/report.html\n";
-  return po.thresholds_met ? kExitOk : kExitThreshold;
+  return po.thresholds_met ? kExitOk : kExitFailed;
 }
 
 std::string SelfExe();
@@ -614,8 +616,9 @@ int main(int argc, char** argv) {
     std::cerr << "simulator error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
+    // Anything else is not the user's input: a bug or a broken environment (exit 3).
+    std::cerr << "internal error: " << e.what() << "\n";
+    return kExitInternal;
   }
   return kExitBadInput;
 }

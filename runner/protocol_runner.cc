@@ -1,3 +1,4 @@
+#include "runner/exit_codes.h"
 #include "runner/protocol_runner.h"
 
 #include <signal.h>
@@ -32,8 +33,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
 constexpr std::size_t kStderrTailLines = 20;
 constexpr const char* kFaultEnv = "IRLBENCH_TEST_CELL_FAULT";
 

@@ -1,3 +1,4 @@
+#include "runner/exit_codes.h"
 #include "runner/suite_runner.h"
 
 #include <signal.h>
@@ -35,8 +36,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using OJson = nlohmann::ordered_json;
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
 constexpr const char* kProgressPrefix = "irlbench-progress ";  // child stderr lines
 constexpr std::size_t kStderrTailLines = 20;
 constexpr std::size_t kStderrTailBytes = 4000;
