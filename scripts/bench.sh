@@ -17,7 +17,7 @@ t = json.load(open(sys.argv[1]))
 print("smoke episode timing.json: wall %.2f s (physics %.2f, render %.2f, agent %.2f), %d ticks, %.2f x real time"
       % (t["wall_s"], t["physics_s"], t["render_s"], t["agent_s"], t["ticks"], t["real_time_factor"]))
 PY
-# The thesis scenario end to end (issue 3, target <= 20 s wall on 2 cores with the real
+# The thesis scenario end to end (target <= 20 s wall on 2 cores with the real
 # affordance learner): wall time, peak memory, agent tick time (median, p99) from timing.json.
 /usr/bin/time -v ./build/irlbench run scenarios/thesis/give_h1_h2.json --out "$out/thesis" > "$out/thesis_stdout" 2> "$out/thesis_time"
 echo "give_h1_h2: process wall $(grep 'Elapsed (wall clock)' "$out/thesis_time" | awk '{print $NF}') (m:ss), peak RSS $(grep 'Maximum resident' "$out/thesis_time" | awk '{printf "%.0f MiB", $NF/1024}'), $(head -1 "$out/thesis_stdout" | sed 's/.*: //' | cut -d' ' -f1)"
@@ -82,10 +82,10 @@ fi
 # ./build/learning_bench --ablation).
 ./build/learning_bench
 ./build/learning_bench --ablation --objects 3 | tail -5
-# Counterfactual grasp trial (runner/grasp_trial.h, issue 5 labels of declined decisions): wall time
+# Counterfactual grasp trial (runner/grasp_trial.h, the labels of declined decisions): wall time
 # of one trial of the screwdriver's handle on a copy of the state, no rendering.
 ./build/irlbench_trial_bench
-# Trust methods (issue 5, agent/learning/trust_*.h): map value, TrustNet, weighted TrustNet ensemble
+# Trust methods (agent/learning/trust_*.h): map value, TrustNet, weighted TrustNet ensemble
 # (gamma 1 + 100), MC dropout (T = 20), deep ensemble (T = 5) on the library footprints (one
 # demonstration per object and part; 36 unseen poses + variants, occlusion, depth noise), a table
 # like thesis A.2 with reports/trust_metrics, extra inference per decision and TrustNet training

@@ -31,7 +31,7 @@ add_executable(runner_fuzz_regression_tests fuzz_regression_test.cc)
 target_link_libraries(runner_fuzz_regression_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_fuzz_regression_tests)
 
-# Bad input through the binary, one test per class of issue 7: exit 2, the file (and key or
+# Bad input through the binary, one test per class of bad input: exit 2, the file (and key or
 # line) named, nothing written.
 add_executable(runner_bad_input_tests bad_input_test.cc)
 target_link_libraries(runner_bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
@@ -58,7 +58,7 @@ add_executable(runner_grasp_trial_tests grasp_trial_test.cc)
 target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# The thesis scenario end to end (issue 3): two runs (determinism) and the saved-state reuse.
+# The thesis scenario end to end (thesis table 6.4): two runs (determinism) and the saved-state reuse.
 add_executable(runner_interaction_episode_tests interaction_episode_test.cc)
 target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60

@@ -1,4 +1,4 @@
-// The short active-learning scenario end to end (issue 5; thesis 7.3.1):
+// The short active-learning scenario end to end (thesis 7.3.1):
 // scenarios/active_learning/active_learning_short.json with the real agent, its TrustNet gate,
 // the operator's demonstrations and the counterfactual labels. Checks the decision table and
 // that labelling every decision on a copy of the state leaves the episode bit-identical to a

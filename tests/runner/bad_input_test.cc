@@ -1,4 +1,4 @@
-// Bad input through the irlbench binary, one test per class of issue 7 not covered by
+// Bad input through the irlbench binary, one test per class of bad input not covered by
 // cli_test.cc: empty, binary, wrong encoding, wrong root type, a directory or unreadable file
 // instead of a scenario, corrupted and truncated recordings, a missing recording, CLI
 // argument errors. Each must exit 2 with a message naming the file (and the key or line

@@ -1,4 +1,4 @@
-// The thesis scenario end to end (issue 3, table 6.4): scenarios/thesis/give_h1_h2.json with
+// The thesis scenario end to end (thesis table 6.4): scenarios/thesis/give_h1_h2.json with
 // the real agent, operators, rendering and physics; then the same knowledge reused from the
 // saved agent state in a fresh episode (give_reuse_state.json), which must ask nothing.
 #include <gtest/gtest.h>

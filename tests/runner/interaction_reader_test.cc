@@ -260,7 +260,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_interaction_return_unknown_word.json", "script[2].return", {"no object is called `wrench`", "`cup`"}},
         BadCase{"bad_interaction_operators_in_pick_by_part.json", "operators", {"task.type is `interaction`"}},
         BadCase{"bad_interaction_speech_noise_sum.json", "operators[0].speech", {"at most 1"}},
-        // Issue 5: the agent's act-or-ask configuration, the active-learning script steps.
+        // The agent's act-or-ask configuration, the active-learning script steps.
         BadCase{"bad_interaction_trust_method.json", "agent.trust.method", {"`trustnett`", "did you mean `trustnet`"}},
         BadCase{"bad_interaction_trust_schedule_order.json", "agent.trust.schedule[1].from_decision",
                 {"more than the previous step's 0"}},

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The GNU parallel path of issue 6: scripts/suite_parallel.sh with 2 shards gives the same
+# The GNU parallel path of sharded suites: scripts/suite_parallel.sh with 2 shards gives the same
 # result.json and junit.xml, byte for byte, as an unsharded `irlbench suite` run.
 # Usage (CTest): suite_parallel_test.sh IRLBENCH SOURCE_DIR
 set -euo pipefail

@@ -126,7 +126,7 @@ TEST(SkillLibrary, AddHumanBranchInsertsBeforeDefaultAndIsIdempotent) {
   EXPECT_FALSE(AddHumanBranch(&t, "human_2"));
   EXPECT_EQ(t, before);
   // The branch: IsHuman, HasAffordance (no impasse: the default branch asks), the act-or-ask
-  // gate (issue 5), Grasp.
+  // gate, Grasp.
   const json& b = GraspByPreference(t)["children"][1];
   EXPECT_EQ(b["type"], "Sequence");
   ASSERT_EQ(b["children"].size(), 4u);
@@ -436,7 +436,7 @@ TEST(Impasse, NamesRoundTrip) {
 namespace irl::agent::irl {
 namespace {
 
-// The act-or-ask gate on crafted tau (issue 5): below tau_thresh the agent grasps, at or above it
+// The act-or-ask gate on crafted tau: below tau_thresh the agent grasps, at or above it
 // the request stops at the gate with the impasse uncertain_prediction, and nothing is grasped.
 TEST(RequestTreeTick, TheTrustGateActsBelowTheThresholdAndAsksAtOrAboveIt) {
   const Memories m = WithGive(2);
