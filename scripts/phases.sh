@@ -28,8 +28,8 @@ irl_ctest() {
   local log=$1 build=$2
   shift 2
   local rc=0
-  ctest --test-dir "$build" --output-on-failure "$@" 2>&1 | tee "$log" || true
-  rc=${PIPESTATUS[0]}
+  # ctest's own status (the pipeline's is tee's once ctest has failed).
+  ctest --test-dir "$build" --output-on-failure "$@" 2>&1 | tee "$log" || rc=${PIPESTATUS[0]}
   if grep -q "No tests were found" "$log"; then
     echo "ctest: no test matched $*: the tier labels are wrong" >&2
     return 1

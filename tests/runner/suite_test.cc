@@ -253,7 +253,7 @@ TEST_F(SuiteTest, CrashingAndHangingEpisodesAreIsolatedAndReported) {
   EXPECT_NE(e[3]["error"].get<std::string>().find("timeout after 8 s at tick 20"), std::string::npos)
       << e[3].dump(2);
   EXPECT_EQ(e[4]["error_detail"]["type"], "exit_status");
-  EXPECT_EQ(e[4]["error_detail"]["exit_code"], 2);
+  EXPECT_EQ(e[4]["error_detail"]["exit_code"], 3);  // an exception that is not bad input: internal error
   EXPECT_TRUE(e[4]["error_detail"]["tick"].is_null());
   EXPECT_NE(e[4]["error"].get<std::string>().find("debug fault `throw` at tick 20"), std::string::npos)
       << e[4].dump(2);
