@@ -89,15 +89,22 @@ check_page replay "$WORK/failed/replay.html" "#hash-check.ok" table#events:rows=
 "$PY" "$HERE/replay_page_check.py" "$WORK/failed/replay.html" --max-bytes-per-frame 10000 || fail "replay page: not self-contained or too large"
 [ ! -e "$WORK/failed/replay_frames" ] || fail "a replay_frames folder was written beside the page"
 # Step through the frames with the player (next, prev, next event, slider, a link) in chromium.
+# The image decodes run on real threads while --virtual-time-budget counts virtual time, so on
+# a loaded machine the DOM can be dumped before the check has finished: its verdict is still
+# "pending" (never "fail"). Such a dump is retried, up to three loads; a "fail" is final.
 check_player() {
-  local name=$1 query=$2
+  local name=$1 query=$2 attempt
   echo "== $name: the player"
-  if ! chrome --allow-file-access-from-files --virtual-time-budget=20000 --dump-dom \
-      "file://$HERE/replay_player_check.html?$query" >"$WORK/$name.player.dom"; then
-    fail "$name: chromium --dump-dom of the player check failed or timed out"
-    tail -5 "$WORK/chromium.log"
-    return
-  fi
+  for attempt in 1 2 3; do
+    if ! chrome --allow-file-access-from-files --virtual-time-budget=20000 --dump-dom \
+        "file://$HERE/replay_player_check.html?$query" >"$WORK/$name.player.dom"; then
+      fail "$name: chromium --dump-dom of the player check failed or timed out"
+      tail -5 "$WORK/chromium.log"
+      return
+    fi
+    grep -q 'id="verdict" class="pending"' "$WORK/$name.player.dom" || break
+    echo "  (load $attempt: the check had not finished when the DOM was dumped; loading again)"
+  done
   grep -o '<li class="[a-z]*">[^<]*' "$WORK/$name.player.dom" | sed 's/<li class="[a-z]*">/  /'
   "$PY" "$HERE/dom_check.py" "$WORK/$name.player.dom" "#verdict.pass" "li.pass:min=20" "!li.fail" || fail "$name: the player"
 }
