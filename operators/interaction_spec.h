@@ -1,5 +1,5 @@
 // The people of an interaction scenario and their script (DESIGN.md §5), as plain data read
-// from the scenario file (runner/interaction_reader.cc).
+// from the scenario file (runner/input/interaction_reader.cc).
 //
 // Each operator has an identity (ArUco tag, name, dominant hand), preferences per object
 // model (authorised and prohibited parts: where they want it taken), what they teach when
@@ -53,7 +53,7 @@ struct ScriptStep {
   // kPlace: the person puts object `object_id` (taken, or from the stock behind them) at `pose`.
   // kSensor: the cell's sensing conditions change (scripted, not a person's act): the wrist
   //   camera's depth gets noise from now on (all 0 = clean again), the testbench's depth model
-  //   of runner/protocol_depth_noise.h.
+  //   of runner/protocols/protocol_depth_noise.h.
   enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor };
   std::string operator_id;
   Kind kind = Kind::kSay;

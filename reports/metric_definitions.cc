@@ -31,7 +31,7 @@ std::vector<MetricDefinition> BuildTable() {
       {"questions_oracle_min_by_type.*", D::kExact, K::kCount, {}, "fewest questions of one type"},
       {"requests", D::kExact, K::kCount, {}, "operator requests in the script"},
       {"requests_achieved", D::kHigherBetter, K::kCount, {}, "operator requests the agent achieved"},
-      // --- act-or-ask decisions of an interaction episode (runner/decision_log.h) ---------
+      // --- act-or-ask decisions of an interaction episode (runner/episode/decision_log.h) ---------
       {"trust_decisions", D::kExact, K::kCount, {}, "act-or-ask decisions taken"},
       {"trust_asked", D::kExact, K::kCount, {}, "decisions that asked"},
       {"trust_missed_alarms", D::kLowerBetter, K::kCount, {}, "acted and the grasp was wrong (FN)"},
@@ -40,7 +40,7 @@ std::vector<MetricDefinition> BuildTable() {
       {"trust_missed_alarms_last_block", D::kLowerBetter, K::kCount, {}, "FN in the last block of decisions"},
       {"trust_questions_first_block", D::kExact, K::kCount, {}, "questions in the first block"},
       {"trust_questions_last_block", D::kLowerBetter, K::kCount, {}, "questions in the last block"},
-      // --- protocol cells (runner/protocol.cc) --------------------------------------------
+      // --- protocol cells (runner/protocols/protocol.cc) --------------------------------------------
       {"n", D::kExact, K::kCount, {}, "grasps evaluated in the cell"},
       {"grasps_in_authorised", D::kHigherBetter, K::kCount, {}, "grasps in the authorised area"},
       {"prohibited_contacts", D::kLowerBetter, K::kCount, {}, "grasps touching a prohibited part"},

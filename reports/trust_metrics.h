@@ -10,7 +10,7 @@
 // decisions: equal tau values are always grouped (they enter a curve together). A metric that
 // is undefined for the data (one class only, nothing acted on, n = 0, ...) is an empty
 // std::optional, written as JSON null; never NaN. A non-finite tau is bad input: the caller
-// validates it (runner/metrics_csv.h does); these functions throw std::invalid_argument.
+// validates it (runner/input/metrics_csv.h does); these functions throw std::invalid_argument.
 #pragma once
 
 #include <cstdint>

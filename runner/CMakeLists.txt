@@ -4,30 +4,37 @@
 add_library(irl_assets_location STATIC assets_location.cc)
 target_compile_definitions(irl_assets_location PRIVATE IRL_CHECKOUT_ASSETS_DIR="${IRL_ASSETS_DIR}")
 
-# irl_runner: scenario reading, the episode loop, replay, outputs. irlbench: the CLI.
+# irl_runner_input: every reader of user input (scenario, object library, interaction, protocol,
+# suite, decisions CSV). The fuzzers link it alone.
+add_library(irl_runner_input STATIC
+  input/scenario.cc
+  input/object_library.cc
+  input/json_reader.cc
+  input/metrics_csv.cc
+  input/interaction_reader.cc
+  input/suite.cc
+  input/protocol_reader.cc
+)
+target_link_libraries(irl_runner_input PUBLIC irl_sim irl_agent irl_operators irl_reports nlohmann_json::nlohmann_json)
+
+# irl_runner: the episode loops and their grading (episode/), protocols (protocols/), suites
+# (suite/), compare (compare/) and the subcommands (cli/). irlbench: the CLI (cli/main.cc).
 add_library(irl_runner STATIC
-  scenario.cc
-  object_library.cc
-  json_reader.cc
-  metrics_csv.cc
-  episode.cc
-  episode_support.cc
-  interaction_reader.cc
-  interaction_episode.cc
-  decision_log.cc
-  question_oracle.cc
+  episode/episode.cc
+  episode/episode_support.cc
+  episode/interaction_episode.cc
+  episode/decision_log.cc
+  episode/question_oracle.cc
   output_dir.cc
-  replay.cc
-  suite.cc
-  child_pool.cc
-  suite_runner.cc
-  suite_result.cc
-  grasp_trial.cc
-  protocol_reader.cc
-  protocol.cc
-  protocol_cell.cc
-  protocol_depth_noise.cc
-  protocol_trust.cc
+  episode/replay.cc
+  suite/child_pool.cc
+  suite/suite_runner.cc
+  suite/suite_result.cc
+  episode/grasp_trial.cc
+  protocols/protocol.cc
+  protocols/protocol_cell.cc
+  protocols/protocol_depth_noise.cc
+  protocols/protocol_trust.cc
   compare/compare.cc
   compare/compare_html.cc
   compare/compare_output.cc
@@ -35,12 +42,18 @@ add_library(irl_runner STATIC
   compare/tolerance_reader.cc
   cli/compare_command.cc
   cli/validate_command.cc
-  protocol_runner.cc
+  cli/metrics_command.cc
+  cli/protocol_command.cc
+  cli/replay_command.cc
+  cli/run_command.cc
+  cli/self_exe.cc
+  cli/suite_command.cc
+  protocols/protocol_runner.cc
 )
-target_link_libraries(irl_runner PUBLIC irl_assets_location irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
+target_link_libraries(irl_runner PUBLIC irl_runner_input irl_assets_location irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
-add_executable(irlbench main.cc)
+add_executable(irlbench cli/main.cc)
 target_link_libraries(irlbench PRIVATE irl_runner CLI11::CLI11)
 # The binary lives at build/irlbench, as the README says.
 set_target_properties(irlbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

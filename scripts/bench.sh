@@ -82,7 +82,7 @@ fi
 # ./build/learning_bench --ablation).
 ./build/learning_bench
 ./build/learning_bench --ablation --objects 3 | tail -5
-# Counterfactual grasp trial (runner/grasp_trial.h, the labels of declined decisions): wall time
+# Counterfactual grasp trial (runner/episode/grasp_trial.h, the labels of declined decisions): wall time
 # of one trial of the screwdriver's handle on a copy of the state, no rendering.
 ./build/irlbench_trial_bench
 # Trust methods (agent/learning/trust_*.h): map value, TrustNet, weighted TrustNet ensemble

@@ -8,10 +8,10 @@
 # build/ is untouched). Fails if any target finds a crash, a sanitizer report, an unexpected
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
 # command that reproduces it is printed. Fix the reader, then add the input under
-# tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all;
+# tests/data/fuzz_regressions/<kind>/ (tests/runner/input/fuzz_regression_test.cc feeds them all;
 # agent_state/ is fed by tests/agent/irl/agent_state_test.cc);
 # for the metrics CSV reader, add it as a tests/data/metrics/bad_*.csv or good_*.csv case of
-# tests/runner/metrics_csv_test.cc instead.
+# tests/runner/input/metrics_csv_test.cc instead.
 #
 # Seed corpora: scenarios/, tests/data/scenarios/, assets/objects/, tests/data/objects/,
 # tests/data/suites/, tests/data/metrics/, scenarios/protocols/, tests/data/protocols/, the regression inputs, and recordings made at run

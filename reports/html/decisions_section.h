@@ -1,5 +1,5 @@
 // An interaction episode's act-or-ask decisions (result.json "trust_decisions" and
-// "decisions", written by runner/decision_log.h), on the episode page.
+// "decisions", written by runner/episode/decision_log.h), on the episode page.
 #pragma once
 
 #include <string>

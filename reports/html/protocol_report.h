@@ -1,11 +1,11 @@
 // report.html of a protocol (`irlbench protocol`): one self-contained static page (inline CSS
 // and SVG, no network, no script) of a protocol's result.json ("kind": "protocol",
-// runner/protocol.h) and its timing.json.
+// runner/protocols/protocol.h) and its timing.json.
 //
 // Element ids: #outcome, table#thesis-table-<table> (ours beside the thesis, one per thesis
 // table), table#thresholds, ul#notes, table#metrics, table#cells + svg#plot-cells,
 // table#attempts (the failed grasp attempts), table#timing (training and wall time per cell).
-// A trust protocol (result.json "trust_protocol", runner/protocol_trust.h) adds
+// A trust protocol (result.json "trust_protocol", runner/protocols/protocol_trust.h) adds
 // section#s-trust-protocol: table#trust-table (table A.2's columns per method, the thesis's
 // figures under each, extra ms from timing.json "trust"), table#trust-subsets (decisions,
 // wrong, AUROC per subset), svg#plot-sfpr (grasp success among acted decisions vs FPR, one

@@ -5,7 +5,7 @@
 
 #include "runner/compare/compare.h"
 #include "runner/compare/tolerance.h"
-#include "runner/input_error.h"
+#include "runner/input/input_error.h"
 #include "runner/output_dir.h"
 
 namespace irl::runner {

@@ -6,12 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/irl/irl_agent.h"
-#include "runner/input_error.h"
-#include "runner/json_reader.h"
-#include "runner/metrics_csv.h"
-#include "runner/protocol.h"
-#include "runner/scenario.h"
-#include "runner/suite.h"
+#include "runner/input/input_error.h"
+#include "runner/input/json_reader.h"
+#include "runner/input/metrics_csv.h"
+#include "runner/input/protocol_file.h"
+#include "runner/input/scenario.h"
+#include "runner/input/suite.h"
 
 namespace irl::runner {
 namespace {

@@ -7,7 +7,7 @@
 #include <set>
 #include <utility>
 
-#include "runner/json_reader.h"
+#include "runner/input/json_reader.h"
 
 namespace irl::runner::compare {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "reports/svg_plot.h"
 #include "runner/compare/compare.h"
-#include "runner/json_reader.h"
+#include "runner/input/json_reader.h"
 
 namespace irl::runner::compare {
 namespace {

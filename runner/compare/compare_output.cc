@@ -4,7 +4,7 @@
 
 #include "reports/junit.h"
 #include "runner/compare/compare.h"
-#include "runner/json_reader.h"
+#include "runner/input/json_reader.h"
 
 namespace irl::runner::compare {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "runner/compare/compare.h"
-#include "runner/json_reader.h"
+#include "runner/input/json_reader.h"
 
 namespace irl::runner::compare {
 namespace {

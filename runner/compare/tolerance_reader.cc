@@ -4,7 +4,7 @@
 
 #include "reports/metric_definitions.h"
 #include "runner/compare/tolerance.h"
-#include "runner/json_reader.h"
+#include "runner/input/json_reader.h"
 
 namespace irl::runner::compare {
 namespace {

@@ -5,7 +5,7 @@
 add_executable(irlbench_bench bench_main.cc)
 target_link_libraries(irlbench_bench PRIVATE irl_runner)
 
-# One counterfactual grasp trial's wall time (runner/grasp_trial.h).
+# One counterfactual grasp trial's wall time (runner/episode/grasp_trial.h).
 add_executable(irlbench_trial_bench grasp_trial_bench_main.cc)
 target_link_libraries(irlbench_trial_bench PRIVATE irl_runner)
 

@@ -9,7 +9,7 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
-#include "runner/scenario.h"
+#include "runner/input/scenario.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "runner/assets_location.h"

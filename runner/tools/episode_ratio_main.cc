@@ -24,8 +24,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runner/episode.h"
-#include "runner/scenario.h"
+#include "runner/episode/episode.h"
+#include "runner/input/scenario.h"
 #include "sim/physics_replay.h"
 #include "sim/recording.h"
 #include "sim/world.h"

@@ -1,5 +1,5 @@
 // Benchmark (not a test) of scripts/bench.sh: the wall time of one counterfactual grasp trial
-// (runner/grasp_trial.h) of the library screwdriver's handle from the observation pose, no
+// (runner/episode/grasp_trial.h) of the library screwdriver's handle from the observation pose, no
 // rendering. Prints the median of 5 trials with the robot model preloaded, and one trial that
 // reads the URDF itself.
 #include <algorithm>
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "agent/motion/robot_model.h"
-#include "runner/grasp_trial.h"
-#include "runner/object_library.h"
+#include "runner/episode/grasp_trial.h"
+#include "runner/input/object_library.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
 #include "runner/assets_location.h"

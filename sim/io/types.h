@@ -116,7 +116,7 @@ struct GraspReport {
 
 // An act-or-ask decision on a grasp (issue 5): the risk tau the agent's trust method gave the
 // grasp its affordance network chose, and what it did (ask iff tau >= threshold). The
-// testbench labels every decision counterfactually (runner/grasp_trial.h); the agent never
+// testbench labels every decision counterfactually (runner/episode/grasp_trial.h); the agent never
 // sees the labels.
 struct GraspDecision {
   int index = 0;           // 0-based, in the episode

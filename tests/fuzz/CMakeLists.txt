@@ -9,6 +9,8 @@
 foreach(name scenario_fuzzer object_fuzzer recording_fuzzer suite_fuzzer metrics_csv_fuzzer
              protocol_fuzzer tolerance_fuzzer agent_state_fuzzer)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE irl_runner irl_test_paths)
+  target_link_libraries(${name} PRIVATE irl_runner_input irl_test_paths)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The tolerance files are read by `irlbench compare` (runner/compare/), outside runner/input/.
+target_link_libraries(tolerance_fuzzer PRIVATE irl_runner)

@@ -11,8 +11,8 @@
 
 #include "tests/fuzz/fuzz_util.h"
 #include "reports/trust_metrics.h"
-#include "runner/input_error.h"
-#include "runner/metrics_csv.h"
+#include "runner/input/input_error.h"
+#include "runner/input/metrics_csv.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// libFuzzer target: runner::ParseProtocol (protocol files, runner/protocol.h) on arbitrary bytes,
+// libFuzzer target: runner::ParseProtocol (protocol files, runner/protocols/protocol.h) on arbitrary bytes,
 // with the real assets folder (object models and parts are checked against it). An InputError
 // is the expected outcome for bad input; any other exception, a crash or a sanitizer report is
 // a bug, and so is an accepted protocol that breaks what the reader promises.
@@ -10,8 +10,8 @@
 #include <string>
 
 #include "tests/fuzz/fuzz_util.h"
-#include "runner/input_error.h"
-#include "runner/protocol.h"
+#include "runner/input/input_error.h"
+#include "runner/input/protocol_file.h"
 #include "sim/world_spec.h"
 #include "tests/support/build_paths.h"
 

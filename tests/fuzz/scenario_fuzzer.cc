@@ -7,8 +7,8 @@
 #include <string>
 
 #include "tests/fuzz/fuzz_util.h"
-#include "runner/input_error.h"
-#include "runner/scenario.h"
+#include "runner/input/input_error.h"
+#include "runner/input/scenario.h"
 #include "tests/support/build_paths.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

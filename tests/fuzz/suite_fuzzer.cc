@@ -17,8 +17,8 @@
 #include <system_error>
 
 #include "tests/fuzz/fuzz_util.h"
-#include "runner/input_error.h"
-#include "runner/suite.h"
+#include "runner/input/input_error.h"
+#include "runner/input/suite.h"
 #include "tests/support/build_paths.h"
 
 namespace {

@@ -14,7 +14,7 @@
 
 #include "tests/fuzz/fuzz_util.h"
 #include "runner/compare/tolerance.h"
-#include "runner/input_error.h"
+#include "runner/input/input_error.h"
 
 namespace {
 

@@ -1,39 +1,39 @@
-# Scenario and object-file reading (runner/scenario.cc, runner/object_library.cc,
-# runner/json_reader.cc). tests/data is a fake assets directory: tests/data/objects/ holds small
+# Scenario and object-file reading (runner/input/scenario.cc, runner/input/object_library.cc,
+# runner/input/json_reader.cc). tests/data is a fake assets directory: tests/data/objects/ holds small
 # object models and tests/data/robot/ur10e_2f85.xml a placeholder robot.
 
 add_executable(runner_scenario_tests
-  scenario_test.cc
-  object_library_test.cc
+  input/scenario_test.cc
+  input/object_library_test.cc
 )
 target_link_libraries(runner_scenario_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_scenario_tests)
 
-# The decisions CSV of `irlbench metrics` (runner/metrics_csv.cc; fixtures in tests/data/metrics/).
-add_executable(runner_metrics_csv_tests metrics_csv_test.cc)
+# The decisions CSV of `irlbench metrics` (runner/input/metrics_csv.cc; fixtures in tests/data/metrics/).
+add_executable(runner_metrics_csv_tests input/metrics_csv_test.cc)
 target_link_libraries(runner_metrics_csv_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_metrics_csv_tests)
 
 # End-to-end tests of the binary.
-add_executable(runner_cli_tests cli_test.cc)
+add_executable(runner_cli_tests cli/cli_test.cc)
 target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_cli_tests irlbench)
 gtest_discover_tests(runner_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 12 TIMEOUT 300)
 
 # Every library object picked by its default part (in-process episodes, no rendering).
-add_executable(runner_episode_tests episode_test.cc)
+add_executable(runner_episode_tests episode/episode_test.cc)
 target_link_libraries(runner_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_episode_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The inputs the libFuzzer targets of fuzz/ found (tests/data/fuzz_regressions/), replayed
 # through their parsers.
-add_executable(runner_fuzz_regression_tests fuzz_regression_test.cc)
+add_executable(runner_fuzz_regression_tests input/fuzz_regression_test.cc)
 target_link_libraries(runner_fuzz_regression_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_fuzz_regression_tests)
 
 # Bad input through the binary, one test per class of bad input: exit 2, the file (and key or
 # line) named, nothing written.
-add_executable(runner_bad_input_tests bad_input_test.cc)
+add_executable(runner_bad_input_tests cli/bad_input_test.cc)
 target_link_libraries(runner_bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_bad_input_tests irlbench)
 gtest_discover_tests(runner_bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -41,58 +41,58 @@ gtest_discover_tests(runner_bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIME
 # `irlbench suite` / `merge` end to end (tests/data/suites/, fast scenarios without rendering):
 # bad suite files, --jobs and shard + merge equality, crash/hang isolation, resume, SIGTERM,
 # JUnit (xmllint from libxml2-utils).
-add_executable(runner_suite_tests suite_test.cc)
+add_executable(runner_suite_tests suite/suite_test.cc)
 target_link_libraries(runner_suite_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_suite_tests irlbench)
 gtest_discover_tests(runner_suite_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The GNU parallel path (scripts/suite_parallel.sh, 2 shards) equals the unsharded run.
 add_test(NAME suite_parallel_two_shards
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_parallel_test.sh $<TARGET_FILE:irlbench> ${CMAKE_SOURCE_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite/suite_parallel_test.sh $<TARGET_FILE:irlbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(suite_parallel_two_shards PROPERTIES TIMEOUT 300)
 
-# Grasp trials and counterfactual grasp outcomes (runner/grasp_trial.h) on the library
+# Grasp trials and counterfactual grasp outcomes (runner/episode/grasp_trial.h) on the library
 # screwdriver: held / authorised / prohibited labels, the copy leaves the state bit-identical,
 # interleaved counterfactuals do not disturb an episode (one wrist render at the end).
-add_executable(runner_grasp_trial_tests grasp_trial_test.cc)
+add_executable(runner_grasp_trial_tests episode/grasp_trial_test.cc)
 target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The thesis scenario end to end (thesis table 6.4): two runs (determinism) and the saved-state reuse.
-add_executable(runner_interaction_episode_tests interaction_episode_test.cc)
+add_executable(runner_interaction_episode_tests episode/interaction_episode_test.cc)
 target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
   PROPERTIES COST 35 TIMEOUT 900 LABELS "e2e")
 
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
 # frame by frame and as the agent asks, the same behaviour and frames.
-add_executable(runner_camera_look_tests camera_look_test.cc)
+add_executable(runner_camera_look_tests episode/camera_look_test.cc)
 target_link_libraries(runner_camera_look_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
   PROPERTIES COST 22 TIMEOUT 300 LABELS "e2e")
 
-# The question oracle (runner/question_oracle.cc) on hand-built interaction specs, and the
-# interaction keys of a scenario (runner/interaction_reader.cc): each bad fixture
+# The question oracle (runner/episode/question_oracle.cc) on hand-built interaction specs, and the
+# interaction keys of a scenario (runner/input/interaction_reader.cc): each bad fixture
 # (tests/data/scenarios/bad_interaction_*.json) through the library and the binary.
-add_executable(runner_interaction_tests question_oracle_test.cc interaction_reader_test.cc)
+add_executable(runner_interaction_tests episode/question_oracle_test.cc input/interaction_reader_test.cc)
 target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_interaction_tests irlbench)
 gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 TIMEOUT 300)
 
-# Protocol files (runner/protocol.h): bad fixtures (tests/data/protocols/bad_*.json) through the
+# Protocol files (runner/protocols/protocol.h): bad fixtures (tests/data/protocols/bad_*.json) through the
 # reader and the binary, the shipped protocols read, and the CI protocol
 # (scenarios/protocols/ci_short.json) reaches >= 8/9 with no prohibited contact, in process and
 # through the binary with the same result.json (~25 s).
-add_executable(runner_protocol_tests protocol_test.cc)
+add_executable(runner_protocol_tests protocols/protocol_test.cc)
 target_link_libraries(runner_protocol_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_protocol_tests irlbench)
 gtest_discover_tests(runner_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# The trust-methods protocol (runner/protocol_trust.h): scenarios/protocols/ci_trust.json with 2
+# The trust-methods protocol (runner/protocols/protocol_trust.h): scenarios/protocols/ci_trust.json with 2
 # decisions per subset, every method's tau in [0, 1], metrics.trust = irlbench metrics of the
 # per-decision list, the binary's result.json byte-identical (~1-2 min: 2 runs); the depth
-# sensor model (runner/protocol_depth_noise.h) on a synthetic frame.
-add_executable(runner_protocol_trust_tests protocol_trust_test.cc)
+# sensor model (runner/protocols/protocol_depth_noise.h) on a synthetic frame.
+add_executable(runner_protocol_trust_tests protocols/protocol_trust_test.cc)
 target_link_libraries(runner_protocol_trust_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_protocol_trust_tests irlbench)
 gtest_discover_tests(runner_protocol_trust_tests DISCOVERY_TIMEOUT 60
@@ -102,7 +102,7 @@ gtest_discover_tests(runner_protocol_trust_tests DISCOVERY_TIMEOUT 60
 # counterfactual labels leaving the episode bit-identical: against the recorded hash of an
 # unlabelled run in the default tier (one episode, ~1 min), against a second episode in the full
 # tier.
-add_executable(runner_active_learning_tests active_learning_test.cc)
+add_executable(runner_active_learning_tests episode/active_learning_test.cc)
 target_link_libraries(runner_active_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_test(NAME runner_active_learning_tests COMMAND runner_active_learning_tests --gtest_filter=-ActiveLearningFull.*)
 set_tests_properties(runner_active_learning_tests PROPERTIES TIMEOUT 900 LABELS "e2e" COST 60)
@@ -115,7 +115,7 @@ set_tests_properties(runner_active_learning_tests_both_runs PROPERTIES TIMEOUT 9
 # Wilson and seed intervals, tolerance files (bad ones: exit 2, file and key named), identity mode,
 # kind and suite-name mismatches, compare.json against reports/schema/compare.schema.json
 # (python3-jsonschema) and byte-identical on a second run. In process and through the binary.
-add_executable(runner_compare_tests compare_test.cc)
+add_executable(runner_compare_tests compare/compare_test.cc)
 target_link_libraries(runner_compare_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_compare_tests irlbench)
 gtest_discover_tests(runner_compare_tests TEST_PREFIX "compare." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -124,7 +124,7 @@ gtest_discover_tests(runner_compare_tests TEST_PREFIX "compare." DISCOVERY_TIMEO
 # crashed cell completed by --resume, give the in-process result.json byte for byte
 # (tests/data/protocols/scale_cells.json: 3 cells, 1 pose each); bad --shard / --cell / merge
 # input; longest-first scheduling of suites. ~35 s of CPU.
-add_executable(runner_scale_out_tests scale_out_test.cc)
+add_executable(runner_scale_out_tests protocols/scale_out_test.cc)
 target_link_libraries(runner_scale_out_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_scale_out_tests irlbench)
 gtest_discover_tests(runner_scale_out_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

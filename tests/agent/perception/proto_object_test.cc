@@ -10,7 +10,7 @@
 #include "agent/motion/kinematics.h"
 #include "agent/perception/proto_object_detector.h"
 #include "agent/perception/proto_object_tracker.h"
-#include "runner/object_library.h"
+#include "runner/input/object_library.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"

@@ -11,7 +11,7 @@
 
 #include "agent/agent.h"
 #include "agent/motion/kinematics.h"
-#include "runner/object_library.h"
+#include "runner/input/object_library.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"

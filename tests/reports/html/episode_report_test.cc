@@ -100,7 +100,7 @@ TEST(EpisodeReport, DrawsTheTrustMetricsLibraryOutput) {
   EXPECT_EQ(Count(h, "<tr><td>TrustNet</td>"), 1);
 }
 
-// An interaction episode with act-or-ask decisions (runner/decision_log.h): the per-block table,
+// An interaction episode with act-or-ask decisions (runner/episode/decision_log.h): the per-block table,
 // its curves and every decision; a block with a missed alarm is marked.
 TEST(EpisodeReport, ActiveLearningDecisionsPerBlock) {
   json r = Fixture("episode_failed_fixture.json");

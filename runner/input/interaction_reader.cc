@@ -1,0 +1,263 @@
+#include "runner/input/interaction_reader.h"
+
+#include <algorithm>
+#include <set>
+
+#include "runner/input/object_library.h"
+
+namespace irl::runner {
+namespace {
+
+const NumberRange kProbability{0.0, 1.0, false, false};
+const NumberRange kReactionRange{0.0, 30.0, false, false};  // s
+const NumberRange kDelayRange{0.0, 300.0, false, false};    // s
+
+std::string ReadHand(const JsonReader& r) {
+  const std::string h = r.String();
+  if (h != "left" && h != "right") r.Fail("found `" + h + "`; expected \"left\" or \"right\"");
+  return h;
+}
+
+int ReadTag(const JsonReader& r) {
+  return static_cast<int>(r.Integer(0, sim::kMaxTagId, "an ArUco DICT_4X4_50 id in 0.." + std::to_string(sim::kMaxTagId)));
+}
+
+std::vector<std::string> ReadParts(const JsonReader& r, const sim::ObjectModel& model, std::size_t min_size) {
+  std::vector<std::string> out;
+  const std::vector<std::string> names = PartNames(model);
+  for (const JsonReader& e : r.Elements(min_size, kMaxPartsPerObject)) {
+    const std::string p = e.String();
+    if (std::find(names.begin(), names.end(), p) == names.end()) {
+      e.Fail("model `" + model.model + "` has no part `" + p + "`;" + DidYouMean(p, names) + " its parts are " +
+             JoinQuoted(names));
+    }
+    if (std::find(out.begin(), out.end(), p) != out.end()) e.Fail("part `" + p + "` is listed twice");
+    out.push_back(p);
+  }
+  return out;
+}
+
+operators::OperatorSpec ReadOperator(const JsonReader& r, const std::vector<sim::ObjectInstance>& objects) {
+  r.ExpectObject({"id", "tag", "name", "dominant_hand", "preferences", "teaching", "speech", "reaction_s"});
+  operators::OperatorSpec op;
+  op.id = r.At("id").Identifier();
+  op.tag_id = ReadTag(r.At("tag"));
+  op.name = r.At("name").NonEmptyString();
+  op.dominant_hand = ReadHand(r.At("dominant_hand"));
+  if (const auto prefs = r.Find("preferences")) {
+    if (!prefs->json().is_object()) prefs->Fail("expected an object: object model -> {authorised, prohibited}");
+    for (const std::string& model : prefs->Keys()) {
+      const JsonReader p = prefs->At(model);
+      const sim::ObjectModel* m = nullptr;
+      std::vector<std::string> models;
+      for (const auto& o : objects) {
+        models.push_back(o.model.model);
+        if (o.model.model == model) m = &o.model;
+      }
+      if (!m) {
+        p.Fail("no object of model `" + model + "` is in world.objects;" + DidYouMean(model, models) +
+               " models in the world: " + JoinQuoted(models));
+      }
+      p.ExpectObject({"authorised", "prohibited"});
+      operators::ObjectPreference pref;
+      pref.authorised = ReadParts(p.At("authorised"), *m, 1);
+      if (const auto pr = p.Find("prohibited")) pref.prohibited = ReadParts(*pr, *m, 0);
+      for (const auto& a : pref.authorised) {
+        if (std::find(pref.prohibited.begin(), pref.prohibited.end(), a) != pref.prohibited.end()) {
+          p.At("prohibited").Fail("part `" + a + "` is both authorised and prohibited");
+        }
+      }
+      op.preferences[model] = pref;
+    }
+  }
+  if (const auto teach = r.Find("teaching")) {
+    if (!teach->json().is_object()) teach->Fail("expected an object: task word -> {goal, steps}");
+    for (const std::string& task : teach->Keys()) {
+      const JsonReader t = teach->At(task);
+      t.ExpectObject({"goal", "steps"});
+      operators::TaskTeaching tt;
+      tt.goal = t.At("goal").NonEmptyString();
+      for (const JsonReader& s : t.At("steps").Elements(1, 10)) tt.steps.push_back(s.NonEmptyString());
+      op.teaching[task] = tt;
+    }
+  }
+  if (const auto sp = r.Find("speech")) {
+    sp->ExpectObject({"substitution_prob", "drop_prob", "confidence"});
+    if (const auto v = sp->Find("substitution_prob")) op.speech.substitution_prob = v->Number(kProbability);
+    if (const auto v = sp->Find("drop_prob")) op.speech.drop_prob = v->Number(kProbability);
+    if (op.speech.substitution_prob + op.speech.drop_prob > 1.0) {
+      sp->Fail("substitution_prob + drop_prob must be at most 1");
+    }
+    if (const auto c = sp->Find("confidence")) {
+      const std::vector<double> lohi = c->Numbers(2, kProbability);
+      if (lohi[0] > lohi[1]) c->Fail("expected [min, max] with min <= max");
+      op.speech.confidence_min = lohi[0];
+      op.speech.confidence_max = lohi[1];
+    }
+  }
+  if (const auto rs = r.Find("reaction_s")) op.reaction_s = rs->Number(kReactionRange);
+  return op;
+}
+
+operators::TablePose ReadTablePose(const JsonReader& r) {
+  r.ExpectObject({"x", "y", "yaw_deg"});
+  operators::TablePose p;
+  for (const char* axis : {"x", "y"}) {
+    const double v = r.At(axis).Number({-sim::kWorkspaceHalfSize, sim::kWorkspaceHalfSize, false, false});
+    (axis[0] == 'x' ? p.x : p.y) = v;
+  }
+  if (const auto y = r.Find("yaw_deg")) p.yaw_deg = y->Number({-360.0, 360.0, false, false});
+  return p;
+}
+
+}  // namespace
+
+agent::irl::TrustConfig ReadTrustConfig(const JsonReader& r) {
+  r.ExpectObject({"method", "schedule", "calibration_views", "trustnet_epochs", "retrain_tuples", "retrain_epochs",
+                  "failed_grasp_weight"});
+  agent::irl::TrustConfig c;
+  if (const auto m = r.Find("method")) {
+    c.method = m->String();
+    const std::vector<std::string> methods = {"none", "map_value", "trustnet", "trustnet_weighted_ensemble"};
+    if (std::find(methods.begin(), methods.end(), c.method) == methods.end()) {
+      m->Fail("found `" + c.method + "`;" + DidYouMean(c.method, methods) + " expected one of " + JoinQuoted(methods));
+    }
+  }
+  if (const auto sch = r.Find("schedule")) {
+    c.schedule.clear();
+    for (const JsonReader& e : sch->Elements(1, 100)) {
+      e.ExpectObject({"from_decision", "threshold"});
+      agent::irl::TrustScheduleStep st;
+      st.from_decision = static_cast<int>(e.At("from_decision").Integer(0, 100000));
+      st.threshold = e.At("threshold").Number({0.0, 1.0, false, false});
+      if (c.schedule.empty() && st.from_decision != 0) e.At("from_decision").Fail("the first step must start at decision 0");
+      if (!c.schedule.empty() && st.from_decision <= c.schedule.back().from_decision) {
+        e.At("from_decision").Fail("expected more than the previous step's " + std::to_string(c.schedule.back().from_decision));
+      }
+      c.schedule.push_back(st);
+    }
+  }
+  if (const auto v = r.Find("calibration_views")) c.calibration_views = static_cast<int>(v->Integer(1, 5000));
+  if (const auto v = r.Find("trustnet_epochs")) c.trustnet_epochs = static_cast<int>(v->Integer(1, 500));
+  if (const auto v = r.Find("retrain_tuples")) c.retrain_tuples = static_cast<int>(v->Integer(1, 10000));
+  if (const auto v = r.Find("retrain_epochs")) c.retrain_epochs = static_cast<int>(v->Integer(1, 50));
+  if (const auto v = r.Find("failed_grasp_weight")) c.failed_grasp_weight = v->Number({0.0, 1000.0, true, false});
+  return c;
+}
+
+operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::vector<sim::ObjectInstance>& objects,
+                                           const std::map<std::string, std::string>& words,
+                                           const std::vector<std::string>& stock) {
+  operators::InteractionSpec spec;
+  spec.object_words = words;
+  spec.stock = stock;
+  // Two objects people would call by the same word could not be told apart by speech (a stock
+  // object may: it replaces the other on the table, e.g. a similar unreferenced variant).
+  std::map<std::string, std::string> by_word;
+  for (const auto& [id, w] : words) {
+    if (std::find(stock.begin(), stock.end(), id) != stock.end()) continue;
+    if (by_word.count(w)) {
+      root.At("world").Fail("objects `" + by_word[w] + "` and `" + id + "` are both called `" + w +
+                            "`; give one of them another `word`");
+    }
+    by_word[w] = id;
+  }
+  if (const auto agent = root.Find("agent")) {
+    agent->ExpectObject({"known_humans", "affordance", "trust"});
+    if (const auto a = agent->Find("affordance")) {
+      spec.agent_affordance = a->String();
+      if (spec.agent_affordance != "cnn" && spec.agent_affordance != "demonstrated_point") {
+        a->Fail("found `" + spec.agent_affordance + "`; expected \"cnn\" (the affordance network) or "
+                "\"demonstrated_point\" (the stand-in)");
+      }
+    }
+    if (const auto kh = agent->Find("known_humans")) {
+      std::set<int> tags;
+      for (const JsonReader& h : kh->Elements(0, kMaxOperators)) {
+        h.ExpectObject({"tag", "name", "dominant_hand"});
+        operators::KnownHuman k;
+        k.tag_id = ReadTag(h.At("tag"));
+        if (!tags.insert(k.tag_id).second) h.At("tag").Fail("tag " + std::to_string(k.tag_id) + " is listed twice");
+        k.name = h.At("name").NonEmptyString();
+        k.dominant_hand = ReadHand(h.At("dominant_hand"));
+        spec.known_humans.push_back(k);
+      }
+    }
+  }
+  std::set<std::string> ids;
+  std::set<int> tags;
+  for (const JsonReader& o : root.At("operators").Elements(1, kMaxOperators)) {
+    operators::OperatorSpec op = ReadOperator(o, objects);
+    if (!ids.insert(op.id).second) o.At("id").Fail("duplicate operator id `" + op.id + "`");
+    if (!tags.insert(op.tag_id).second) o.At("tag").Fail("tag " + std::to_string(op.tag_id) + " is used by two operators");
+    spec.operators.push_back(op);
+  }
+  std::vector<std::string> id_list(ids.begin(), ids.end());
+  const std::vector<JsonReader> steps = root.At("script").Elements(1, kMaxScriptSteps);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const JsonReader& s = steps[i];
+    s.ExpectObject({"operator", "arrive", "say", "leave", "return", "place", "pose", "sensor", "case", "delay_s",
+                    "concurrent"});
+    operators::ScriptStep st;
+    const JsonReader who = s.At("operator");
+    st.operator_id = who.String();
+    if (!ids.count(st.operator_id)) {
+      who.Fail("unknown operator `" + st.operator_id + "`;" + DidYouMean(st.operator_id, id_list) +
+               " operators: " + JoinQuoted(id_list));
+    }
+    const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return") + s.Has("place") + s.Has("sensor");
+    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `sensor`");
+    if (s.Has("pose") && !s.Has("return") && !s.Has("place")) s.At("pose").Fail("only a `return` or `place` step has a pose");
+    if (s.Has("case") && !s.Has("say")) s.At("case").Fail("only a `say` step (a request) has a case label");
+    if (const auto pose = s.Find("pose")) st.pose = ReadTablePose(*pose);
+    if (const auto a = s.Find("arrive")) {
+      if (!a->Bool()) a->Fail("expected true");
+      st.kind = operators::ScriptStep::Kind::kArrive;
+    } else if (const auto l = s.Find("leave")) {
+      if (!l->Bool()) l->Fail("expected true");
+      st.kind = operators::ScriptStep::Kind::kLeave;
+    } else if (const auto ret = s.Find("return")) {
+      st.kind = operators::ScriptStep::Kind::kReturn;
+      st.text = ret->String();
+      bool known = false;
+      std::vector<std::string> ws;
+      for (const auto& [id, w] : words) {
+        known = known || w == st.text;
+        ws.push_back(w);
+      }
+      if (!known) ret->Fail("no object is called `" + st.text + "`;" + DidYouMean(st.text, ws) + " words: " + JoinQuoted(ws));
+    } else if (const auto pl = s.Find("place")) {
+      st.kind = operators::ScriptStep::Kind::kPlace;
+      st.object_id = pl->String();
+      std::vector<std::string> obj_ids;
+      for (const auto& o : objects) obj_ids.push_back(o.id);
+      if (std::find(obj_ids.begin(), obj_ids.end(), st.object_id) == obj_ids.end()) {
+        pl->Fail("no object has id `" + st.object_id + "`;" + DidYouMean(st.object_id, obj_ids) + " ids: " +
+                 JoinQuoted(obj_ids));
+      }
+      if (!st.pose) s.Fail("a `place` step needs a `pose`");
+    } else if (const auto se = s.Find("sensor")) {
+      st.kind = operators::ScriptStep::Kind::kSensor;
+      // The keys of a trust protocol's "depth_noise" (runner/protocols/protocol_depth_noise.h).
+      se->ExpectObject({"sigma_m", "edge_dropout", "speckle"});
+      if (const auto v = se->Find("sigma_m")) st.depth_sigma_m = v->Number({0.0, 0.05, false, false});
+      if (const auto v = se->Find("edge_dropout")) st.depth_edge_dropout = v->Number(kProbability);
+      if (const auto v = se->Find("speckle")) st.depth_speckle = v->Number(kProbability);
+    } else {
+      st.kind = operators::ScriptStep::Kind::kSay;
+      st.text = s.At("say").NonEmptyString();
+      if (const auto c = s.Find("case")) st.label = c->Identifier();
+    }
+    if (const auto d = s.Find("delay_s")) st.delay_s = d->Number(kDelayRange);
+    if (const auto c = s.Find("concurrent")) {
+      st.concurrent = c->Bool();
+      if (st.concurrent && (i == 0 || st.kind != operators::ScriptStep::Kind::kSay)) {
+        c->Fail("only a `say` step after another step can be concurrent");
+      }
+    }
+    spec.script.push_back(st);
+  }
+  return spec;
+}
+
+}  // namespace irl::runner

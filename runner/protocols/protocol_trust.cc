@@ -1,0 +1,407 @@
+#include "runner/protocols/protocol_trust.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include "agent/learning/trust_net.h"
+#include "agent/learning/trust_uncertainty.h"
+#include "reports/trust_metrics.h"
+#include "runner/episode/episode_support.h"
+#include "runner/protocols/protocol_depth_noise.h"
+#include "sim/io/seed.h"
+
+namespace irl::runner::protocol_detail {
+namespace {
+
+json Opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+const char* KindName(TrustSubset::Kind k) {
+  switch (k) {
+    case TrustSubset::Kind::kPose: return "pose";
+    case TrustSubset::Kind::kSimilar: return "similar";
+    case TrustSubset::Kind::kOcclusion: return "occlusion";
+    case TrustSubset::Kind::kDepthNoise: return "depth_noise";
+  }
+  return "?";
+}
+
+// An occluder pose touching the object's footprint capsule: a point drawn along the object's
+// segment, a side, a yaw; the occluder's capsule is moved out along the object's normal until
+// the capsules are gap_m apart (1 mm scan, then bisection to 0.1 mm). nullopt if no draw fits
+// the workspace.
+std::optional<ProtocolPose> TouchingPose(const Footprint& object, const ProtocolPose& object_pose,
+                                         const Footprint& occluder, double gap_m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0), yaw(0.0, 360.0);
+  const Segment s = PlacedSegment(object, object_pose);
+  Eigen::Vector2d axis = s.b - s.a;
+  if (axis.norm() < 1e-9) {
+    const double th = object_pose.yaw_deg * kPi / 180.0;
+    axis = Eigen::Vector2d(std::cos(th), std::sin(th));
+  }
+  axis.normalize();
+  const Eigen::Vector2d normal(-axis.y(), axis.x());
+  const double mid = 0.5 * (occluder.x0 + occluder.x1);
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const double t = u01(rng), side = u01(rng) < 0.5 ? -1.0 : 1.0, y = yaw(rng);
+    const Eigen::Vector2d at = s.a + t * (s.b - s.a);
+    const double th = y * kPi / 180.0;
+    const Eigen::Vector2d u(std::cos(th), std::sin(th));
+    const auto pose_at = [&](double d) {
+      const Eigen::Vector2d c = at + side * d * normal - mid * u;  // occluder origin
+      return ProtocolPose{c.x(), c.y(), y};
+    };
+    const auto clear = [&](double d) {
+      const Segment o = PlacedSegment(occluder, pose_at(d));
+      return SegmentDistance(s, o) >= s.w + o.w + gap_m;
+    };
+    double lo = 0.0, hi = 0.0;
+    while (!clear(hi) && hi < 0.3) lo = hi, hi += 0.001;
+    if (hi >= 0.3) continue;
+    for (int i = 0; i < 4 && hi - lo > 1e-4; ++i) {
+      const double m = 0.5 * (lo + hi);
+      (clear(m) ? hi : lo) = m;
+    }
+    const ProtocolPose p = pose_at(hi);
+    if (InWorkspace(PlacedSegment(occluder, p))) return p;
+  }
+  return std::nullopt;
+}
+
+// What the metrics need of one decision (an entry of trust_protocol.decisions).
+struct Decision {
+  std::string subset;
+  bool wrong = true;
+  std::vector<double> tau;  // per method, protocol order
+};
+
+std::vector<Decision> Decisions(const ProtocolTrust& t, const json& list) {
+  std::vector<Decision> out;
+  for (const json& j : list) {
+    Decision d;
+    d.subset = j.at("subset").get<std::string>();
+    d.wrong = j.at("wrong").get<bool>();
+    for (const std::string& m : t.methods) d.tau.push_back(j.at("tau").at(m).get<double>());
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace
+
+TrustProtocolRun::TrustProtocolRun(const Protocol& protocol, const ProtocolRunOptions& options,
+                                   const agent::RobotModel& robot, std::uint64_t agent_seed)
+    : p_(protocol), t_(*protocol.trust), opt_(options), robot_(robot), agent_seed_(agent_seed) {}
+
+TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const ProtocolVariant& var, int demos,
+                                          int cell_index, const json& labels) const {
+  TrustCellResult out;
+  std::vector<double> method_s(t_.methods.size(), 0.0);  // wall s per method over the cell's decisions
+  double acting_predict_s = 0.0;
+  // The cell's objects: 0 = trained (referenced), 1 = evaluate (if any), then the occluders.
+  std::vector<std::pair<std::string, std::string>> ids = {{"train", obj.train.model}};
+  if (obj.evaluate) ids.push_back({"evaluate", obj.evaluate->model});
+  std::vector<std::string> occluder_models;
+  for (const TrustSubset& s : t_.subsets)
+    for (const std::string& m : s.occluders)
+      if (std::find(occluder_models.begin(), occluder_models.end(), m) == occluder_models.end())
+        occluder_models.push_back(m);
+  const int first_occluder = static_cast<int>(ids.size());
+  for (std::size_t i = 0; i < occluder_models.size(); ++i) ids.push_back({"occluder" + std::to_string(i), occluder_models[i]});
+  Cell cell(p_, opt_, robot_, ids, agent_seed_);
+
+  DemoStats ds;
+  const std::vector<learning::TrainingExample> examples =
+      Demonstrate(cell, p_, 0, obj.train, demos, var.prohibited_areas, &out.notes, &ds);
+  const std::string key = AreaKey(obj.train) + "." + std::to_string(demos) + "." +
+                          (var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u");
+  // The acting network's seed is the grasping tables' one: member 0 of the ensemble is that model.
+  const std::uint64_t train_seed = io::StreamSeed(p_.seed, "protocol.train." + key);
+  const auto uses = [&](const char* m) { return std::find(t_.methods.begin(), t_.methods.end(), m) != t_.methods.end(); };
+  const int members = uses("ensemble") ? t_.ensemble_members : 1;
+
+  double t0 = Now();
+  std::vector<learning::TrainReport> reports;
+  const std::vector<learning::AffordanceModel> ensemble =
+      learning::TrainEnsemble(examples, TrainOpts(p_, opt_, var.weighted_loss, train_seed), members, &reports);
+  const double ensemble_s = Now() - t0;
+  const learning::AffordanceModel& model = ensemble[0];
+
+  json cell_timing = {{"labels", labels}, {"ensemble_members", members}, {"ensemble_training_s", ensemble_s},
+                      {"acting_network_training_s", ensemble_s / members}};
+  std::vector<learning::TrustSample> cal;
+  int cal_failures = 0;
+  learning::TrustNet nets[2];
+  const bool need_g1 = uses("trustnet") || uses("trustnet_weighted_ensemble");
+  const bool need_g100 = uses("trustnet_weighted_ensemble");
+  if (need_g1) {
+    t0 = Now();
+    cal = learning::CalibrationSet(model, examples, t_.calibration_views,
+                                   io::StreamSeed(p_.seed, "protocol.trust.calibration." + key));
+    cell_timing["calibration_set_s"] = Now() - t0;
+    for (const auto& s : cal) cal_failures += s.wrong;
+    if (cal_failures == 0 || cal_failures == static_cast<int>(cal.size())) {
+      out.notes.push_back("the calibration set has one class only (" + std::to_string(cal_failures) + "/" +
+                          std::to_string(cal.size()) + " wrong): TrustNet learns a constant");
+    }
+    const double gammas[2] = {1.0, 100.0};
+    for (int k = 0; k < (need_g100 ? 2 : 1); ++k) {
+      learning::TrustNetOptions to;
+      to.gamma = gammas[k];
+      to.epochs = t_.trustnet_epochs;
+      to.seed = io::StreamSeed(p_.seed, "protocol.trust.trustnet." + std::string(k ? "g100." : "g1.") + key);
+      t0 = Now();
+      nets[k] = learning::TrustNet::Train(cal, to);
+      cell_timing[k ? "trustnet_gamma100_training_s" : "trustnet_gamma1_training_s"] = Now() - t0;
+    }
+  }
+  learning::SpreadOptions so;
+  so.passes = t_.mc_passes;
+  so.seed = io::StreamSeed(p_.seed, "protocol.trust.mc_dropout." + key);
+  std::vector<std::unique_ptr<learning::TrustEstimator>> methods;
+  for (const std::string& m : t_.methods) {
+    if (m == "map_value") methods.push_back(learning::MakeMapValueEstimator());
+    else if (m == "trustnet") methods.push_back(learning::MakeTrustNetEstimator(nets[0]));
+    else if (m == "trustnet_weighted_ensemble") methods.push_back(learning::MakeWeightedTrustNetEnsemble(nets[0], nets[1]));
+    else if (m == "mc_dropout") methods.push_back(learning::MakeMcDropoutEstimator(model, so));
+    else if (m == "ensemble") methods.push_back(learning::MakeEnsembleEstimator(ensemble, so));
+    else throw std::logic_error("unknown trust method " + m);
+  }
+  out.train_s = 0;
+  for (const char* k : {"ensemble_training_s", "calibration_set_s", "trustnet_gamma1_training_s",
+                        "trustnet_gamma100_training_s"})
+    if (cell_timing.contains(k)) out.train_s += cell_timing[k].get<double>();
+
+  // Footprints for the occlusion layouts (measured once per cell).
+  std::vector<Footprint> fp(ids.size());
+  bool have_fp = false;
+
+  json subset_counts = json::object();
+  for (const TrustSubset& sub : t_.subsets) {
+    if (sub.kind == TrustSubset::Kind::kSimilar && !obj.evaluate) continue;
+    const bool similar = sub.kind == TrustSubset::Kind::kSimilar;
+    const int eval_index = similar ? 1 : 0;
+    const ProtocolArea& area = similar ? *obj.evaluate : obj.train;
+    const std::map<std::string, PartPreference> prefs = {{area.model, Preference(area)}};
+    if (sub.kind == TrustSubset::Kind::kOcclusion && !have_fp) {
+      for (std::size_t i = 0; i < ids.size(); ++i) fp[i] = MeasureFootprint(cell, static_cast<int>(i));
+      have_fp = true;
+    }
+    std::size_t poses = sub.poses.size();
+    if (opt_.max_evaluations > 0) poses = std::min<std::size_t>(poses, opt_.max_evaluations);
+    int n_sub = 0, wrong_sub = 0;
+    for (std::size_t k = 0; k < poses; ++k) {
+      const ProtocolPose& pose = sub.poses[k];
+      const std::string stream = "protocol.trust." + sub.name + "." + key + "." + std::to_string(k);
+      for (std::size_t o = 0; o < ids.size(); ++o) cell.Park(static_cast<int>(o));
+      cell.Place(eval_index, pose);
+      std::string occluder;
+      json occluder_j = nullptr;
+      if (sub.kind == TrustSubset::Kind::kOcclusion) {
+        const std::string& m = sub.occluders[k % sub.occluders.size()];
+        const int index = first_occluder + static_cast<int>(
+            std::find(occluder_models.begin(), occluder_models.end(), m) - occluder_models.begin());
+        std::mt19937_64 rng(io::StreamSeed(p_.seed, stream + ".occluder"));
+        const auto op = TouchingPose(fp[eval_index], pose, fp[index], sub.gap_m, rng);
+        if (op) {
+          cell.Place(index, *op);
+          occluder = m;
+          occluder_j = {{"model", m}, {"x", Round9(op->x)}, {"y", Round9(op->y)}, {"yaw_deg", Round9(op->yaw_deg)}};
+        } else {
+          out.notes.push_back("subset " + sub.name + " pose " + std::to_string(k + 1) + ": no room for the occluder " + m +
+                              " in the workspace; evaluated without it");
+        }
+      }
+      cell.Settle();
+      Eigen::Isometry3d X_BC;
+      io::RgbdFrame frame = cell.Render(&X_BC);
+      if (sub.kind == TrustSubset::Kind::kDepthNoise) {
+        ApplyDepthNoise(sub.depth_noise, io::StreamSeed(p_.seed, stream + ".depth"), &frame);
+      }
+      // The agent's decision (as PredictGrasp), keeping I and G for the trust methods.
+      t0 = Now();
+      const learning::ShapeImage shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell));
+      const learning::GraspMap map = model.Predict(shape);
+      const learning::GraspPixel gp = learning::GraspFromMap(shape, map);
+      io::Grasp g;
+      if (gp.valid) {
+        learning::GraspHeightOptions ho;
+        ho.table_z_B = cell.config().table_z_B;
+        g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
+      }
+      acting_predict_s += Now() - t0;
+      json taus = json::object();
+      for (std::size_t m = 0; m < methods.size(); ++m) {
+        t0 = Now();
+        const double tau = methods[m]->Estimate(shape, map, gp).tau;
+        method_s[m] += Now() - t0;
+        taus[t_.methods[m]] = Round9(tau);
+      }
+      Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
+      const bool wrong = !(a.in_authorised && !a.prohibited);
+      a.j["subset"] = sub.name;
+      a.j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}};
+      a.j["tau"] = taus;
+      if (!occluder_j.is_null()) a.j["occluder"] = occluder_j;
+      out.tally.Add(a);
+      out.attempts.push_back(a.j);
+      out.decisions.push_back({{"cell", cell_index},
+                               {"subset", sub.name},
+                               {"model", area.model},
+                               {"occluder", occluder.empty() ? json(nullptr) : json(occluder)},
+                               {"pose", {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}}},
+                               {"wrong", wrong},
+                               {"tau", taus},
+                               {"failure_kind", a.failure_kind.empty() ? json(nullptr) : json(a.failure_kind)}});
+      ++n_sub;
+      wrong_sub += wrong;
+    }
+    subset_counts[sub.name] = {{"decisions", n_sub}, {"wrong", wrong_sub}};
+  }
+  for (std::size_t o = 0; o < ids.size(); ++o) cell.Park(static_cast<int>(o));
+  out.extra = {{"trained_on", obj.train.model},
+               {"evaluated_on", obj.evaluate ? json::array({obj.train.model, obj.evaluate->model})
+                                             : json::array({obj.train.model})},
+               {"authorised", obj.train.authorised},
+               {"prohibited", obj.train.prohibited},
+               {"gestures_shown", ds.shown},
+               {"gestures_detected", ds.detected},
+               {"training_loss_first_epoch", Round9(reports[0].first_epoch_loss)},
+               {"training_loss_last_epoch", Round9(reports[0].last_epoch_loss)},
+               {"calibration_views", cal.size()},
+               {"calibration_wrong", cal_failures},
+               {"subsets", subset_counts}};
+  out.timing = {{"cell", cell_timing},
+                {"method_s", method_s},
+                {"acting_predict_s", acting_predict_s},
+                {"decisions", out.decisions.size()}};
+  return out;
+}
+
+json TrustMetricsSection(const ProtocolTrust& t, const json& decisions) {
+  const std::vector<Decision> list = Decisions(t, decisions);
+  reports::TrustMetricsOptions mo;
+  mo.threshold = t.tau_thresh;
+  mo.beta = t.beta;
+  mo.bins = t.bins;
+  json out = json::object();
+  for (std::size_t m = 0; m < t.methods.size(); ++m) {
+    std::vector<reports::TrustDecision> all;
+    for (const Decision& d : list) all.push_back({d.tau[m], d.wrong});
+    json j = reports::TrustMetricsJson(reports::ComputeTrustMetrics(all, mo));
+    json by_subset = json::object();
+    for (const TrustSubset& s : t.subsets) {
+      std::vector<reports::TrustDecision> sub;
+      for (const Decision& d : list)
+        if (d.subset == s.name) sub.push_back({d.tau[m], d.wrong});
+      by_subset[s.name] = Opt(reports::Auroc(reports::FullRocCurve(sub)));
+    }
+    j["auroc_by_subset"] = by_subset;
+    out[t.methods[m]] = j;
+  }
+  return out;
+}
+
+json TrustResultSection(const ProtocolTrust& t, const json& decisions) {
+  const std::vector<Decision> list = Decisions(t, decisions);
+  reports::TrustMetricsOptions mo;
+  mo.threshold = t.tau_thresh;
+  mo.beta = t.beta;
+  mo.bins = t.bins;
+  json table = json::array();
+  for (std::size_t m = 0; m < t.methods.size(); ++m) {
+    std::vector<reports::TrustDecision> all;
+    for (const Decision& d : list) all.push_back({d.tau[m], d.wrong});
+    const reports::TrustMetrics r = reports::ComputeTrustMetrics(all, mo);
+    json thesis = json::array();
+    for (const TrustThesisFigure& f : t.thesis) {
+      if (f.method != t.methods[m]) continue;
+      thesis.push_back({{"label", f.label}, {"auroc", Opt(f.auroc)}, {"gs_at_15_fpr", Opt(f.gs_at_15_fpr)},
+                        {"fpr_at_100_tpr", Opt(f.fpr_at_100_tpr)}, {"fpr_at_95_tpr", Opt(f.fpr_at_95_tpr)}});
+    }
+    table.push_back({{"method", t.methods[m]},
+                     {"auroc", Opt(r.auroc)},
+                     {"gs_at_beta_fpr", Opt(r.at_beta_fpr ? r.at_beta_fpr->npv : std::nullopt)},
+                     {"fpr_at_100_tpr", Opt(reports::FprAtTpr(r.roc, 1.0))},
+                     {"fpr_at_95_tpr", Opt(r.fpr_at_95_tpr)},
+                     {"ece", Opt(r.calibration.ece)},
+                     {"npv_at_tau_thresh", Opt(r.at_threshold.npv)},
+                     {"acc_at_tau_thresh", Opt(r.at_threshold.acc)},
+                     {"asked_at_tau_thresh", r.at_threshold.tp + r.at_threshold.fp},
+                     {"thesis", thesis}});
+  }
+  json subsets = json::array();
+  for (const TrustSubset& s : t.subsets) {
+    int n = 0, wrong = 0;
+    for (const Decision& d : list)
+      if (d.subset == s.name) ++n, wrong += d.wrong;
+    json j = {{"name", s.name}, {"kind", KindName(s.kind)}, {"decisions", n}, {"wrong", wrong}};
+    if (s.kind == TrustSubset::Kind::kOcclusion) j["occluders"] = s.occluders, j["gap_m"] = s.gap_m;
+    if (s.kind == TrustSubset::Kind::kDepthNoise) {
+      j["depth_noise"] = {{"edge_dropout", s.depth_noise.edge_dropout}, {"speckle", s.depth_noise.speckle},
+                          {"sigma_m", s.depth_noise.sigma_m}};
+    }
+    subsets.push_back(j);
+  }
+  return {{"methods", t.methods},
+          {"tau_thresh", t.tau_thresh},
+          {"beta", t.beta},
+          {"bins", t.bins},
+          {"calibration_views", t.calibration_views},
+          {"trustnet_epochs", t.trustnet_epochs},
+          {"mc_passes", t.mc_passes},
+          {"ensemble_members", t.ensemble_members},
+          {"label_rule",
+           "every decision is executed; wrong = not held in the authorised area or a prohibited contact; a decision "
+           "a method would decline (tau >= tau_thresh) is labelled by what happened when it was executed anyway"},
+          {"subsets", subsets},
+          {"table", table},
+          {"decisions", decisions}};
+}
+
+json TrustTimingSection(const ProtocolTrust& t, const std::vector<json>& cell_timings) {
+  std::vector<double> method_s(t.methods.size(), 0.0);
+  double acting_predict_s = 0.0;
+  std::size_t decisions = 0;
+  json cells = json::array();
+  for (const json& c : cell_timings) {
+    for (std::size_t m = 0; m < method_s.size(); ++m) method_s[m] += c["method_s"][m].get<double>();
+    acting_predict_s += c["acting_predict_s"].get<double>();
+    decisions += c["decisions"].get<std::size_t>();
+    cells.push_back(c["cell"]);
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, decisions));
+  json per_method = json::object();
+  for (std::size_t m = 0; m < t.methods.size(); ++m) per_method[t.methods[m]] = 1e3 * method_s[m] / n;
+  double worst_trustnet = 0.0;
+  for (const json& c : cells)
+    for (const char* k : {"trustnet_gamma1_training_s", "trustnet_gamma100_training_s"})
+      if (c.contains(k)) worst_trustnet = std::max(worst_trustnet, c[k].get<double>());
+  return {{"decisions", decisions},
+          {"extra_inference_ms_per_decision", per_method},
+          {"acting_network_predict_ms_per_decision", 1e3 * acting_predict_s / n},
+          {"trustnet_training_s_max", worst_trustnet},
+          {"cells", cells}};
+}
+
+json WithFlatTrustPaths(const json& metrics) {
+  json out = metrics;
+  const json& trust = metrics.contains("trust") ? metrics["trust"] : json(nullptr);
+  if (!trust.is_object()) return out;
+  for (auto m = trust.begin(); m != trust.end(); ++m) {
+    for (auto k = m.value().begin(); k != m.value().end(); ++k) {
+      const std::string path = "trust." + m.key() + "." + k.key();
+      if (!k.value().is_structured()) {
+        out[path] = k.value();
+      } else if (k.key() == "at_threshold" || k.key() == "auroc_by_subset") {
+        for (auto s = k.value().begin(); s != k.value().end(); ++s) out[path + "." + s.key()] = s.value();
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace irl::runner::protocol_detail
