@@ -22,6 +22,7 @@ target_link_libraries(irl_runner_input PUBLIC irl_sim irl_agent irl_operators ir
 add_library(irl_runner STATIC
   episode/episode.cc
   episode/episode_support.cc
+  episode/cell_prior.cc
   episode/interaction_episode.cc
   episode/decision_log.cc
   episode/question_oracle.cc
@@ -30,6 +31,8 @@ add_library(irl_runner STATIC
   suite/child_pool.cc
   suite/suite_runner.cc
   suite/suite_result.cc
+  suite/suite_output.cc
+  suite/suite_merge.cc
   episode/grasp_trial.cc
   protocols/protocol.cc
   protocols/protocol_cell.cc

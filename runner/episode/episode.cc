@@ -1,5 +1,6 @@
 #include "runner/episode/episode.h"
 
+#include "runner/episode/cell_prior.h"
 #include "runner/episode/episode_support.h"
 #include "runner/episode/interaction_episode.h"
 
@@ -43,16 +44,7 @@ EpisodeOutput RunEpisode(const Scenario& sc, const RunOptions& options) {
   std::unique_ptr<sim::Renderer> renderer;
   if (sc.world.render.wrist || sc.world.render.scene) renderer = std::make_unique<sim::Renderer>(*world);
 
-  agent::AgentConfig config;
-  config.urdf_path = options.assets_dir + "/robot/ur10e.urdf";
-  // Prior knowledge of the cell (a calibrated cell): table height and workspace centre in B.
-  const Eigen::Isometry3d X_WB = sim::BaseInWorld(*world, state);
-  const Eigen::Vector3d centre_B =
-      X_WB.inverse() * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
-  config.table_z_B = centre_B.z();
-  config.workspace_centre_B = centre_B;
-  config.seed = io::StreamSeed(sc.seed, "agent");
-  agent::Agent agent(config);
+  agent::Agent agent(CalibratedCellConfig(*world, state, io::StreamSeed(sc.seed, "agent"), options.assets_dir));
 
   operators::ScriptedOperator op("operator_1", {sc.task.object_id, sc.task.part, sc.task.instruct_at_s});
   const int target = world->ObjectIndex(sc.task.object_id);

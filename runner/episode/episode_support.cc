@@ -10,14 +10,13 @@
 #include <stdexcept>
 
 #include "reports/expectation.h"
-#include "sim/io/check.h"
 #include "sim/hash.h"
+#include "sim/io/check.h"
 #include "sim/state_edit.h"
 
 namespace irl::runner {
 using nlohmann::json;
 
-double Seconds(EpisodeClock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 double Round9(double v) { return std::round(v * 1e9) / 1e9; }
 

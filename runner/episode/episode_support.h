@@ -11,14 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/input/scenario.h"
+#include "runner/wall_clock.h"
 #include "sim/io/types.h"
 #include "sim/recording.h"
 #include "sim/world.h"
 
 namespace irl::runner {
 
-using EpisodeClock = std::chrono::steady_clock;
-double Seconds(EpisodeClock::duration d);
+using EpisodeClock = WallClock;
 
 // Values in result.json are rounded to 1e-9 (nanometres, nanoradians): far below anything
 // measured, and the text stays short. Rounding is deterministic.

@@ -8,6 +8,7 @@
 
 #include "agent/agent.h"
 #include "reports/grasp_metrics.h"
+#include "runner/episode/cell_prior.h"
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/io/seed.h"
@@ -23,20 +24,6 @@ double Round9(double v) { return std::round(v * 1e9) / 1e9; }
 
 json GraspJson(const io::Grasp& g) {
   return {{"x", Round9(g.x)}, {"y", Round9(g.y)}, {"z", Round9(g.z)}, {"theta", Round9(g.theta)}};
-}
-
-// The agent's configuration in this cell, as runner/episode/episode.cc builds it: table-top height
-// and workspace centre in B (prior knowledge of a calibrated cell).
-agent::AgentConfig AgentConfigForWorld(const sim::World& world, const sim::SimState& state,
-                                       std::uint64_t agent_seed) {
-  agent::AgentConfig config;
-  const Eigen::Isometry3d X_WB = sim::BaseInWorld(world, state);
-  const Eigen::Vector3d centre_B =
-      X_WB.inverse() * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
-  config.table_z_B = centre_B.z();
-  config.workspace_centre_B = centre_B;
-  config.seed = agent_seed;
-  return config;
 }
 
 // Pad-part contacts of the watch, by object id.
@@ -140,7 +127,7 @@ agent::GraspExecutorOptions AgentExecutorOptions(const sim::World& world, const 
                                                  std::uint64_t agent_seed) {
   // As agent::Agent's constructor.
   agent::GraspExecutorOptions options;
-  options.table_z_B = AgentConfigForWorld(world, state, agent_seed).table_z_B;
+  options.table_z_B = CalibratedCellConfig(world, state, agent_seed).table_z_B;
   options.ik.seed = io::StreamSeed(agent_seed, "agent.ik.grasp");
   return options;
 }
@@ -160,7 +147,7 @@ GraspTrialResult RunGraspTrial(const sim::World& world, sim::SimState& state, co
     const io::JointVector q =
         options.observation_pose
             ? *options.observation_pose
-            : agent::ObservationPose(*model, AgentConfigForWorld(world, state, options.agent_seed));
+            : agent::ObservationPose(*model, CalibratedCellConfig(world, state, options.agent_seed));
     // Arm at q with zero velocity and q commanded; gripper open and commanded open.
     sim::TeleportArm(world, state, q);
     sim::OpenGripper(world, state);

@@ -12,10 +12,11 @@
 #include "operators/operator_crew.h"
 #include "reports/grasp_metrics.h"
 #include "runner/episode/decision_log.h"
+#include "runner/episode/cell_prior.h"
 #include "runner/episode/episode_support.h"
+#include "runner/episode/question_oracle.h"
 #include "runner/input/input_error.h"
 #include "runner/protocols/protocol_depth_noise.h"
-#include "runner/episode/question_oracle.h"
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
@@ -47,13 +48,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
 
   // The agent's prior knowledge of the cell (a calibrated cell) and of people.
   agent::irl::IrlAgentConfig config;
-  config.body.urdf_path = options.assets_dir + "/robot/ur10e.urdf";
-  const Eigen::Isometry3d X_WB = sim::BaseInWorld(*world, state);
-  const Eigen::Vector3d centre_B =
-      X_WB.inverse() * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
-  config.body.table_z_B = centre_B.z();
-  config.body.workspace_centre_B = centre_B;
-  config.body.seed = io::StreamSeed(sc.seed, "agent");
+  config.body = CalibratedCellConfig(*world, state, io::StreamSeed(sc.seed, "agent"), options.assets_dir);
   sim::RefreshKinematics(*world, state);
   config.X_BS = sim::SceneCameraPoseInBase(*world, state);
   config.affordance_method = spec.agent_affordance;

@@ -1,7 +1,7 @@
 #include "runner/episode/question_oracle.h"
 
-#include "agent/language/utterance_parser.h"
 #include "agent/knowledge/goal.h"
+#include "agent/language/utterance_parser.h"
 
 namespace irl::runner {
 using nlohmann::json;

@@ -24,9 +24,9 @@
 #include "runner/input/object_library.h"
 #include "runner/protocols/protocol_cell.h"
 #include "runner/protocols/protocol_trust.h"
-#include "sim/io/check.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
+#include "sim/io/check.h"
 #include "sim/io/seed.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
@@ -139,10 +139,10 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
       io::StreamSeed(p.seed, "protocol.train." + AreaKey(obj.train) + "." + std::to_string(demos) + "." +
                                  (var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u"));
   learning::TrainReport rep;
-  const double t_train = Now();
+  const double t_train = NowSeconds();
   const learning::AffordanceModel model =
       learning::AffordanceModel::Train(examples, TrainOpts(p, opt, var.weighted_loss, train_seed), &rep);
-  r.train_s = Now() - t_train;
+  r.train_s = NowSeconds() - t_train;
   const std::map<std::string, PartPreference> prefs = {{eval.model, Preference(eval)}};
   std::size_t poses = p.evaluation_poses.size();
   if (opt.max_evaluations > 0) poses = std::min<std::size_t>(poses, opt.max_evaluations);
@@ -181,10 +181,10 @@ CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const a
   const std::vector<learning::TrainingExample> examples = Demonstrate(cell, p, 0, g.train, 3, true, &r.notes, &ds);
   const std::uint64_t train_seed = io::StreamSeed(p.seed, "protocol.train." + AreaKey(g.train) + ".3.pw");
   learning::TrainReport rep;
-  const double t_train = Now();
+  const double t_train = NowSeconds();
   const learning::AffordanceModel model =
       learning::AffordanceModel::Train(examples, TrainOpts(p, opt, true, train_seed), &rep);
-  r.train_s = Now() - t_train;
+  r.train_s = NowSeconds() - t_train;
   std::map<std::string, PartPreference> prefs;
   for (const ProtocolArea& m : g.members) prefs[m.model] = Preference(m);
   std::vector<Footprint> fp;
@@ -327,7 +327,7 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
                             " cell(s)");
   }
   const ProtocolCellSpec& spec = specs[k];
-  const double t_cell = Now();
+  const double t_cell = NowSeconds();
   const agent::RobotModel robot(opt.assets_dir + "/robot/ur10e.urdf");
   const std::uint64_t agent_seed = io::StreamSeed(p.seed, "agent");
   CellRun r;
@@ -356,7 +356,7 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
   ProtocolCellOutput out;
   out.part = MakePart(k, spec, r);
   if (spec.kind == ProtocolCellSpec::Kind::kTrust) out.part["trust_decisions"] = decisions;
-  const double wall_s = Now() - t_cell;
+  const double wall_s = NowSeconds() - t_cell;
   out.timing = {{"labels", spec.labels}, {"training_s", r.train_s}, {"wall_s", wall_s}};
   if (!trust_timing.is_null()) out.timing["trust"] = trust_timing;
   if (opt.progress) {
@@ -371,11 +371,11 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
 }
 
 ProtocolOutput RunProtocol(const Protocol& p, const ProtocolRunOptions& opt) {
-  const double t_start = Now();
+  const double t_start = NowSeconds();
   std::vector<ProtocolCellOutput> cells;
   const std::size_t n = ProtocolCells(p).size();
   for (std::size_t k = 0; k < n; ++k) cells.push_back(RunProtocolCell(p, opt, k));
-  return AssembleProtocol(p, opt, cells, Now() - t_start);
+  return AssembleProtocol(p, opt, cells, NowSeconds() - t_start);
 }
 
 ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt,

@@ -10,13 +10,11 @@
 #include "agent/perception/fingertip_detector.h"
 #include "operators/pinch.h"
 #include "runner/episode/episode_support.h"
+#include "runner/wall_clock.h"
 #include "sim/io/seed.h"
 
 namespace irl::runner::protocol_detail {
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::string Join(const std::vector<std::string>& v, const char* sep) {
   std::string s;

@@ -26,6 +26,7 @@
 #include "runner/episode/grasp_trial.h"
 #include "runner/input/object_library.h"
 #include "runner/protocols/protocol.h"
+#include "runner/wall_clock.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/state_edit.h"
@@ -38,8 +39,6 @@ namespace learning = agent::learning;
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-// Wall clock, s (timing.json only).
-double Now();
 std::string Join(const std::vector<std::string>& v, const char* sep);
 // "81% (29/36)"; "n/a" when n = 0.
 std::string Percent(int k, int n);

@@ -1,5 +1,6 @@
-#include "runner/exit_codes.h"
 #include "runner/protocols/protocol_runner.h"
+
+#include "runner/exit_codes.h"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -20,10 +21,11 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/html/protocol_report.h"
-#include "runner/suite/child_pool.h"
 #include "runner/input/input_error.h"
 #include "runner/input/json_reader.h"
 #include "runner/output_dir.h"
+#include "runner/suite/child_pool.h"
+#include "runner/wall_clock.h"
 #include "sim/hash.h"
 
 namespace irl::runner {
@@ -31,12 +33,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
+using Clock = irl::runner::WallClock;
+using irl::runner::Seconds;
 
 constexpr std::size_t kStderrTailLines = 20;
 constexpr const char* kFaultEnv = "IRLBENCH_TEST_CELL_FAULT";
 
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 std::string Slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);

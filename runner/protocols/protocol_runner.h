@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/protocols/protocol.h"
 #include "runner/input/suite.h"  // ShardSpec
+#include "runner/protocols/protocol.h"
 
 namespace irl::runner {
 

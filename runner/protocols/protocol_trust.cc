@@ -123,11 +123,11 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   const auto uses = [&](const char* m) { return std::find(t_.methods.begin(), t_.methods.end(), m) != t_.methods.end(); };
   const int members = uses("ensemble") ? t_.ensemble_members : 1;
 
-  double t0 = Now();
+  double t0 = NowSeconds();
   std::vector<learning::TrainReport> reports;
   const std::vector<learning::AffordanceModel> ensemble =
       learning::TrainEnsemble(examples, TrainOpts(p_, opt_, var.weighted_loss, train_seed), members, &reports);
-  const double ensemble_s = Now() - t0;
+  const double ensemble_s = NowSeconds() - t0;
   const learning::AffordanceModel& model = ensemble[0];
 
   json cell_timing = {{"labels", labels}, {"ensemble_members", members}, {"ensemble_training_s", ensemble_s},
@@ -138,10 +138,10 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   const bool need_g1 = uses("trustnet") || uses("trustnet_weighted_ensemble");
   const bool need_g100 = uses("trustnet_weighted_ensemble");
   if (need_g1) {
-    t0 = Now();
+    t0 = NowSeconds();
     cal = learning::CalibrationSet(model, examples, t_.calibration_views,
                                    io::StreamSeed(p_.seed, "protocol.trust.calibration." + key));
-    cell_timing["calibration_set_s"] = Now() - t0;
+    cell_timing["calibration_set_s"] = NowSeconds() - t0;
     for (const auto& s : cal) cal_failures += s.wrong;
     if (cal_failures == 0 || cal_failures == static_cast<int>(cal.size())) {
       out.notes.push_back("the calibration set has one class only (" + std::to_string(cal_failures) + "/" +
@@ -153,9 +153,9 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       to.gamma = gammas[k];
       to.epochs = t_.trustnet_epochs;
       to.seed = io::StreamSeed(p_.seed, "protocol.trust.trustnet." + std::string(k ? "g100." : "g1.") + key);
-      t0 = Now();
+      t0 = NowSeconds();
       nets[k] = learning::TrustNet::Train(cal, to);
-      cell_timing[k ? "trustnet_gamma100_training_s" : "trustnet_gamma1_training_s"] = Now() - t0;
+      cell_timing[k ? "trustnet_gamma100_training_s" : "trustnet_gamma1_training_s"] = NowSeconds() - t0;
     }
   }
   learning::SpreadOptions so;
@@ -222,7 +222,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
         ApplyDepthNoise(sub.depth_noise, io::StreamSeed(p_.seed, stream + ".depth"), &frame);
       }
       // The agent's decision (as PredictGrasp), keeping I and G for the trust methods.
-      t0 = Now();
+      t0 = NowSeconds();
       const learning::ShapeImage shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell));
       const learning::GraspMap map = model.Predict(shape);
       const learning::GraspPixel gp = learning::GraspFromMap(shape, map);
@@ -232,12 +232,12 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
         ho.table_z_B = cell.config().table_z_B;
         g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
       }
-      acting_predict_s += Now() - t0;
+      acting_predict_s += NowSeconds() - t0;
       json taus = json::object();
       for (std::size_t m = 0; m < methods.size(); ++m) {
-        t0 = Now();
+        t0 = NowSeconds();
         const double tau = methods[m]->Estimate(shape, map, gp).tau;
-        method_s[m] += Now() - t0;
+        method_s[m] += NowSeconds() - t0;
         taus[t_.methods[m]] = Round9(tau);
       }
       Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);

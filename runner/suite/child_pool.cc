@@ -1,5 +1,7 @@
 #include "runner/suite/child_pool.h"
 
+#include "runner/wall_clock.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -18,7 +20,8 @@
 namespace irl::runner {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = irl::runner::WallClock;
+using irl::runner::Seconds;
 
 constexpr double kUsr1GraceS = 0.5;  // after SIGUSR1 (report your progress), before SIGKILL
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
@@ -51,7 +54,6 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 struct Running {
   std::size_t job = 0;

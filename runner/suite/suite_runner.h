@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/suite/child_pool.h"  // SignalName
 #include "runner/input/suite.h"
+#include "runner/suite/child_pool.h"  // SignalName
 
 namespace irl::runner {
 

@@ -9,15 +9,16 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
+#include "runner/assets_location.h"
 #include "runner/input/scenario.h"
+#include "runner/wall_clock.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
-#include "runner/assets_location.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+using Clock = irl::runner::WallClock;
+using irl::runner::Seconds;
 
 }  // namespace
 

@@ -24,17 +24,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/assets_location.h"
 #include "runner/episode/episode.h"
 #include "runner/input/scenario.h"
+#include "runner/wall_clock.h"
 #include "sim/physics_replay.h"
 #include "sim/recording.h"
 #include "sim/world.h"
-#include "runner/assets_location.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+using Clock = irl::runner::WallClock;
+using irl::runner::Seconds;
 
 int Usage() {
   std::cerr << "usage: irlbench_episode_ratio [--repeats N] [--json FILE] [--render-unread] SCENARIO...\n";

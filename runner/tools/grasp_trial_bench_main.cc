@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "agent/motion/robot_model.h"
+#include "runner/assets_location.h"
 #include "runner/episode/grasp_trial.h"
 #include "runner/input/object_library.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
-#include "runner/assets_location.h"
 
 int main() {
   using namespace irl;

@@ -27,14 +27,12 @@
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/synthetic_shapes.h"
 #include "runner/assets_location.h"
+#include "runner/wall_clock.h"
 
 namespace {
 namespace fs = std::filesystem;
 using namespace irl::agent::learning;
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // A synthetic wrist frame: camera 0.55 m above the table looking straight down (z_C = -z_B,
 // x_C = -y_B), a hammer-like object of two boxes (15 mm and 20 mm tall) at the image centre.
@@ -94,19 +92,19 @@ int Timing(const std::string& encoder, int threads) {
   o.seed = 7;
   const std::vector<TrainingExample> demos = {HammerExample(0.3)};
   TrainReport rep;
-  const double t0 = Now();
+  const double t0 = irl::runner::NowSeconds();
   AffordanceModel model = AffordanceModel::Train(demos, o, &rep);
-  const double train_s = Now() - t0;
+  const double train_s = irl::runner::NowSeconds() - t0;
   std::printf("learning: train one model, %d tuples x %d epochs (%d steps, %d/%d trainable params, %d thread): "
               "%.2f s (target <= 10 s); loss %.4f -> %.4f\n",
               o.tuples, o.epochs, rep.steps, rep.trainable_parameters, rep.total_parameters, threads, train_s,
               rep.first_epoch_loss, rep.last_epoch_loss);
   TrainOptions scratch = o;
   scratch.use_pretrained = false;
-  const double t1 = Now();
+  const double t1 = irl::runner::NowSeconds();
   AffordanceModel::Train(demos, scratch, &rep);
   std::printf("learning: train without pretrained encoder (end to end, %d params): %.2f s\n",
-              rep.trainable_parameters, Now() - t1);
+              rep.trainable_parameters, irl::runner::NowSeconds() - t1);
   const std::string bytes = model.Save();
   std::printf("learning: saved model %zu bytes\n", bytes.size());
 
@@ -118,14 +116,14 @@ int Timing(const std::string& encoder, int threads) {
   GraspHeightOptions ho;
   double sum_shape = 0, sum_predict = 0, sum_grasp = 0, worst = 0;
   for (const Scene& s : scenes) {
-    const double a = Now();
+    const double a = irl::runner::NowSeconds();
     const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, so);
-    const double b = Now();
+    const double b = irl::runner::NowSeconds();
     const GraspMap map = model.Predict(shape);
-    const double c = Now();
+    const double c = irl::runner::NowSeconds();
     const GraspPixel gp = GraspFromMap(shape, map);
     const irl::io::Grasp g = ToBaseGrasp(gp, s.frame, s.X_BC, ho);
-    const double d = Now();
+    const double d = irl::runner::NowSeconds();
     (void)g;
     sum_shape += b - a;
     sum_predict += c - b;
@@ -137,9 +135,9 @@ int Timing(const std::string& encoder, int threads) {
               images, 1e3 * sum_shape / images, 1e3 * sum_predict / images, 1e3 * sum_grasp / images,
               1e3 * (sum_shape + sum_predict + sum_grasp) / images, 1e3 * worst);
   const ShapeImage shape = ShapeFromDepth(scenes[0].frame, scenes[0].X_BC, so);
-  const double e = Now();
+  const double e = irl::runner::NowSeconds();
   model.PredictMcDropout(shape, 20, 1);
-  std::printf("learning: MC dropout predict, T = 20 passes: %.2f ms\n", 1e3 * (Now() - e));
+  std::printf("learning: MC dropout predict, T = 20 passes: %.2f ms\n", 1e3 * (irl::runner::NowSeconds() - e));
   return 0;
 }
 
@@ -279,9 +277,9 @@ int Ablation(const std::string& encoder, int max_objects, int threads) {
         opt.weighted = m.weighted;
         opt.threads = threads;
         opt.seed = 11;
-        const double t0 = Now();
+        const double t0 = irl::runner::NowSeconds();
         AffordanceModel model = AffordanceModel::Train({ex}, opt);
-        times[m.name] += Now() - t0;
+        times[m.name] += irl::runner::NowSeconds() - t0;
         std::mt19937_64 rng(1234);
         int ok = 0;
         const int poses = 36;

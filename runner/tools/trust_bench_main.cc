@@ -38,15 +38,13 @@
 #include "agent/learning/trust_uncertainty.h"
 #include "reports/trust_metrics.h"
 #include "runner/assets_location.h"
+#include "runner/wall_clock.h"
 
 namespace {
 namespace fs = std::filesystem;
 using namespace irl::agent::learning;
 using irl::reports::TrustDecision;
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 struct Part {
   std::string name;
@@ -200,17 +198,17 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
       TrainOptions opt;
       opt.encoder_file = encoder;
       opt.seed = 11;
-      const double t_train = Now();
+      const double t_train = irl::runner::NowSeconds();
       std::vector<AffordanceModel> members = TrainEnsemble(demos, opt, 5);
       // Member 0 is the acting network; the members train alike, so its time is the mean.
-      const double ensemble_s = Now() - t_train;
+      const double ensemble_s = irl::runner::NowSeconds() - t_train;
       train_main_s += ensemble_s / static_cast<double>(members.size());
       train_ensemble_s += ensemble_s * (members.size() - 1) / static_cast<double>(members.size());
       const AffordanceModel& model = members[0];
 
-      double t0 = Now();
+      double t0 = irl::runner::NowSeconds();
       const std::vector<TrustSample> cal = CalibrationSet(model, demos, calibration_n, 101);
-      calib_s += Now() - t0;
+      calib_s += irl::runner::NowSeconds() - t0;
       int fails = 0;
       for (const auto& s : cal) fails += s.wrong;
       cal_total += static_cast<int>(cal.size());
@@ -221,9 +219,9 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
         TrustNetOptions to;
         to.gamma = gammas[k];
         to.seed = 21;
-        const double t_net = Now();
+        const double t_net = irl::runner::NowSeconds();
         nets[k] = TrustNet::Train(cal, to);
-        const double net_s = Now() - t_net;
+        const double net_s = irl::runner::NowSeconds() - t_net;
         trust_train_s[k] += net_s;
         worst_trust_train_s = std::max(worst_trust_train_s, net_s);
       }
@@ -287,18 +285,18 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
 
       int wrong_here = 0;
       for (const Test& t : tests) {
-        const double a = Now();
+        const double a = irl::runner::NowSeconds();
         const GraspMap map = model.Predict(t.shape);
         const GraspPixel g = GraspFromMap(t.shape, map);
-        predict_s += Now() - a;
+        predict_s += irl::runner::NowSeconds() - a;
         Decision d;
         d.subset = t.subset;
         d.wrong = !g.valid || PartAt(*t.object, t.pose, g.col, g.row) != t.part;
         wrong_here += d.wrong;
         for (int m = 0; m < kMethodCount; ++m) {
-          const double b = Now();
+          const double b = irl::runner::NowSeconds();
           d.tau[m] = methods[m]->Estimate(t.shape, map, g).tau;
-          method_s[m] += Now() - b;
+          method_s[m] += irl::runner::NowSeconds() - b;
         }
         decisions.push_back(d);
       }

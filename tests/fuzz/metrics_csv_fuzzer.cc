@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "reports/trust_metrics.h"
 #include "runner/input/input_error.h"
 #include "runner/input/metrics_csv.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace {
 

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "runner/input/input_error.h"
 #include "runner/input/object_library.h"
+#include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,10 +9,10 @@
 #include <exception>
 #include <string>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "runner/input/input_error.h"
 #include "runner/input/protocol_file.h"
 #include "sim/world_spec.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "tests/support/build_paths.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

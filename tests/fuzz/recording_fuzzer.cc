@@ -11,10 +11,10 @@
 #include <exception>
 #include <string>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "sim/hash.h"
 #include "sim/recording.h"
 #include "sim/sim_error.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <exception>
 #include <string>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "runner/input/input_error.h"
 #include "runner/input/scenario.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "tests/support/build_paths.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -16,9 +16,9 @@
 #include <string>
 #include <system_error>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "runner/input/input_error.h"
 #include "runner/input/suite.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "tests/support/build_paths.h"
 
 namespace {

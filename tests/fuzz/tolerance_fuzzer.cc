@@ -12,9 +12,9 @@
 #include <fstream>
 #include <string>
 
-#include "tests/fuzz/fuzz_util.h"
 #include "runner/compare/tolerance.h"
 #include "runner/input/input_error.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace {
 

@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/runner/irlbench_process.h"
 #include "runner/compare/compare.h"
 #include "runner/compare/tolerance.h"
 #include "runner/input/input_error.h"
+#include "tests/runner/irlbench_process.h"
 #include "tests/support/build_paths.h"
 
 namespace irl::runner::compare {

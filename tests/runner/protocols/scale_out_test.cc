@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runner/suite/child_pool.h"
 #include "runner/protocols/protocol.h"
+#include "runner/suite/child_pool.h"
 #include "tests/runner/irlbench_process.h"
 #include "tests/support/build_paths.h"
 
