@@ -36,7 +36,6 @@ add_library(irl_runner STATIC
   episode/grasp_trial.cc
   protocols/protocol.cc
   protocols/protocol_cell.cc
-  protocols/protocol_depth_noise.cc
   protocols/protocol_trust.cc
   compare/compare.cc
   compare/compare_html.cc

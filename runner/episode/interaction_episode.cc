@@ -16,7 +16,7 @@
 #include "runner/episode/episode_support.h"
 #include "runner/episode/question_oracle.h"
 #include "runner/input/input_error.h"
-#include "runner/protocols/protocol_depth_noise.h"
+#include "sim/sensor_noise.h"
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
@@ -130,11 +130,11 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     // Scripted sensing conditions: noise on the depth the agent gets, after the clean frame's
     // hash is recorded (a replay re-renders and verifies the clean frame).
     if (obs.wrist.valid() && !crew.sensor().Clean()) {
-      DepthNoise noise;
+      sim::DepthNoise noise;
       noise.sigma_m = crew.sensor().sigma_m;
       noise.edge_dropout = crew.sensor().edge_dropout;
       noise.speckle = crew.sensor().speckle;
-      ApplyDepthNoise(noise, io::StreamSeed(sc.seed, "sensor.depth_noise." + std::to_string(state.tick)), &obs.wrist);
+      sim::ApplyDepthNoise(noise, io::StreamSeed(sc.seed, "sensor.depth_noise." + std::to_string(state.tick)), &obs.wrist);
     }
 
     // 2. The agent hears and acts.

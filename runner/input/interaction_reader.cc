@@ -238,7 +238,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
       if (!st.pose) s.Fail("a `place` step needs a `pose`");
     } else if (const auto se = s.Find("sensor")) {
       st.kind = operators::ScriptStep::Kind::kSensor;
-      // The keys of a trust protocol's "depth_noise" (runner/protocols/protocol_depth_noise.h).
+      // The keys of a trust protocol's "depth_noise" (sim/sensor_noise.h).
       se->ExpectObject({"sigma_m", "edge_dropout", "speckle"});
       if (const auto v = se->Find("sigma_m")) st.depth_sigma_m = v->Number({0.0, 0.05, false, false});
       if (const auto v = se->Find("edge_dropout")) st.depth_edge_dropout = v->Number(kProbability);

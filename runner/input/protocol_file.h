@@ -15,8 +15,12 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/input/scenario.h"
+#include "sim/sensor_noise.h"
 
 namespace irl::runner {
+
+// The depth sensor model of a trust subset (sim/sensor_noise.h).
+using sim::DepthNoise;
 
 inline constexpr int kProtocolSchemaVersion = 1;
 
@@ -70,19 +74,6 @@ struct ProtocolTraining {
   bool use_pretrained = true;
 };
 
-// The testbench-side depth sensor model of an OOD subset: applied to the rendered wrist depth
-// (metres along the optical axis, 0 = no return) before the agent sees the frame; ground truth
-// and the physics are untouched. Each pixel, independently, from a seeded stream:
-//   edge_dropout  at a depth edge (a 4-neighbour more than kDepthEdgeM nearer or farther) the
-//                 pixel returns nothing (0) with this probability (ragged object borders);
-//   speckle       any pixel returns a wrong depth, uniform in [0.5 d, 1.5 d], with this
-//                 probability (isolated flying points);
-//   sigma_m       every remaining valid depth gets Gaussian noise of this standard deviation, m.
-struct DepthNoise {
-  double edge_dropout = 0.0;  // probability in [0, 1]
-  double speckle = 0.0;       // probability in [0, 1]
-  double sigma_m = 0.0;       // m, >= 0
-};
 
 // One evaluation subset of the trust protocol (every decision is in exactly one subset).
 struct TrustSubset {

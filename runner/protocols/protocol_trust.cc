@@ -11,7 +11,7 @@
 #include "agent/learning/trust_uncertainty.h"
 #include "reports/trust_metrics.h"
 #include "runner/episode/episode_support.h"
-#include "runner/protocols/protocol_depth_noise.h"
+#include "sim/sensor_noise.h"
 #include "sim/io/seed.h"
 
 namespace irl::runner::protocol_detail {
@@ -219,7 +219,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       Eigen::Isometry3d X_BC;
       io::RgbdFrame frame = cell.Render(&X_BC);
       if (sub.kind == TrustSubset::Kind::kDepthNoise) {
-        ApplyDepthNoise(sub.depth_noise, io::StreamSeed(p_.seed, stream + ".depth"), &frame);
+        sim::ApplyDepthNoise(sub.depth_noise, io::StreamSeed(p_.seed, stream + ".depth"), &frame);
       }
       // The agent's decision (as PredictGrasp), keeping I and G for the trust methods.
       t0 = NowSeconds();

@@ -1,11 +1,11 @@
-#include "runner/protocols/protocol_depth_noise.h"
+#include "sim/sensor_noise.h"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
-namespace irl::runner {
+namespace irl::sim {
 
 void ApplyDepthNoise(const DepthNoise& noise, std::uint64_t seed, io::RgbdFrame* frame) {
   const int w = frame->intrinsics.width, h = frame->intrinsics.height;
@@ -40,4 +40,4 @@ void ApplyDepthNoise(const DepthNoise& noise, std::uint64_t seed, io::RgbdFrame*
   }
 }
 
-}  // namespace irl::runner
+}  // namespace irl::sim
