@@ -18,13 +18,17 @@ add_executable(irl_pretrain_encoder pretrain_main.cc)
 target_link_libraries(irl_pretrain_encoder PRIVATE irl_learning)
 
 # Affordance-learning timings and the pretrained-encoder ablation.
+# The library's parts as footprints, shared by the two learning benches.
+add_library(irl_tool_footprints STATIC library_footprints.cc)
+target_link_libraries(irl_tool_footprints PUBLIC irl_learning PRIVATE nlohmann_json::nlohmann_json)
+
 add_executable(learning_bench learning_bench_main.cc)
-target_link_libraries(learning_bench PRIVATE irl_learning irl_assets_location nlohmann_json::nlohmann_json)
+target_link_libraries(learning_bench PRIVATE irl_tool_footprints irl_learning irl_assets_location nlohmann_json::nlohmann_json)
 
 # Trust methods (TrustNet, weighted ensemble, MC dropout, deep ensemble, map value) on the
 # library footprints, scored like thesis table A.2.
 add_executable(trust_bench trust_bench_main.cc)
-target_link_libraries(trust_bench PRIVATE irl_learning irl_reports irl_assets_location nlohmann_json::nlohmann_json)
+target_link_libraries(trust_bench PRIVATE irl_tool_footprints irl_learning irl_reports irl_assets_location nlohmann_json::nlohmann_json)
 
 set_target_properties(irlbench_bench irlbench_trial_bench irlbench_episode_ratio irl_pretrain_encoder
                       learning_bench trust_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
