@@ -75,6 +75,7 @@ target_compile_definitions(irl_test_paths PRIVATE
 add_subdirectory(agent)
 add_subdirectory(runner)
 add_subdirectory(sim)
+add_subdirectory(operators)
 add_subdirectory(reports)
 
 # cmake --install into a temporary prefix, and the installed binary runs the smoke scenario.

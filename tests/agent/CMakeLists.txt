@@ -40,7 +40,7 @@ add_executable(agent_perception_tests
   perception/fingertip_detector_test.cc
   perception/hand_detector_test.cc
 )
-target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner GTest::gtest_main irl_test_paths)
+target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner_input GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_perception_tests DISCOVERY_TIMEOUT 60)
 # Ontology and memories (agent/knowledge, agent/memory): ids, grounding, goals, people, and the
 # strict JSON reading of the agent state (each error with its JSON pointer).
