@@ -10,6 +10,7 @@ add_library(irl_runner_input STATIC
   input/scenario.cc
   input/object_library.cc
   input/json_reader.cc
+  input/message_text.cc
   input/metrics_csv.cc
   input/interaction_reader.cc
   input/suite.cc
