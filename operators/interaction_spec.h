@@ -26,10 +26,19 @@ struct ObjectPreference {
   std::vector<std::string> prohibited;  // parts no finger may touch
 };
 
+// The skills the robot has before anyone teaches it (thesis table 6.2).
+inline const std::vector<std::string>& PriorSkills() {
+  static const std::vector<std::string> skills = {"pickup", "putin"};
+  return skills;
+}
+
 struct TaskTeaching {
   std::string goal;                // "the goal is {object} in hand"
-  std::vector<std::string> steps;  // "pickup {object}", "putin hand"
+  std::vector<std::string> steps;  // "pickup {object}", "putin hand": a task word, then its arguments
 };
+
+// The task word of a taught step: its first word ("pickup {object}" -> "pickup").
+inline std::string StepTask(const std::string& step) { return step.substr(0, step.find(' ')); }
 
 struct OperatorSpec {
   std::string id;            // "h1"
@@ -66,6 +75,12 @@ struct ScriptStep {
   double depth_edge_dropout = 0.0;  // kSensor: probability an edge pixel returns no depth
   double depth_speckle = 0.0;       // kSensor: probability any pixel returns a wrong depth
   std::string label;         // kSay: the case this request stands for in reports ("variant", ...)
+  // kSay: what the person means, as data of the scenario (runner/input/interaction_reader.cc),
+  // never as the robot's parser understands the words: a question for an explanation ("why",
+  // "what ...", "how ..."), or a request of `task` (a task word) on `objects` (object words).
+  bool asks_explanation = false;
+  std::string task;
+  std::vector<std::string> objects;
 };
 
 // A person the agent knows before the episode (table 6.2: "H1 is known and right-handed").

@@ -50,15 +50,6 @@ double TopHeight(const sim::ObjectModel& m) {
 // Words outside the robot's vocabulary that STT noise substitutes.
 const char* const kNoiseWords[] = {"crew", "drive", "gift", "wench", "french", "scroll", "hammock", "river"};
 
-// "why", "what ...", "how ...": the person asks for an explanation, not for a task.
-bool IsQuestionText(const std::string& text) {
-  for (const char* q : {"why", "what", "how"}) {
-    const std::string w = q;
-    if (text == w || text.rfind(w + " ", 0) == 0) return true;
-  }
-  return false;
-}
-
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) {
     s.replace(pos, from.size(), to);
@@ -190,11 +181,11 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
       // A request names its object: the last word the robot's vocabulary would ground.
       std::istringstream words(s.text);
       std::string w;
-      if (!IsQuestionText(s.text)) {
+      if (!s.asks_explanation) {
         while (words >> w) {
           if (ObjectIndexForWord(world, w) >= 0) request_object_word_ = w;
         }
-        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label});
+        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label, s.task});
       }
       break;
     }
@@ -270,7 +261,7 @@ void OperatorCrew::OnRobotSpeech(const io::Speech& s, double now_s, const sim::W
     bool completes = false;
     if (st.kind == ScriptStep::Kind::kArrive && s.act == "greet") completes = true;
     if (st.kind == ScriptStep::Kind::kSay) {
-      completes = IsQuestionText(st.text) ? s.act == "explain" : s.act == "done";
+      completes = st.asks_explanation ? s.act == "explain" : s.act == "done";
     }
     if (completes) Advance(now_s);
   }

@@ -54,6 +54,7 @@ struct RequestRecord {
   std::string robot_outcome;    // the robot's "done" text
   double finished_s = 0.0;
   std::string label;            // the script step's case label ("" if none)
+  std::string task;             // the task word the person means (ScriptStep::task)
 };
 
 // The wrist camera's depth noise the script has switched on (ScriptStep::kSensor).

@@ -15,6 +15,7 @@ add_library(irl_runner_input STATIC
   input/interaction_reader.cc
   input/suite.cc
   input/protocol_reader.cc
+  input/script_knowledge.cc
 )
 target_link_libraries(irl_runner_input PUBLIC irl_sim irl_agent irl_operators irl_reports nlohmann_json::nlohmann_json)
 

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <filesystem>
+#include <optional>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -25,6 +27,8 @@
 #include "sim/sim_error.h"
 
 namespace irl::runner {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -115,6 +119,14 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
     }
     initial_state = irl::runner::ParseJsonText(irl::runner::ReadTextFile(agent_state), agent_state);
   }
+  // What the script that saved the state taught (the question oracle's ground truth), if there.
+  std::optional<irl::runner::ScriptKnowledge> taught;
+  if (!agent_state.empty()) {
+    const std::string taught_file = irl::runner::TaughtFileFor(agent_state);
+    if (fs::is_regular_file(taught_file)) {
+      taught = irl::runner::ParseScriptKnowledge(irl::runner::ReadTextFile(taught_file), taught_file);
+    }
+  }
   if (!expect_json.empty()) {  // a suite entry's thresholds replace the scenario's own
     const irl::runner::Json root = irl::runner::ParseJsonText(expect_json, "--expect-json");
     sc.expect = irl::runner::ReadExpect(irl::runner::JsonReader(root, "--expect-json", "expect"));
@@ -125,6 +137,7 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   opt.record = record;
   opt.agent_state = initial_state;
   opt.agent_state_file = agent_state;
+  opt.taught = taught;
   if (progress_lines) InstallProgressReporting(&opt);
   const irl::runner::EpisodeOutput ep = irl::runner::RunEpisode(sc, opt);
   irl::runner::OutputDir dir(out);
@@ -132,6 +145,7 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   dir.Write("timing.json", ep.timing.dump(2) + "\n");
   if (record) dir.Write("episode.rec", ep.recording);
   if (!ep.agent_state.is_null()) dir.Write("agent_state.json", ep.agent_state.dump(2) + "\n");
+  if (ep.taught) dir.Write(irl::runner::TaughtFileFor("agent_state.json"), irl::runner::ScriptKnowledgeText(*ep.taught));
   // A failed episode (or any, with --replay-html) gets its replay page; report.html links it.
   std::string replay_href;
   if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result, assets);

@@ -3,11 +3,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "runner/input/scenario.h"
+#include "runner/input/script_knowledge.h"
 
 namespace irl::runner {
 
@@ -27,6 +29,9 @@ struct RunOptions {
   // null = the scenario's prior knowledge only), and its file name for messages.
   nlohmann::json agent_state = nullptr;
   std::string agent_state_file;
+  // With agent_state: what the script of the episode that saved it taught (the testbench's
+  // ground truth, its X.taught.json), for the question oracle. Required with agent_state.
+  std::optional<ScriptKnowledge> taught;
 };
 
 struct EpisodeOutput {
@@ -34,6 +39,9 @@ struct EpisodeOutput {
   nlohmann::json timing;   // timing.json (wall clock)
   std::string recording;   // episode.rec bytes (empty if !record)
   nlohmann::json agent_state = nullptr;  // interaction scenarios: the agent's memories at the end
+  // Interaction scenarios: what the robot knows at the end according to the script (the
+  // oracle's initial knowledge and all the script taught), for agent_state.taught.json.
+  std::optional<ScriptKnowledge> taught;
   bool thresholds_met = false;
 };
 

@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "agent/irl/irl_agent.h"
-#include "agent/language/utterance_parser.h"
 #include "operators/operator_crew.h"
 #include "reports/grasp_metrics.h"
 #include "runner/episode/decision_log.h"
@@ -72,7 +71,18 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
                        colon == std::string::npos ? what : what.substr(colon + 2));
     }
   }
-  const InitialKnowledge initial = InitialKnowledgeFrom(agent.KnowledgeReport()["known"]);
+  // The oracle starts from what the testbench knows the robot was taught: the scenario's prior
+  // and, with a saved state, what the script that saved it taught (never the agent's memories).
+  ScriptKnowledge initial = PriorKnowledge(spec);
+  if (!options.agent_state.is_null()) {
+    if (!options.taught) {
+      throw InputError(TaughtFileFor(options.agent_state_file), "",
+                       "missing: the testbench's record of what taught the agent state " +
+                           options.agent_state_file + " (irlbench run writes it beside every agent_state.json; "
+                           "the question oracle needs it)");
+    }
+    initial = Union(initial, *options.taught);
+  }
   const OracleCount oracle = OracleMinimumQuestions(spec, initial);
 
   operators::OperatorCrew crew(spec, io::StreamSeed(sc.seed, "operators"));
@@ -295,9 +305,9 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     }
   }
 
-  // Requests: achieved when the robot finished them and, for "give", handed the object to
-  // the requester's dominant hand within tolerance.
-  const agent::language::UtteranceParser parser(agent::language::Lexicon::Workshop());
+  // Requests: achieved when the robot finished them and, for "give" (the task the person meant,
+  // operators::ScriptStep::task), handed the object to the requester's dominant hand within
+  // tolerance.
   json requests = json::array();
   bool all_requests_ok = !crew.requests().empty();
   std::size_t next_handover = 0;
@@ -311,8 +321,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
                          {"delivered", h.hand == h.intended_hand && h.error_m <= kHandoverToleranceM}});
   }
   for (const operators::RequestRecord& r : crew.requests()) {
-    const auto u = parser.Parse(r.text, 1.0);
-    const bool give = u.verb == "give";
+    const bool give = r.task == "give";
     json rj = {{"operator", r.operator_id}, {"text", r.text}, {"said_s", Round9(r.said_s)},
                {"finished", r.finished}, {"finished_s", r.finished ? json(Round9(r.finished_s)) : json(nullptr)},
                {"robot_said", r.robot_outcome}};
@@ -396,6 +405,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     out.result["trust_decisions"] = decisions->TrustJson(questions);
   }
   out.agent_state = agent.SaveState();
+  out.taught = oracle.taught;
   if (rec) {
     const auto t0 = Clock::now();
     out.recording = rec->Finish();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "runner/input/object_library.h"
 
@@ -99,6 +100,65 @@ operators::OperatorSpec ReadOperator(const JsonReader& r, const std::vector<sim:
   return op;
 }
 
+// "why", "what ...", "how ...": the person asks for an explanation, not for a task.
+bool IsExplanationQuestion(const std::string& text) {
+  for (const std::string q : {"why", "what", "how"}) {
+    if (text == q || text.rfind(q + " ", 0) == 0) return true;
+  }
+  return false;
+}
+
+// What a `say` step means (ScriptStep::asks_explanation, task, objects). Stated with
+// "request": {"task", "objects"}, or else read off words in the canonical form
+// "<task word> <object word>...": task words are the prior skills and the operators' `teaching`
+// keys, object words are world.objects[].word. Any other text needs "request".
+void ReadMeaning(const JsonReader& s, const std::vector<std::string>& task_words,
+                 const std::vector<std::string>& object_words, operators::ScriptStep* st) {
+  const auto task_word = [&](const JsonReader& at, const std::string& w) {
+    if (std::find(task_words.begin(), task_words.end(), w) == task_words.end()) {
+      at.Fail("no task is called `" + w + "`;" + DidYouMean(w, task_words) + " task words (prior skills and " +
+              "`teaching` keys): " + JoinQuoted(task_words));
+    }
+  };
+  const auto object_word = [&](const JsonReader& at, const std::string& w) {
+    if (std::find(object_words.begin(), object_words.end(), w) == object_words.end()) {
+      at.Fail("no object is called `" + w + "`;" + DidYouMean(w, object_words) + " words: " + JoinQuoted(object_words));
+    }
+  };
+  if (IsExplanationQuestion(st->text)) {
+    if (s.Has("request")) s.At("request").Fail("`" + st->text + "` asks for an explanation; it is not a request");
+    st->asks_explanation = true;
+    return;
+  }
+  if (const auto rq = s.Find("request")) {
+    rq->ExpectObject({"task", "objects"});
+    st->task = rq->At("task").Identifier();
+    task_word(rq->At("task"), st->task);
+    if (const auto objs = rq->Find("objects")) {
+      for (const JsonReader& o : objs->Elements(0, 8)) {
+        st->objects.push_back(o.String());
+        object_word(o, st->objects.back());
+      }
+    }
+    return;
+  }
+  std::istringstream in(st->text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  const bool canonical =
+      !words.empty() && std::find(task_words.begin(), task_words.end(), words[0]) != task_words.end() &&
+      std::all_of(words.begin() + 1, words.end(), [&](const std::string& w) {
+        return std::find(object_words.begin(), object_words.end(), w) != object_words.end();
+      });
+  if (!canonical) {
+    s.At("say").Fail("`" + st->text + "` is not a question (why, what ..., how ...) nor \"<task word> <object word>...\" " +
+                     "(task words: " + JoinQuoted(task_words) + "; object words: " + JoinQuoted(object_words) +
+                     "); state what it means with \"request\": {\"task\": ..., \"objects\": [...]}");
+  }
+  st->task = words[0];
+  st->objects.assign(words.begin() + 1, words.end());
+}
+
 operators::TablePose ReadTablePose(const JsonReader& r) {
   r.ExpectObject({"x", "y", "yaw_deg"});
   operators::TablePose p;
@@ -192,12 +252,38 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     if (!tags.insert(op.tag_id).second) o.At("tag").Fail("tag " + std::to_string(op.tag_id) + " is used by two operators");
     spec.operators.push_back(op);
   }
+  // The words a request may use (ReadMeaning), and every taught step starts with a task word.
+  std::vector<std::string> task_words = operators::PriorSkills();
+  for (const auto& op : spec.operators) {
+    for (const auto& [task, t] : op.teaching) {
+      if (std::find(task_words.begin(), task_words.end(), task) == task_words.end()) task_words.push_back(task);
+    }
+  }
+  std::sort(task_words.begin(), task_words.end());
+  const std::vector<JsonReader> op_readers = root.At("operators").Elements(1, kMaxOperators);
+  for (std::size_t i = 0; i < spec.operators.size(); ++i) {
+    for (const auto& [task, t] : spec.operators[i].teaching) {
+      for (std::size_t k = 0; k < t.steps.size(); ++k) {
+        const std::string w = operators::StepTask(t.steps[k]);
+        if (std::find(task_words.begin(), task_words.end(), w) == task_words.end()) {
+          op_readers[i].At("teaching").At(task).At("steps").Elements(1, 10)[k].Fail(
+              "a step starts with its task word; no task is called `" + w + "`;" + DidYouMean(w, task_words) +
+              " task words: " + JoinQuoted(task_words));
+        }
+      }
+    }
+  }
+  std::vector<std::string> object_words;
+  for (const auto& [id, w] : words) {
+    if (std::find(object_words.begin(), object_words.end(), w) == object_words.end()) object_words.push_back(w);
+  }
+  std::sort(object_words.begin(), object_words.end());
   std::vector<std::string> id_list(ids.begin(), ids.end());
   const std::vector<JsonReader> steps = root.At("script").Elements(1, kMaxScriptSteps);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const JsonReader& s = steps[i];
-    s.ExpectObject({"operator", "arrive", "say", "leave", "return", "place", "pose", "sensor", "case", "delay_s",
-                    "concurrent"});
+    s.ExpectObject({"operator", "arrive", "say", "request", "leave", "return", "place", "pose", "sensor", "case",
+                    "delay_s", "concurrent"});
     operators::ScriptStep st;
     const JsonReader who = s.At("operator");
     st.operator_id = who.String();
@@ -209,6 +295,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `sensor`");
     if (s.Has("pose") && !s.Has("return") && !s.Has("place")) s.At("pose").Fail("only a `return` or `place` step has a pose");
     if (s.Has("case") && !s.Has("say")) s.At("case").Fail("only a `say` step (a request) has a case label");
+    if (s.Has("request") && !s.Has("say")) s.At("request").Fail("only a `say` step has a `request` meaning");
     if (const auto pose = s.Find("pose")) st.pose = ReadTablePose(*pose);
     if (const auto a = s.Find("arrive")) {
       if (!a->Bool()) a->Fail("expected true");
@@ -255,6 +342,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
         c->Fail("only a `say` step after another step can be concurrent");
       }
     }
+    if (st.kind == operators::ScriptStep::Kind::kSay) ReadMeaning(s, task_words, object_words, &st);
     spec.script.push_back(st);
   }
   return spec;

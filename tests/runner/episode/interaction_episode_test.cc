@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "runner/episode/episode.h"
+#include "runner/input/input_error.h"
 #include "runner/input/scenario.h"
 #include "tests/runner/recorded_hashes.h"
 #include "tests/support/build_paths.h"
@@ -15,13 +19,15 @@ namespace irl::runner {
 namespace {
 using nlohmann::json;
 
-EpisodeOutput RunThesis(const std::string& file, const json& state = nullptr) {
+EpisodeOutput RunThesis(const std::string& file, const json& state = nullptr,
+                        const std::optional<ScriptKnowledge>& taught = std::nullopt) {
   const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/" + file, irl::test_support::AssetsDir());
   RunOptions opt;
   opt.assets_dir = irl::test_support::AssetsDir();
   opt.record = true;
   opt.agent_state = state;
   opt.agent_state_file = "saved_state.json";
+  opt.taught = taught;
   return RunEpisode(sc, opt);
 }
 
@@ -100,12 +106,22 @@ TEST(InteractionEpisode, ThesisGiveScenarioAsksExactlyWhatIsMissingAndReusesItFr
   test_support::ExpectRecordedHash("give_h1_h2.agent_state", a.agent_state.dump());
 
   // A fresh episode from the saved state: nothing to ask, the wrench moved and turned.
-  const EpisodeOutput c = RunThesis("give_reuse_state.json", a.agent_state);
+  // What the script taught (the oracle's ground truth beside the state): Bob, give with its two
+  // steps, both objects and the three grasps.
+  ASSERT_TRUE(a.taught);
+  EXPECT_EQ(a.taught->humans, (std::set<int>{1, 2}));
+  EXPECT_EQ(a.taught->task_steps.at("give"), 2u);
+  EXPECT_EQ(a.taught->objects, (std::set<std::string>{"screwdriver", "wrench"}));
+  EXPECT_EQ(a.taught->grasps,
+            (std::set<std::pair<int, std::string>>{{1, "screwdriver"}, {1, "wrench"}, {2, "wrench"}}));
+  const EpisodeOutput c = RunThesis("give_reuse_state.json", a.agent_state, a.taught);
   EXPECT_TRUE(c.result["metrics"]["success"].get<bool>()) << c.result["transcript"].dump(1);
   EXPECT_EQ(c.result["metrics"]["questions_asked"], 0) << c.result["questions"].dump(1);
   EXPECT_EQ(c.result["metrics"]["questions_oracle_min"], 0);
   EXPECT_EQ(c.result["grasps"][0]["parts_touched"], json::array({"head"}));
   EXPECT_EQ(c.result["grasps"][1]["parts_touched"], json::array({"handle"}));
+  // A state without the testbench's record of what taught it: the oracle has no ground truth.
+  EXPECT_THROW(RunThesis("give_reuse_state.json", a.agent_state), InputError);
   // Without the state the same scenario must learn everything again.
   const Scenario fresh = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/give_reuse_state.json", irl::test_support::AssetsDir());
   EXPECT_GT(fresh.interaction->script.size(), 0u);

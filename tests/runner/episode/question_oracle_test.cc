@@ -1,14 +1,18 @@
 // Tests of runner/episode/question_oracle.h: the minimum number of questions a scenario's unknowns
-// require, from hand-built interaction specs and initial knowledge (DESIGN.md §6).
+// require, from hand-built interaction specs (each request's meaning is data of its step) and the
+// testbench's initial knowledge (DESIGN.md §6).
 #include "runner/episode/question_oracle.h"
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace irl::runner {
 namespace {
-using nlohmann::json;
 using operators::ScriptStep;
 
 operators::OperatorSpec Op(const std::string& id, int tag, bool teaches_give) {
@@ -23,42 +27,52 @@ operators::OperatorSpec Op(const std::string& id, int tag, bool teaches_give) {
 
 ScriptStep Arrive(const std::string& who) { return {who, ScriptStep::Kind::kArrive, "", 1.0, false}; }
 ScriptStep Leave(const std::string& who) { return {who, ScriptStep::Kind::kLeave, "", 1.0, false}; }
-ScriptStep Say(const std::string& who, const std::string& text) { return {who, ScriptStep::Kind::kSay, text, 1.0, false}; }
+// A request whose meaning is its script step's data: the words are what is said, and the oracle
+// reads only `task` and `objects`.
+ScriptStep Say(const std::string& who, const std::string& task, const std::vector<std::string>& objects) {
+  ScriptStep s{who, ScriptStep::Kind::kSay, "words the oracle does not read", 1.0, false};
+  s.task = task;
+  s.objects = objects;
+  return s;
+}
+ScriptStep Why(const std::string& who) {
+  ScriptStep s{who, ScriptStep::Kind::kSay, "why", 1.0, false};
+  s.asks_explanation = true;
+  return s;
+}
 
 // Thesis table 6.4: H1 known, H2 not; give, the screwdriver and the wrench unknown.
 operators::InteractionSpec Table64() {
   operators::InteractionSpec spec;
   spec.operators = {Op("h1", 1, true), Op("h2", 2, false)};
-  spec.script = {Arrive("h1"), Say("h1", "give screwdriver"), Say("h1", "give wrench"), Say("h1", "why"),
-                 Leave("h1"), Arrive("h2"), Say("h2", "give wrench")};
+  spec.known_humans = {{1, "Alice", "right"}};
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), Say("h1", "give", {"wrench"}), Why("h1"),
+                 Leave("h1"), Arrive("h2"), Say("h2", "give", {"wrench"})};
   return spec;
 }
 
-InitialKnowledge AliceKnown() {
-  return InitialKnowledgeFrom({{"humans", {{{"human", "human_1"}, {"name", "Alice"}, {"dominant_hand", "right"}}}}});
+ScriptKnowledge AliceKnown() { return PriorKnowledge(Table64()); }
+
+TEST(QuestionOracle, PriorKnowledgeIsTheScenariosAgentSection) {
+  const ScriptKnowledge k = AliceKnown();
+  EXPECT_EQ(k.humans, std::set<int>{1});
+  EXPECT_EQ(k.task_steps, (std::map<std::string, std::size_t>{{"pickup", 0}, {"putin", 0}}));
+  EXPECT_EQ(k.tasks_with_pickup, std::set<std::string>{"pickup"});
+  EXPECT_TRUE(k.objects.empty());
+  EXPECT_TRUE(k.grasps.empty());
 }
 
-TEST(QuestionOracle, InitialKnowledgeFromTheKnowledgeReport) {
-  const json known = {
-      {"humans",
-       {{{"human", "human_1"}, {"name", "Alice"}, {"dominant_hand", "right"}},
-        {{"human", "human_3"}, {"name", ""}, {"dominant_hand", ""}}}},  // seen, not characterised
-      {"tasks",
-       {{{"task", "give(?obj)"}, {"goal", "In(?obj, hand)"}, {"steps", {"pickup(?obj)", "putin(hand)"}}},
-        {{"task", "fetch(?obj)"}, {"goal", ""}, {"steps", json::array()}}}},  // goal not learned
-      {"objects", {"wrench"}},
-      {"grasp_preferences", {{{"human", "human_1"}, {"object", "wrench"}}}}};
-  const InitialKnowledge k = InitialKnowledgeFrom(known);
-  EXPECT_EQ(k.humans, std::set<int>{1});
-  EXPECT_EQ(k.task_steps.at("give"), 2u);
-  EXPECT_EQ(k.task_steps.at("pickup"), 0u);
-  EXPECT_EQ(k.task_steps.count("fetch"), 0u);
-  EXPECT_EQ(k.tasks_with_pickup, (std::set<std::string>{"pickup", "give"}));
-  EXPECT_EQ(k.objects, std::set<std::string>{"wrench"});
-  EXPECT_EQ(k.grasps.count({"human_1", "wrench"}), 1u);
-  const InitialKnowledge empty = InitialKnowledgeFrom(json::object());
-  EXPECT_TRUE(empty.humans.empty());
-  EXPECT_EQ(empty.task_steps.size(), 2u);
+TEST(QuestionOracle, WhatTheScriptTaughtIsTheNextInitialKnowledge) {
+  const OracleCount first = OracleMinimumQuestions(Table64(), AliceKnown());
+  EXPECT_EQ(first.taught.humans, (std::set<int>{1, 2}));
+  EXPECT_EQ(first.taught.task_steps.at("give"), 2u);
+  EXPECT_EQ(first.taught.tasks_with_pickup, (std::set<std::string>{"pickup", "give"}));
+  EXPECT_EQ(first.taught.objects, (std::set<std::string>{"screwdriver", "wrench"}));
+  EXPECT_EQ(first.taught.grasps, (std::set<std::pair<int, std::string>>{{1, "screwdriver"}, {1, "wrench"}, {2, "wrench"}}));
+  // The same script again from what it taught asks nothing, and teaches nothing new.
+  const OracleCount again = OracleMinimumQuestions(Table64(), Union(AliceKnown(), first.taught));
+  EXPECT_EQ(again.total, 0);
+  EXPECT_EQ(ScriptKnowledgeText(again.taught), ScriptKnowledgeText(first.taught));
 }
 
 TEST(QuestionOracle, ThesisTable64IsNine) {
@@ -72,21 +86,23 @@ TEST(QuestionOracle, ThesisTable64IsNine) {
 }
 
 TEST(QuestionOracle, AKnownPersonIsNotAsked) {
-  InitialKnowledge k = AliceKnown();
+  ScriptKnowledge k = AliceKnown();
   k.humans.insert(2);
   const OracleCount c = OracleMinimumQuestions(Table64(), k);
   EXPECT_EQ(c.total, 8);
   EXPECT_EQ(c.by_type.count("unknown_human"), 0u);
   // Nobody known: both are asked.
-  EXPECT_EQ(OracleMinimumQuestions(Table64(), InitialKnowledgeFrom(json::object())).by_type.at("unknown_human"), 2);
+  operators::InteractionSpec nobody = Table64();
+  nobody.known_humans.clear();
+  EXPECT_EQ(OracleMinimumQuestions(nobody, PriorKnowledge(nobody)).by_type.at("unknown_human"), 2);
 }
 
 TEST(QuestionOracle, AReusedTaskAsksNeitherGoalNorSteps) {
-  const InitialKnowledge k = InitialKnowledgeFrom(
-      {{"humans", {{{"human", "human_1"}, {"name", "Alice"}, {"dominant_hand", "right"}}}},
-       {"tasks", {{{"task", "give(?obj)"}, {"goal", "In(?obj, hand)"}, {"steps", {"pickup(?obj)", "putin(hand)"}}}}},
-       {"objects", {"screwdriver", "wrench"}},
-       {"grasp_preferences", {{{"human", "human_1"}, {"object", "screwdriver"}}, {{"human", "human_1"}, {"object", "wrench"}}}}});
+  ScriptKnowledge k = AliceKnown();
+  k.task_steps["give"] = 2;
+  k.tasks_with_pickup.insert("give");
+  k.objects = {"screwdriver", "wrench"};
+  k.grasps = {{1, "screwdriver"}, {1, "wrench"}};
   const OracleCount c = OracleMinimumQuestions(Table64(), k);
   // Only Bob: who he is and how he wants the wrench.
   EXPECT_EQ(c.total, 2);
@@ -98,22 +114,22 @@ TEST(QuestionOracle, ATaskWithoutPickupNeedsNoGrasp) {
   operators::OperatorSpec op = Op("h1", 1, false);
   op.teaching["look"] = {"the goal is {object} in hand", {"putin hand"}};
   spec.operators = {op};
-  spec.script = {Arrive("h1"), Say("h1", "look wrench"), Say("h1", "putin hand")};
+  spec.script = {Arrive("h1"), Say("h1", "look", {"wrench"}), Say("h1", "putin", {})};
   const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
   EXPECT_EQ(c.by_type, (std::map<std::string, int>{{"unknown_goal", 1}, {"unknown_procedure_step", 1},
                                                    {"unknown_object", 1}}));
   EXPECT_EQ(c.total, 3);
   // The prior pickup on its own needs the object and the grasp.
-  spec.script = {Arrive("h1"), Say("h1", "pickup wrench")};
+  spec.script = {Arrive("h1"), Say("h1", "pickup", {"wrench"})};
   EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).by_type,
             (std::map<std::string, int>{{"unknown_object", 1}, {"missing_affordance", 1}}));
 }
 
 TEST(QuestionOracle, RepeatedRequestsCountOnce) {
   operators::InteractionSpec spec = Table64();
-  spec.script = {Arrive("h1"),          Say("h1", "give screwdriver"), Say("h1", "give screwdriver"),
-                 Leave("h1"),           Arrive("h1"),                  Say("h1", "give screwdriver"),
-                 Say("h1", "why")};
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), Say("h1", "give", {"screwdriver"}),
+                 Leave("h1"),  Arrive("h1"),                       Say("h1", "give", {"screwdriver"}),
+                 Why("h1")};
   const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
   EXPECT_EQ(c.total, 5);  // goal, 2 steps, the screwdriver, Alice's grasp of it
   EXPECT_EQ(c.by_type.at("unknown_object"), 1);
@@ -125,7 +141,7 @@ TEST(QuestionOracle, RepeatedRequestsCountOnce) {
 
 TEST(QuestionOracle, AnUntaughtTaskCountsOnlyItsGoal) {
   operators::InteractionSpec spec = Table64();
-  spec.script = {Arrive("h2"), Say("h2", "give wrench")};  // Bob does not teach give
+  spec.script = {Arrive("h2"), Say("h2", "give", {"wrench"})};  // Bob does not teach give
   const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
   EXPECT_EQ(c.by_type.at("unknown_goal"), 1);
   const auto n = [&](const char* type) { return c.by_type.count(type) ? c.by_type.at(type) : 0; };

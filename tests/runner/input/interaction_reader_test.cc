@@ -175,6 +175,34 @@ TEST(InteractionReader, GoodFileParsesEveryKey) {
   ASSERT_EQ(s.world.tags.size(), 2u);
 }
 
+// What a say step means is data, never the robot's parser: a question, a request stated with
+// "request", or a request in the canonical words "<task word> <object word>...".
+TEST(InteractionReader, ASayStepsMeaningIsData) {
+  const Scenario s = ParseScenario(kGood, "good_interaction.json", kData);
+  const std::vector<operators::ScriptStep>& script = s.interaction->script;
+  EXPECT_FALSE(script[1].asks_explanation);
+  EXPECT_EQ(script[1].task, "give");
+  EXPECT_EQ(script[1].objects, std::vector<std::string>{"screwdriver"});
+  EXPECT_TRUE(script[3].asks_explanation);
+  EXPECT_TRUE(script[3].task.empty());
+
+  Json j = ParseJsonText(kGood, "good_interaction.json");
+  j["script"][1]["say"] = "could you hand me the screw driver";  // a paraphrase the agent must understand
+  j["script"][1]["request"] = {{"task", "give"}, {"objects", {"screwdriver"}}};
+  j["script"][3]["say"] = "what are you doing";
+  const Scenario e = ParseScenario(j.dump(), "explicit.json", kData);
+  EXPECT_EQ(e.interaction->script[1].text, "could you hand me the screw driver");
+  EXPECT_EQ(e.interaction->script[1].task, "give");
+  EXPECT_EQ(e.interaction->script[1].objects, std::vector<std::string>{"screwdriver"});
+  EXPECT_TRUE(e.interaction->script[3].asks_explanation);
+  // A prior skill without objects, stated.
+  j["script"][1]["say"] = "put it in my hand";
+  j["script"][1]["request"] = {{"task", "putin"}};
+  const Scenario p = ParseScenario(j.dump(), "explicit.json", kData);
+  EXPECT_EQ(p.interaction->script[1].task, "putin");
+  EXPECT_TRUE(p.interaction->script[1].objects.empty());
+}
+
 TEST(InteractionReader, TheThesisScenariosParse) {
   for (const char* name : {"give_h1_h2.json", "give_h1_h2_shuffled.json", "give_three_operators.json"}) {
     const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/" + name;
@@ -272,7 +300,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_interaction_case_on_arrive.json", "script[0].case", {"only a `say` step"}},
         BadCase{"bad_interaction_sensor_noise_range.json", "script[2].sensor.sigma_m", {"0.5", "[0, 0.05]"}},
         BadCase{"bad_interaction_trust_report_block.json", "trust_report.block", {"[1, 1000]"}},
-        BadCase{"bad_interaction_stock_in_pick_by_part.json", "world.objects[1].stock", {"only an interaction scenario"}}),
+        BadCase{"bad_interaction_stock_in_pick_by_part.json", "world.objects[1].stock", {"only an interaction scenario"}},
+        BadCase{"bad_interaction_say_not_canonical.json", "script[1].say",
+                {"`please give me the screwdriver`", "`give`", "`cup`", "\"request\""}},
+        BadCase{"bad_interaction_request_unknown_key.json", "script[1].request.object", {"did you mean `objects`"}},
+        BadCase{"bad_interaction_request_wrong_type.json", "script[1].request.objects", {"array"}},
+        BadCase{"bad_interaction_request_unknown_task.json", "script[1].request.task",
+                {"no task is called `gve`", "did you mean `give`"}},
+        BadCase{"bad_interaction_request_unknown_object.json", "script[1].request.objects[0]",
+                {"no object is called `wrench`", "`screwdriver`"}},
+        BadCase{"bad_interaction_request_on_why.json", "script[3].request", {"asks for an explanation"}},
+        BadCase{"bad_interaction_request_on_arrive.json", "script[0].request", {"only a `say` step"}},
+        BadCase{"bad_interaction_teaching_step_task.json", "operators[0].teaching.give.steps[0]",
+                {"no task is called `pick`", "did you mean `pickup`"}}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       n = n.substr(std::string("bad_interaction_").size());
