@@ -1,6 +1,7 @@
-// The irlbench agent (stand-in of issue 2; the cognitive architecture of DESIGN.md §4
-// replaces the behaviour later). It knows only what a real robot would: its URDF, its
-// camera geometry and what it senses (io::Observation) and hears (io::Heard).
+// The scripted-grasp agent of the smoke scenarios: it executes the grasp the scenario gives
+// (io::Instruction); the interactive agent of DESIGN.md §4 is agent/irl/irl_agent.h. It knows
+// only what a real robot would: its URDF, its camera geometry and what it senses
+// (io::Observation) and hears (io::Heard).
 //
 // Behaviour: move to the observation pose; wait for an Instruction with a grasp (queued
 // if it arrives earlier); say "OK, I pick up the <object>."; run the GraspExecutor; report

@@ -1,4 +1,4 @@
-// The act-or-ask rule of the uncertainty-aware pickup (issue 5; thesis 5.3, table 5.1, 5.4.3
+// The act-or-ask rule of the uncertainty-aware pickup (thesis 5.3, table 5.1, 5.4.3
 // and 7.3.1): for the grasp its affordance network chose, the agent's trust method gives a risk
 // tau in [0, 1] (higher = riskier) and the agent
 //   acts  iff tau <  tau_thresh   (a negative: no alarm)

@@ -1,6 +1,7 @@
-// Training examples as bytes, for the agent's dataset in its perceptual memory (issue 5: an
-// uncertain prediction adds the new demonstration to the dataset and the network is retrained
-// on all of them, also in a later episode started from a saved state).
+// Training examples as bytes, for the agent's dataset in its perceptual memory (in the
+// uncertainty-aware pickup, an uncertain prediction adds the new demonstration to the dataset
+// and the network is retrained on all of them, also in a later episode started from a saved
+// state).
 //
 // Layout (little endian): "IRLX" magic, u32 version (1), u32 size n, then n*n shape bytes
 // (0 or 1, row-major, row 0 = top), then n*n label bytes (int8 in {-1, 0, 1}), then the f64

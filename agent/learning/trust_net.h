@@ -1,5 +1,5 @@
 // TrustNet-style external failure predictor beside the affordance network (thesis 7.2.2,
-// appendix A.2; issue 5). Convention (reports/trust_metrics.h): positive = failure = ask,
+// appendix A.2). Convention (reports/trust_metrics.h): positive = failure = ask,
 // tau = P(failure | G, I) in [0, 1], higher = riskier; the agent asks iff tau >= tau_thresh.
 //
 //   demonstrations --Augment (stream "trust.calibration", never the training's), a distractor

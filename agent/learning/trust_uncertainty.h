@@ -1,6 +1,7 @@
-// The trust methods compared by issue 5 behind one torch-free interface: each gives, for one
-// decision of the acting affordance network (its map G of the shape I and the grasp pixel
-// g* = GraspFromMap(I, G)), a risk tau in [0, 1] (higher = riskier; ask iff tau >= tau_thresh).
+// The trust methods of the uncertainty-aware pickup behind one torch-free interface: each
+// gives, for one decision of the acting affordance network (its map G of the shape I and the
+// grasp pixel g* = GraspFromMap(I, G)), a risk tau in [0, 1] (higher = riskier; ask iff
+// tau >= tau_thresh).
 //
 //   "map_value"                  tau = (1 - G(g*)) / 2, the trivial baseline (no extra inference)
 //   "trustnet"                   tau = TrustNet(I, G), plain BCE (gamma = 1)

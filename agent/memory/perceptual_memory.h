@@ -41,7 +41,7 @@ struct AffordanceModel {
   std::string method = "demonstrated_point";
   std::vector<AffordanceDemo> demos;
   std::string weights;  // "cnn": learning::AffordanceModel::Save() bytes (base64 in JSON)
-  // The agent's dataset for this model (issue 5; empty unless the agent decides with a trust
+  // The agent's dataset for this model (empty unless the agent decides with a trust
   // method), as learning/example_codec.h bytes: the (I, L) example of every demonstration, and
   // the shapes I of executed grasps it sensed failing (labels all 0). Base64 in JSON.
   std::vector<std::string> examples;

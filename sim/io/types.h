@@ -81,8 +81,9 @@ struct Grasp {
   double x = 0.0, y = 0.0, z = 0.0, theta = 0.0;
 };
 
-// What the agent is told to do in a smoke scenario. Stand-in (issue 2): the scenario gives
-// the grasp of a named part directly; the learned affordance of issue 4 replaces it.
+// What the scripted-grasp agent (agent/agent.h) is told to do in a smoke scenario: the
+// scenario gives the grasp of a named part directly, where the interactive agent learns it
+// as an affordance from demonstrations.
 struct Instruction {
   std::string verb;    // e.g. "pickup"
   std::string object;  // the object's word
@@ -114,7 +115,7 @@ struct GraspReport {
   double time_s = 0.0;
 };
 
-// An act-or-ask decision on a grasp (issue 5): the risk tau the agent's trust method gave the
+// An act-or-ask decision on a grasp: the risk tau the agent's trust method gave the
 // grasp its affordance network chose, and what it did (ask iff tau >= threshold). The
 // testbench labels every decision counterfactually (runner/grasp_trial.h); the agent never
 // sees the labels.
