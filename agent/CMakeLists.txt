@@ -27,19 +27,19 @@ add_library(irl_agent STATIC
   memory/perceptual_memory.cc
   knowledge/goal.cc
   knowledge/object_appearance.cc
-  irl/impasse.cc
-  irl/skill_leaves.cc
-  irl/skill_library.cc
-  irl/trust_gate.cc
-  irl/explainer.cc
-  irl/perception_io.cc
-  irl/object_frame.cc
-  irl/irl_agent.cc
-  irl/scene_model.cc
-  irl/dialogue.cc
-  irl/grasp_learning.cc
-  irl/agent_leaves.cc
-  irl/agent_state.cc
+  cognition/impasse.cc
+  cognition/skill_leaves.cc
+  cognition/skill_library.cc
+  cognition/trust_gate.cc
+  cognition/explainer.cc
+  cognition/perception_io.cc
+  cognition/object_frame.cc
+  cognition/irl_agent.cc
+  cognition/scene_model.cc
+  cognition/dialogue.cc
+  cognition/grasp_learning.cc
+  cognition/agent_leaves.cc
+  cognition/agent_state.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
   perception/tag_detector.cc

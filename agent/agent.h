@@ -1,5 +1,5 @@
 // The scripted-grasp agent of the smoke scenarios: it executes the grasp the scenario gives
-// (io::Instruction); the interactive agent of DESIGN.md §4 is agent/irl/irl_agent.h. It knows
+// (io::Instruction); the interactive agent of DESIGN.md §4 is agent/cognition/irl_agent.h. It knows
 // only what a real robot would: its URDF, its camera geometry and what it senses
 // (io::Observation) and hears (io::Heard).
 //

@@ -7,7 +7,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 #include "agent/language/utterance_parser.h"
 #include "operators/operator_crew.h"
 #include "reports/grasp_metrics.h"
@@ -46,7 +46,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   if (sc.world.render.wrist || sc.world.render.scene) renderer = std::make_unique<sim::Renderer>(*world);
 
   // The agent's prior knowledge of the cell (a calibrated cell) and of people.
-  agent::irl::IrlAgentConfig config;
+  agent::cognition::IrlAgentConfig config;
   config.body.urdf_path = options.assets_dir + "/robot/ur10e.urdf";
   const Eigen::Isometry3d X_WB = sim::BaseInWorld(*world, state);
   const Eigen::Vector3d centre_B =
@@ -66,7 +66,7 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
     k.dominant_hand = h.dominant_hand;
     config.known_humans.push_back(k);
   }
-  agent::irl::IrlAgent agent(config);
+  agent::cognition::IrlAgent agent(config);
   if (!options.agent_state.is_null()) {
     try {
       agent.LoadState(options.agent_state);
@@ -348,9 +348,9 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   bool success = crew.script_done() && !state.diverged && all_requests_ok;
   for (const auto& o : outcomes) success = success && o.in_authorised_area && !o.prohibited_contact;
   json by_type = json::object();
-  for (const std::string& t : agent::irl::ImpasseNames()) by_type[t] = questions_by_type.count(t) ? questions_by_type[t] : 0;
+  for (const std::string& t : agent::cognition::ImpasseNames()) by_type[t] = questions_by_type.count(t) ? questions_by_type[t] : 0;
   json oracle_by_type = json::object();
-  for (const std::string& t : agent::irl::ImpasseNames()) oracle_by_type[t] = oracle.by_type.count(t) ? oracle.by_type.at(t) : 0;
+  for (const std::string& t : agent::cognition::ImpasseNames()) oracle_by_type[t] = oracle.by_type.count(t) ? oracle.by_type.at(t) : 0;
   json metrics = {
       {"success", success},
       {"questions_asked", questions.size()},

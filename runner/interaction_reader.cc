@@ -112,10 +112,10 @@ operators::TablePose ReadTablePose(const JsonReader& r) {
 
 }  // namespace
 
-agent::irl::TrustConfig ReadTrustConfig(const JsonReader& r) {
+agent::cognition::TrustConfig ReadTrustConfig(const JsonReader& r) {
   r.ExpectObject({"method", "schedule", "calibration_views", "trustnet_epochs", "retrain_tuples", "retrain_epochs",
                   "failed_grasp_weight"});
-  agent::irl::TrustConfig c;
+  agent::cognition::TrustConfig c;
   if (const auto m = r.Find("method")) {
     c.method = m->String();
     const std::vector<std::string> methods = {"none", "map_value", "trustnet", "trustnet_weighted_ensemble"};
@@ -127,7 +127,7 @@ agent::irl::TrustConfig ReadTrustConfig(const JsonReader& r) {
     c.schedule.clear();
     for (const JsonReader& e : sch->Elements(1, 100)) {
       e.ExpectObject({"from_decision", "threshold"});
-      agent::irl::TrustScheduleStep st;
+      agent::cognition::TrustScheduleStep st;
       st.from_decision = static_cast<int>(e.At("from_decision").Integer(0, 100000));
       st.threshold = e.At("threshold").Number({0.0, 1.0, false, false});
       if (c.schedule.empty() && st.from_decision != 0) e.At("from_decision").Fail("the first step must start at decision 0");

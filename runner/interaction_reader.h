@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/irl/trust_gate.h"
+#include "agent/cognition/trust_gate.h"
 #include "operators/interaction_spec.h"
 #include "runner/json_reader.h"
 #include "sim/world_spec.h"
@@ -23,9 +23,9 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
                                            const std::map<std::string, std::string>& words,
                                            const std::vector<std::string>& stock = {});
 
-// The agent's act-or-ask configuration ("agent": {"trust": {...}}, agent/irl/trust_gate.h):
+// The agent's act-or-ask configuration ("agent": {"trust": {...}}, agent/cognition/trust_gate.h):
 // "method", "schedule" [{"from_decision", "threshold"}], "calibration_views", "trustnet_epochs",
 // "retrain_tuples", "retrain_epochs", "failed_grasp_weight".
-agent::irl::TrustConfig ReadTrustConfig(const JsonReader& r);
+agent::cognition::TrustConfig ReadTrustConfig(const JsonReader& r);
 
 }  // namespace irl::runner

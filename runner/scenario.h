@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/irl/trust_gate.h"
+#include "agent/cognition/trust_gate.h"
 #include "operators/interaction_spec.h"
 #include "sim/world_spec.h"
 
@@ -62,7 +62,7 @@ struct Scenario {
   std::optional<operators::InteractionSpec> interaction;  // interaction: people and script
   // Interaction: how the agent decides between acting and asking on grasps ("agent": {"trust":
   // ...}; default: no trust method), and how the testbench reports those decisions.
-  agent::irl::TrustConfig agent_trust;
+  agent::cognition::TrustConfig agent_trust;
   struct TrustReport {
     bool counterfactual = true;  // label every decision by executing its grasp on a copy of the state
     int block = 5;               // decisions per block of the active-learning table

@@ -9,7 +9,7 @@
 # exception or a leak; the offending input is kept in build-fuzz/crashes/<target>/ and the
 # command that reproduces it is printed. Fix the reader, then add the input under
 # tests/data/fuzz_regressions/<kind>/ (tests/runner/fuzz_regression_test.cc feeds them all;
-# agent_state/ is fed by tests/agent/irl/agent_state_test.cc);
+# agent_state/ is fed by tests/agent/cognition/agent_state_test.cc);
 # for the metrics CSV reader, add it as a tests/data/metrics/bad_*.csv or good_*.csv case of
 # tests/runner/metrics_csv_test.cc instead.
 #

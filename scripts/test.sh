@@ -33,7 +33,7 @@ if [ "$mode" = sanitize ]; then
   # plus one real episode (the smoke scenario, rendered, through the binary).
   ASAN_TESTS=(runner_scenario_tests runner_metrics_csv_tests runner_fuzz_regression_tests
               runner_interaction_tests runner_episode_tests sim_tests agent_bt_tests
-              agent_irl_tests agent_language_memory_tests agent_knowledge_memory_tests
+              agent_cognition_tests agent_language_memory_tests agent_knowledge_memory_tests
               agent_learning_tests reports_tests reports_junit_tests reports_html_tests irlbench)
   source scripts/sanitize_build.sh
   irl_phase "sanitizer build" irl_asan_build "${ASAN_TESTS[@]}"

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 #include "runner/input_error.h"
 #include "runner/json_reader.h"
 #include "runner/metrics_csv.h"
@@ -23,9 +23,9 @@ bool EndsWith(const std::string& s, const std::string& tail) {
 // An agent with no prior beyond its body, into which the state file is loaded as
 // `run --agent-state` loads it.
 void ValidateAgentState(const std::string& file, const std::string& text, const std::string& assets_dir) {
-  agent::irl::IrlAgentConfig config;
+  agent::cognition::IrlAgentConfig config;
   config.body.urdf_path = assets_dir + "/robot/ur10e.urdf";
-  agent::irl::IrlAgent agent(config);
+  agent::cognition::IrlAgent agent(config);
   try {
     agent.LoadState(nlohmann::json::parse(text));
   } catch (const std::invalid_argument& e) {

@@ -63,7 +63,7 @@ struct Speech {
   double confidence = 1.0;  // STT confidence in [0, 1]
   double time_s = 0.0;
   std::string act;       // robot speech: say | ask | greet | explain | done
-  std::string question;  // robot questions: the impasse type (see agent/irl/impasse.h)
+  std::string question;  // robot questions: the impasse type (see agent/cognition/impasse.h)
   std::string about;     // robot questions and done: the symbol concerned, e.g. "screwdriver"
 };
 

@@ -54,15 +54,15 @@ add_executable(agent_knowledge_memory_tests
 target_link_libraries(agent_knowledge_memory_tests PRIVATE irl_agent GTest::gtest_main)
 gtest_discover_tests(agent_knowledge_memory_tests)
 
-# The IRL process (agent/irl): skill templates and request trees against a fake SkillContext,
+# The IRL process (agent/cognition): skill templates and request trees against a fake SkillContext,
 # explanations, IrlAgent::SaveState / LoadState (with the fuzzer's regression inputs).
-add_executable(agent_irl_tests
-  irl/skill_leaves_test.cc
-  irl/skill_library_test.cc
-  irl/trust_gate_test.cc
-  irl/explainer_test.cc
-  irl/agent_state_test.cc
+add_executable(agent_cognition_tests
+  cognition/skill_leaves_test.cc
+  cognition/skill_library_test.cc
+  cognition/trust_gate_test.cc
+  cognition/explainer_test.cc
+  cognition/agent_state_test.cc
 )
-target_link_libraries(agent_irl_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
-gtest_discover_tests(agent_irl_tests DISCOVERY_TIMEOUT 60)
+target_link_libraries(agent_cognition_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
+gtest_discover_tests(agent_cognition_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(learning)

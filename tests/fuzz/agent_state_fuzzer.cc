@@ -13,15 +13,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "agent/irl/irl_agent.h"
-#include "agent/irl/skill_library.h"
+#include "agent/cognition/irl_agent.h"
+#include "agent/cognition/skill_library.h"
 #include "tests/fuzz/fuzz_util.h"
 #include "tests/support/build_paths.h"
 
 namespace {
 
-irl::agent::irl::IrlAgentConfig Config() {
-  irl::agent::irl::IrlAgentConfig c;
+irl::agent::cognition::IrlAgentConfig Config() {
+  irl::agent::cognition::IrlAgentConfig c;
   c.body.urdf_path = std::string(irl::test_support::AssetsDir()) + "/robot/ur10e.urdf";
   irl::agent::knowledge::Human alice;
   alice.tag_id = 1;
@@ -33,8 +33,8 @@ irl::agent::irl::IrlAgentConfig Config() {
 
 // One agent for the whole run (building one reads the URDF and solves the observation IK);
 // LoadState replaces its memories, and a rejected state must leave them as they were.
-irl::agent::irl::IrlAgent& Agent() {
-  static irl::agent::irl::IrlAgent* agent = new irl::agent::irl::IrlAgent(Config());
+irl::agent::cognition::IrlAgent& Agent() {
+  static irl::agent::cognition::IrlAgent* agent = new irl::agent::cognition::IrlAgent(Config());
   return *agent;
 }
 
@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   const nlohmann::json state = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (state.is_discarded()) return 0;  // the runner reports JSON syntax errors itself
-  irl::agent::irl::IrlAgent& agent = Agent();
+  irl::agent::cognition::IrlAgent& agent = Agent();
   const nlohmann::json before = agent.SaveState();
   try {
     agent.LoadState(state);
@@ -61,9 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)agent.SkillTrees();
     (void)agent.KnowledgeReport();
     nlohmann::json pickup = agent.procedural().Find("pickup")->tree;
-    irl::agent::irl::AddHumanBranch(&pickup, "human_49");
+    irl::agent::cognition::AddHumanBranch(&pickup, "human_49");
     const nlohmann::json saved = agent.SaveState();
-    irl::agent::irl::IrlAgent again(Config());
+    irl::agent::cognition::IrlAgent again(Config());
     again.LoadState(saved);
     if (again.SaveState() != saved) irl::fuzz::Bug("SaveState -> LoadState -> SaveState differs");
   } catch (const std::exception& e) {

@@ -8,7 +8,7 @@
 
 #include "agent/bt/node.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 class SkillContext {
  public:
@@ -38,4 +38,4 @@ class SkillContext {
   virtual void HaltAction(const std::string& type, double now_s) = 0;
 };
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

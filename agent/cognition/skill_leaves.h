@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "agent/bt/node_registry.h"
-#include "agent/irl/skill_context.h"
+#include "agent/cognition/skill_context.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 struct LeafType {
   std::string type;
@@ -25,4 +25,4 @@ const std::vector<LeafType>& LeafTypes();
 // not a string.
 void RegisterSkillLeaves(bt::NodeRegistry* registry, SkillContext& ctx);
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

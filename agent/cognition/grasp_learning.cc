@@ -2,17 +2,17 @@
 // from the learned network or the demonstrated-point stand-in, the networks and trust
 // estimators loaded from perceptual memory, and learning from demonstrations (training,
 // refining, recalibrating the trust networks). Frames: B = robot base, O = object, m, rad.
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "agent/irl/object_frame.h"
+#include "agent/cognition/object_frame.h"
 #include "agent/learning/example_codec.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const std::string& object) const {
@@ -197,4 +197,4 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
   return m;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

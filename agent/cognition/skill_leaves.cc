@@ -1,4 +1,4 @@
-#include "agent/irl/skill_leaves.h"
+#include "agent/cognition/skill_leaves.h"
 
 #include <memory>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include "agent/bt/leaves.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 namespace {
@@ -265,4 +265,4 @@ void RegisterSkillLeaves(bt::NodeRegistry* registry, SkillContext& ctx) {
   }
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

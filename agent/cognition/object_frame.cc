@@ -1,8 +1,8 @@
-#include "agent/irl/object_frame.h"
+#include "agent/cognition/object_frame.h"
 
 #include <cmath>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 Eigen::Vector2d ToObjectFrame(const perception::ProtoObject& o, const Eigen::Vector3d& p_B) {
   const Eigen::Vector2d d = p_B.head<2>() - o.centroid_B.head<2>();
@@ -24,4 +24,4 @@ knowledge::ObjectAppearance AppearanceOf(const perception::ProtoObject& o) {
   return a;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

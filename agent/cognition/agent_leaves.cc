@@ -2,14 +2,14 @@
 // its memories and percepts, and the actions it runs on its motors (grasp, move to the
 // hand, release, retreat) and the act-or-ask gate of the trust method.
 // Frames: B = robot base, m.
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <cmath>
 
 #include "agent/knowledge/goal.h"
 #include "agent/learning/example_codec.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 namespace {
@@ -231,4 +231,4 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   return gd.ask ? bt::Status::kFailure : bt::Status::kSuccess;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -10,7 +10,7 @@
 
 #include "sim/io/types.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 struct FingertipPositions {
   std::optional<Eigen::Vector3d> thumb_B;  // marker sphere centres
@@ -26,4 +26,4 @@ std::vector<int> DetectTagIds(const io::RgbdFrame& wrist, const Eigen::Isometry3
 FingertipPositions LocateFingertips(const io::RgbdFrame& wrist, const Eigen::Isometry3d& X_BC);
 HandPositions LocateHands(const io::RgbdFrame& scene, const Eigen::Isometry3d& X_BS, double table_z_B);
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,12 +1,12 @@
-// Tests of agent/irl/trust_gate.h: the act-or-ask rule (ask iff tau >= tau_thresh, the rule of
+// Tests of agent/cognition/trust_gate.h: the act-or-ask rule (ask iff tau >= tau_thresh, the rule of
 // `irlbench metrics`), the piecewise-constant tau_thresh schedule, and the configuration checks.
-#include "agent/irl/trust_gate.h"
+#include "agent/cognition/trust_gate.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 
 TrustConfig Schedule(std::vector<TrustScheduleStep> steps) {
@@ -68,4 +68,4 @@ TEST(TrustGate, NoMethodMeansNoDecisions) {
 }
 
 }  // namespace
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,9 +1,9 @@
-#include "agent/irl/impasse.h"
+#include "agent/cognition/impasse.h"
 
 #include <array>
 #include <cstddef>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 namespace {
 
@@ -31,4 +31,4 @@ std::optional<ImpasseType> ImpasseFromName(const std::string& name) {
   return std::nullopt;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 // What the explainer reads, gathered by the agent from its tree and memories.
 struct ExplanationInput {
@@ -35,4 +35,4 @@ std::string ExplainHow(const ExplanationInput& in);
 // The action a leaf name stands for, as a gerund phrase: "grasp" -> "picking up the wrench".
 std::string Gerund(const std::vector<std::string>& running_path, const std::string& object);
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

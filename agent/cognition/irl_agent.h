@@ -32,10 +32,10 @@
 #include "agent/agent.h"
 #include "agent/bt/observer.h"
 #include "agent/bt/tree.h"
-#include "agent/irl/impasse.h"
-#include "agent/irl/skill_context.h"
-#include "agent/irl/skill_library.h"
-#include "agent/irl/trust_gate.h"
+#include "agent/cognition/impasse.h"
+#include "agent/cognition/skill_context.h"
+#include "agent/cognition/skill_library.h"
+#include "agent/cognition/trust_gate.h"
 #include "agent/knowledge/human.h"
 #include "agent/language/utterance_parser.h"
 #include "agent/learning/affordance_learner.h"
@@ -49,7 +49,7 @@
 #include "agent/perception/proto_object_detector.h"
 #include "sim/io/types.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 struct IrlAgentConfig {
   AgentConfig body;                                   // URDF, table, workspace, seed
@@ -249,4 +249,4 @@ class IrlAgent : public SkillContext {
   nlohmann::json learned_ = nlohmann::json::array();
 };
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

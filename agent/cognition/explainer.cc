@@ -1,6 +1,6 @@
-#include "agent/irl/explainer.h"
+#include "agent/cognition/explainer.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 
 bool Contains(const std::vector<std::string>& path, const std::string& prefix) {
@@ -93,4 +93,4 @@ std::string ExplainHow(const ExplanationInput& in) {
   return s + ".";
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,17 +1,17 @@
 // IrlAgent's scene model (thesis 6.2.2-6.2.3): what it senses each tick (tags, fingertips,
 // the person's hands), the proto-objects at the observation pose and the words it
 // recognises them as, and which cameras it looks through next. Frames: B = robot base, m.
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "agent/irl/object_frame.h"
-#include "agent/irl/perception_io.h"
+#include "agent/cognition/object_frame.h"
+#include "agent/cognition/perception_io.h"
 #include "agent/motion/kinematics.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 void IrlAgent::Sense(const io::Observation& obs) {
@@ -112,4 +112,4 @@ const SceneObject* IrlAgent::FindInScene(const std::string& word) const {
   return nullptr;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,8 +1,8 @@
-#include "agent/irl/trust_gate.h"
+#include "agent/cognition/trust_gate.h"
 
 #include <cmath>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 std::string ValidateTrustConfig(const TrustConfig& c) {
   if (c.method != "none" && c.method != "map_value" && c.method != "trustnet" &&
@@ -45,4 +45,4 @@ GateDecision TrustGate::Decide(double tau) {
   return d;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

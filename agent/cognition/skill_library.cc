@@ -1,11 +1,11 @@
-#include "agent/irl/skill_library.h"
+#include "agent/cognition/skill_library.h"
 
 #include <stdexcept>
 
-#include "agent/irl/impasse.h"
+#include "agent/cognition/impasse.h"
 #include "agent/knowledge/goal.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 namespace {
@@ -176,4 +176,4 @@ json RequestTree(const Request& request, const memory::ProceduralMemory& procedu
   return Control("Sequence", "request:" + ToString(request), children);
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

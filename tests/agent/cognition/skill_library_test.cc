@@ -1,8 +1,8 @@
-// Tests of agent/irl/skill_library.h: the prior templates load through a registry bound to a
+// Tests of agent/cognition/skill_library.h: the prior templates load through a registry bound to a
 // SkillContext and round-trip through JSON; person branches; variable binding; the request
 // trees the IRL process grows, their checks in order, and where ticking them stops (the
 // impasse) for each missing piece of knowledge.
-#include "agent/irl/skill_library.h"
+#include "agent/cognition/skill_library.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +14,10 @@
 #include "agent/bt/observer.h"
 #include "agent/bt/serialization.h"
 #include "agent/bt/tree.h"
-#include "agent/irl/impasse.h"
-#include "tests/agent/irl/fake_skill_context.h"
+#include "agent/cognition/impasse.h"
+#include "tests/agent/cognition/fake_skill_context.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 using nlohmann::json;
 using testing::FakeSkillContext;
@@ -431,9 +431,9 @@ TEST(Impasse, NamesRoundTrip) {
 }
 
 }  // namespace
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 
 // The act-or-ask gate on crafted tau: below tau_thresh the agent grasps, at or above it
@@ -477,4 +477,4 @@ TEST(RequestTreeTick, APersonsGateFallsThroughToTheDefaultGateWithTheSameDecisio
 }
 
 }  // namespace
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,10 +1,10 @@
-// Tests of agent/irl/explainer.h: what / why / how texts from the running branch of the tree
+// Tests of agent/cognition/explainer.h: what / why / how texts from the running branch of the tree
 // and the memories (thesis 3.1, 7.1).
-#include "agent/irl/explainer.h"
+#include "agent/cognition/explainer.h"
 
 #include <gtest/gtest.h>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 
 // Alice asked for the wrench; the robot is grasping it under Alice's branch of pickup.
@@ -102,4 +102,4 @@ TEST(Explainer, HowOfAnUnlearnedOrLongerProcedure) {
 }
 
 }  // namespace
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -12,11 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "agent/irl/skill_context.h"
-#include "agent/irl/trust_gate.h"
+#include "agent/cognition/skill_context.h"
+#include "agent/cognition/trust_gate.h"
 #include "agent/knowledge/goal.h"
 
-namespace irl::agent::irl::testing {
+namespace irl::agent::cognition::testing {
 
 class FakeSkillContext : public SkillContext {
  public:
@@ -143,4 +143,4 @@ class FakeSkillContext : public SkillContext {
   }
 };
 
-}  // namespace irl::agent::irl::testing
+}  // namespace irl::agent::cognition::testing

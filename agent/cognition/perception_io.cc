@@ -1,10 +1,10 @@
-#include "agent/irl/perception_io.h"
+#include "agent/cognition/perception_io.h"
 
 #include "agent/perception/fingertip_detector.h"
 #include "agent/perception/hand_detector.h"
 #include "agent/perception/tag_detector.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 std::vector<int> DetectTagIds(const io::RgbdFrame& wrist, const Eigen::Isometry3d& X_BC) {
   static const perception::TagDetector detector;
@@ -28,4 +28,4 @@ HandPositions LocateHands(const io::RgbdFrame& scene, const Eigen::Isometry3d& X
   return {h.left_B, h.right_B};
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,18 +1,18 @@
 // IrlAgent's dialogue (thesis 3.3, 6.2.1): the question text of each impasse, identifying
 // the person by their tag, listening (keyboard entries, speech), the answers that teach it
 // (goal, procedure step, object by pointing, grasp demonstrations) and the explanations.
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 
-#include "agent/irl/explainer.h"
-#include "agent/irl/object_frame.h"
+#include "agent/cognition/explainer.h"
+#include "agent/cognition/object_frame.h"
 #include "agent/knowledge/goal.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 namespace {
@@ -335,4 +335,4 @@ std::string IrlAgent::Explain(language::Intent intent) const {
   }
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

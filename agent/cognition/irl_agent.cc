@@ -2,7 +2,7 @@
 // request queue and its behaviour tree, and the tick that runs one observation through
 // Sense -> Identify -> Listen -> Act (the other members live in the files named in
 // irl_agent.h).
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -11,7 +11,7 @@
 #include "agent/motion/kinematics.h"
 #include "sim/io/seed.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 namespace {
@@ -247,4 +247,4 @@ io::AgentOutput IrlAgent::Tick(const io::Observation& obs, const io::Heard& hear
   return out;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -1,8 +1,8 @@
-// Tests of IrlAgent::SaveState / LoadState (agent/irl/irl_agent.h): the saved memories load
+// Tests of IrlAgent::SaveState / LoadState (agent/cognition/irl_agent.h): the saved memories load
 // back to the same state, and a malformed state (user input: `--agent-state FILE`) throws
 // std::invalid_argument "<json pointer>: <what>" and leaves the agent as it was. Also
 // replays the inputs the agent-state fuzzer found (tests/data/fuzz_regressions/agent_state/).
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <string>
 #include "tests/support/build_paths.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -268,4 +268,4 @@ TEST(AgentStateFuzzRegressions, ReplayEveryInput) {
 }
 
 }  // namespace
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 struct TrustScheduleStep {
   int from_decision = 0;   // the first decision (0-based) this threshold applies to
@@ -62,4 +62,4 @@ class TrustGate {
   int decisions_ = 0;
 };
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

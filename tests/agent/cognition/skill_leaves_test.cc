@@ -1,8 +1,8 @@
-// Tests of agent/irl/skill_leaves.h: every leaf type is registered, keeps its type, name and
+// Tests of agent/cognition/skill_leaves.h: every leaf type is registered, keeps its type, name and
 // parameters (a JSON round trip), rejects unknown or non-string parameters, asks the context
 // the question its type names, and runs an action with `first` on the first tick of a run
 // only and tells the context when halted.
-#include "agent/irl/skill_leaves.h"
+#include "agent/cognition/skill_leaves.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <string>
 
 #include "agent/bt/node_registry.h"
-#include "tests/agent/irl/fake_skill_context.h"
+#include "tests/agent/cognition/fake_skill_context.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 namespace {
 using nlohmann::json;
 using testing::FakeSkillContext;
@@ -97,4 +97,4 @@ TEST(SkillLeaves, ActionsRunWithFirstOnceAndReportHalts) {
 }
 
 }  // namespace
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

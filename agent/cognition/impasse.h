@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 enum class ImpasseType {
   kUnknownHuman,          // the person's name / dominant hand        -> keyboard entries
@@ -31,4 +31,4 @@ struct Impasse {
   std::string node_path;  // the failing condition's path in the request tree
 };
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -35,13 +35,13 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/bt/node_registry.h"
-#include "agent/irl/skill_context.h"
-#include "agent/irl/skill_leaves.h"
+#include "agent/cognition/skill_context.h"
+#include "agent/cognition/skill_leaves.h"
 #include "agent/knowledge/skill_step.h"
 #include "agent/memory/procedural_memory.h"
 #include "agent/memory/semantic_memory.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 // A registry knowing the built-in control nodes and every leaf type (skill_leaves.h), bound
 // to ctx.
@@ -89,4 +89,4 @@ nlohmann::json RequestTree(const Request& request, const memory::ProceduralMemor
 // The words of the arguments that are objects (not locations such as "hand").
 bool IsLocationSymbol(const std::string& symbol);
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

@@ -8,7 +8,7 @@
 #include "agent/knowledge/object_appearance.h"
 #include "agent/perception/proto_object_detector.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 
 // A point of B (its xy) in the object frame O of o.
 Eigen::Vector2d ToObjectFrame(const perception::ProtoObject& o, const Eigen::Vector3d& p_B);
@@ -17,4 +17,4 @@ Eigen::Vector2d FromObjectFrame(const perception::ProtoObject& o, const Eigen::V
 // Mean colour, height, length and width of o.
 knowledge::ObjectAppearance AppearanceOf(const perception::ProtoObject& o);
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition

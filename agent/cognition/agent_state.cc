@@ -1,7 +1,7 @@
 // IrlAgent's state and reports: the memories saved to and loaded from the agent-state JSON
 // (strictly checked, each error with its JSON pointer), what it learned this episode and
 // its skills as behaviour-tree JSON.
-#include "agent/irl/irl_agent.h"
+#include "agent/cognition/irl_agent.h"
 
 #include <stdexcept>
 
@@ -11,7 +11,7 @@
 #include "agent/learning/trust_net.h"
 #include "agent/memory/json_check.h"
 
-namespace irl::agent::irl {
+namespace irl::agent::cognition {
 using nlohmann::json;
 
 json IrlAgent::SaveState() const {
@@ -144,4 +144,4 @@ json IrlAgent::SkillTrees() const {
   return out;
 }
 
-}  // namespace irl::agent::irl
+}  // namespace irl::agent::cognition
