@@ -1,10 +1,7 @@
 # irl_agent: the cognitive architecture. Never MuJoCo, never sim/ beyond sim/io/.
 add_library(irl_agent STATIC
   agent.cc
-  motion/robot_model.cc
-  motion/kinematics.cc
   motion/trajectory.cc
-  motion/camera_geometry.cc
   motion/grasp_executor.cc
   motion/motor_controller.cc
   bt/node.cc
@@ -46,7 +43,8 @@ add_library(irl_agent STATIC
   perception/fingertip_detector.cc
   perception/hand_detector.cc
 )
-target_link_libraries(irl_agent PUBLIC irl_io irl_learning Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
+target_link_libraries(irl_agent PUBLIC irl_io irl_geometry irl_learning Eigen3::Eigen ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json)
 target_include_directories(irl_agent PUBLIC ${OpenCV_INCLUDE_DIRS})
+add_subdirectory(geometry)
 add_subdirectory(learning)

@@ -19,11 +19,11 @@ Eigen::Isometry3d ObservationCameraPose(const AgentConfig& config) {
   return X_BC;
 }
 
-io::JointVector ObservationPose(const RobotModel& model, const AgentConfig& config) {
-  IkOptions options;
+io::JointVector ObservationPose(const geometry::RobotModel& model, const AgentConfig& config) {
+  geometry::IkOptions options;
   options.seed = io::StreamSeed(config.seed, "agent.ik.observation_pose");
-  const IkResult ik =
-      SolveIk(model, ObservationCameraPose(config), Frame::kWristCamera, kObservationSeed, options);
+  const geometry::IkResult ik =
+      geometry::SolveIk(model, ObservationCameraPose(config), geometry::Frame::kWristCamera, kObservationSeed, options);
   if (!ik.converged) {
     throw std::runtime_error("observation pose unreachable for robot model '" + model.source() +
                              "'");
@@ -32,7 +32,7 @@ io::JointVector ObservationPose(const RobotModel& model, const AgentConfig& conf
 }
 
 Agent::Agent(const AgentConfig& config)
-    : config_(config), model_(std::make_unique<RobotModel>(config.urdf_path)) {
+    : config_(config), model_(std::make_unique<geometry::RobotModel>(config.urdf_path)) {
   q_observation_ = ObservationPose(*model_, config_);
   GraspExecutorOptions options;
   options.table_z_B = config_.table_z_B;

@@ -17,8 +17,8 @@
 #include <string>
 
 #include "agent/motion/grasp_executor.h"
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "agent/motion/trajectory.h"
 #include "sim/io/types.h"
 
@@ -43,7 +43,7 @@ Eigen::Isometry3d ObservationCameraPose(const AgentConfig& config);
 
 // Joint configuration realising ObservationCameraPose (deterministic IK from
 // kObservationSeed). Throws std::runtime_error if it is unreachable.
-io::JointVector ObservationPose(const RobotModel& model, const AgentConfig& config);
+io::JointVector ObservationPose(const geometry::RobotModel& model, const AgentConfig& config);
 
 class Agent {
  public:
@@ -51,7 +51,7 @@ class Agent {
 
   io::AgentOutput Tick(const io::Observation& obs, const io::Heard& heard);
 
-  const RobotModel& model() const { return *model_; }
+  const geometry::RobotModel& model() const { return *model_; }
   const io::JointVector& observation_pose() const { return q_observation_; }
 
  private:
@@ -61,7 +61,7 @@ class Agent {
   io::Speech Say(const std::string& text, double time_s) const;
 
   AgentConfig config_;
-  std::unique_ptr<RobotModel> model_;  // stable address: the executor keeps a reference
+  std::unique_ptr<geometry::RobotModel> model_;  // stable address: the executor keeps a reference
   io::JointVector q_observation_{};
   std::unique_ptr<GraspExecutor> executor_;
   Stage stage_ = Stage::kStart;

@@ -29,7 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "operators/operator_crew.h"
 #include "runner/grasp_trial.h"
 #include "runner/scenario.h"
@@ -77,7 +77,7 @@ class DecisionLog {
   const Scenario* scenario_ = nullptr;  // non-owning
   Scenario::TrustReport options_;
   std::string method_;
-  agent::RobotModel robot_;
+  agent::geometry::RobotModel robot_;
   std::uint64_t agent_seed_ = 0;
   std::vector<Entry> entries_;
 };

@@ -150,10 +150,10 @@ GraspTrialResult RunGraspTrial(const sim::World& world, sim::SimState& state, co
   if (!options.target_object.empty() && world.ObjectIndex(options.target_object) < 0) {
     throw std::invalid_argument("grasp trial: no object with id '" + options.target_object + "'");
   }
-  std::unique_ptr<agent::RobotModel> owned;
-  const agent::RobotModel* model = options.robot_model;
+  std::unique_ptr<agent::geometry::RobotModel> owned;
+  const agent::geometry::RobotModel* model = options.robot_model;
   if (!model) {
-    owned = std::make_unique<agent::RobotModel>(options.urdf_path);
+    owned = std::make_unique<agent::geometry::RobotModel>(options.urdf_path);
     model = owned.get();
   }
   if (options.start_at_observation_pose) {

@@ -32,7 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/motion/grasp_executor.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "sim/io/types.h"
 #include "sim/world.h"
 
@@ -47,7 +47,7 @@ struct PartPreference {
 struct GraspTrialOptions {
   // The agent's kinematic model (non-owning; must outlive the call). If null, it is read from
   // urdf_path on every call (assets/robot/ur10e.urdf; ~ms, see scripts/bench.sh).
-  const agent::RobotModel* robot_model = nullptr;
+  const agent::geometry::RobotModel* robot_model = nullptr;
   std::string urdf_path;
   // The agent's AgentConfig::seed: seeds the IK streams "agent.ik.grasp" and
   // "agent.ik.observation_pose" exactly as agent::Agent does (episode: StreamSeed(seed, "agent")).

@@ -13,8 +13,8 @@
 
 #include "agent/agent.h"
 #include "agent/learning/affordance_learner.h"
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "agent/perception/fingertip_detector.h"
 #include "agent/perception/proto_object_detector.h"
 #include "operators/pinch.h"
@@ -123,7 +123,7 @@ json ErrorPart(std::size_t k, const ProtocolCellSpec& spec, const json& error) {
 }
 
 // A grasping-table cell (tables 4.2-4.5).
-CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::RobotModel& robot,
+CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
                      std::uint64_t agent_seed, const ProtocolObject& obj, const ProtocolVariant& var, int demos) {
   CellRun r;
   const ProtocolArea& eval = obj.evaluate ? *obj.evaluate : obj.train;
@@ -170,7 +170,7 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
 }
 
 // A clutter group (table 4.6): several objects on the table, cleared one by one.
-CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::RobotModel& robot,
+CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
                        std::uint64_t agent_seed, const ClutterGroup& g) {
   CellRun r;
   std::vector<std::pair<std::string, std::string>> ids = {{"reference", g.train.model}};
@@ -327,7 +327,7 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
   }
   const ProtocolCellSpec& spec = specs[k];
   const double t_cell = Now();
-  const agent::RobotModel robot(opt.assets_dir + "/robot/ur10e.urdf");
+  const agent::geometry::RobotModel robot(opt.assets_dir + "/robot/ur10e.urdf");
   const std::uint64_t agent_seed = io::StreamSeed(p.seed, "agent");
   CellRun r;
   json trust_timing;

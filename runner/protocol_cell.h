@@ -21,8 +21,8 @@
 
 #include "agent/agent.h"
 #include "agent/learning/affordance_learner.h"
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "runner/grasp_trial.h"
 #include "runner/object_library.h"
 #include "runner/protocol.h"
@@ -55,7 +55,7 @@ PartPreference Preference(const ProtocolArea& a);
 // observation pose. Objects not in use are parked on the floor out of every camera's view.
 class Cell {
  public:
-  Cell(const Protocol& p, const ProtocolRunOptions& opt, const agent::RobotModel& robot,
+  Cell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
        const std::vector<std::pair<std::string, std::string>>& objects /* id, model */, std::uint64_t agent_seed)
       : protocol_(p), robot_(robot), agent_seed_(agent_seed) {
     const ObjectLibrary lib(opt.assets_dir + "/objects");
@@ -119,7 +119,7 @@ class Cell {
   // The wrist frame and the camera pose the AGENT computes (its FK of its joint readings).
   io::RgbdFrame Render(Eigen::Isometry3d* X_BC) {
     sim::RefreshKinematics(*world_, *state_);
-    *X_BC = agent::ForwardKinematics(robot_, sim::ReadJoints(*world_, *state_).position, agent::Frame::kWristCamera);
+    *X_BC = agent::geometry::ForwardKinematics(robot_, sim::ReadJoints(*world_, *state_).position, agent::geometry::Frame::kWristCamera);
     return renderer_->Render(*state_, world_->wrist_camera(), "wrist");
   }
 
@@ -151,7 +151,7 @@ class Cell {
   }
 
   const Protocol& protocol_;
-  const agent::RobotModel& robot_;
+  const agent::geometry::RobotModel& robot_;
   std::uint64_t agent_seed_;
   std::unique_ptr<const sim::World> world_;
   std::unique_ptr<sim::SimState> state_;

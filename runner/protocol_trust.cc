@@ -93,7 +93,7 @@ std::vector<Decision> Decisions(const ProtocolTrust& t, const json& list) {
 }  // namespace
 
 TrustProtocolRun::TrustProtocolRun(const Protocol& protocol, const ProtocolRunOptions& options,
-                                   const agent::RobotModel& robot, std::uint64_t agent_seed)
+                                   const agent::geometry::RobotModel& robot, std::uint64_t agent_seed)
     : p_(protocol), t_(*protocol.trust), opt_(options), robot_(robot), agent_seed_(agent_seed) {}
 
 TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const ProtocolVariant& var, int demos,

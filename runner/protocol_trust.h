@@ -30,7 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "runner/protocol.h"
 #include "runner/protocol_cell.h"
 
@@ -50,7 +50,7 @@ struct TrustCellResult {
 
 class TrustProtocolRun {
  public:
-  TrustProtocolRun(const Protocol& protocol, const ProtocolRunOptions& options, const agent::RobotModel& robot,
+  TrustProtocolRun(const Protocol& protocol, const ProtocolRunOptions& options, const agent::geometry::RobotModel& robot,
                    std::uint64_t agent_seed);
 
   // Runs cell `cell_index` (its index in metrics.cells). Throws std::runtime_error on a
@@ -62,7 +62,7 @@ class TrustProtocolRun {
   const Protocol& p_;
   const ProtocolTrust& t_;
   const ProtocolRunOptions& opt_;
-  const agent::RobotModel& robot_;
+  const agent::geometry::RobotModel& robot_;
   std::uint64_t agent_seed_;
 };
 

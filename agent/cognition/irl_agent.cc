@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "agent/bt/serialization.h"
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 #include "sim/io/seed.h"
 
 namespace irl::agent::cognition {
@@ -28,7 +28,7 @@ std::string Fixed3(double v) {
 
 IrlAgent::IrlAgent(const IrlAgentConfig& config)
     : config_(config),
-      model_(std::make_unique<RobotModel>(config.body.urdf_path)),
+      model_(std::make_unique<geometry::RobotModel>(config.body.urdf_path)),
       parser_(language::Lexicon::Workshop(), config.parser),
       gate_(config.trust) {
   if (const std::string bad = ValidateTrustConfig(config_.trust); !bad.empty()) {

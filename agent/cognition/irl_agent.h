@@ -183,7 +183,7 @@ class IrlAgent : public SkillContext {
   std::string Learned(double now) const;  // "human_1 at 12.300 s"
 
   IrlAgentConfig config_;
-  std::unique_ptr<RobotModel> model_;
+  std::unique_ptr<geometry::RobotModel> model_;
   std::unique_ptr<MotorController> motor_;
   io::JointVector q_observation_{};
   language::UtteranceParser parser_;

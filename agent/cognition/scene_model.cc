@@ -9,7 +9,7 @@
 
 #include "agent/cognition/object_frame.h"
 #include "agent/cognition/perception_io.h"
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 
 namespace irl::agent::cognition {
 using nlohmann::json;
@@ -17,7 +17,7 @@ using nlohmann::json;
 void IrlAgent::Sense(const io::Observation& obs) {
   // Cameras may run slower than the control loop: without a new frame the last percepts stay.
   if (obs.wrist.valid()) {
-    const Eigen::Isometry3d X_BC = ForwardKinematics(*model_, obs.joints.position, Frame::kWristCamera);
+    const Eigen::Isometry3d X_BC = geometry::ForwardKinematics(*model_, obs.joints.position, geometry::Frame::kWristCamera);
     // Attention: tags are looked for when the camera looks at the workspace (where people
     // show them), fingertips only while a demonstration is expected.
     percepts_ = Percepts{percepts_.tag_ids, {}, {}, percepts_.left_hand_B, percepts_.right_hand_B};

@@ -11,7 +11,7 @@ add_library(irl_learning STATIC
   trust_calibration.cc
   trust_uncertainty.cc
 )
-target_link_libraries(irl_learning PUBLIC irl_io Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(irl_learning PUBLIC irl_io irl_geometry Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})
 # The compile options torch asks for (the C++11 ABI flag), for the one translation unit that
 # includes it. Its two files are listed for IDEs only (compiled through torch_unit.cc).
 # -Wno-subobject-linkage: GCC takes the included .cc files for headers and warns that their

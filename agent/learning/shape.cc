@@ -1,5 +1,5 @@
 // The torch-free parts of affordance_learner.h: shape, label map, augmentation, loss on arrays,
-// grasp from the map. Pinhole maths as in agent/motion/camera_geometry.h (same conventions); it
+// grasp from the map. Pinhole maths as in agent/geometry/camera_geometry.h (same conventions); it
 // is re-stated here (three lines) so that irl_learning does not link irl_agent, which will link
 // irl_learning.
 #include <algorithm>

@@ -34,7 +34,7 @@ Eigen::Isometry3d GraspToolPose(const io::Grasp& grasp) {
   return X;
 }
 
-GraspExecutor::GraspExecutor(const RobotModel& model, GraspExecutorOptions options)
+GraspExecutor::GraspExecutor(const geometry::RobotModel& model, GraspExecutorOptions options)
     : model_(model), options_(std::move(options)) {}
 
 void GraspExecutor::Start(const io::Grasp& grasp, const io::Observation& obs,
@@ -53,7 +53,7 @@ void GraspExecutor::Start(const io::Grasp& grasp, const io::Observation& obs,
 bool GraspExecutor::Plan(const io::JointVector& q_start) {
   struct Candidate {
     double theta;
-    IkResult pregrasp;
+    geometry::IkResult pregrasp;
   };
   const Eigen::Vector3d up(0.0, 0.0, 1.0);
   std::vector<Candidate> candidates;
@@ -62,7 +62,7 @@ bool GraspExecutor::Plan(const io::JointVector& q_start) {
     g.theta = theta;
     Eigen::Isometry3d X = GraspToolPose(g);
     X.translation() += options_.pregrasp_height_m * up;
-    IkResult ik = SolveIk(model_, X, Frame::kTcp, q_start, options_.ik);
+    geometry::IkResult ik = geometry::SolveIk(model_, X, geometry::Frame::kTcp, q_start, options_.ik);
     if (ik.converged) candidates.push_back({theta, ik});
   }
   if (candidates.empty()) {
@@ -75,7 +75,7 @@ bool GraspExecutor::Plan(const io::JointVector& q_start) {
         const double wa = std::abs(a.pregrasp.q[kWrist3] - q_start[kWrist3]);
         const double wb = std::abs(b.pregrasp.q[kWrist3] - q_start[kWrist3]);
         if (std::abs(wa - wb) > 1e-9) return wa < wb;
-        return MaxJointDistance(a.pregrasp.q, q_start) < MaxJointDistance(b.pregrasp.q, q_start);
+        return geometry::MaxJointDistance(a.pregrasp.q, q_start) < geometry::MaxJointDistance(b.pregrasp.q, q_start);
       });
   for (const Candidate& c : candidates) {
     io::Grasp g = grasp_;
@@ -85,13 +85,13 @@ bool GraspExecutor::Plan(const io::JointVector& q_start) {
     X_pre.translation() += options_.pregrasp_height_m * up;
     Eigen::Isometry3d X_lift = X_grasp;
     X_lift.translation() += options_.lift_height_m * up;
-    const IkResult at_grasp = SolveIk(model_, X_grasp, Frame::kTcp, c.pregrasp.q, options_.ik);
+    const geometry::IkResult at_grasp = geometry::SolveIk(model_, X_grasp, geometry::Frame::kTcp, c.pregrasp.q, options_.ik);
     if (!at_grasp.converged ||
-        MaxJointDistance(at_grasp.q, c.pregrasp.q) > 1.0) {  // a branch change, not a line
+        geometry::MaxJointDistance(at_grasp.q, c.pregrasp.q) > 1.0) {  // a branch change, not a line
       failure_reason_ = "ik_grasp: no joint solution for the grasp pose";
       continue;
     }
-    const IkResult at_lift = SolveIk(model_, X_lift, Frame::kTcp, at_grasp.q, options_.ik);
+    const geometry::IkResult at_lift = geometry::SolveIk(model_, X_lift, geometry::Frame::kTcp, at_grasp.q, options_.ik);
     if (!at_lift.converged) {
       failure_reason_ = "ik_lift: no joint solution for the lift pose";
       continue;
@@ -138,12 +138,12 @@ void GraspExecutor::Fail(const std::string& reason, const io::Observation& obs) 
 
 bool GraspExecutor::FollowLine(const CartesianLine& line, double t_s, const io::Observation& obs,
                                const char* what) {
-  const IkResult ik = SolveIk(model_, line.Sample(t_s), Frame::kTcp, q_cmd_, options_.ik);
+  const geometry::IkResult ik = geometry::SolveIk(model_, line.Sample(t_s), geometry::Frame::kTcp, q_cmd_, options_.ik);
   if (!ik.converged) {
     Fail(std::string(what) + ": IK did not converge on the line", obs);
     return false;
   }
-  if (MaxJointDistance(ik.q, q_cmd_) > options_.max_ik_step_rad) {
+  if (geometry::MaxJointDistance(ik.q, q_cmd_) > options_.max_ik_step_rad) {
     Fail(std::string(what) + ": IK jumped to another branch on the line", obs);
     return false;
   }

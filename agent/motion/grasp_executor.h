@@ -16,8 +16,8 @@
 #include <optional>
 #include <string>
 
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "agent/motion/trajectory.h"
 #include "sim/io/types.h"
 
@@ -38,7 +38,7 @@ struct GraspExecutorOptions {
   double max_ik_step_rad = 0.5;             // larger joint jump between line samples = failure
   JointTrajectoryOptions approach;          // velocity_scale 0.5 of the URDF limits
   CartesianLineOptions line;                // 0.05 m/s peak TCP speed
-  IkOptions ik;
+  geometry::IkOptions ik;
 };
 
 // The tool orientation R_BT of a top-down grasp with jaw-closing direction angle theta.
@@ -48,7 +48,7 @@ Eigen::Isometry3d GraspToolPose(const io::Grasp& grasp);
 
 class GraspExecutor {
  public:
-  GraspExecutor(const RobotModel& model, GraspExecutorOptions options = {});
+  GraspExecutor(const geometry::RobotModel& model, GraspExecutorOptions options = {});
 
   // Plans and starts a grasp from the current state. `current_target` is the joint
   // target being commanded now (defaults to the measured joints); the executor holds it
@@ -94,7 +94,7 @@ class GraspExecutor {
   bool FollowLine(const CartesianLine& line, double t_s, const io::Observation& obs,
                   const char* what);
 
-  const RobotModel& model_;
+  const geometry::RobotModel& model_;
   GraspExecutorOptions options_;
   Stage stage_ = Stage::kIdle;
   double stage_start_s_ = 0.0;

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 
 namespace irl::agent {
 
-MotorController::MotorController(const RobotModel& model, GraspExecutorOptions grasp_options,
+MotorController::MotorController(const geometry::RobotModel& model, GraspExecutorOptions grasp_options,
                                  MotorOptions options)
     : model_(model), options_(options), grasp_(model, std::move(grasp_options)) {}
 
@@ -31,7 +31,7 @@ void MotorController::MoveJoints(const io::JointVector& q_target, const io::Obse
 
 bool MotorController::MoveTcp(const Eigen::Isometry3d& X_BT, const io::Observation& obs,
                               const std::string& label) {
-  const IkResult ik = SolveIk(model_, X_BT, Frame::kTcp, command_.position, options_.ik);
+  const geometry::IkResult ik = geometry::SolveIk(model_, X_BT, geometry::Frame::kTcp, command_.position, options_.ik);
   if (!ik.converged) {
     failed_ = true;
     failure_ = label + ": the target pose is out of reach";
@@ -110,7 +110,7 @@ std::string MotorController::Phase() const {
 }
 
 Eigen::Isometry3d MotorController::CommandedTcp() const {
-  return ForwardKinematics(model_, command_.position, Frame::kTcp);
+  return geometry::ForwardKinematics(model_, command_.position, geometry::Frame::kTcp);
 }
 
 }  // namespace irl::agent

@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "agent/motion/grasp_executor.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "agent/motion/trajectory.h"
 #include "sim/io/types.h"
 
@@ -24,12 +24,12 @@ struct MotorOptions {
   double settle_timeout_s = 2.0;         // a move is done after this even if not settled
   double gripper_ramp_s = 0.5;           // open / close ramps
   double gripper_wait_s = 0.3;           // after a ramp
-  IkOptions ik;
+  geometry::IkOptions ik;
 };
 
 class MotorController {
  public:
-  MotorController(const RobotModel& model, GraspExecutorOptions grasp_options, MotorOptions options = {});
+  MotorController(const geometry::RobotModel& model, GraspExecutorOptions grasp_options, MotorOptions options = {});
 
   // Holds the measured joints with the gripper open (call once, on the first tick).
   void Hold(const io::Observation& obs);
@@ -55,7 +55,7 @@ class MotorController {
   enum class Program { kIdle, kJoints, kGrasp, kGripper };
   bool Settled(const io::Observation& obs) const;
 
-  const RobotModel& model_;
+  const geometry::RobotModel& model_;
   MotorOptions options_;
   GraspExecutor grasp_;
   Program program_ = Program::kIdle;

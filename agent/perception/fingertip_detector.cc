@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
 namespace irl::agent::perception {
 namespace {
@@ -50,7 +50,7 @@ FingertipMarker Locate(const io::RgbdFrame& frame, const cv::Mat& hsv, const Eig
     for (int u = x0; u <= x1; ++u) {
       if (labels.at<int>(v, u) != best) continue;
       const float z = frame.depth[static_cast<std::size_t>(v) * k.width + u];
-      if (z > 0.0f && std::isfinite(z)) points_C.push_back(PixelToCamera(u, v, z, k));
+      if (z > 0.0f && std::isfinite(z)) points_C.push_back(geometry::PixelToCamera(u, v, z, k));
     }
   }
   double rms = 0.0;

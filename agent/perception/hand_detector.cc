@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
 namespace irl::agent::perception {
 
@@ -30,7 +30,7 @@ Hands DetectHands(const io::RgbdFrame& scene, const Eigen::Isometry3d& X_BS, con
         m = 0;
         continue;
       }
-      const Eigen::Vector3d p_C = PixelToCamera(u, v, z, k);
+      const Eigen::Vector3d p_C = geometry::PixelToCamera(u, v, z, k);
       if ((X_BS * p_C).z() < options.table_z_B + options.table_margin_m) {
         m = 0;
         continue;

@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <opencv2/imgproc.hpp>
 
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
 namespace irl::agent::perception {
 
@@ -24,7 +24,7 @@ std::vector<ProtoObject> DetectProtoObjects(const io::RgbdFrame& frame, const Ei
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const double z = frame.depth[i];
       if (!(z > 0.0)) continue;
-      const Eigen::Vector3d p = X_BC * PixelToCamera(u, v, z, k);
+      const Eigen::Vector3d p = X_BC * geometry::PixelToCamera(u, v, z, k);
       points[i] = p;
       const Eigen::Vector2d d = p.head<2>() - options.workspace_centre_B;
       if (std::abs(d.x()) > options.workspace_half_size_m || std::abs(d.y()) > options.workspace_half_size_m) continue;

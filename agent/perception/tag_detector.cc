@@ -6,7 +6,7 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
 namespace irl::agent::perception {
 namespace {
@@ -66,14 +66,14 @@ std::vector<TagDetection> TagDetector::Detect(const io::RgbdFrame& frame, const 
     const double z = MedianDepth(frame, t.centre_px.x(), t.centre_px.y(), options_.depth_window_px);
     if (z > 0.0) {
       t.has_position = true;
-      t.centre_B = PixelToBase(t.centre_px.x(), t.centre_px.y(), z, k, X_BC);
+      t.centre_B = geometry::PixelToBase(t.centre_px.x(), t.centre_px.y(), z, k, X_BC);
       // Corners: the marker's black square lies inside the white border, so depth at the
       // corner pixels is the tag's face; fall back to the centre depth if it is missing.
       std::array<Eigen::Vector3d, 4> c_B;
       for (int c = 0; c < 4; ++c) {
         double zc = MedianDepth(frame, t.corners_px[c].x(), t.corners_px[c].y(), 1);
         if (zc <= 0.0 || std::abs(zc - z) > 0.05) zc = z;
-        c_B[c] = PixelToBase(t.corners_px[c].x(), t.corners_px[c].y(), zc, k, X_BC);
+        c_B[c] = geometry::PixelToBase(t.corners_px[c].x(), t.corners_px[c].y(), zc, k, X_BC);
       }
       const Eigen::Vector3d x = (c_B[1] + c_B[2]) - (c_B[0] + c_B[3]);
       const Eigen::Vector3d up = (c_B[0] + c_B[1]) - (c_B[3] + c_B[2]);

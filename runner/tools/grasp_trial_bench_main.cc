@@ -8,7 +8,7 @@
 #include <exception>
 #include <vector>
 
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "runner/grasp_trial.h"
 #include "runner/object_library.h"
 #include "sim/ground_truth.h"
@@ -34,7 +34,7 @@ int main() {
     double width = 0.0;
     sim::GraspForPart(*world, state, 0, "handle", &g, &width);
 
-    const agent::RobotModel robot(irl::runner::DefaultAssetsDir() + "/robot/ur10e.urdf");
+    const agent::geometry::RobotModel robot(irl::runner::DefaultAssetsDir() + "/robot/ur10e.urdf");
     runner::GraspTrialOptions options;
     options.robot_model = &robot;
     options.preferences["screwdriver"] = {{"handle"}, {"shaft"}};

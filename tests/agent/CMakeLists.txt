@@ -1,9 +1,15 @@
 # Agent tests (GoogleTest). The URDF comes from the repository's assets/ (tests/support/build_paths.h).
 
+# Robot model, kinematics and camera geometry (agent/geometry): irl_geometry alone.
+add_executable(agent_geometry_tests
+  geometry/kinematics_test.cc
+  geometry/camera_geometry_test.cc
+)
+target_link_libraries(agent_geometry_tests PRIVATE irl_geometry GTest::gtest_main irl_test_paths)
+gtest_discover_tests(agent_geometry_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(agent_motion_tests
-  motion/kinematics_test.cc
   motion/trajectory_test.cc
-  motion/camera_geometry_test.cc
   motion/grasp_executor_test.cc
   agent_test.cc
 )

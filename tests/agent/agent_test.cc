@@ -21,13 +21,13 @@ AgentConfig TestConfig() {
 }
 
 TEST(ObservationPoseTest, CameraLooksStraightDownAtTheRightHeight) {
-  const RobotModel model(kUrdfPath);
+  const geometry::RobotModel model(kUrdfPath);
   AgentConfig config = TestConfig();
   for (double height : {0.55, 0.45, 0.7}) {
     config.observation_camera_height_m = height;
     config.table_z_B = 0.02;
     const io::JointVector q = ObservationPose(model, config);
-    const Eigen::Isometry3d X_BC = ForwardKinematics(model, q, Frame::kWristCamera);
+    const Eigen::Isometry3d X_BC = geometry::ForwardKinematics(model, q, geometry::Frame::kWristCamera);
     EXPECT_TRUE(X_BC.translation().isApprox(Eigen::Vector3d(0.75, 0.0, 0.02 + height), 1e-9))
         << X_BC.translation();
     EXPECT_TRUE(X_BC.linear().col(2).isApprox(Eigen::Vector3d(0, 0, -1), 1e-9));
@@ -42,7 +42,7 @@ TEST(ObservationPoseTest, CameraLooksStraightDownAtTheRightHeight) {
 }
 
 TEST(ObservationPoseTest, ElbowUpWristDownDeterministic) {
-  const RobotModel model(kUrdfPath);
+  const geometry::RobotModel model(kUrdfPath);
   const io::JointVector q = ObservationPose(model, TestConfig());
   const io::JointVector q2 = ObservationPose(model, TestConfig());
   for (int i = 0; i < 6; ++i) EXPECT_EQ(q[i], q2[i]);
@@ -54,9 +54,9 @@ TEST(ObservationPoseTest, ElbowUpWristDownDeterministic) {
   // Elbow position: origin of the forearm link. Compare with DH: z_elbow = d1 - a2 sin(q2).
   const double z_elbow = 0.1807 + 0.6127 * std::sin(-q[1]);
   EXPECT_GT(z_elbow, 0.1807 + 0.3);
-  const double z_wrist = ForwardKinematics(model, q, Frame::kFlange).translation().z();
+  const double z_wrist = geometry::ForwardKinematics(model, q, geometry::Frame::kFlange).translation().z();
   EXPECT_GT(z_elbow, z_wrist);
-  EXPECT_LT(MaxJointDistance(q, kObservationSeed), 0.7);
+  EXPECT_LT(geometry::MaxJointDistance(q, kObservationSeed), 0.7);
 }
 
 struct EpisodeLog {
@@ -117,14 +117,14 @@ TEST(AgentTest, GoesToTheObservationPoseThenPicksUp) {
   // the grasp as soon as it is there).
   bool visited = false;
   for (const io::AgentOutput& out : log.outputs) {
-    if (MaxJointDistance(out.command.position, agent.observation_pose()) < 1e-12) visited = true;
+    if (geometry::MaxJointDistance(out.command.position, agent.observation_pose()) < 1e-12) visited = true;
     if (out.phase.rfind("grasp:", 0) == 0) break;
   }
   EXPECT_TRUE(visited);
   // After done it keeps holding the same command.
   const io::ArmCommand last = log.outputs.back().command;
   const io::ArmCommand before = log.outputs[log.done_tick].command;
-  EXPECT_LT(MaxJointDistance(last.position, before.position), 1e-12);
+  EXPECT_LT(geometry::MaxJointDistance(last.position, before.position), 1e-12);
   EXPECT_EQ(last.gripper_closing, 1.0);
   EXPECT_TRUE(log.outputs.back().done);
 }
@@ -140,7 +140,7 @@ TEST(AgentTest, WorksWhenStartingAtTheObservationPoseAndReportsFailure) {
   EXPECT_EQ(log.robot_speech[1], "I could not grasp it.");
   // Before the instruction it waits at the observation pose.
   EXPECT_EQ(log.outputs[10].phase, "wait_instruction");
-  EXPECT_LT(MaxJointDistance(log.outputs[10].command.position, agent.observation_pose()), 1e-12);
+  EXPECT_LT(geometry::MaxJointDistance(log.outputs[10].command.position, agent.observation_pose()), 1e-12);
   EXPECT_FALSE(log.outputs[10].done);
 }
 

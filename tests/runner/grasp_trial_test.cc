@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "runner/grasp_trial.h"
 #include "runner/object_library.h"
 #include "sim/grasp_watch.h"
@@ -50,7 +50,7 @@ class GraspTrialTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     world_ = sim::World::Create(ScrewdriverSpec()).release();
-    robot_ = new agent::RobotModel(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
+    robot_ = new agent::geometry::RobotModel(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   }
   static void TearDownTestSuite() {
     delete world_;
@@ -78,12 +78,12 @@ class GraspTrialTest : public ::testing::Test {
   }
 
   static const sim::World* world_;
-  static const agent::RobotModel* robot_;
+  static const agent::geometry::RobotModel* robot_;
   std::unique_ptr<sim::SimState> state_;
 };
 
 const sim::World* GraspTrialTest::world_ = nullptr;
-const agent::RobotModel* GraspTrialTest::robot_ = nullptr;
+const agent::geometry::RobotModel* GraspTrialTest::robot_ = nullptr;
 
 std::vector<std::uint8_t> Bytes(const void* p, std::size_t n) {
   const auto* b = static_cast<const std::uint8_t*>(p);

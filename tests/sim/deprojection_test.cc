@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "agent/agent.h"
-#include "agent/motion/camera_geometry.h"
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/camera_geometry.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
@@ -60,9 +60,9 @@ void CheckBoxTopCentre(const io::JointVector& q, double box_x, double box_y) {
   const double u = su / n, v = sv / n;
   const int ui = static_cast<int>(std::lround(u)), vi = static_cast<int>(std::lround(v));
   const double depth = f.depth[static_cast<std::size_t>(vi) * f.intrinsics.width + ui];
-  const agent::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
-  const Eigen::Isometry3d X_BC = agent::ForwardKinematics(robot, q, agent::Frame::kWristCamera);
-  const Eigen::Vector3d p_B = agent::PixelToBase(ui, vi, depth, f.intrinsics, X_BC);
+  const agent::geometry::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
+  const Eigen::Isometry3d X_BC = agent::geometry::ForwardKinematics(robot, q, agent::geometry::Frame::kWristCamera);
+  const Eigen::Vector3d p_B = agent::geometry::PixelToBase(ui, vi, depth, f.intrinsics, X_BC);
   // Ground truth: the box top centre, in B.
   const Eigen::Isometry3d X_BW = BaseInWorld(*world, state).inverse();
   const Eigen::Vector3d top_W = BodyPose(*world, state, world->objects()[0].body) * Eigen::Vector3d(0, 0, 0.05);
@@ -77,7 +77,7 @@ TEST(Deprojection, BoxTopFromTheObservationPose) {
   agent::AgentConfig config;
   config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
   config.workspace_centre_B = Eigen::Vector3d(kWorkspaceCentreX, kWorkspaceCentreY, 0.0);
-  const agent::RobotModel robot(config.urdf_path);
+  const agent::geometry::RobotModel robot(config.urdf_path);
   CheckBoxTopCentre(agent::ObservationPose(robot, config), 0.08, -0.05);
 }
 
@@ -85,7 +85,7 @@ TEST(Deprojection, BoxTopFromATiltedCamera) {
   agent::AgentConfig config;
   config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
   config.workspace_centre_B = Eigen::Vector3d(kWorkspaceCentreX, kWorkspaceCentreY, 0.0);
-  const agent::RobotModel robot(config.urdf_path);
+  const agent::geometry::RobotModel robot(config.urdf_path);
   io::JointVector q = agent::ObservationPose(robot, config);
   q[4] += 0.15;  // tilt the wrist: the optical axis is no longer vertical
   q[3] -= 0.1;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/agent.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
@@ -20,7 +20,7 @@ class DepthTest : public ::testing::Test {
     agent::AgentConfig config;
     config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
     config.workspace_centre_B = Eigen::Vector3d(kWorkspaceCentreX, kWorkspaceCentreY, 0.0);
-    const agent::RobotModel robot(config.urdf_path);
+    const agent::geometry::RobotModel robot(config.urdf_path);
     spec.initial_joints = agent::ObservationPose(robot, config);
     world_ = World::Create(spec);
     state_ = std::make_unique<SimState>(*world_);

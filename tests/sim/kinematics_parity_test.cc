@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
 #include "tests/support/build_paths.h"
@@ -18,7 +18,7 @@ TEST(KinematicsParity, UrdfFlangeMatchesMujocoSiteAt100Configurations) {
   spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   auto world = World::Create(spec);
   SimState state(*world);
-  const agent::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
+  const agent::geometry::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const io::JointVector lo = robot.LowerLimits(), hi = robot.UpperLimits();
@@ -33,7 +33,7 @@ TEST(KinematicsParity, UrdfFlangeMatchesMujocoSiteAt100Configurations) {
     RefreshKinematics(*world, state);
     const Eigen::Isometry3d X_WB = BaseInWorld(*world, state);
     const Eigen::Isometry3d X_BF_sim = X_WB.inverse() * SitePose(*world, state, world->flange_site());
-    const Eigen::Isometry3d X_BF_agent = agent::ForwardKinematics(robot, q, agent::Frame::kFlange);
+    const Eigen::Isometry3d X_BF_agent = agent::geometry::ForwardKinematics(robot, q, agent::geometry::Frame::kFlange);
     const double dp = (X_BF_sim.translation() - X_BF_agent.translation()).norm();
     const double dr = Eigen::AngleAxisd(X_BF_sim.linear().transpose() * X_BF_agent.linear()).angle();
     worst_p = std::max(worst_p, dp);
@@ -50,18 +50,18 @@ TEST(KinematicsParity, TcpAndCameraFramesMatchTheModel) {
   spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
   auto world = World::Create(spec);
   SimState state(*world);
-  const agent::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
+  const agent::geometry::RobotModel robot(irl::test_support::AssetsDir() + "/robot/ur10e.urdf");
   const io::JointVector q{0.3, -1.7, 1.6, -1.4, -1.57, 0.4};
   for (int j = 0; j < io::kArmDof; ++j) state.data()->qpos[world->arm_qpos_adr()[j]] = q[j];
   RefreshKinematics(*world, state);
   const Eigen::Isometry3d X_BW = BaseInWorld(*world, state).inverse();
   const Eigen::Isometry3d tcp_sim = X_BW * SitePose(*world, state, world->tcp_site());
-  const Eigen::Isometry3d tcp_agent = agent::ForwardKinematics(robot, q, agent::Frame::kTcp);
+  const Eigen::Isometry3d tcp_agent = agent::geometry::ForwardKinematics(robot, q, agent::geometry::Frame::kTcp);
   EXPECT_LT((tcp_sim.translation() - tcp_agent.translation()).norm(), 1e-9);
   // MuJoCo cameras look along -z with +y up; the optical frame is that rotated by pi about x.
   Eigen::Isometry3d cam_sim = X_BW * CameraPose(*world, state, world->wrist_camera());
   cam_sim.linear() = cam_sim.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Isometry3d cam_agent = agent::ForwardKinematics(robot, q, agent::Frame::kWristCamera);
+  const Eigen::Isometry3d cam_agent = agent::geometry::ForwardKinematics(robot, q, agent::geometry::Frame::kWristCamera);
   EXPECT_LT((cam_sim.translation() - cam_agent.translation()).norm(), 1e-9);
   EXPECT_LT(Eigen::AngleAxisd(cam_sim.linear().transpose() * cam_agent.linear()).angle(), 1e-9);
 }

@@ -1,10 +1,9 @@
-# Tests of irl_learning (agent/learning/). camera_geometry.cc is compiled in (rather than linking
-# irl_agent) to cross-check the pixel <-> base conversions against agent/motion/camera_geometry.h.
+# Tests of irl_learning (agent/learning/). The pixel <-> base conversions are cross-checked against
+# agent/geometry/camera_geometry.h (irl_geometry, linked through irl_learning).
 add_executable(agent_learning_tests
   shape_label_test.cc
   grasp_from_map_test.cc
   model_test.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../../agent/motion/camera_geometry.cc
 )
 target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 22 TIMEOUT 120)

@@ -1,12 +1,12 @@
 // Shape from depth, grasp from the map (argmax + PCA angle) and the conversion to B, cross-checked
-// against agent/motion/camera_geometry.h.
+// against agent/geometry/camera_geometry.h.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/synthetic_shapes.h"
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
 namespace irl::agent::learning {
 namespace {
@@ -95,7 +95,7 @@ Scene MakeScene() {
   const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
   for (int v = 0; v < 360; ++v)
     for (int u = 0; u < 640; ++u) {
-      const Eigen::Vector3d ray = s.X_BC.linear() * agent::PixelToCamera(u, v, 1.0, k);
+      const Eigen::Vector3d ray = s.X_BC.linear() * agent::geometry::PixelToCamera(u, v, 1.0, k);
       double depth = (s.table_z - s.X_BC.translation().z()) / ray.z();
       const double t = (s.table_z + 0.04 - s.X_BC.translation().z()) / ray.z();
       const Eigen::Vector3d p = s.X_BC.translation() + t * ray;
@@ -114,7 +114,7 @@ TEST(ShapeFromDepth, CropsTheObjectAndKeepsTheCropTransform) {
   ShapeOptions o;
   o.table_z_B = s.table_z;
   const Eigen::Vector3d centre_C = s.X_BC.inverse() * Eigen::Vector3d(s.centre.x(), s.centre.y(), s.table_z + 0.04);
-  const Eigen::Vector2d centre_px = *agent::ProjectToPixel(centre_C, s.frame.intrinsics);
+  const Eigen::Vector2d centre_px = *agent::geometry::ProjectToPixel(centre_C, s.frame.intrinsics);
   const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, o, centre_px);
   ASSERT_EQ(shape.size, 64);
   ASSERT_EQ(shape.stride, 3);
@@ -130,7 +130,7 @@ TEST(ShapeFromDepth, CropsTheObjectAndKeepsTheCropTransform) {
     for (int c = 0; c < 64; ++c) {
       if (!shape.at(c, r)) continue;
       const Eigen::Vector2d uv = shape.CropToImage(c, r);
-      const Eigen::Vector3d p = agent::PixelToBase(uv.x(), uv.y(), 0.51, s.frame.intrinsics, s.X_BC);
+      const Eigen::Vector3d p = agent::geometry::PixelToBase(uv.x(), uv.y(), 0.51, s.frame.intrinsics, s.X_BC);
       const double dx = p.x() - s.centre.x(), dy = p.y() - s.centre.y();
       const double ox = std::cos(s.yaw) * dx + std::sin(s.yaw) * dy, oy = -std::sin(s.yaw) * dx + std::cos(s.yaw) * dy;
       EXPECT_LT(std::abs(ox), 0.06 + 0.004);
@@ -154,7 +154,7 @@ TEST(ToBaseGrasp, PixelAndAngleMapToTheBaseFrame) {
   // The target: 30 mm from the box centre along its axis, on the top face.
   const Eigen::Vector3d target_B(s.centre.x() + 0.03 * std::cos(s.yaw), s.centre.y() + 0.03 * std::sin(s.yaw),
                                  s.table_z + 0.04);
-  const Eigen::Vector2d uv = *agent::ProjectToPixel(s.X_BC.inverse() * target_B, s.frame.intrinsics);
+  const Eigen::Vector2d uv = *agent::geometry::ProjectToPixel(s.X_BC.inverse() * target_B, s.frame.intrinsics);
   const Eigen::Vector2d crop = shape.ImageToCrop(uv.x(), uv.y());
   const int col = static_cast<int>(std::lround(crop.x())), row = static_cast<int>(std::lround(crop.y()));
   const GraspPixel g = GraspFromMap(shape, PeakAt(64, col, row));
@@ -185,7 +185,7 @@ TEST(ToBaseGrasp, SpeckleAboveTheObjectDoesNotRaiseTheGrasp) {
   o.table_z_B = s.table_z;
   const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, o);
   const Eigen::Vector3d target_B(s.centre.x(), s.centre.y(), s.table_z + 0.04);
-  const Eigen::Vector2d uv = *agent::ProjectToPixel(s.X_BC.inverse() * target_B, s.frame.intrinsics);
+  const Eigen::Vector2d uv = *agent::geometry::ProjectToPixel(s.X_BC.inverse() * target_B, s.frame.intrinsics);
   const Eigen::Vector2d crop = shape.ImageToCrop(uv.x(), uv.y());
   const GraspPixel g = GraspFromMap(
       shape, PeakAt(64, static_cast<int>(std::lround(crop.x())), static_cast<int>(std::lround(crop.y()))));
@@ -226,8 +226,8 @@ TEST(GestureFromBase, ProjectsFingertipsLikeCameraGeometry) {
   const Eigen::Vector3d thumb(0.8, -0.02, s.table_z + 0.03), index(0.78, -0.05, s.table_z + 0.03);
   const FingertipGesture g = GestureFromBase(thumb, index, false, s.frame.intrinsics, s.X_BC);
   EXPECT_FALSE(g.authorised);
-  EXPECT_LT((g.thumb_px - *agent::ProjectToPixel(s.X_BC.inverse() * thumb, s.frame.intrinsics)).norm(), 1e-9);
-  EXPECT_LT((g.index_px - *agent::ProjectToPixel(s.X_BC.inverse() * index, s.frame.intrinsics)).norm(), 1e-9);
+  EXPECT_LT((g.thumb_px - *agent::geometry::ProjectToPixel(s.X_BC.inverse() * thumb, s.frame.intrinsics)).norm(), 1e-9);
+  EXPECT_LT((g.index_px - *agent::geometry::ProjectToPixel(s.X_BC.inverse() * index, s.frame.intrinsics)).norm(), 1e-9);
 }
 
 }  // namespace

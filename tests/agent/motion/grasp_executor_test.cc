@@ -23,7 +23,7 @@ struct RunResult {
   int ticks = 0;
 };
 
-RunResult RunToDone(const RobotModel& model, GraspExecutor& executor, fake::FakePlant& plant,
+RunResult RunToDone(const geometry::RobotModel& model, GraspExecutor& executor, fake::FakePlant& plant,
                     double max_time_s = 120.0) {
   RunResult r;
   io::JointVector previous = plant.observation().joints.position;
@@ -33,10 +33,10 @@ RunResult RunToDone(const RobotModel& model, GraspExecutor& executor, fake::Fake
     EXPECT_TRUE(model.WithinLimits(cmd.position));
     EXPECT_GE(cmd.gripper_closing, 0.0);
     EXPECT_LE(cmd.gripper_closing, 1.0);
-    r.max_command_jump = std::max(r.max_command_jump, MaxJointDistance(cmd.position, previous));
+    r.max_command_jump = std::max(r.max_command_jump, geometry::MaxJointDistance(cmd.position, previous));
     previous = cmd.position;
     plant.Apply(cmd);
-    const Eigen::Isometry3d X = ForwardKinematics(model, cmd.position, Frame::kTcp);
+    const Eigen::Isometry3d X = geometry::ForwardKinematics(model, cmd.position, geometry::Frame::kTcp);
     if (X.translation().z() < r.min_tcp_z) {
       r.min_tcp_z = X.translation().z();
       r.X_BT_lowest = X;
@@ -53,7 +53,7 @@ class GraspExecutorTest : public ::testing::Test {
     config.urdf_path = kUrdfPath;
     q_obs_ = ObservationPose(model_, config);
   }
-  RobotModel model_;
+  geometry::RobotModel model_;
   io::JointVector q_obs_{};
 };
 
@@ -92,7 +92,7 @@ TEST_F(GraspExecutorTest, SucceedsWhenSomethingIsBetweenThePads) {
   EXPECT_NEAR(std::remainder(report->grasp.theta - 0.4, M_PI), 0.0, 1e-12);
   // After the lift the TCP is 0.05 m above the grasp; the gripper is closed.
   const io::ArmCommand hold = executor.Tick(plant.observation());
-  EXPECT_NEAR(ForwardKinematics(model_, hold.position, Frame::kTcp).translation().z(), 0.09, 1e-6);
+  EXPECT_NEAR(geometry::ForwardKinematics(model_, hold.position, geometry::Frame::kTcp).translation().z(), 0.09, 1e-6);
   EXPECT_EQ(hold.gripper_closing, 1.0);
   // Smooth: no command jumps (approach at 0.5 of the velocity limits, 20 ms ticks).
   EXPECT_LT(r.max_command_jump, 0.05);
@@ -153,7 +153,7 @@ TEST_F(GraspExecutorTest, UnreachableGraspFailsAtOnceWithAReason) {
   EXPECT_FALSE(executor.Report()->sensed_success);
   // Still a valid command: hold where it is.
   const io::ArmCommand cmd = executor.Tick(plant.observation());
-  EXPECT_LT(MaxJointDistance(cmd.position, q_obs_), 1e-12);
+  EXPECT_LT(geometry::MaxJointDistance(cmd.position, q_obs_), 1e-12);
 }
 
 TEST_F(GraspExecutorTest, WaitsForSettlingButNeverHangs) {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "agent/agent.h"
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 #include "agent/perception/proto_object_detector.h"
 #include "agent/perception/proto_object_tracker.h"
 #include "runner/object_library.h"
@@ -41,7 +41,7 @@ Scene RenderScene(const std::vector<std::tuple<std::string, double, double, doub
   }
   AgentConfig config;
   config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
-  const RobotModel robot(config.urdf_path);
+  const geometry::RobotModel robot(config.urdf_path);
   spec.initial_joints = ObservationPose(robot, config);
   Scene s;
   s.world = sim::World::Create(spec);
@@ -50,7 +50,7 @@ Scene RenderScene(const std::vector<std::tuple<std::string, double, double, doub
   sim::RefreshKinematics(*s.world, *s.state);
   sim::Renderer renderer(*s.world);
   s.frame = renderer.Render(*s.state, s.world->wrist_camera(), "wrist");
-  s.X_BC = ForwardKinematics(robot, sim::ReadJoints(*s.world, *s.state).position, Frame::kWristCamera);
+  s.X_BC = geometry::ForwardKinematics(robot, sim::ReadJoints(*s.world, *s.state).position, geometry::Frame::kWristCamera);
   return s;
 }
 

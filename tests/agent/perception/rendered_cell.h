@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "agent/agent.h"
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 #include "runner/object_library.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
@@ -44,14 +44,14 @@ struct RenderedCell {
     for (const auto& [op, id] : tags) spec.tags.push_back({op, id});
     AgentConfig config;
     config.urdf_path = irl::test_support::AssetsDir() + "/robot/ur10e.urdf";
-    const RobotModel robot(config.urdf_path);
+    const geometry::RobotModel robot(config.urdf_path);
     spec.initial_joints = ObservationPose(robot, config);
     world = sim::World::Create(spec);
     state = std::make_unique<sim::SimState>(*world);
     for (int i = 0; i < 25; ++i) sim::StepTick(*world, *state);  // let the objects settle
     sim::RefreshKinematics(*world, *state);
     renderer = std::make_unique<sim::Renderer>(*world);
-    X_BC = ForwardKinematics(robot, sim::ReadJoints(*world, *state).position, Frame::kWristCamera);
+    X_BC = geometry::ForwardKinematics(robot, sim::ReadJoints(*world, *state).position, geometry::Frame::kWristCamera);
     X_WB = sim::BaseInWorld(*world, *state);
   }
 

@@ -9,7 +9,7 @@
 
 #include "sim/io/types.h"
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 
 // Point in C seen at pixel (u, v) with depth `depth_m` along the optical axis.
 Eigen::Vector3d PixelToCamera(double u, double v, double depth_m, const io::Intrinsics& intrinsics);
@@ -25,4 +25,4 @@ std::optional<Eigen::Vector2d> ProjectToPixel(const Eigen::Vector3d& p_C,
 // Unit ray direction in C through pixel (u, v).
 Eigen::Vector3d PixelRay(double u, double v, const io::Intrinsics& intrinsics);
 
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

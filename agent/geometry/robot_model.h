@@ -11,7 +11,7 @@
 
 #include "sim/io/types.h"
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 
 // Link names the agent expects in its URDF.
 inline constexpr char kBaseLinkName[] = "base_link";
@@ -73,4 +73,4 @@ class RobotModel {
   Eigen::Isometry3d X_FC_ = Eigen::Isometry3d::Identity();
 };
 
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

@@ -1,4 +1,4 @@
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 namespace {
 
 // URDF pose -> Isometry3d. urdfdom stores origins as a translation and a unit quaternion
@@ -175,4 +175,4 @@ io::JointVector RobotModel::Clamp(const io::JointVector& q) const {
   return out;
 }
 
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

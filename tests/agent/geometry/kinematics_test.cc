@@ -1,4 +1,4 @@
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "tests/support/build_paths.h"
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 namespace {
 
 const std::string kUrdfPath = std::string(irl::test_support::AssetsDir()) + "/robot/ur10e.urdf";
@@ -226,4 +226,4 @@ TEST(KinematicsLimitsTest, IkNeverLeavesTightLimits) {
 }
 
 }  // namespace
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

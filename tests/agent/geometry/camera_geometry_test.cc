@@ -1,13 +1,13 @@
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 #include "tests/support/build_paths.h"
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 namespace {
 
 io::Intrinsics TestIntrinsics() {
@@ -66,4 +66,4 @@ TEST(CameraGeometryTest, PixelToBaseUsesTheHandEyeFrame) {
 }
 
 }  // namespace
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

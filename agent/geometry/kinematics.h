@@ -8,10 +8,10 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/robot_model.h"
 #include "sim/io/types.h"
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 
 enum class Frame { kFlange, kTcp, kWristCamera };
 
@@ -58,4 +58,4 @@ IkResult SolveIk(const RobotModel& model, const Eigen::Isometry3d& X_B_target, F
 // Largest |a_i - b_i|, rad.
 double MaxJointDistance(const io::JointVector& a, const io::JointVector& b);
 
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

@@ -1,11 +1,11 @@
-#include "agent/motion/kinematics.h"
+#include "agent/geometry/kinematics.h"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
@@ -186,4 +186,4 @@ double MaxJointDistance(const io::JointVector& a, const io::JointVector& b) {
   return m;
 }
 
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry

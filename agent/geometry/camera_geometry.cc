@@ -1,6 +1,6 @@
-#include "agent/motion/camera_geometry.h"
+#include "agent/geometry/camera_geometry.h"
 
-namespace irl::agent {
+namespace irl::agent::geometry {
 
 Eigen::Vector3d PixelToCamera(double u, double v, double depth_m,
                               const io::Intrinsics& intrinsics) {
@@ -24,4 +24,4 @@ Eigen::Vector3d PixelRay(double u, double v, const io::Intrinsics& intrinsics) {
   return PixelToCamera(u, v, 1.0, intrinsics).normalized();
 }
 
-}  // namespace irl::agent
+}  // namespace irl::agent::geometry
