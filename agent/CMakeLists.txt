@@ -1,10 +1,7 @@
 # irl_agent: the cognitive architecture. Never MuJoCo, never sim/ beyond sim/io/.
 add_library(irl_agent STATIC
   agent.cc
-  motion/robot_model.cc
-  motion/kinematics.cc
   motion/trajectory.cc
-  motion/camera_geometry.cc
   motion/grasp_executor.cc
   motion/motor_controller.cc
   bt/node.cc
@@ -27,26 +24,27 @@ add_library(irl_agent STATIC
   memory/perceptual_memory.cc
   knowledge/goal.cc
   knowledge/object_appearance.cc
-  irl/impasse.cc
-  irl/skill_leaves.cc
-  irl/skill_library.cc
-  irl/trust_gate.cc
-  irl/explainer.cc
-  irl/perception_io.cc
-  irl/object_frame.cc
-  irl/irl_agent.cc
-  irl/scene_model.cc
-  irl/dialogue.cc
-  irl/grasp_learning.cc
-  irl/agent_leaves.cc
-  irl/agent_state.cc
+  cognition/impasse.cc
+  cognition/skill_leaves.cc
+  cognition/skill_library.cc
+  cognition/trust_gate.cc
+  cognition/explainer.cc
+  cognition/perception_io.cc
+  cognition/object_frame.cc
+  cognition/irl_agent.cc
+  cognition/scene_model.cc
+  cognition/dialogue.cc
+  cognition/grasp_learning.cc
+  cognition/agent_leaves.cc
+  cognition/agent_state.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
   perception/tag_detector.cc
   perception/fingertip_detector.cc
   perception/hand_detector.cc
 )
-target_link_libraries(irl_agent PUBLIC irl_io irl_learning Eigen3::Eigen urdfdom::urdfdom_model ${OpenCV_LIBS}
+target_link_libraries(irl_agent PUBLIC irl_io irl_geometry irl_learning Eigen3::Eigen ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json)
 target_include_directories(irl_agent PUBLIC ${OpenCV_INCLUDE_DIRS})
+add_subdirectory(geometry)
 add_subdirectory(learning)

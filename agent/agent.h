@@ -1,6 +1,7 @@
-// The irlbench agent (stand-in of issue 2; the cognitive architecture of DESIGN.md §4
-// replaces the behaviour later). It knows only what a real robot would: its URDF, its
-// camera geometry and what it senses (io::Observation) and hears (io::Heard).
+// The scripted-grasp agent of the smoke scenarios: it executes the grasp the scenario gives
+// (io::Instruction); the interactive agent of DESIGN.md §4 is agent/cognition/irl_agent.h. It knows
+// only what a real robot would: its URDF, its camera geometry and what it senses
+// (io::Observation) and hears (io::Heard).
 //
 // Behaviour: move to the observation pose; wait for an Instruction with a grasp (queued
 // if it arrives earlier); say "OK, I pick up the <object>."; run the GraspExecutor; report
@@ -16,8 +17,8 @@
 #include <string>
 
 #include "agent/motion/grasp_executor.h"
-#include "agent/motion/kinematics.h"
-#include "agent/motion/robot_model.h"
+#include "agent/geometry/kinematics.h"
+#include "agent/geometry/robot_model.h"
 #include "agent/motion/trajectory.h"
 #include "sim/io/types.h"
 
@@ -42,7 +43,7 @@ Eigen::Isometry3d ObservationCameraPose(const AgentConfig& config);
 
 // Joint configuration realising ObservationCameraPose (deterministic IK from
 // kObservationSeed). Throws std::runtime_error if it is unreachable.
-io::JointVector ObservationPose(const RobotModel& model, const AgentConfig& config);
+io::JointVector ObservationPose(const geometry::RobotModel& model, const AgentConfig& config);
 
 class Agent {
  public:
@@ -50,7 +51,7 @@ class Agent {
 
   io::AgentOutput Tick(const io::Observation& obs, const io::Heard& heard);
 
-  const RobotModel& model() const { return *model_; }
+  const geometry::RobotModel& model() const { return *model_; }
   const io::JointVector& observation_pose() const { return q_observation_; }
 
  private:
@@ -60,7 +61,7 @@ class Agent {
   io::Speech Say(const std::string& text, double time_s) const;
 
   AgentConfig config_;
-  std::unique_ptr<RobotModel> model_;  // stable address: the executor keeps a reference
+  std::unique_ptr<geometry::RobotModel> model_;  // stable address: the executor keeps a reference
   io::JointVector q_observation_{};
   std::unique_ptr<GraspExecutor> executor_;
   Stage stage_ = Stage::kStart;

@@ -1,0 +1,252 @@
+// The Interactive Robot Learning agent (thesis chapters 3 and 6, figures 3.7-3.8): it
+// identifies the person in front of it by their ArUco tag, understands requests by speech,
+// runs them as behaviour trees built from its procedural memory, and, when a condition of
+// the tree fails for lack of knowledge (an impasse), asks for exactly that knowledge,
+// learns it (semantic, procedural, perceptual memory) and resumes.
+//
+// It knows only what a real robot would: its URDF, its cameras' intrinsics and poses
+// (hand-eye, the calibrated scene camera), what it senses (io::Observation) and hears
+// (io::Heard), and its prior knowledge (table 6.2: pickup and putin as trees, the people
+// in its database). Frames: B = robot base (metres, radians).
+//
+// The members are defined by job: irl_agent.cc (construction, requests and their tree, the
+// tick), scene_model.cc (sensing, the scene model, where to look), dialogue.cc (questions,
+// identification, listening, answers, explanations), grasp_learning.cc (grasps from the
+// learned preferences, training from demonstrations), agent_leaves.cc (the skill leaves'
+// conditions and actions), agent_state.cc (state save/load, reports).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <utility>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "agent/agent.h"
+#include "agent/bt/observer.h"
+#include "agent/bt/tree.h"
+#include "agent/cognition/impasse.h"
+#include "agent/cognition/skill_context.h"
+#include "agent/cognition/skill_library.h"
+#include "agent/cognition/trust_gate.h"
+#include "agent/knowledge/human.h"
+#include "agent/language/utterance_parser.h"
+#include "agent/learning/affordance_learner.h"
+#include "agent/learning/trust_uncertainty.h"
+#include "agent/memory/episodic_memory.h"
+#include "agent/memory/perceptual_memory.h"
+#include "agent/memory/procedural_memory.h"
+#include "agent/memory/semantic_memory.h"
+#include "agent/memory/working_memory.h"
+#include "agent/motion/motor_controller.h"
+#include "agent/perception/proto_object_detector.h"
+#include "sim/io/types.h"
+
+namespace irl::agent::cognition {
+
+struct IrlAgentConfig {
+  AgentConfig body;                                   // URDF, table, workspace, seed
+  Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();  // scene camera (optical frame) in B
+  language::ParserOptions parser;
+  std::vector<knowledge::Human> known_humans;         // prior knowledge: the database of people
+  double answer_timeout_s = 20.0;                     // a question unanswered this long is asked again
+  // How a person's grasp preference is learned from their demonstrations: "cnn" (the
+  // affordance network of agent/learning/, thesis 4.3) or "demonstrated_point" (a stand-in
+  // that re-applies the demonstrated point; kept for comparison).
+  std::string affordance_method = "cnn";
+  std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
+  int train_tuples = 1600;    // augmented tuples per training (thesis: 1600)
+  // Act or ask on grasps: the trust method and its tau_thresh schedule. "none" (the
+  // default) trusts every grasp, as the agent of chapter 6 did.
+  TrustConfig trust;
+};
+
+// What the agent perceived this tick (from its own detectors).
+struct Percepts {
+  std::vector<int> tag_ids;                   // ArUco ids seen by the wrist camera
+  std::optional<Eigen::Vector3d> thumb_B;     // fingertip markers, sphere centres
+  std::optional<Eigen::Vector3d> index_B;
+  std::optional<Eigen::Vector3d> left_hand_B;   // the person's hands (scene camera)
+  std::optional<Eigen::Vector3d> right_hand_B;
+};
+
+// An object of the scene as the agent knows it: a proto-object and the word it recognised.
+struct SceneObject {
+  perception::ProtoObject proto;
+  std::string word;      // "" if not recognised
+  double distance = 0;   // appearance distance to the recognised word's model
+};
+
+class IrlAgent : public SkillContext {
+ public:
+  explicit IrlAgent(const IrlAgentConfig& config);
+  ~IrlAgent() override;
+
+  io::AgentOutput Tick(const io::Observation& obs, const io::Heard& heard);
+
+  // The agent state (memories) as JSON, and back. LoadState throws std::invalid_argument
+  // "<json pointer>: <what>" on a malformed state and leaves the agent unchanged.
+  nlohmann::json SaveState() const;
+  void LoadState(const nlohmann::json& state);
+
+  // For result.json: what was learned this episode (table 6.3 as data), the skills as
+  // behaviour-tree JSON, the memories' sizes.
+  nlohmann::json KnowledgeReport() const;
+  nlohmann::json SkillTrees() const;
+
+  // The explanation of the current behaviour (what / why / how), as the agent would say it.
+  std::string Explain(language::Intent intent) const;
+
+  // SkillContext: the skill leaves (skill_leaves.h) on this agent (agent_leaves.cc).
+  bool KnowsHuman() override;
+  bool KnowsGoal(const std::string& task) override;
+  bool KnowsObject(const std::string& object) override;
+  bool GoalHolds(const std::string& goal) override;
+  bool IsHolding(const std::string& object) override;
+  bool IsHoldingSomething() override;
+  bool SeesObject(const std::string& object) override;
+  bool IsHuman(const std::string& human) override;
+  bool HasAffordance(const std::string& human, const std::string& object) override;
+  bool Delivered(const std::string& location) override;
+  bt::Status TrustsGrasp(const std::string& human, const std::string& object, double now_s, bool first) override;
+  bt::Status Grasp(const std::string& human, const std::string& object, double now_s, bool first) override;
+  bt::Status MoveTo(const std::string& location, double now_s, bool first) override;
+  bt::Status OpenGripper(double now_s, bool first) override;
+  bt::Status Retreat(double now_s, bool first) override;
+  void HaltAction(const std::string& type, double now_s) override;
+
+  const memory::SemanticMemory& semantic() const { return semantic_; }
+  const memory::ProceduralMemory& procedural() const { return procedural_; }
+  const memory::PerceptualMemory& perceptual() const { return perceptual_; }
+  const memory::WorkingMemory& working() const { return working_; }
+  const memory::EpisodicMemory& episodic() const { return episodic_; }
+  const std::vector<SceneObject>& scene() const { return scene_; }
+
+ private:
+  struct Pending {
+    ImpasseType type = ImpasseType::kUnclearSpeech;
+    std::string about;
+    double asked_s = 0.0;
+    // Keyboard answers (unknown human).
+    std::string name, dominant_hand;
+    // Demonstrations under way (missing affordance).
+    std::vector<memory::AffordanceDemo> demos;
+    std::string part_word;  // "by the head": the part named with the authorised demonstration
+  };
+
+  void Sense(const io::Observation& obs);
+  bool ExpectsFingers() const;  // a pointing or grasp demonstration is awaited
+  io::Look NextLook() const;    // the cameras Sense() will read on the next tick
+  void Identify(const io::Observation& obs, io::AgentOutput& out);
+  void Listen(const io::Heard& heard, double now, io::AgentOutput& out);
+  void HandleAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
+  void Act(const io::Observation& obs, io::AgentOutput& out);
+  void StartRequest(const Request& r, double now, io::AgentOutput& out);
+  void RebuildTree();
+  void Ask(ImpasseType type, const std::string& about, double now, io::AgentOutput& out);
+  void Say(const std::string& text, const std::string& act, double now, io::AgentOutput& out,
+           const std::string& about = "");
+  void Trace(nlohmann::json entry);
+  void FinishRequest(bool achieved, const std::string& text, double now, io::AgentOutput& out);
+  std::optional<Impasse> FindImpasse() const;
+  const knowledge::Human* CurrentHuman() const;
+  std::string CurrentHumanKey() const;
+  const SceneObject* FindInScene(const std::string& word) const;
+  std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
+  // The (I, L) example of demonstrations on object o as it lies now (the clean frame).
+  learning::TrainingExample DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
+                                                 const SceneObject& o) const;
+  // Learns (person, object) from a finished demonstration: a new network (first teaching), or
+  // with a trust method after an uncertain prediction the dataset grows by the new example and
+  // the network trains on it from its current weights; then the trust networks recalibrate.
+  // Returns the model for memory and fills the report (deterministic figures only).
+  memory::AffordanceModel LearnGrasp(const std::string& human_key, const std::string& object,
+                                     const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
+                                     bool refine, double now, nlohmann::json* report) const;
+  // The trust networks of a model, trained on its calibration set (held-out views of the
+  // dataset + sensed failed grasps); empty for a method that needs none.
+  std::vector<std::string> Recalibrate(const std::string& human_key, const std::string& object,
+                                       const learning::AffordanceModel& net, const memory::AffordanceModel& m,
+                                       nlohmann::json* report) const;
+  const learning::AffordanceModel& Network(const std::string& human_key, const std::string& object) const;
+  const learning::TrustEstimator& Estimator(const std::string& human_key, const std::string& object) const;
+  std::string HandWord() const;  // "your right hand"
+  bool AtObservation() const;
+  int EntityFor(memory::EntityKind kind, const std::string& name);
+  std::string Learned(double now) const;  // "human_1 at 12.300 s"
+
+  IrlAgentConfig config_;
+  std::unique_ptr<geometry::RobotModel> model_;
+  std::unique_ptr<MotorController> motor_;
+  io::JointVector q_observation_{};
+  language::UtteranceParser parser_;
+  memory::SemanticMemory semantic_;
+  memory::ProceduralMemory procedural_;
+  memory::PerceptualMemory perceptual_;
+  memory::WorkingMemory working_;
+  memory::EpisodicMemory episodic_;
+
+  // Perception.
+  Percepts percepts_;
+  std::vector<SceneObject> scene_;
+  io::RgbdFrame clean_frame_;      // the last wrist frame of the scene model (no props in view)
+  Eigen::Isometry3d clean_X_BC_ = Eigen::Isometry3d::Identity();
+  // Trained networks by (person, object), loaded from the perceptual memory's bytes once.
+  mutable std::map<std::pair<std::string, std::string>, learning::AffordanceModel> networks_;
+  mutable std::map<std::pair<std::string, std::string>, std::unique_ptr<learning::TrustEstimator>> estimators_;
+  bool scene_fresh_ = false;       // refreshed at the observation pose since the last motion
+  double last_scene_s_ = -1.0;     // when the scene model was last refreshed
+  std::string last_motion_ = "";   // label of the last motor program started
+  bool started_ = false;
+
+  // Interaction.
+  int current_tag_ = -1;           // the person in front of the robot (-1: nobody identified)
+  std::optional<Pending> pending_;
+  std::deque<Request> queue_;
+  std::optional<Request> request_;
+  std::unique_ptr<bt::NodeRegistry> registry_;
+  std::unique_ptr<bt::Tree> tree_;
+  bt::StatusRecorder recorder_;
+  std::size_t recorder_seen_ = 0;
+  std::vector<std::string> trace_;  // entries for this tick's output
+  std::string last_request_text_;   // "give screwdriver", for explanations
+  io::Observation last_obs_;
+
+  // Actions in progress.
+  std::string held_object_;        // the object in the gripper ("" if none)
+  std::string delivered_to_;       // where the last released object went ("" after a pickup)
+  std::string last_grasp_part_;    // the part word of the affordance used by the last grasp
+  std::string last_grasp_human_;
+
+  int action_stage_ = 0;           // progress inside a multi-tick action
+  Eigen::Vector3d target_B_{0, 0, 0};  // MoveTo target (TCP), m
+  double move_started_s_ = 0.0;
+  std::vector<io::GraspReport> grasp_reports_;  // finished this tick
+  std::map<std::string, int> asks_;             // questions per impasse item, this request
+  // The part word said with a person's authorised demonstration ("by the head").
+  std::map<std::pair<std::string, std::string>, std::string> part_words_;
+
+  // Act or ask on grasps (trust_gate.h).
+  TrustGate gate_;
+  struct Decision {
+    std::string human, object;
+    double scene_s = -1.0;      // the scene model it was made on (last_scene_s_)
+    bool ask = false;
+    learning::ShapeImage shape;  // what the network saw
+  };
+  std::optional<Decision> decision_;              // the last decision (a failing branch re-asks it)
+  std::vector<io::GraspDecision> decisions_out_;  // made this tick
+  std::set<std::string> shown_this_request_;      // objects demonstrated during this request
+
+  // Learned this episode (for the report).
+  nlohmann::json learned_ = nlohmann::json::array();
+};
+
+}  // namespace irl::agent::cognition
