@@ -11,6 +11,7 @@
 #include "runner/input/metrics_csv.h"
 #include "runner/input/protocol_file.h"
 #include "runner/input/scenario.h"
+#include "runner/input/script_knowledge.h"
 #include "runner/input/suite.h"
 
 namespace irl::runner {
@@ -51,6 +52,11 @@ std::string ValidateOne(const std::string& file, const std::string& assets_dir) 
   if (root.is_object() && root.contains("format") && root["format"] == "irlbench-agent-state") {
     ValidateAgentState(file, text, assets_dir);
     return "valid agent state";
+  }
+  if (root.is_object() && root.contains("format") && root["format"] == "irlbench-script-knowledge") {
+    const ScriptKnowledge k = ParseScriptKnowledge(text, file);
+    return "valid taught knowledge (" + std::to_string(k.humans.size()) + " person(s), " +
+           std::to_string(k.task_steps.size()) + " task(s), " + std::to_string(k.objects.size()) + " object(s))";
   }
   if (root.is_object() && root.contains("entries")) {
     const Suite s = ReadSuite(file, assets_dir);

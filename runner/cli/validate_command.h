@@ -1,7 +1,8 @@
 // `irlbench validate FILE...`: checks input files without running anything. The kind of each
 // file is detected from it: a `.csv` is a decisions CSV of `irlbench metrics`; a JSON object
 // with "kind": "protocol" is a protocol, with "format": "irlbench-agent-state" an agent state
-// (`run --agent-state`), with "entries" a suite (its scenarios are read too), anything else a
+// (`run --agent-state`), with "format": "irlbench-script-knowledge" what a script taught (its
+// companion `*.taught.json`), with "entries" a suite (its scenarios are read too), anything else a
 // scenario. Exit 0 when every file is valid; 2 when one is not (each bad file is named with
 // its key on stderr); nothing is written.
 #pragma once

@@ -251,11 +251,12 @@ TEST(Cli, ValidateAcceptsEveryInputKindOfTheRepository) {
       if (e.path().extension() == ".json") files += " " + e.path().string(), ++n;
     }
   }
-  files += " " + kData + "/agent_state/give_h1_h2.json " + kData + "/metrics/good_v2_mixed.csv";
+  files += " " + kData + "/agent_state/give_h1_h2.json " + kData + "/agent_state/give_h1_h2.taught.json " + kData +
+           "/metrics/good_v2_mixed.csv";
   const CmdResult r = Irlbench("validate" + files);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const char* kind : {"valid scenario", "valid suite", "valid protocol", "valid agent state",
-                           "valid decisions CSV"}) {
+                           "valid taught knowledge (2 person(s), 3 task(s), 2 object(s))", "valid decisions CSV"}) {
     EXPECT_NE(r.output.find(kind), std::string::npos) << kind << " in:\n" << r.output;
   }
   EXPECT_GT(n, 20);
