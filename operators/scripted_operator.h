@@ -3,7 +3,7 @@
 //
 // For the pick-by-part smoke scenario the operator, at instruct_at_s, says "pick up the
 // <model>" and hands the agent the grasp of the named part: a stand-in, named as such, for
-// the demonstration-learned affordance of issue 4.
+// the demonstration-learned affordance (interaction scenarios and protocols).
 #pragma once
 
 #include <optional>

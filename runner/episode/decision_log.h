@@ -1,4 +1,4 @@
-// The act-or-ask decisions of an interaction episode (issue 5) and their exact labels.
+// The act-or-ask decisions of an interaction episode and their exact labels.
 //
 // For every io::GraspDecision the agent reports, the testbench executes the decided grasp on a
 // copy of the simulation state (runner/episode/grasp_trial.h CounterfactualGrasp: same seeds, the arm

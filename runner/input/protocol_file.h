@@ -105,7 +105,7 @@ inline const std::vector<std::string>& TrustMethodNames() {
   return kNames;
 }
 
-// The "trust" section (issue 5): per cell, besides the acting network, the deep-ensemble
+// The "trust" section: per cell, besides the acting network, the deep-ensemble
 // members, a calibration set from the agent's own demonstrations only and TrustNets gamma = 1 and
 // gamma = 100; every method scores every evaluation decision of the acting network.
 struct ProtocolTrust {

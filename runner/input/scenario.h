@@ -28,7 +28,7 @@ struct Bound {
 };
 
 // The smoke task: pick an object by a named part. The grasp of that part is given to the
-// agent by the scenario (stand-in until the affordance learner of issue 4 lands).
+// agent by the scenario: a stand-in, named as such, for the learned affordance.
 struct PickTask {
   std::string object_id;               // an id of world.objects
   std::string part;                    // the part to grasp (gives the grasp stand-in)

@@ -1,4 +1,4 @@
-// The trust-methods protocol (issue 5; thesis 7.2, appendix A.2): a protocol file with a
+// The trust-methods protocol (thesis 7.2, appendix A.2): a protocol file with a
 // "trust" section (runner/protocols/protocol.h, ProtocolTrust) evaluates every failure predictor of
 // agent/learning/trust_uncertainty.h on the SAME executed grasp decisions of the acting network.
 //
