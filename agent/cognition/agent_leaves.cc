@@ -205,13 +205,11 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   }
   const SceneObject* o = FindInScene(object);
   if (!o) return bt::Status::kFailure;
-  learning::ShapeOptions so;
-  so.table_z_B = config_.body.table_z_B;
-  const learning::ShapeImage shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o->proto.centroid_px);
-  const learning::GraspMap map = Network(human, object).Predict(shape);
-  const learning::GraspPixel px = learning::GraspFromMap(shape, map);
+  // One pipeline run gives both the decision the trust method scores (I, G, pixel) and the
+  // grasp the agent would execute.
+  const learning::PipelineGrasp p = *LearnedGrasp(human, object);
   // No grasp pixel at all (nothing of the object in view) is the riskiest decision.
-  const double tau = px.valid ? Estimator(human, object).Estimate(shape, map, px).tau : 1.0;
+  const double tau = p.pixel.valid ? Estimator(human, object).Estimate(p.shape, p.map, p.pixel).tau : 1.0;
   const GateDecision gd = gate_.Decide(tau);
   io::GraspDecision d;
   d.index = gd.index;
@@ -221,11 +219,10 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   d.tau = tau;
   d.threshold = gd.threshold;
   d.ask = gd.ask;
-  const std::optional<io::Grasp> g = GraspFor(human, object);
-  d.has_grasp = g.has_value();
-  if (g) d.grasp = *g;
+  d.has_grasp = p.grasp.has_value();
+  if (p.grasp) d.grasp = *p.grasp;
   decisions_out_.push_back(d);
-  decision_ = Decision{human, object, last_scene_s_, gd.ask, shape};
+  decision_ = Decision{human, object, last_scene_s_, gd.ask, p.shape};
   Trace({{"trust", config_.trust.method}, {"object", object}, {"human", human}, {"decision", gd.index},
          {"tau", std::round(tau * 1e9) / 1e9}, {"threshold", gd.threshold}, {"act", gd.ask ? "ask" : "act"}});
   return gd.ask ? bt::Status::kFailure : bt::Status::kSuccess;

@@ -15,29 +15,29 @@
 namespace irl::agent::cognition {
 using nlohmann::json;
 
+std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string& human_key,
+                                                              const std::string& object) const {
+  const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+  const SceneObject* o = FindInScene(object);
+  if (!m || !o || m->method != "cnn") return std::nullopt;
+  learning::GraspPipelineOptions po = learning::PipelineOnTable(config_.body.table_z_B);
+  po.centre_px = o->proto.centroid_px;
+  // The network says where; how the fingers pinched says how: the jaws close along the
+  // demonstrated thumb -> index line (in the object frame), which the PCA of the map
+  // cannot tell on a round part such as the wrench's head.
+  Eigen::Vector2d dir(0, 0);
+  for (const memory::AffordanceDemo& d : m->demos) {
+    if (d.authorised) dir += Eigen::Vector2d(std::cos(2.0 * d.closing_O), std::sin(2.0 * d.closing_O));
+  }
+  if (dir.norm() > 1e-9) po.closing_theta_B = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
+  return learning::RunGraspPipeline(Network(human_key, object), clean_frame_, clean_X_BC_, po);
+}
+
 std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const std::string& object) const {
   const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
   const SceneObject* o = FindInScene(object);
   if (!m || !o) return std::nullopt;
-  if (m->method == "cnn") {
-    learning::ShapeOptions so;
-    so.table_z_B = config_.body.table_z_B;
-    const learning::ShapeImage shape = learning::ShapeFromDepth(clean_frame_, clean_X_BC_, so, o->proto.centroid_px);
-    const learning::GraspPixel px = learning::GraspFromMap(shape, Network(human_key, object).Predict(shape));
-    if (!px.valid) return std::nullopt;
-    learning::GraspHeightOptions ho;
-    ho.table_z_B = config_.body.table_z_B;
-    io::Grasp g = learning::ToBaseGrasp(px, clean_frame_, clean_X_BC_, ho);
-    // The network says where; how the fingers pinched says how: the jaws close along the
-    // demonstrated thumb -> index line (in the object frame), which the PCA of the map
-    // cannot tell on a round part such as the wrench's head.
-    Eigen::Vector2d dir(0, 0);
-    for (const memory::AffordanceDemo& d : m->demos) {
-      if (d.authorised) dir += Eigen::Vector2d(std::cos(2.0 * d.closing_O), std::sin(2.0 * d.closing_O));
-    }
-    if (dir.norm() > 1e-9) g.theta = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
-    return g;
-  }
+  if (m->method == "cnn") return LearnedGrasp(human_key, object)->grasp;
   // Stand-in affordance (perceptual_memory.h): the mean authorised point and closing
   // direction, in the object frame, re-applied to the object as it lies now.
   Eigen::Vector2d mid(0, 0), dir(0, 0);

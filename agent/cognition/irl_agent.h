@@ -39,6 +39,7 @@
 #include "agent/knowledge/human.h"
 #include "agent/language/utterance_parser.h"
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/trust_uncertainty.h"
 #include "agent/memory/episodic_memory.h"
 #include "agent/memory/perceptual_memory.h"
@@ -160,6 +161,9 @@ class IrlAgent : public SkillContext {
   std::string CurrentHumanKey() const;
   const SceneObject* FindInScene(const std::string& word) const;
   std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
+  // The learned network's grasp pipeline on the clean frame, with the demonstrated jaw direction;
+  // none unless (person, object) has a network and the object is in the scene.
+  std::optional<learning::PipelineGrasp> LearnedGrasp(const std::string& human_key, const std::string& object) const;
   // The (I, L) example of demonstrations on object o as it lies now (the clean frame).
   learning::TrainingExample DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
                                                  const SceneObject& o) const;

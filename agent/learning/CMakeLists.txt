@@ -4,6 +4,7 @@ find_package(Torch REQUIRED)
 
 add_library(irl_learning STATIC
   shape.cc
+  grasp_pipeline.cc
   cpu_kernels.cc
   example_codec.cc
   synthetic_shapes.cc

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/perception/fingertip_detector.h"
 #include "operators/pinch.h"
 #include "runner/episode/episode_support.h"
@@ -160,12 +161,11 @@ learning::TrainOptions TrainOpts(const Protocol& p, const ProtocolRunOptions& op
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g) {
-  const learning::ShapeImage shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell), centre);
-  const learning::GraspPixel gp = learning::GraspFromMap(shape, model.Predict(shape));
-  learning::GraspHeightOptions ho;
-  ho.table_z_B = cell.config().table_z_B;
-  if (gp.valid) *g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
-  return gp;
+  learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
+  po.centre_px = centre;
+  const learning::PipelineGrasp p = learning::RunGraspPipeline(model, frame, X_BC, po);
+  if (p.grasp) *g = *p.grasp;
+  return p.pixel;
 }
 
 Footprint MeasureFootprint(Cell& cell, int object) {

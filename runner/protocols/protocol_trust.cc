@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/trust_net.h"
 #include "agent/learning/trust_uncertainty.h"
 #include "reports/trust_metrics.h"
@@ -221,17 +222,14 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       if (sub.kind == TrustSubset::Kind::kDepthNoise) {
         sim::ApplyDepthNoise(sub.depth_noise, io::StreamSeed(p_.seed, stream + ".depth"), &frame);
       }
-      // The agent's decision (as PredictGrasp), keeping I and G for the trust methods.
+      // The agent's decision (the one grasp pipeline), keeping I and G for the trust methods.
       t0 = NowSeconds();
-      const learning::ShapeImage shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell));
-      const learning::GraspMap map = model.Predict(shape);
-      const learning::GraspPixel gp = learning::GraspFromMap(shape, map);
-      io::Grasp g;
-      if (gp.valid) {
-        learning::GraspHeightOptions ho;
-        ho.table_z_B = cell.config().table_z_B;
-        g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
-      }
+      const learning::PipelineGrasp p =
+          learning::RunGraspPipeline(model, frame, X_BC, learning::PipelineOnTable(cell.config().table_z_B));
+      const learning::ShapeImage& shape = p.shape;
+      const learning::GraspMap& map = p.map;
+      const learning::GraspPixel& gp = p.pixel;
+      const io::Grasp g = p.grasp.value_or(io::Grasp{});
       acting_predict_s += NowSeconds() - t0;
       json taus = json::object();
       for (std::size_t m = 0; m < methods.size(); ++m) {

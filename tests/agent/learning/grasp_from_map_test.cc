@@ -5,8 +5,10 @@
 #include <cmath>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/synthetic_shapes.h"
 #include "agent/geometry/camera_geometry.h"
+#include "tests/support/build_paths.h"
 
 namespace irl::agent::learning {
 namespace {
@@ -228,6 +230,58 @@ TEST(GestureFromBase, ProjectsFingertipsLikeCameraGeometry) {
   EXPECT_FALSE(g.authorised);
   EXPECT_LT((g.thumb_px - *agent::geometry::ProjectToPixel(s.X_BC.inverse() * thumb, s.frame.intrinsics)).norm(), 1e-9);
   EXPECT_LT((g.index_px - *agent::geometry::ProjectToPixel(s.X_BC.inverse() * index, s.frame.intrinsics)).norm(), 1e-9);
+}
+
+// The one grasp pipeline is the composition of its steps, and a demonstrated jaw direction
+// replaces theta only.
+TEST(GraspPipeline, IsShapePredictArgmaxAndBaseGraspWithAnOptionalJawDirection) {
+  const Scene s = MakeScene();
+  PlacedShape bar;
+  Primitive r;
+  r.half = {17, 3};
+  bar.primitives.push_back(r);
+  bar.position = {31.5, 31.5};
+  TrainOptions t;
+  t.encoder_file = std::string(irl::test_support::AssetsDir()) + "/learning/encoder.pt";
+  t.tuples = 64;
+  t.epochs = 1;
+  const AffordanceModel model = AffordanceModel::Train({Rasterize(bar, 64)}, t);
+
+  GraspPipelineOptions po = PipelineOnTable(s.table_z);
+  EXPECT_EQ(po.shape.table_z_B, s.table_z);
+  EXPECT_EQ(po.height.table_z_B, s.table_z);
+  const PipelineGrasp p = RunGraspPipeline(model, s.frame, s.X_BC, po);
+  ShapeOptions so;
+  so.table_z_B = s.table_z;
+  const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, so);
+  EXPECT_EQ(p.shape.pixels, shape.pixels);
+  EXPECT_EQ(p.map.values, model.Predict(shape).values);
+  const GraspPixel g = GraspFromMap(shape, p.map);
+  ASSERT_TRUE(p.pixel.valid);
+  EXPECT_EQ(p.pixel.col, g.col);
+  EXPECT_EQ(p.pixel.row, g.row);
+  GraspHeightOptions h;
+  h.table_z_B = s.table_z;
+  const io::Grasp expected = ToBaseGrasp(g, s.frame, s.X_BC, h);
+  ASSERT_TRUE(p.grasp.has_value());
+  EXPECT_EQ(p.grasp->x, expected.x);
+  EXPECT_EQ(p.grasp->y, expected.y);
+  EXPECT_EQ(p.grasp->z, expected.z);
+  EXPECT_EQ(p.grasp->theta, expected.theta);
+
+  po.closing_theta_B = 1.25;
+  const PipelineGrasp jaw = RunGraspPipeline(model, s.frame, s.X_BC, po);
+  ASSERT_TRUE(jaw.grasp.has_value());
+  EXPECT_EQ(jaw.grasp->theta, 1.25);
+  EXPECT_EQ(jaw.grasp->x, expected.x);
+  EXPECT_EQ(jaw.grasp->z, expected.z);
+
+  // Nothing of an object in view: no grasp pixel, no grasp.
+  io::RgbdFrame empty = s.frame;
+  for (float& d : empty.depth) d = 0.0f;
+  const PipelineGrasp none = RunGraspPipeline(model, empty, s.X_BC, po);
+  EXPECT_FALSE(none.pixel.valid);
+  EXPECT_FALSE(none.grasp.has_value());
 }
 
 }  // namespace
