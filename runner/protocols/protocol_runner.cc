@@ -20,13 +20,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/html/protocol_report.h"
 #include "runner/input/input_error.h"
 #include "runner/input/json_reader.h"
 #include "runner/output_dir.h"
+#include "runner/protocols/protocol_files.h"
 #include "runner/suite/child_pool.h"
 #include "runner/wall_clock.h"
-#include "sim/hash.h"
 
 namespace irl::runner {
 namespace {
@@ -40,61 +39,12 @@ constexpr std::size_t kStderrTailLines = 20;
 constexpr const char* kFaultEnv = "IRLBENCH_TEST_CELL_FAULT";
 
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-json ParseOrNull(const fs::path& p) {
-  const json j = json::parse(Slurp(p), nullptr, false);
-  return j.is_discarded() ? json(nullptr) : j;
-}
-
 fs::path Absolute(const std::string& p) { return fs::absolute(p).lexically_normal(); }
-
-std::string ProtocolHash(const Protocol& p) {
-  return sim::HashHex(sim::Fnv1a64(p.source_text.data(), p.source_text.size()));
-}
 
 std::string OneDecimal(double v) {
   char b[32];
   std::snprintf(b, sizeof(b), "%.1f", v);
   return b;
-}
-
-// The cell's part.json if it is a complete output of cell k of this protocol file (same
-// bytes) with the same max_evaluations; null otherwise.
-json CompletePart(const fs::path& dir, const Protocol& p, std::size_t k, const ProtocolCellSpec& spec,
-                  int max_evaluations) {
-  const json j = ParseOrNull(dir / "part.json");
-  if (!j.is_object() || j.value("kind", "") != "protocol_cell") return nullptr;
-  if (j.value("protocol_fnv1a64", "") != ProtocolHash(p)) return nullptr;
-  if (!j.contains("cell") || j["cell"] != k || j.value("labels", json()) != spec.labels) return nullptr;
-  if (!j.contains("max_evaluations") || j["max_evaluations"] != max_evaluations) return nullptr;
-  if (!j.contains("part") || !j["part"].is_object()) return nullptr;
-  return j;
-}
-
-// The output of cell k read back from dir: its part and timing, or its error.
-ProtocolCellOutput ReadCell(const fs::path& dir, const Protocol& p, std::size_t k, const ProtocolCellSpec& spec,
-                            int max_evaluations) {
-  ProtocolCellOutput o;
-  const json part = CompletePart(dir, p, k, spec, max_evaluations);
-  if (!part.is_null()) {
-    o.part = part["part"];
-    o.timing = ParseOrNull(dir / "timing.json");
-    if (!o.timing.is_object()) o.timing = {{"training_s", 0.0}, {"wall_s", 0.0}};
-    return o;
-  }
-  const json err = ParseOrNull(dir / "error.json");
-  if (err.is_object() && err.contains("type") && err.contains("reason")) {
-    o.error = {{"type", err["type"]}, {"reason", err["reason"]}};
-  } else {
-    o.error = {{"type", "missing"}, {"reason", "no complete output of this cell"}};
-  }
-  return o;
 }
 
 std::string StderrTail(const std::string& text) {
@@ -141,7 +91,7 @@ json ChildError(const ChildExit& how, bool complete, double timeout_s, const std
 // match; empty without one.
 std::map<std::string, double> PreviousDurations(const fs::path& timing_json, const std::vector<ProtocolCellSpec>& specs) {
   std::map<std::string, double> out;
-  const json t = ParseOrNull(timing_json);
+  const json t = ParseFileOrNull(timing_json);
   if (!t.is_object() || !t.contains("cells") || !t["cells"].is_array()) return out;
   for (std::size_t i = 0; i < t["cells"].size(); ++i) {
     const json& c = t["cells"][i];
@@ -164,18 +114,6 @@ void RemovePartials(const fs::path& cells, const std::string& name, pid_t pid) {
   fs::remove_all(cells / (base + ".old"), ec);
 }
 
-// Writes DIR/{timing.json, report.html, result.json (last)} of an assembled protocol.
-void WriteAssembled(const fs::path& out, const ProtocolOutput& po) {
-  WriteFileAtomic((out / "timing.json").string(), po.timing.dump(2) + "\n");
-  WriteFileAtomic((out / "report.html").string(), reports::html::ProtocolReportHtml(po.result, po.timing));
-  WriteFileAtomic((out / "result.json").string(), po.result.dump(2) + "\n");
-}
-
-void RemoveRunFiles(const fs::path& out) {
-  std::error_code ec;
-  for (const char* f : {"result.json", "timing.json", "shard.json", "report.html"}) fs::remove(out / f, ec);
-}
-
 }  // namespace
 
 ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions& opt) {
@@ -188,7 +126,7 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
   if (ec) throw std::runtime_error(cells_dir.string() + ": cannot create: " + ec.message());
   fs::create_directories(logs, ec);
   const std::map<std::string, double> previous = PreviousDurations(out / "timing.json", specs);
-  RemoveRunFiles(out);  // no stale result may survive into this run
+  RemoveProtocolRunFiles(out);  // no stale result may survive into this run
 
   std::vector<std::size_t> slice;
   for (std::size_t k = 0; k < specs.size(); ++k) {
@@ -206,7 +144,7 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
   for (std::size_t k : slice) {
     const std::string name = std::to_string(k);
     names.push_back(name);
-    const bool skip = opt.resume && !CompletePart(cells_dir / name, p, k, specs[k], opt.max_evaluations).is_null();
+    const bool skip = opt.resume && !CompleteCellPart(cells_dir / name, p, k, specs[k], opt.max_evaluations).is_null();
     skipped.push_back(skip);
     n_skipped += skip;
     jobs.push_back({{opt.self_exe, "--assets", Absolute(opt.assets_dir).string(), "protocol", Absolute(p.file).string(),
@@ -249,8 +187,8 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
     process_wall[i] = how.wall_s;
     started[i] = how.started_s;
     RemovePartials(cells_dir, names[i], how.pid);
-    const bool complete = !CompletePart(dir, p, k, specs[k], opt.max_evaluations).is_null();
-    const json err = ChildError(how, complete, opt.cell_timeout_s, Slurp(jobs[i].stderr_path));
+    const bool complete = !CompleteCellPart(dir, p, k, specs[k], opt.max_evaluations).is_null();
+    const json err = ChildError(how, complete, opt.cell_timeout_s, SlurpFile(jobs[i].stderr_path));
     std::string outcome;
     if (!err.is_null()) {
       ++errored;
@@ -261,7 +199,7 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
       d.Commit();
       outcome = "error (" + err["reason"].get<std::string>() + ")";
     } else {
-      const json part = ParseOrNull(dir / "part.json");
+      const json part = ParseFileOrNull(dir / "part.json");
       outcome = part["part"]["row"].value("ours", std::string("?"));
     }
     ++done;
@@ -299,7 +237,7 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
     json timing = {{"wall_s", Seconds(Clock::now() - wall_start)}, {"jobs", opt.jobs}, {"cells", json::array()},
                    {"schedule", schedule}};
     for (std::size_t i = 0; i < slice.size(); ++i) {
-      json t = ParseOrNull(cells_dir / names[i] / "timing.json");
+      json t = ParseFileOrNull(cells_dir / names[i] / "timing.json");
       if (!t.is_object()) t = json::object();
       t.erase("trust");
       t["labels"] = specs[slice[i]].labels;
@@ -325,7 +263,9 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
   }
 
   std::vector<ProtocolCellOutput> outputs;
-  for (std::size_t k = 0; k < specs.size(); ++k) outputs.push_back(ReadCell(cells_dir / std::to_string(k), p, k, specs[k], opt.max_evaluations));
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    outputs.push_back(ReadCellOutput(cells_dir / std::to_string(k), p, k, specs[k], opt.max_evaluations));
+  }
   ProtocolRunOptions ro;
   ro.assets_dir = opt.assets_dir;
   ro.max_evaluations = opt.max_evaluations;
@@ -333,7 +273,7 @@ ProtocolJobsResult RunProtocolJobs(const Protocol& p, const ProtocolJobsOptions&
   po.timing["jobs"] = opt.jobs;
   po.timing["schedule"] = schedule;
   for (std::size_t i = 0; i < slice.size(); ++i) po.timing["cells"][slice[i]] = cell_timing(po.timing["cells"][slice[i]], i);
-  WriteAssembled(out, po);
+  WriteAssembledProtocol(out, po);
   res.exit_code = po.thresholds_met ? kExitOk : kExitFailed;
   res.output = std::move(po);
   return res;
@@ -371,7 +311,7 @@ void RunProtocolCellChild(const Protocol& p, const ProtocolRunOptions& opt, std:
 }
 
 bool IsProtocolShard(const std::string& dir) {
-  const json j = ParseOrNull(fs::path(dir) / "shard.json");
+  const json j = ParseFileOrNull(fs::path(dir) / "shard.json");
   return j.is_object() && j.value("kind", "") == "protocol_shard";
 }
 
@@ -465,7 +405,7 @@ ProtocolJobsResult MergeProtocolShards(const std::vector<std::string>& shard_dir
       continue;
     }
     from[k] = fs::path(holder->dir) / "cells" / std::to_string(k);
-    if (CompletePart(from[k], p, k, specs[k], static_cast<int>(max_eval)).is_null() &&
+    if (CompleteCellPart(from[k], p, k, specs[k], static_cast<int>(max_eval)).is_null() &&
         !fs::exists(from[k] / "error.json")) {
       missing.push_back(where + ": no complete cell in " + from[k].string());
     }
@@ -481,19 +421,19 @@ ProtocolJobsResult MergeProtocolShards(const std::vector<std::string>& shard_dir
   std::error_code ec;
   fs::create_directories(cells_dir, ec);
   if (ec) throw std::runtime_error(cells_dir.string() + ": cannot create: " + ec.message());
-  RemoveRunFiles(out);
+  RemoveProtocolRunFiles(out);
   for (std::size_t k = 0; k < specs.size(); ++k) {
     if (Absolute(from[k].string()) == cells_dir / std::to_string(k)) continue;  // merging in place
     OutputDir d((cells_dir / std::to_string(k)).string());
     for (const fs::directory_entry& f : fs::directory_iterator(from[k])) {
-      if (f.is_regular_file()) d.Write(f.path().filename().string(), Slurp(f.path()));
+      if (f.is_regular_file()) d.Write(f.path().filename().string(), SlurpFile(f.path()));
     }
     d.Commit();
   }
   std::vector<ProtocolCellOutput> outputs;
   int errored = 0;
   for (std::size_t k = 0; k < specs.size(); ++k) {
-    outputs.push_back(ReadCell(cells_dir / std::to_string(k), p, k, specs[k], static_cast<int>(max_eval)));
+    outputs.push_back(ReadCellOutput(cells_dir / std::to_string(k), p, k, specs[k], static_cast<int>(max_eval)));
     errored += !outputs.back().error.is_null();
   }
   ProtocolRunOptions ro;
@@ -504,7 +444,7 @@ ProtocolJobsResult MergeProtocolShards(const std::vector<std::string>& shard_dir
   std::map<std::size_t, const Shard*> by_index;
   for (const Shard& s : shards) by_index[s.index] = &s;
   for (const auto& [index, s] : by_index) {
-    const json t = ParseOrNull(fs::path(s->dir) / "timing.json");
+    const json t = ParseFileOrNull(fs::path(s->dir) / "timing.json");
     po.timing["shards"].push_back({{"dir", s->dir}, {"wall_s", t.is_object() ? t.value("wall_s", 0.0) : 0.0}});
     if (!t.is_object() || !t.contains("cells")) continue;
     for (const json& c : t["cells"]) {
@@ -516,7 +456,7 @@ ProtocolJobsResult MergeProtocolShards(const std::vector<std::string>& shard_dir
       }
     }
   }
-  WriteAssembled(out, po);
+  WriteAssembledProtocol(out, po);
   if (!quiet) {
     std::cerr << "merged " << shards.size() << " protocol shard(s), " << specs.size() << " cell(s) -> "
               << out.string() << "\n";
