@@ -1,19 +1,21 @@
 # irl_learning: grasp-location affordance from demonstration (thesis 4.3). Torch is a PRIVATE
-# dependency and only affordance_model.cc and trust_net.cc include it: the public headers are torch-free.
+# dependency and only the files of torch_unit.cc include it (with the internal headers
+# affordance_network.h and minibatch_training.h): the public headers are torch-free.
 find_package(Torch REQUIRED)
 
 add_library(irl_learning STATIC
   shape.cc
   cpu_kernels.cc
   example_codec.cc
+  minibatch_loop.cc
   synthetic_shapes.cc
-  torch_unit.cc  # = affordance_model.cc + trust_net.cc, the files that include torch
+  torch_unit.cc  # = the files that include torch, listed below
   trust_calibration.cc
   trust_uncertainty.cc
 )
 target_link_libraries(irl_learning PUBLIC irl_io irl_geometry Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})
 # The compile options torch asks for (the C++11 ABI flag), for the one translation unit that
-# includes it. Its two files are listed for IDEs only (compiled through torch_unit.cc).
+# includes it. Its files are listed for IDEs only (compiled through torch_unit.cc).
 # -Wno-subobject-linkage: GCC takes the included .cc files for headers and warns that their
 # classes use file-local types, which is what they are.
 set(IRL_TORCH_UNIT_OPTIONS ${TORCH_CXX_FLAGS})
@@ -21,5 +23,6 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND IRL_TORCH_UNIT_OPTIONS -Wno-subobject-linkage)
 endif()
 set_source_files_properties(torch_unit.cc PROPERTIES COMPILE_OPTIONS "${IRL_TORCH_UNIT_OPTIONS}")
-target_sources(irl_learning PRIVATE affordance_model.cc trust_net.cc)
-set_source_files_properties(affordance_model.cc trust_net.cc PROPERTIES HEADER_FILE_ONLY ON)
+set(IRL_TORCH_UNIT_FILES affordance_network.cc affordance_model.cc encoder_pretraining.cc trust_net.cc)
+target_sources(irl_learning PRIVATE ${IRL_TORCH_UNIT_FILES})
+set_source_files_properties(${IRL_TORCH_UNIT_FILES} PROPERTIES HEADER_FILE_ONLY ON)

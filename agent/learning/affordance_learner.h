@@ -7,7 +7,7 @@
 //   G = Predict(I) in [-1,1]^(n x n) --GraspFromMap (argmax, PCA angle)--> pixel + angle
 //   --ToBaseGrasp (intrinsics, X_BC, depth)--> io::Grasp g = (x, y, z, theta) in B.
 //
-// This header is torch-free (pimpl): the network lives in affordance_model.cc. Images are
+// This header is torch-free (pimpl): the network lives in affordance_network.h. Images are
 // row-major, row 0 at the top, (u, v) = (column, row) in full-image pixels with pixel centres
 // at integer coordinates (the io::Intrinsics convention). Metres, radians; B = robot base,
 // C = camera optical frame (OpenCV), X_BC = camera pose in B.

@@ -1,166 +1,49 @@
-// The network of affordance_learner.h. The only file of irl_learning that includes torch: the
-// public headers stay torch-free so that the rest of the agent compiles without it.
-//
-// Architecture (input n x n, n divisible by 8; 64 by default), written functionally on tensors
-// so that initialisation and dropout draw from a local generator (no global RNG state):
-//   encoder (15 136 parameters, pretrained on synthetic shapes, frozen by default)
-//     e1 conv3x3 1->8  stride 2, ReLU   n/2
-//     e2 conv3x3 8->16 stride 2, ReLU   n/4
-//     e3 conv3x3 16->32 stride 2, ReLU  n/8
-//     e4 conv3x3 32->32, ReLU           n/8   (receptive field 31 input pixels)
-//   dropout 40 %
-//   head (6 450 parameters, thesis: 6 914)
-//     h1 conv3x3 32->16, ReLU, bilinear x2    n/4
-//     h2 conv3x3 16->8,  ReLU, bilinear x2    n/2
-//     h3 conv3x3 8->8,   ReLU, bilinear x2    n
-//     h4 conv3x3 (8 + the input I)->1, tanh   n     G in [-1, 1]
+// AffordanceModel of affordance_learner.h: training, prediction (plain and MC dropout) and model
+// bytes, on the network of affordance_network.h.
 //
 // Training: Adam (the thesis used SGD, lr 1e-4, momentum 0.9, for minutes on a GPU; Adam at 3e-3
 // converges in a few hundred steps on one CPU thread). With a frozen encoder, its features of
 // the fixed augmented tuples are computed once and only the head is trained.
-#include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <cstring>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "agent/learning/affordance_learner.h"
-#include "agent/learning/cpu_kernels.h"
-#include "agent/learning/synthetic_shapes.h"
+#include "agent/learning/affordance_network.h"
+#include "agent/learning/minibatch_training.h"
 #include "sim/io/seed.h"
 
 namespace irl::agent::learning {
 namespace {
 
-struct Layer {
-  const char* name;
-  int in, out, stride;
-};
-constexpr Layer kEncoder[] = {{"e1", 1, 8, 2}, {"e2", 8, 16, 2}, {"e3", 16, 32, 2}, {"e4", 32, 32, 1}};
-constexpr Layer kHead[] = {{"h1", 32, 16, 1}, {"h2", 16, 8, 1}, {"h3", 8, 8, 1}, {"h4", 9, 1, 1}};
+using affordance_net::ArchiveBytes;
+using affordance_net::Configure;
+using affordance_net::DataLoss;
+using affordance_net::Dataset;
+using affordance_net::Dropout;
+using affordance_net::Encode;
+using affordance_net::EnsureConfigured;
+using affordance_net::Head;
+using affordance_net::InitParams;
+using affordance_net::InverseCounts;
+using affordance_net::kEncoderLayers;
+using affordance_net::MakeDataset;
+using affordance_net::MakeGenerator;
+using affordance_net::Params;
+using affordance_net::ReadArchive;
+
 constexpr char kModelMagic[] = "IRLAFFORDANCE\n";  // + u32 version, input size, dropout, length + archive
 constexpr std::uint32_t kModelVersion = 1;
-
-struct Params {
-  std::vector<torch::Tensor> w, b;  // encoder layers then head layers
-};
-
-bool& Configured() {
-  static bool configured = false;
-  return configured;
-}
-
-void Configure(int threads) {
-  PinCpuKernels();
-  at::set_num_threads(std::max(1, threads));
-  at::globalContext().setDeterministicAlgorithms(true, /*warn_only=*/false);
-  Configured() = true;
-}
-
-// Inference in a process that never trained (a model loaded from the agent state) also runs on
-// one thread, so predictions do not depend on the machine's core count.
-void EnsureConfigured() {
-  if (!Configured()) Configure(1);
-}
-
-at::Generator MakeGenerator(std::uint64_t seed) { return at::make_generator<at::CPUGeneratorImpl>(seed); }
-
-Params InitParams(at::Generator& gen) {
-  Params p;
-  torch::NoGradGuard no_grad;
-  auto add = [&](const Layer& l) {
-    auto w = torch::empty({l.out, l.in, 3, 3});
-    const double bound = std::sqrt(6.0 / (l.in * 9.0));  // He-uniform for ReLU
-    w.uniform_(-bound, bound, gen);
-    p.w.push_back(w);
-    p.b.push_back(torch::zeros({l.out}));
-  };
-  for (const Layer& l : kEncoder) add(l);
-  for (const Layer& l : kHead) add(l);
-  return p;
-}
-
-constexpr int kEncoderLayers = 4;
-
-torch::Tensor Conv(const torch::Tensor& x, const Params& p, int i, int stride) {
-  return torch::conv2d(x, p.w[i], p.b[i], stride, /*padding=*/1);
-}
-
-torch::Tensor Encode(const Params& p, const torch::Tensor& x) {
-  torch::Tensor a = x;
-  for (int i = 0; i < kEncoderLayers; ++i) a = torch::relu(Conv(a, p, i, kEncoder[i].stride));
-  return a;
-}
-
-torch::Tensor Up2(const torch::Tensor& x) {
-  return torch::upsample_bilinear2d(x, {x.size(2) * 2, x.size(3) * 2}, /*align_corners=*/false);
-}
-
-// Head on encoder features `f` (dropout already applied) and the input image `x`.
-torch::Tensor Head(const Params& p, const torch::Tensor& f, const torch::Tensor& x) {
-  torch::Tensor h = Up2(torch::relu(Conv(f, p, 4, 1)));
-  h = Up2(torch::relu(Conv(h, p, 5, 1)));
-  h = Up2(torch::relu(Conv(h, p, 6, 1)));
-  return torch::tanh(Conv(torch::cat({h, x}, 1), p, 7, 1));
-}
-
-torch::Tensor Dropout(const torch::Tensor& f, double rate, at::Generator& gen) {
-  if (rate <= 0.0) return f;
-  const torch::Tensor keep = torch::bernoulli(torch::full_like(f, 1.0 - rate), gen);
-  return f * keep / (1.0 - rate);
-}
 
 torch::Tensor ShapeTensor(const ShapeImage& s) {
   auto t = torch::empty({1, 1, s.size, s.size});
   float* d = t.data_ptr<float>();
   for (std::size_t i = 0; i < s.pixels.size(); ++i) d[i] = s.pixels[i] ? 1.0f : 0.0f;
   return t;
-}
-
-// Weighted L2 of eq. 4.7-4.8 per batch (mean over samples and pixels). `inv_count` holds
-// lambda1 / N_{label_i} per pixel; the weight is treated as a constant (|pred| detached): it
-// focuses the gradient, it is not itself minimised.
-torch::Tensor DataLoss(const torch::Tensor& pred, const torch::Tensor& label, const torch::Tensor& inv_count,
-                       bool weighted) {
-  const torch::Tensor e2 = (pred - label).pow(2);
-  if (!weighted) return e2.mean();
-  return ((pred.detach().abs() + inv_count) * e2).mean();
-}
-
-struct Dataset {
-  torch::Tensor x, y, inv_count;  // [N,1,n,n]
-};
-
-// lambda1 / N_{label_i} for every pixel i of one label map.
-std::vector<float> InverseCounts(const std::vector<std::int8_t>& labels, double lambda1) {
-  long counts[3] = {0, 0, 0};
-  for (std::int8_t l : labels) ++counts[l + 1];
-  std::vector<float> inv(labels.size());
-  for (std::size_t i = 0; i < labels.size(); ++i) inv[i] = static_cast<float>(lambda1 / counts[labels[i] + 1]);
-  return inv;
-}
-
-Dataset MakeDataset(const std::vector<TrainingExample>& tuples, double lambda1) {
-  const int n = tuples.front().shape.size;
-  const auto N = static_cast<long>(tuples.size());
-  Dataset d{torch::empty({N, 1, n, n}), torch::empty({N, 1, n, n}), torch::empty({N, 1, n, n})};
-  float* x = d.x.data_ptr<float>();
-  float* y = d.y.data_ptr<float>();
-  float* w = d.inv_count.data_ptr<float>();
-  const std::size_t px = static_cast<std::size_t>(n) * n;
-  for (long k = 0; k < N; ++k) {
-    const TrainingExample& t = tuples[k];
-    const std::vector<float> inv = InverseCounts(t.labels.labels, lambda1);
-    for (std::size_t i = 0; i < px; ++i) {
-      x[k * px + i] = t.shape.pixels[i] ? 1.0f : 0.0f;
-      y[k * px + i] = static_cast<float>(t.labels.labels[i]);
-      w[k * px + i] = inv[i];
-    }
-  }
-  return d;
 }
 
 void Validate(const std::vector<TrainingExample>& examples) {
@@ -171,41 +54,6 @@ void Validate(const std::vector<TrainingExample>& examples) {
     if (e.shape.size != n || e.labels.size != n ||
         e.shape.pixels.size() != static_cast<std::size_t>(n) * n || e.labels.labels.size() != e.shape.pixels.size())
       throw std::invalid_argument("AffordanceModel::Train: examples of different or inconsistent sizes");
-  }
-}
-
-std::string ArchiveBytes(const Params& p, bool encoder_only) {
-  torch::serialize::OutputArchive archive;
-  const int layers = encoder_only ? kEncoderLayers : static_cast<int>(p.w.size());
-  for (int i = 0; i < layers; ++i) {
-    const std::string name = i < kEncoderLayers ? kEncoder[i].name : kHead[i - kEncoderLayers].name;
-    archive.write(name + "_w", p.w[i].detach().clone());
-    archive.write(name + "_b", p.b[i].detach().clone());
-  }
-  std::ostringstream out;
-  archive.save_to(out);
-  return out.str();
-}
-
-// Reads the layers [first, last) from archive bytes into p, checking shapes. Throws runtime_error.
-void ReadArchive(const std::string& bytes, int first, int last, Params& p, const std::string& what) {
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(bytes.data(), bytes.size());
-    for (int i = first; i < last; ++i) {
-      const std::string name = i < kEncoderLayers ? kEncoder[i].name : kHead[i - kEncoderLayers].name;
-      torch::Tensor w, b;
-      archive.read(name + "_w", w);
-      archive.read(name + "_b", b);
-      if (!w.sizes().equals(p.w[i].sizes()) || !b.sizes().equals(p.b[i].sizes()) ||
-          w.scalar_type() != torch::kFloat || b.scalar_type() != torch::kFloat)
-        throw std::runtime_error(what + ": layer " + name + " has the wrong shape or type");
-      p.w[i] = w.contiguous().clone();
-      p.b[i] = b.contiguous().clone();
-    }
-  } catch (const c10::Error& e) {
-    std::string msg = e.what_without_backtrace();
-    throw std::runtime_error(what + ": not a valid weight archive (" + msg.substr(0, 200) + ")");
   }
 }
 
@@ -222,7 +70,6 @@ int Count(const std::vector<torch::Tensor>& ts) {
   for (const auto& t : ts) n += t.numel();
   return static_cast<int>(n);
 }
-
 
 }  // namespace
 
@@ -307,35 +154,20 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
     features = Encode(p, data.x);
   }
   torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
-  const long N = data.x.size(0);
-  std::vector<long> order(N);
+  const MinibatchLosses losses =
+      TrainMinibatches(data.x.size(0), o.batch_size, o.epochs, rng, optimiser, [&](const torch::Tensor& idx) {
+        const torch::Tensor x = data.x.index_select(0, idx);
+        const torch::Tensor f = train_encoder ? Encode(p, x) : features.index_select(0, idx);
+        const torch::Tensor pred = Head(p, Dropout(f, o.dropout, gen), x);
+        const torch::Tensor loss_data =
+            DataLoss(pred, data.y.index_select(0, idx), data.inv_count.index_select(0, idx), o.weighted);
+        const torch::Tensor reg = SumOfSquares(trainable);
+        return BatchLoss{loss_data + o.lambda2 * reg, loss_data};
+      });
   TrainReport r;
-  for (int epoch = 0; epoch < o.epochs; ++epoch) {
-    for (long i = 0; i < N; ++i) order[i] = i;
-    std::shuffle(order.begin(), order.end(), rng);
-    const torch::Tensor perm = torch::from_blob(order.data(), {N}, torch::kLong).clone();
-    double sum = 0.0;
-    int batches = 0;
-    for (long s = 0; s < N; s += o.batch_size) {
-      const torch::Tensor idx = perm.slice(0, s, std::min(N, s + o.batch_size));
-      const torch::Tensor x = data.x.index_select(0, idx);
-      const torch::Tensor f = train_encoder ? Encode(p, x) : features.index_select(0, idx);
-      const torch::Tensor pred = Head(p, Dropout(f, o.dropout, gen), x);
-      const torch::Tensor loss_data =
-          DataLoss(pred, data.y.index_select(0, idx), data.inv_count.index_select(0, idx), o.weighted);
-      torch::Tensor reg = torch::zeros({});
-      for (const auto& t : trainable) reg = reg + t.pow(2).sum();
-      const torch::Tensor loss = loss_data + o.lambda2 * reg;
-      optimiser.zero_grad();
-      loss.backward();
-      optimiser.step();
-      sum += loss_data.item<double>();
-      ++batches;
-      ++r.steps;
-    }
-    if (epoch == 0) r.first_epoch_loss = sum / batches;
-    r.last_epoch_loss = sum / batches;
-  }
+  r.first_epoch_loss = losses.first_epoch_loss;
+  r.last_epoch_loss = losses.last_epoch_loss;
+  r.steps = losses.steps;
   for (auto& t : p.w) t = t.detach();
   for (auto& t : p.b) t = t.detach();
   r.trainable_parameters = Count(trainable);
@@ -458,64 +290,6 @@ std::vector<float> AffordanceModel::Weights() const {
     }
   }
   return out;
-}
-
-// ---------------------------------------------------------------------------------------------
-
-std::string PretrainEncoder(const PretrainOptions& o, PretrainReport* report) {
-  Configure(o.threads);
-  const std::uint64_t torch_seed = io::StreamSeed(o.seed, "learning.pretrain.torch");
-  torch::manual_seed(torch_seed);
-  at::Generator gen = MakeGenerator(torch_seed);
-  std::mt19937_64 rng = io::MakeStream(o.seed, "learning.pretrain.shapes");
-  const int n = 64;
-  std::vector<TrainingExample> tuples;
-  AugmentOptions erase_only;
-  erase_only.rotate = false;
-  erase_only.max_translation_px = 0.0;
-  erase_only.max_erasures = 2;
-  for (int k = 0; k < o.shapes; ++k)
-    tuples.push_back(Augment(Rasterize(RandomPretrainShape(rng, n), n), erase_only, rng));
-  Dataset data = MakeDataset(tuples, 20.0);
-  tuples.clear();
-  Params p = InitParams(gen);
-  std::vector<torch::Tensor> trainable;
-  for (std::size_t i = 0; i < p.w.size(); ++i) {
-    p.w[i].set_requires_grad(true);
-    p.b[i].set_requires_grad(true);
-    trainable.push_back(p.w[i]);
-    trainable.push_back(p.b[i]);
-  }
-  torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
-  const long N = data.x.size(0);
-  std::vector<long> order(N);
-  PretrainReport r;
-  for (int epoch = 0; epoch < o.epochs; ++epoch) {
-    for (long i = 0; i < N; ++i) order[i] = i;
-    std::shuffle(order.begin(), order.end(), rng);
-    const torch::Tensor perm = torch::from_blob(order.data(), {N}, torch::kLong).clone();
-    double sum = 0.0;
-    int batches = 0;
-    for (long s = 0; s < N; s += o.batch_size) {
-      const torch::Tensor idx = perm.slice(0, s, std::min(N, s + o.batch_size));
-      const torch::Tensor x = data.x.index_select(0, idx);
-      const torch::Tensor pred = Head(p, Dropout(Encode(p, x), 0.4, gen), x);
-      const torch::Tensor loss_data =
-          DataLoss(pred, data.y.index_select(0, idx), data.inv_count.index_select(0, idx), true);
-      torch::Tensor reg = torch::zeros({});
-      for (const auto& t : trainable) reg = reg + t.pow(2).sum();
-      const torch::Tensor loss = loss_data + 5e-5 * reg;
-      optimiser.zero_grad();
-      loss.backward();
-      optimiser.step();
-      sum += loss_data.item<double>();
-      ++batches;
-    }
-    if (epoch == 0) r.first_epoch_loss = sum / batches;
-    r.last_epoch_loss = sum / batches;
-  }
-  if (report) *report = r;
-  return ArchiveBytes(p, /*encoder_only=*/true);
 }
 
 }  // namespace irl::agent::learning

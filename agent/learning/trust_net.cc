@@ -1,7 +1,7 @@
 // TrustNet of trust_net.h: the only file of the trust code that includes torch. Written
-// functionally on tensors (as affordance_model.cc) so that initialisation draws from a local
-// generator; batches are shuffled by a local std::mt19937_64; one intra-op thread and
-// deterministic algorithms (DESIGN.md §3).
+// functionally on tensors (as affordance_network.h) so that initialisation draws from a local
+// generator; batches are shuffled by a local std::mt19937_64 (minibatch_loop.h); one intra-op
+// thread and deterministic algorithms (DESIGN.md §3).
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "agent/learning/cpu_kernels.h"
+#include "agent/learning/minibatch_training.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
 
@@ -243,31 +244,18 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
     trainable.push_back(p.b[i]);
   }
   torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
-  std::vector<long> order(N);
-  for (int epoch = 0; epoch < o.epochs; ++epoch) {
-    for (long i = 0; i < N; ++i) order[i] = i;
-    std::shuffle(order.begin(), order.end(), rng);
-    const torch::Tensor perm = torch::from_blob(order.data(), {N}, torch::kLong).clone();
-    double sum = 0.0;
-    int batches = 0;
-    for (long b0 = 0; b0 < N; b0 += o.batch_size) {
-      const torch::Tensor idx = perm.slice(0, b0, std::min(N, b0 + o.batch_size));
-      const torch::Tensor z = Forward(p, in.global.index_select(0, idx), in.crop.index_select(0, idx),
-                                      in.scalars.index_select(0, idx));
-      const torch::Tensor data = LossFromLogits(z, ty.index_select(0, idx), ts.index_select(0, idx), o.gamma, 1.0);
-      torch::Tensor reg = torch::zeros({});
-      for (const auto& w : p.w) reg = reg + w.pow(2).sum();
-      const torch::Tensor loss = data + o.weight_decay * reg;
-      optimiser.zero_grad();
-      loss.backward();
-      optimiser.step();
-      sum += data.item<double>();
-      ++batches;
-      ++r.steps;
-    }
-    if (epoch == 0) r.first_epoch_loss = sum / batches;
-    r.last_epoch_loss = sum / batches;
-  }
+  const MinibatchLosses losses =
+      TrainMinibatches(N, o.batch_size, o.epochs, rng, optimiser, [&](const torch::Tensor& idx) {
+        const torch::Tensor z = Forward(p, in.global.index_select(0, idx), in.crop.index_select(0, idx),
+                                        in.scalars.index_select(0, idx));
+        const torch::Tensor data =
+            LossFromLogits(z, ty.index_select(0, idx), ts.index_select(0, idx), o.gamma, 1.0);
+        const torch::Tensor reg = SumOfSquares(p.w);  // weights only, not biases
+        return BatchLoss{data + o.weight_decay * reg, data};
+      });
+  r.first_epoch_loss = losses.first_epoch_loss;
+  r.last_epoch_loss = losses.last_epoch_loss;
+  r.steps = losses.steps;
   long params = 0;
   for (auto& t : p.w) {
     t = t.detach();

@@ -3,6 +3,7 @@
 add_executable(agent_learning_tests
   shape_label_test.cc
   grasp_from_map_test.cc
+  minibatch_loop_test.cc
   model_test.cc
 )
 target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)

@@ -67,6 +67,8 @@ TEST(AffordanceModel, FrozenEncoderStaysThePretrainedOneAndFinetuningMovesIt) {
   const std::vector<float> tuned = AffordanceModel::Train(demo, o, &tuned_report).Weights();
   EXPECT_EQ(frozen_report.trainable_parameters, 6450);
   EXPECT_EQ(tuned_report.trainable_parameters, tuned_report.total_parameters);
+  EXPECT_EQ(frozen_report.steps, 8);  // 256 tuples / batch 32, one epoch
+  EXPECT_EQ(tuned_report.steps, 8);
   // The first layer (e1: 8 x 1 x 3 x 3 weights) is the encoder file's in the frozen model only.
   o.seed = 4;
   o.finetune_encoder = false;

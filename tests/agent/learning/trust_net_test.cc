@@ -93,6 +93,7 @@ TEST(TrustNet, SameSeedSameWeightsDifferentSeedDifferentWeights) {
   EXPECT_EQ(a.Predict(set[0].shape, set[0].map), b.Predict(set[0].shape, set[0].map));
   EXPECT_LT(rep.last_epoch_loss, rep.first_epoch_loss);
   EXPECT_EQ(rep.samples, 96);
+  EXPECT_EQ(rep.steps, 15 * 3);  // 15 epochs of 96 samples in batches of 32
 }
 
 TEST(TrustNet, LearnsACraftedFailureRuleAndGammaRaisesTau) {
