@@ -65,6 +65,12 @@ ShapeImage ShapeFromDepth(const io::RgbdFrame& frame, const Eigen::Isometry3d& X
                           const ShapeOptions& options,
                           const std::optional<Eigen::Vector2d>& centre_px = std::nullopt);
 
+// The pixels (row-major indices) outside the largest 8-connected component of the nonzero pixels
+// of an n x n row-major mask (the first in row-major order wins a tie), zero pixels included;
+// empty when the mask has fewer than two components. ShapeFromDepth's keep_largest_component
+// clears them. Throws std::invalid_argument when pixels is not n x n.
+std::vector<int> OutsideLargestComponent(const std::vector<std::uint8_t>& pixels, int n);
+
 // ---------------------------------------------------------------------------------------------
 // Demonstrations and the label map L.
 

@@ -48,6 +48,44 @@ int LabelMap::Count(int label) const {
   return n;
 }
 
+std::vector<int> OutsideLargestComponent(const std::vector<std::uint8_t>& pixels, int n) {
+  if (n < 0 || pixels.size() != static_cast<std::size_t>(n) * n)
+    throw std::invalid_argument("OutsideLargestComponent: mask is not n x n");
+  std::vector<int> comp(static_cast<std::size_t>(n) * n, -1);  // component id per pixel, -1 = off the mask
+  std::vector<int> sizes;
+  std::vector<int> stack;
+  for (int i = 0; i < n * n; ++i) {
+    if (!pixels[i] || comp[i] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    int sz = 0;
+    stack.push_back(i);
+    comp[i] = id;
+    while (!stack.empty()) {
+      const int j = stack.back();
+      stack.pop_back();
+      ++sz;
+      const int r = j / n, c = j % n;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || rr >= n || cc < 0 || cc >= n) continue;
+          const int q = rr * n + cc;
+          if (pixels[q] && comp[q] < 0) {
+            comp[q] = id;
+            stack.push_back(q);
+          }
+        }
+    }
+    sizes.push_back(sz);
+  }
+  std::vector<int> outside;
+  if (sizes.size() <= 1) return outside;
+  const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (int i = 0; i < n * n; ++i)
+    if (comp[i] != best) outside.push_back(i);
+  return outside;
+}
+
 ShapeImage ShapeFromDepth(const io::RgbdFrame& frame, const Eigen::Isometry3d& X_BC,
                           const ShapeOptions& options, const std::optional<Eigen::Vector2d>& centre_px) {
   const io::Intrinsics& k = frame.intrinsics;
@@ -117,42 +155,8 @@ ShapeImage ShapeFromDepth(const io::RgbdFrame& frame, const Eigen::Isometry3d& X
       shape.pixels[static_cast<std::size_t>(row) * options.size + col] = 2 * on >= s * s ? 1 : 0;
     }
   }
-  if (options.keep_largest_component) {
-    // 8-connected components in the crop; keep the largest (first in row-major order on ties).
-    const int n = options.size;
-    std::vector<int> comp(static_cast<std::size_t>(n) * n, -1);
-    std::vector<int> sizes;
-    std::vector<int> stack;
-    for (int i = 0; i < n * n; ++i) {
-      if (!shape.pixels[i] || comp[i] >= 0) continue;
-      const int id = static_cast<int>(sizes.size());
-      int sz = 0;
-      stack.push_back(i);
-      comp[i] = id;
-      while (!stack.empty()) {
-        const int j = stack.back();
-        stack.pop_back();
-        ++sz;
-        const int r = j / n, c = j % n;
-        for (int dr = -1; dr <= 1; ++dr)
-          for (int dc = -1; dc <= 1; ++dc) {
-            const int rr = r + dr, cc = c + dc;
-            if (rr < 0 || rr >= n || cc < 0 || cc >= n) continue;
-            const int q = rr * n + cc;
-            if (shape.pixels[q] && comp[q] < 0) {
-              comp[q] = id;
-              stack.push_back(q);
-            }
-          }
-      }
-      sizes.push_back(sz);
-    }
-    if (sizes.size() > 1) {
-      const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-      for (int i = 0; i < n * n; ++i)
-        if (comp[i] != best) shape.pixels[i] = 0;
-    }
-  }
+  if (options.keep_largest_component)
+    for (int i : OutsideLargestComponent(shape.pixels, options.size)) shape.pixels[i] = 0;
   return shape;
 }
 

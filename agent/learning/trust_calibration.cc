@@ -40,33 +40,8 @@ std::vector<int> ChebyshevDistance(const std::vector<std::uint8_t>& pixels, int 
 // Keeps the largest 8-connected component of view.shape (first in row-major order on ties), as
 // ShapeFromDepth with keep_largest_component; dropped pixels lose their label and foreign flag.
 void KeepLargestComponent(TrainingExample& view, std::vector<std::uint8_t>& foreign) {
-  const int n = view.shape.size;
-  std::vector<int> comp(static_cast<std::size_t>(n) * n, -1), sizes, stack;
-  for (int i = 0; i < n * n; ++i) {
-    if (!view.shape.pixels[i] || comp[i] >= 0) continue;
-    const int id = static_cast<int>(sizes.size());
-    int sz = 0;
-    stack.push_back(i);
-    comp[i] = id;
-    while (!stack.empty()) {
-      const int j = stack.back();
-      stack.pop_back();
-      ++sz;
-      const int r = j / n, c = j % n;
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int rr = r + dr, cc = c + dc;
-          if (rr < 0 || rr >= n || cc < 0 || cc >= n) continue;
-          const int q = rr * n + cc;
-          if (view.shape.pixels[q] && comp[q] < 0) comp[q] = id, stack.push_back(q);
-        }
-    }
-    sizes.push_back(sz);
-  }
-  if (sizes.size() <= 1) return;
-  const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  for (int i = 0; i < n * n; ++i)
-    if (comp[i] != best) view.shape.pixels[i] = 0, view.labels.labels[i] = 0, foreign[i] = 0;
+  for (int i : OutsideLargestComponent(view.shape.pixels, view.shape.size))
+    view.shape.pixels[i] = 0, view.labels.labels[i] = 0, foreign[i] = 0;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Shape, label map, augmentation and loss of agent/learning/affordance_learner.h.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "agent/learning/affordance_learner.h"
@@ -164,6 +165,32 @@ TEST(Augment, RandomAugmentationsKeepLabelsOnObjectPixelsAndAreSeeded) {
   EXPECT_LT(erased, 95);
   std::mt19937_64 other(43);
   EXPECT_NE(Augment(ex, o, other).shape.pixels, Augment(ex, o, rng).shape.pixels);
+}
+
+TEST(OutsideLargestComponent, DropsEverythingButTheLargest8ConnectedComponent) {
+  // 6 x 6: a 3-pixel diagonal (8-connected: one component) at the top left, a 4-pixel square at
+  // the bottom right, a lone pixel at the top right.
+  const int n = 6;
+  std::vector<std::uint8_t> m(n * n, 0);
+  for (int i : {0, 7, 14}) m[i] = 1;
+  for (int i : {27, 28, 33, 34}) m[i] = 1;
+  m[5] = 1;
+  const std::vector<int> out = OutsideLargestComponent(m, n);
+  std::vector<int> expected;
+  for (int i = 0; i < n * n; ++i)
+    if (i != 27 && i != 28 && i != 33 && i != 34) expected.push_back(i);  // zero pixels included
+  EXPECT_EQ(out, expected);
+  // A tie keeps the first component in row-major order: drop the square's pixel 34 (3 vs 3).
+  m[34] = 0;
+  const std::vector<int> tie = OutsideLargestComponent(m, n);
+  EXPECT_TRUE(std::find(tie.begin(), tie.end(), 0) == tie.end());
+  EXPECT_TRUE(std::find(tie.begin(), tie.end(), 27) != tie.end());
+  // One component or none: nothing to drop, not even the zero pixels.
+  EXPECT_TRUE(OutsideLargestComponent(std::vector<std::uint8_t>(n * n, 0), n).empty());
+  std::vector<std::uint8_t> one(n * n, 0);
+  one[7] = one[8] = 1;
+  EXPECT_TRUE(OutsideLargestComponent(one, n).empty());
+  EXPECT_THROW(OutsideLargestComponent(one, 5), std::invalid_argument);
 }
 
 TEST(Loss, WeightedL2MatchesAHandComputedExample) {
