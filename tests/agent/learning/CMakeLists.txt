@@ -5,6 +5,7 @@ add_executable(agent_learning_tests
   grasp_from_map_test.cc
   minibatch_loop_test.cc
   model_test.cc
+  torch_boundary_test.cc
 )
 target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 22 TIMEOUT 120)
