@@ -7,7 +7,7 @@
 //   G = Predict(I) in [-1,1]^(n x n) --GraspFromMap (argmax, PCA angle)--> pixel + angle
 //   --ToBaseGrasp (intrinsics, X_BC, depth)--> io::Grasp g = (x, y, z, theta) in B.
 //
-// This header is torch-free (pimpl): the network lives in affordance_model.cc. Images are
+// This header is torch-free (pimpl): the network lives in affordance_network.h. Images are
 // row-major, row 0 at the top, (u, v) = (column, row) in full-image pixels with pixel centres
 // at integer coordinates (the io::Intrinsics convention). Metres, radians; B = robot base,
 // C = camera optical frame (OpenCV), X_BC = camera pose in B.
@@ -64,6 +64,12 @@ struct ShapeOptions {
 ShapeImage ShapeFromDepth(const io::RgbdFrame& frame, const Eigen::Isometry3d& X_BC,
                           const ShapeOptions& options,
                           const std::optional<Eigen::Vector2d>& centre_px = std::nullopt);
+
+// The pixels (row-major indices) outside the largest 8-connected component of the nonzero pixels
+// of an n x n row-major mask (the first in row-major order wins a tie), zero pixels included;
+// empty when the mask has fewer than two components. ShapeFromDepth's keep_largest_component
+// clears them. Throws std::invalid_argument when pixels is not n x n.
+std::vector<int> OutsideLargestComponent(const std::vector<std::uint8_t>& pixels, int n);
 
 // ---------------------------------------------------------------------------------------------
 // Demonstrations and the label map L.
