@@ -4,6 +4,7 @@ find_package(Torch REQUIRED)
 
 add_library(irl_learning STATIC
   shape.cc
+  part_region.cc
   cpu_kernels.cc
   example_codec.cc
   synthetic_shapes.cc
