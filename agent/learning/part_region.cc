@@ -140,7 +140,8 @@ void Validate(const ShapeImage& shape, const PartRegionOptions& o) {
     throw std::invalid_argument("GrowPartRegion: invalid shape");
   if (!(shape.metres_per_px > 0)) throw std::invalid_argument("GrowPartRegion: shape.metres_per_px must be > 0");
   if (!(o.thin_scale > 0) || !(o.jump_ratio > 1) || !(o.rise_ratio > 1) || !(o.jump_slack_px >= 0) || o.rim_steps < 0 ||
-      !(o.fingertip_radius_m >= 0) || !(o.snap_radius_px >= 0) || !(o.min_opening_px >= 0))
+      !(o.fingertip_radius_m >= 0) || !(o.snap_radius_px >= 0) || !(o.min_opening_px >= 0) ||
+      !(o.corner_px_per_r2 >= 0))
     throw std::invalid_argument("GrowPartRegion: invalid options");
 }
 
@@ -189,6 +190,24 @@ PartRegion GrowPartRegion(const ShapeImage& shape, const FingertipGesture& gestu
   const Mask keep = o.thin_scale * r0 >= o.min_opening_px ? UnionOfDiscs(dist, n, o.thin_scale * r0) : obj;
   Mask band(obj.size(), 0);
   for (std::size_t i = 0; i < band.size(); ++i) band[i] = obj[i] && keep[i];
+  // The opening also rounds the corners of the part off: the pieces it removed that are no
+  // larger than corner_px_per_r2 * (thin_scale r0)^2 are corners, not a thinner neighbour.
+  {
+    Mask removed(obj.size(), 0), seen(obj.size(), 0);
+    for (std::size_t i = 0; i < band.size(); ++i) removed[i] = obj[i] && !band[i];
+    const double corner_px = o.corner_px_per_r2 * (o.thin_scale * r0) * (o.thin_scale * r0);
+    for (int i = 0; i < n * n; ++i) {
+      if (!removed[i] || seen[i]) continue;
+      const Mask piece = Component(removed, n, i);
+      int size = 0;
+      for (std::size_t j = 0; j < piece.size(); ++j) {
+        size += piece[j];
+        seen[j] = seen[j] || piece[j];
+      }
+      if (size > corner_px) continue;
+      for (std::size_t j = 0; j < piece.size(); ++j) band[j] = band[j] || piece[j];
+    }
+  }
   band = Component(band, n, seed);
   for (std::uint8_t v : band) out.band_pixels += v;
 
@@ -207,18 +226,31 @@ PartRegion GrowPartRegion(const ShapeImage& shape, const FingertipGesture& gestu
   clip_lo = std::min(clip_lo, -0.5);  // at least the pixel itself
   clip_hi = std::max(clip_hi, 0.5);
 
+  // A clipped chord, along d from m, crop px. The pixels it covers: centres within half a pixel
+  // of an end the run sets (its samples are pixel centres' neighbourhoods), within an end the
+  // fingers' gap sets.
   struct Step {
-    double lo, hi;  // clipped chord, along d from m, crop px
+    double lo, hi;
+    double lo_margin = 0.5, hi_margin = 0.5;
+  };
+  auto make_step = [](double run_lo, double run_hi, double gap_lo, double gap_hi) {
+    Step s{std::max(run_lo, gap_lo), std::min(run_hi, gap_hi)};
+    if (gap_lo > run_lo) s.lo_margin = 0.0;
+    if (gap_hi < run_hi) s.hi_margin = 0.0;
+    return s;
   };
   std::vector<std::pair<int, Step>> accepted;  // (signed step index, chord)
-  // The run (offsets from the step's point, which sits at `centre` along d) clipped to the
-  // fingers' gap centred on the same line.
+  // A run measured from the point at `centre` along d, clipped to the fingers' gap. The gap sits
+  // on the previous chord's centre line; where the part fills it (the run passes both of its
+  // sides) it slides onto the run's own centre, so the line follows the part.
   auto clipped = [&](const Run& run, double centre) {
-    return Step{centre + std::max(run.lo, clip_lo), centre + std::min(run.hi, clip_hi)};
+    const double lo = centre + run.lo, hi = centre + run.hi;
+    if (lo < centre + clip_lo && hi > centre + clip_hi) centre = 0.5 * (lo + hi);
+    return make_step(lo, hi, centre + clip_lo, centre + clip_hi);
   };
   const Run run0 = ChordRun(band, n, m, d);
   out.chord_px = run0.Length();
-  const Step step0{std::max(run0.lo, mid_t + clip_lo), std::min(run0.hi, mid_t + clip_hi)};
+  const Step step0 = make_step(run0.lo, run0.hi, mid_t + clip_lo, mid_t + clip_hi);
   accepted.push_back({0, step0});
   for (int side : {-1, 1}) {
     double prev = run0.Length();
@@ -241,7 +273,12 @@ PartRegion GrowPartRegion(const ShapeImage& shape, const FingertipGesture& gestu
         break;
       }
       const bool step_up = len > o.jump_ratio * prev && len - prev > o.jump_slack_px;
-      const bool above_neck = len > o.rise_ratio * narrowest && len - narrowest > o.jump_slack_px;
+      // The part's typical chord: the median of this side's chords so far (the pinch's included).
+      std::vector<double> sorted = lengths;
+      sorted.push_back(run0.Length());
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      const double typical = sorted[sorted.size() / 2];
+      const bool above_neck = len > o.rise_ratio * typical && len - typical > o.jump_slack_px;
       if (step_up || above_neck) {
         // A slow widening after a neck: the steps of the rise (wider than the neck by more
         // than one pixel) go too.
@@ -279,14 +316,19 @@ PartRegion GrowPartRegion(const ShapeImage& shape, const FingertipGesture& gestu
       accepted.push_back({side * k, s});
       ++steps;
       prev = len;
-      // The line follows the clipped chord's centre unless the fingers' gap cuts it on both sides.
-      if (!(s.lo > centre + run.lo && s.hi < centre + run.hi)) centre = 0.5 * (s.lo + s.hi);
+      centre = 0.5 * (s.lo + s.hi);
+    }
+    if (stop == "end") {
+      // The object ends within the next step: the band pixels there, within the last chord, are
+      // the part's own end (an oblique or rounded end falls between two step points).
+      const std::pair<int, Step> last = accepted.size() > first_of_side ? accepted.back() : accepted.front();
+      accepted.push_back({last.first + side, last.second});
     }
     (side < 0 ? out.steps_minus : out.steps_plus) = steps;
     (side < 0 ? out.stop_minus : out.stop_plus) = stop;
   }
 
-  // The union of the clipped chords, closed, inside the band.
+  // The union of the clipped chords, closed, inside the band, its component that holds m.
   std::vector<const Step*> by_step(4 * n + 1, nullptr);
   for (const auto& [k, s] : accepted) by_step[static_cast<std::size_t>(k + 2 * n)] = &s;
   Mask region(obj.size(), 0);
@@ -299,13 +341,13 @@ PartRegion GrowPartRegion(const ShapeImage& shape, const FingertipGesture& gestu
       if (k < -2 * n || k > 2 * n) continue;
       const Step* s = by_step[static_cast<std::size_t>(k + 2 * n)];
       const double t = q.dot(d);
-      if (s && t >= s->lo - 0.5 && t <= s->hi + 0.5) region[i] = 1;
+      if (s && t >= s->lo - s->lo_margin && t <= s->hi + s->hi_margin) region[i] = 1;
     }
   region = Morph3(Morph3(region, n, false), n, true);
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    out.mask[i] = region[i] && band[i];
-    out.pixels += out.mask[i];
-  }
+  for (std::size_t i = 0; i < region.size(); ++i) region[i] = region[i] && band[i];
+  region[seed] = 1;
+  out.mask = Component(region, n, seed);
+  for (std::uint8_t v : out.mask) out.pixels += v;
   return out;
 }
 

@@ -16,8 +16,11 @@
 //    object pixel nearest the fingertips' midpoint): the local thickness of the part pinched.
 //    keep = union of disc(c) with D(c) >= thin_scale * r0 (the part and anything thicker: an
 //    opening at the part's scale), or every object pixel when thin_scale * r0 < min_opening_px
-//    (a thinner neighbour is not resolved at that scale). The band B is the 8-connected
-//    component of keep that contains m (m is in it: its best disc has radius r0).
+//    (a thinner neighbour is not resolved at that scale). The opening also rounds the part's
+//    own corners off: each 8-connected piece of object \ keep of at most corner_px_per_r2 *
+//    (thin_scale r0)^2 pixels is a corner and is put back (a thinner neighbour is a larger
+//    piece). The band B is the 8-connected component of the result that contains m (m is in
+//    it: its best disc has radius r0).
 //
 // 2. Chord walk along the part axis. d = unit pinch direction (thumb -> index) and a = d
 //    turned +90 deg (the part's axis: a person pinches a part across it). From m, the walk
@@ -26,29 +29,33 @@
 //    point follows the previous chord's centre along d). Between the fingertips' inner
 //    surfaces (each fingertip centre moved fingertip_radius_m towards the other) the chord
 //    is the part's; outside them it is clipped away (the part lies between the fingers). The
-//    gap is placed on the fingers' line at the pinch and then follows the clipped chord's
-//    centre, unless the gap cuts the chord on both sides.
+//    fingers' gap sits on the fingers' line at the pinch and then on the previous clipped
+//    chord's centre; where the part fills the gap (the chord passes both of its sides) it
+//    slides onto the chord's own centre, so the line follows the part.
 //    The walk stops, on each side:
-//      - "end":      the chord is empty (the object ends);
+//      - "end":      the chord is empty (the object ends); the band pixels of the next
+//                    step within the last chord are kept (an oblique or rounded end);
 //      - "wider":    the chord exceeds jump_ratio times the previous one (a thicker
 //                    neighbour: the cup's body after its handle, the screw's head after
-//                    its thread), or exceeds rise_ratio times the narrowest chord of this
-//                    side so far (a neighbour that widens slowly after a neck: the bulb's
-//                    globe after its foot, the wrench's round head after its handle); then
-//                    the steps of that rise (more than 1 px wider than the neck) go too.
-//                    Both also need the chord to grow by more than jump_slack_px;
+//                    its thread), or exceeds rise_ratio times the median of this side's
+//                    chords so far, the pinch's included (a neighbour that widens slowly,
+//                    often after a neck: the bulb's globe after its foot, the wrench's round
+//                    head after its handle); on such a slow rise the last steps that are
+//                    more than 1 px wider than the narrowest chord (the neck) go too. Both
+//                    also need the chord to grow by more than jump_slack_px (rasterisation
+//                    noise);
 //      - "narrower": the chord drops below 1/jump_ratio of the previous one (and by more
-//                    than jump_slack_px) and the object
-//                    does not end within rim_steps more steps (a thinner neighbour: the
-//                    shaft after the handle). A drop that ends within rim_steps is the
-//                    rounded end of the part itself (a disc's rim, a head's edge) and is kept;
+//                    than jump_slack_px) and the object does not end within rim_steps more
+//                    steps (a thinner neighbour: the shaft after the handle). A drop that
+//                    ends within rim_steps is the rounded end of the part itself (a disc's
+//                    rim, a head's edge) and is kept;
 //      - "edge":     the walk leaves the crop.
 //    Jumps are judged on the unclipped chords, so a pinch whose span along d also covers a
 //    neighbour (the screw's head pinched across its 7 mm thickness, the thread continuing
 //    along d) still sees the head's edge as a drop of the chord.
-//    The region is the union of the clipped chords (each object pixel of B whose centre
-//    projects onto an accepted step and within its clipped interval), closed with a 3 x 3
-//    square and kept inside B.
+//    The region is the union of the clipped chords (each pixel of B whose centre projects
+//    onto an accepted step, rounded, and within half a pixel of its clipped interval), closed
+//    with a 3 x 3 square, kept inside B, and its 8-connected component that holds m.
 #pragma once
 
 #include <cstdint>
@@ -62,6 +69,7 @@ namespace irl::agent::learning {
 struct PartRegionOptions {
   double fingertip_radius_m = 0.007;  // the fingertip markers' sphere radius (prior knowledge of the props)
   double thin_scale = 0.8;            // the band: discs of radius >= thin_scale * r0
+  double corner_px_per_r2 = 1.0;      // a piece the opening removed up to this times its radius^2 px is a corner
   double min_opening_px = 2.0;        // below this disc radius the thin-neighbour cut is skipped, crop px
   double jump_ratio = 1.5;            // chord ratio between two steps that ends the part
   double rise_ratio = 1.2;            // chord ratio to the pinch's chord that ends the part (slow widening)
