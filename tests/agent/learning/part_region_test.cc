@@ -5,15 +5,18 @@
 // compared with the part's true mask in the same crop. Ground truth (test only): the crop pixels
 // whose wrist depth changes when that part's geom is moved out of view, by the same half-of-the-
 // block rule as the shape. The IoU table is printed; every part must reach 0.9 except the listed
-// known misses, which must stay at their measured floor.
+// known misses, which must stay at their measured floor (and leave the list once they reach 0.9).
+// A drawn two-part shape checks the rule's cuts and the label map without rendering.
 #include "agent/learning/part_region.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,15 +42,12 @@ struct KnownMiss {
 };
 const std::map<std::string, KnownMiss>& KnownMisses() {
   static const std::map<std::string, KnownMiss> m = {
-      {"bulb1/foot", {0.84, "the globe's rounded end widens without a step; the neck cut lands 1-2 rows off"}},
-      {"bulb2/foot", {0.76, "the same at the tube globe's rounded end"}},
-      {"light_bulb/foot", {0.87, "the same at the globe"}},
-      {"pliers/head", {0.86, "about one row of the 4 px wide head off at the handles (yaw 110)"}},
-      {"screw/head", {0.33, "the head is 2 x 5 crop px; a one-pixel error is 10-20 % of it"}},
-      {"screw/thread", {0.89, "one row of the head kept at the 3 px wide thread's junction (yaw 0)"}},
-      {"screwdriver/handle", {0.36, "yaw 35: the walk stops early on both sides (not yet diagnosed)"}},
-      {"socket_wrench/head", {0.86, "yaw 110: the round head keeps a few of the handle's pixels at the junction"}},
-      {"small_wrench/handle", {0.70, "yaw 110: the walk stops early towards the handle's end (not yet diagnosed)"}},
+      {"bulb2/foot", {0.82, "the tube globe's rounded end meets the foot at the foot's width, so the silhouette "
+                            "holds no cut there; the globe's first 1-2 columns go with the foot (yaws 35, 110)"}},
+      {"screw/head", {0.36, "the head is 2 x 5 crop px and pinched across its 7 mm thickness along the thread; "
+                            "a one-pixel error is 10-20 % of it"}},
+      {"screw/thread", {0.89, "yaw 0: one column of the head stays with the 3 px wide thread at the junction"}},
+      {"socket_wrench/head", {0.86, "yaw 110: the round head keeps the handle's first column at the junction"}},
   };
   return m;
 }
@@ -60,8 +60,8 @@ struct Case {
   PartRegion region;
 };
 
-// Full-image object mask of `frame` and the crop mask of `full` by ShapeFromDepth's rule (a crop
-// pixel is set when at least half of its stride x stride block is).
+// The crop mask of a full-image mask by ShapeFromDepth's rule: a crop pixel is set when at least
+// half of its stride x stride block of full-image pixels is.
 std::vector<std::uint8_t> CropMask(const std::vector<std::uint8_t>& full, int w, int h, const ShapeImage& s) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(s.size) * s.size, 0);
   for (int row = 0; row < s.size; ++row)
@@ -76,6 +76,88 @@ std::vector<std::uint8_t> CropMask(const std::vector<std::uint8_t>& full, int w,
     }
   return out;
 }
+
+// ---------------------------------------------------------------------------------------------
+// A drawn screwdriver: an 8 px wide handle and a 2 px wide shaft, crop = image (stride 1).
+
+ShapeImage DrawnScrewdriver() {
+  ShapeImage s;
+  s.size = 32;
+  s.pixels.assign(32 * 32, 0);
+  s.metres_per_px = 0.0035;
+  for (int row = 12; row <= 19; ++row)
+    for (int col = 4; col <= 17; ++col) s.pixels[row * 32 + col] = 1;
+  for (int row = 15; row <= 16; ++row)
+    for (int col = 18; col <= 29; ++col) s.pixels[row * 32 + col] = 1;
+  return s;
+}
+
+bool InHandle(int col, int row) { return row >= 12 && row <= 19 && col >= 4 && col <= 17; }
+
+// A pinch across the part at column `col` (the fingers 2 mm off the part's sides, as a person's).
+FingertipGesture PinchAcross(double col, double half_width_px, bool authorised) {
+  const double half = half_width_px + (0.007 + 0.002) / 0.0035;
+  return {{col, 15.5 - half}, {col, 15.5 + half}, authorised};
+}
+
+TEST(PartRegion, TheHandlePinchCoversTheWholeHandleAndNoShaft) {
+  const ShapeImage s = DrawnScrewdriver();
+  const PartRegion r = GrowPartRegion(s, PinchAcross(10.5, 4.0, true));
+  ASSERT_TRUE(r.on_object);
+  int in = 0, out = 0;
+  for (int row = 0; row < 32; ++row)
+    for (int col = 0; col < 32; ++col) {
+      if (!r.at(col, row)) continue;
+      EXPECT_TRUE(s.at(col, row));
+      (InHandle(col, row) ? in : out) += 1;
+    }
+  EXPECT_EQ(out, 0);
+  EXPECT_GE(in, 14 * 8 - 4);  // the handle, give or take its corners
+  EXPECT_EQ(r.pixels, in + out);
+}
+
+TEST(PartRegion, TheShaftPinchCoversTheShaftAndNoHandle) {
+  const ShapeImage s = DrawnScrewdriver();
+  const PartRegion r = GrowPartRegion(s, PinchAcross(24.0, 1.0, true));
+  int in = 0, out = 0;
+  for (int row = 0; row < 32; ++row)
+    for (int col = 0; col < 32; ++col)
+      if (r.at(col, row)) (InHandle(col, row) ? out : in) += 1;
+  EXPECT_EQ(out, 0);
+  EXPECT_GE(in, 12 * 2 - 2);
+  EXPECT_EQ(r.stop_plus, "wider");  // +a = d turned +90 deg = -x: towards the handle
+  EXPECT_EQ(r.stop_minus, "end");
+}
+
+TEST(PartRegion, LabelMapMarksEachGrownPartAndProhibitedWins) {
+  const ShapeImage s = DrawnScrewdriver();
+  const LabelMap l = MakePartLabelMap(s, {PinchAcross(10.5, 4.0, true), PinchAcross(24.0, 1.0, false)});
+  EXPECT_EQ(l.at(5, 13), 1);
+  EXPECT_EQ(l.at(25, 15), -1);
+  EXPECT_EQ(l.at(2, 2), 0);  // table
+  const LabelMap both = MakePartLabelMap(s, {PinchAcross(10.5, 4.0, true), PinchAcross(10.5, 4.0, false)});
+  EXPECT_EQ(both.Count(1), 0);
+  EXPECT_GT(both.Count(-1), 100);
+}
+
+TEST(PartRegion, APinchOffTheObjectGrowsNothing) {
+  const PartRegion r = GrowPartRegion(DrawnScrewdriver(), {{10.0, 0.0}, {16.0, 0.0}, true});
+  EXPECT_FALSE(r.on_object);
+  EXPECT_EQ(r.pixels, 0);
+}
+
+TEST(PartRegion, InvalidInputIsRefused) {
+  ShapeImage s = DrawnScrewdriver();
+  PartRegionOptions o;
+  o.jump_ratio = 1.0;
+  EXPECT_THROW(GrowPartRegion(s, PinchAcross(10.5, 4.0, true), o), std::invalid_argument);
+  s.metres_per_px = 0.0;
+  EXPECT_THROW(GrowPartRegion(s, PinchAcross(10.5, 4.0, true)), std::invalid_argument);
+  s.pixels.pop_back();
+  EXPECT_THROW(MakePartLabelMap(s, {}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 class PartRegionOnLibrary : public ::testing::Test {
  protected:
@@ -172,6 +254,15 @@ TEST_F(PartRegionOnLibrary, EveryPartReachesTheTargetOrItsKnownFloor) {
     std::printf("%-14s %-8s %5.0f %6.3f %6d %6d %6d %5.2f %-9s %-9s\n", k.model.c_str(), k.part.c_str(), k.yaw_deg,
                 k.iou, k.region_px, k.truth_px, k.region.band_pixels, k.region.thickness_px,
                 k.region.stop_minus.c_str(), k.region.stop_plus.c_str());
+  }
+  std::map<std::string, double> lowest;  // per model/part, over the yaws
+  for (const Case& k : *cases_) {
+    const std::string key = k.model + "/" + k.part;
+    lowest[key] = lowest.count(key) ? std::min(lowest[key], k.iou) : k.iou;
+  }
+  for (const auto& [key, miss] : KnownMisses()) {
+    ASSERT_TRUE(lowest.count(key)) << key << " is listed but not in the library";
+    EXPECT_LT(lowest[key], kTargetIoU) << key << " now reaches the target: take it off the known misses";
   }
   for (const Case& k : *cases_) {
     EXPECT_GT(k.truth_px, 0) << k.model << "/" << k.part << " is not seen at yaw " << k.yaw_deg;
