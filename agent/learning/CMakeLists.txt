@@ -4,13 +4,13 @@ find_package(Torch REQUIRED)
 
 add_library(irl_learning STATIC
   shape.cc
-  part_region.cc
   cpu_kernels.cc
   example_codec.cc
   synthetic_shapes.cc
   torch_unit.cc  # = affordance_model.cc + trust_net.cc, the files that include torch
   trust_calibration.cc
   trust_uncertainty.cc
+  part_region.cc
 )
 target_link_libraries(irl_learning PUBLIC irl_io irl_geometry Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})
 # The compile options torch asks for (the C++11 ABI flag), for the one translation unit that
