@@ -13,6 +13,7 @@ add_library(irl_learning STATIC
   torch_unit.cc  # = the files that include torch, listed below
   trust_calibration.cc
   trust_uncertainty.cc
+  part_region.cc
 )
 target_link_libraries(irl_learning PUBLIC irl_io irl_geometry Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})
 # The compile options torch asks for (the C++11 ABI flag), for the one translation unit that
