@@ -54,6 +54,7 @@ add_library(irl_runner STATIC
   cli/suite_command.cc
   protocols/protocol_runner.cc
   protocols/protocol_files.cc
+  protocols/protocol_clutter.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_runner_input irl_assets_location irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -72,6 +72,11 @@ struct ProtocolTraining {
   int tuples = 1600;
   int epochs = 2;
   bool use_pretrained = true;
+  // Training seeds per grasping-table or clutter cell: each trains its own network on the same
+  // demonstrations and is evaluated on every pose; the seeds do not depend on the number of
+  // demonstrations, so 1 -> 2 -> 3 compares like with like. None: one seed per cell, derived
+  // from the number of demonstrations (the files written before seeds existed).
+  std::optional<int> seeds;
 };
 
 

@@ -359,10 +359,11 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
     if (const auto c = t->Find("citation")) p.citation = c->String();
   }
   if (const auto t = r.Find("training")) {
-    t->ExpectObject({"tuples", "epochs", "use_pretrained"});
+    t->ExpectObject({"tuples", "epochs", "use_pretrained", "seeds"});
     if (const auto v = t->Find("tuples")) p.training.tuples = static_cast<int>(v->Integer(1, 100000));
     if (const auto v = t->Find("epochs")) p.training.epochs = static_cast<int>(v->Integer(1, 100));
     if (const auto v = t->Find("use_pretrained")) p.training.use_pretrained = v->Bool();
+    if (const auto v = t->Find("seeds")) p.training.seeds = static_cast<int>(v->Integer(1, 20));
   }
   if (const auto s = r.Find("settle_s")) p.settle_s = s->Number({0.0, 5.0});
 

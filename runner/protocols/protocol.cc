@@ -18,6 +18,7 @@
 #include "agent/perception/fingertip_detector.h"
 #include "agent/perception/proto_object_detector.h"
 #include "operators/pinch.h"
+#include "reports/seed_stats.h"
 #include "runner/episode/episode_support.h"
 #include "runner/episode/grasp_trial.h"
 #include "runner/input/json_reader.h"
@@ -42,14 +43,14 @@ json CellLabels(const std::string& object, const std::string& area, int demos, c
   return {{"object", object}, {"area", area}, {"demos", demos}, {"variant", variant}};
 }
 
-// What running a cell gives, before it becomes a part.
-struct CellRun {
-  CellTally tally;
-  json attempts = json::array();
-  std::vector<std::string> notes;
-  json extra = json::object();
-  double train_s = 0.0;  // wall
-};
+// "93% (3 seeds: min 89%, 95% CI 85-100%)".
+std::string SeedText(const reports::SeedSummary& s) {
+  const auto pc = [](double v) { return FormatNumber(std::round(100.0 * v)) + "%"; };
+  std::string t =
+      pc(s.mean) + " (" + std::to_string(s.seeds) + " seed" + (s.seeds == 1 ? "" : "s") + ": min " + pc(s.min);
+  if (s.ci95) t += ", 95% CI " + pc(s.ci95->first) + "-" + pc(s.ci95->second);
+  return t + ")";
+}
 
 // "socket_wrench handle 1 default": a cell's labels for notes.
 std::string LabelText(const json& labels) {
@@ -77,11 +78,30 @@ json MakePart(std::size_t k, const ProtocolCellSpec& spec, const CellRun& r) {
   row["ours"] = Percent(t.ok, t.n);
   row["ours_rate"] = RateJson(t.ok, t.n);
   row["prohibited_contact_rate"] = RateJson(t.prohibited, t.n);
+  // Over training seeds the cell's figure is the mean of the seeds' rates.
+  bool has_rate = t.n > 0;
+  double rate = has_rate ? static_cast<double>(t.ok) / t.n : 0.0;
+  if (!r.seeds.empty()) {
+    c["seeds"] = r.seeds;
+    has_rate = !r.seed_rates.empty();
+    if (has_rate) {
+      const reports::SeedSummary s = reports::SummariseSeeds(r.seed_rates);
+      rate = s.mean;
+      c["seed_rate_mean"] = Round9(s.mean);
+      c["seed_rate_min"] = Round9(s.min);
+      c["seed_rate_max"] = Round9(s.max);
+      c["seed_rate_ci95"] = s.ci95 ? json::array({Round9(s.ci95->first), Round9(s.ci95->second)}) : json(nullptr);
+      row["ours"] = SeedText(s);
+      row["ours_rate"] = Round9(s.mean);
+      row["ours_min_rate"] = Round9(s.min);
+      row["ours_ci95"] = c["seed_rate_ci95"];
+    }
+  }
   if (spec.thesis) {
     const ThesisFigure& f = *spec.thesis;
     row["thesis"] = f.text.empty() ? Percent(static_cast<int>(std::lround(f.rate * t.n)), t.n) : f.text;
     row["thesis_rate"] = Round9(f.rate);
-    const bool meets = t.n > 0 && static_cast<double>(t.ok) / t.n + 1e-9 >= f.rate;
+    const bool meets = has_rate && rate + 1e-9 >= f.rate;
     row["meets_thesis"] = meets;
     if (!meets) n.push_back("below the thesis's figure (" + row["thesis"].get<std::string>() + ")");
   } else {
@@ -135,29 +155,36 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
   DemoStats ds;
   const std::vector<learning::TrainingExample> examples =
       Demonstrate(cell, p, 0, obj.train, demos, var.prohibited_areas, &r.notes, &ds);
-  const std::uint64_t train_seed =
-      io::StreamSeed(p.seed, "protocol.train." + AreaKey(obj.train) + "." + std::to_string(demos) + "." +
-                                 (var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u"));
-  learning::TrainReport rep;
-  const double t_train = NowSeconds();
-  const learning::AffordanceModel model =
-      learning::AffordanceModel::Train(examples, TrainOpts(p, opt, var.weighted_loss, train_seed), &rep);
-  r.train_s = NowSeconds() - t_train;
+  const std::string flags = std::string(var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u");
+  const std::vector<std::uint64_t> seeds = TrainSeeds(p, AreaKey(obj.train), std::to_string(demos) + "." + flags, flags);
   const std::map<std::string, PartPreference> prefs = {{eval.model, Preference(eval)}};
   std::size_t poses = p.evaluation_poses.size();
   if (opt.max_evaluations > 0) poses = std::min<std::size_t>(poses, opt.max_evaluations);
-  for (std::size_t k = 0; k < poses; ++k) {
-    const ProtocolPose& pose = p.evaluation_poses[k];
-    cell.Place(eval_index, pose);
-    cell.Settle();
-    Eigen::Isometry3d X_BC;
-    const io::RgbdFrame frame = cell.Render(&X_BC);
-    io::Grasp g;
-    const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, std::nullopt, &g);
-    Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
-    a.j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}};
-    r.tally.Add(a);
-    r.attempts.push_back(a.j);
+  learning::TrainReport rep;  // of the first seed
+  for (std::size_t s = 0; s < seeds.size(); ++s) {
+    learning::TrainReport seed_rep;
+    const double t_train = NowSeconds();
+    const learning::AffordanceModel model =
+        learning::AffordanceModel::Train(examples, TrainOpts(p, opt, var.weighted_loss, seeds[s]), &seed_rep);
+    r.train_s += NowSeconds() - t_train;
+    if (s == 0) rep = seed_rep;
+    CellTally seed_tally;
+    for (std::size_t k = 0; k < poses; ++k) {
+      const ProtocolPose& pose = p.evaluation_poses[k];
+      cell.Place(eval_index, pose);
+      cell.Settle();
+      Eigen::Isometry3d X_BC;
+      const io::RgbdFrame frame = cell.Render(&X_BC);
+      io::Grasp g;
+      const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, std::nullopt, &g);
+      Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
+      a.j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}};
+      if (p.training.seeds) a.j["training_seed"] = s;
+      r.tally.Add(a);
+      seed_tally.Add(a);
+      r.attempts.push_back(a.j);
+    }
+    AddSeed(p, static_cast<int>(s), seed_tally, seed_rep, &r);
   }
   r.extra = {{"trained_on", obj.train.model},
              {"evaluated_on", eval.model},
@@ -167,117 +194,6 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
              {"gestures_detected", ds.detected},
              {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
              {"training_loss_last_epoch", Round9(rep.last_epoch_loss)}};
-  return r;
-}
-
-// A clutter group (table 4.6): several objects on the table, cleared one by one.
-CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
-                       std::uint64_t agent_seed, const ClutterGroup& g) {
-  CellRun r;
-  std::vector<std::pair<std::string, std::string>> ids = {{"reference", g.train.model}};
-  for (std::size_t i = 0; i < g.members.size(); ++i) ids.push_back({"m" + std::to_string(i), g.members[i].model});
-  Cell cell(p, opt, robot, ids, agent_seed);
-  DemoStats ds;
-  const std::vector<learning::TrainingExample> examples = Demonstrate(cell, p, 0, g.train, 3, true, &r.notes, &ds);
-  const std::uint64_t train_seed = io::StreamSeed(p.seed, "protocol.train." + AreaKey(g.train) + ".3.pw");
-  learning::TrainReport rep;
-  const double t_train = NowSeconds();
-  const learning::AffordanceModel model =
-      learning::AffordanceModel::Train(examples, TrainOpts(p, opt, true, train_seed), &rep);
-  r.train_s = NowSeconds() - t_train;
-  std::map<std::string, PartPreference> prefs;
-  for (const ProtocolArea& m : g.members) prefs[m.model] = Preference(m);
-  std::vector<Footprint> fp;
-  for (std::size_t i = 0; i < g.members.size(); ++i) fp.push_back(MeasureFootprint(cell, static_cast<int>(i + 1)));
-  json layouts = json::array();
-  int max_attempts = g.attempts;
-  if (opt.max_evaluations > 0) max_attempts = std::min(max_attempts, opt.max_evaluations);
-  for (int layout = 0; r.tally.n < max_attempts; ++layout) {
-    std::mt19937_64 rng(io::StreamSeed(p.seed, "protocol.clutter." + g.name + "." + std::to_string(layout)));
-    const std::vector<ProtocolPose> poses = Layout(g, fp, rng);
-    json lj = json::array();
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      cell.Place(static_cast<int>(i + 1), poses[i]);
-      lj.push_back({{"object", g.members[i].model}, {"x", Round9(poses[i].x)}, {"y", Round9(poses[i].y)},
-                    {"yaw_deg", Round9(poses[i].yaw_deg)}});
-    }
-    layouts.push_back(lj);
-    std::vector<bool> present(poses.size(), true);
-    for (int round = 0; r.tally.n < max_attempts && round < static_cast<int>(poses.size()) + 2; ++round) {
-      cell.Settle();
-      for (std::size_t i = 0; i < poses.size(); ++i) {
-        if (present[i] && !cell.OnTable(static_cast<int>(i + 1))) {
-          present[i] = false;  // knocked off the table: cleared
-          cell.Park(static_cast<int>(i + 1));
-        }
-      }
-      if (std::none_of(present.begin(), present.end(), [](bool b) { return b; })) break;
-      Eigen::Isometry3d X_BC;
-      const io::RgbdFrame frame = cell.Render(&X_BC);
-      // Agent side: proto-objects, one shape per proto-object, the most confident grasp.
-      agent::perception::ProtoObjectOptions po;
-      po.table_z_B = cell.config().table_z_B;
-      po.workspace_centre_B = cell.config().workspace_centre_B.head<2>();
-      const std::vector<agent::perception::ProtoObject> protos =
-          agent::perception::DetectProtoObjects(frame, X_BC, po);
-      learning::GraspPixel best;
-      io::Grasp best_g;
-      for (const agent::perception::ProtoObject& proto : protos) {
-        io::Grasp gg;
-        const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, proto.centroid_px, &gg);
-        if (gp.valid && (!best.valid || gp.value > best.value)) {
-          best = gp;
-          best_g = gg;
-        }
-      }
-      // Ground truth: the object the grasp is about is the one with a part nearest the grasp.
-      const Eigen::Isometry3d X_WB = sim::BaseInWorld(cell.world(), cell.state());
-      const Eigen::Vector3d g_W = X_WB * Eigen::Vector3d(best_g.x, best_g.y, best_g.z);
-      int target = -1;
-      double nearest = 1e9;
-      for (std::size_t i = 0; i < poses.size(); ++i) {
-        if (!present[i]) continue;
-        for (int geom : cell.world().objects()[i + 1].part_geoms) {
-          const Eigen::Vector3d c = sim::GeomPose(cell.world(), cell.state(), geom).translation();
-          const double d = std::hypot(c.x() - g_W.x(), c.y() - g_W.y());
-          if (d < nearest) {
-            nearest = d;
-            target = static_cast<int>(i);
-          }
-        }
-      }
-      if (!best.valid || target < 0) {
-        if (!best.valid) r.notes.push_back("layout " + std::to_string(layout + 1) +
-                                              ": the agent saw no object while some remained");
-        break;
-      }
-      Attempt a = Execute(cell, best, best_g, cell.world().objects()[target + 1].id, prefs);
-      a.j["layout"] = layout;
-      a.j["target"] = g.members[target].model;
-      a.j["objects_on_table"] = std::count(present.begin(), present.end(), true);
-      r.tally.Add(a);
-      r.attempts.push_back(a.j);
-      // Cleared: the held object, or (a failure: "we remove the object manually") the target.
-      int removed = target;
-      const std::string held = a.j.value("held_object", std::string());
-      for (std::size_t i = 0; i < poses.size(); ++i) {
-        if (!held.empty() && cell.world().objects()[i + 1].id == held) removed = static_cast<int>(i);
-      }
-      present[removed] = false;
-      cell.Park(removed + 1);
-    }
-    for (std::size_t i = 0; i < poses.size(); ++i) cell.Park(static_cast<int>(i + 1));
-  }
-  std::vector<std::string> member_models;
-  for (const ProtocolArea& m : g.members) member_models.push_back(m.model);
-  r.extra = {{"trained_on", g.train.model},
-                {"members", member_models},
-                {"touching", g.touching},
-                {"layouts", layouts},
-                {"gestures_shown", ds.shown},
-                {"gestures_detected", ds.detected},
-                {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
-                {"training_loss_last_epoch", Round9(rep.last_epoch_loss)}};
   return r;
 }
 

@@ -158,6 +158,28 @@ learning::TrainOptions TrainOpts(const Protocol& p, const ProtocolRunOptions& op
   return t;
 }
 
+std::vector<std::uint64_t> TrainSeeds(const Protocol& p, const std::string& area_key, const std::string& legacy_suffix,
+                                      const std::string& suffix) {
+  if (!p.training.seeds) return {io::StreamSeed(p.seed, "protocol.train." + area_key + "." + legacy_suffix)};
+  std::vector<std::uint64_t> seeds;
+  for (int s = 0; s < *p.training.seeds; ++s) {
+    seeds.push_back(io::StreamSeed(p.seed, "protocol.train." + area_key + "." + suffix + ".seed" + std::to_string(s)));
+  }
+  return seeds;
+}
+
+void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::TrainReport& rep, CellRun* r) {
+  if (!p.training.seeds) return;
+  r->seeds.push_back({{"seed", s},
+                      {"n", t.n},
+                      {"grasps_in_authorised", t.ok},
+                      {"prohibited_contacts", t.prohibited},
+                      {"grasp_in_authorised_rate", RateJson(t.ok, t.n)},
+                      {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
+                      {"training_loss_last_epoch", Round9(rep.last_epoch_loss)}});
+  if (t.n > 0) r->seed_rates.push_back(static_cast<double>(t.ok) / t.n);
+}
+
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g) {

@@ -212,6 +212,31 @@ struct CellTally {
 
 learning::TrainOptions TrainOpts(const Protocol& p, const ProtocolRunOptions& opt, bool weighted, std::uint64_t seed);
 
+// What running a cell gives, before it becomes a part.
+struct CellRun {
+  CellTally tally;
+  json attempts = json::array();
+  std::vector<std::string> notes;
+  json extra = json::object();
+  double train_s = 0.0;  // wall
+  // With training.seeds: one record per training seed, and its success rate.
+  json seeds = json::array();
+  std::vector<double> seed_rates;
+};
+
+// The training seeds of a cell (ProtocolTraining::seeds), from the stream
+// "protocol.train.<area_key>.<suffix>.seed<s>", which does not depend on the number of
+// demonstrations; without seeds in the file, the one seed "protocol.train.<area_key>.<legacy_suffix>".
+std::vector<std::uint64_t> TrainSeeds(const Protocol& p, const std::string& area_key, const std::string& legacy_suffix,
+                                      const std::string& suffix);
+
+// Records training seed s of a cell (its tally over every evaluation) when the file gives seeds.
+void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::TrainReport& rep, CellRun* r);
+
+// A clutter group (table 4.6): several objects on the table, cleared one by one, per training seed.
+CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
+                       std::uint64_t agent_seed, const ClutterGroup& g);
+
 // The agent's grasp on a single-object frame: shape around all object pixels, predict, argmax.
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,

@@ -54,6 +54,7 @@ const BadCase kBad[] = {
     {"bad_expect_metric.json", "expect.grasp_rate", "unknown metric"},
     {"bad_evaluation_grid.json", "evaluation_poses.positions_m[1]", "0.3"},
     {"bad_training_tuples.json", "training.tuples", "0"},
+    {"bad_training_seeds.json", "training.seeds", "0"},
     {"bad_truncated.json", "line", ""},
     {"bad_trust_method.json", "trust.methods[0]", "unknown trust method `trustnett`"},
     {"bad_trust_subset_kind.json", "trust.subsets[0].kind", "unknown subset kind `occlude`"},
