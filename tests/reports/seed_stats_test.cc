@@ -33,10 +33,10 @@ TEST(SeedStats, IntervalInsideTheUnitRangeAndEqualSeeds) {
   EXPECT_EQ(same.sd, 0.0);
   EXPECT_EQ(same.ci95->first, 0.5);
   EXPECT_EQ(same.ci95->second, 0.5);
-  // {0.4, 0.5, 0.6, 0.7, 0.8}: mean 0.6, sd 0.158114, half 2.776 * 0.158114 / sqrt(5) = 0.196296.
+  // {0.4, 0.5, 0.6, 0.7, 0.8}: mean 0.6, sd 0.158114, half 2.776 * 0.158114 / sqrt(5) = 0.1962928.
   const SeedSummary five = SummariseSeeds({0.4, 0.5, 0.6, 0.7, 0.8});
-  EXPECT_NEAR(five.ci95->first, 0.6 - 0.196296, 1e-6);
-  EXPECT_NEAR(five.ci95->second, 0.6 + 0.196296, 1e-6);
+  EXPECT_NEAR(five.ci95->first, 0.6 - 0.1962928, 1e-6);
+  EXPECT_NEAR(five.ci95->second, 0.6 + 0.1962928, 1e-6);
 }
 
 TEST(SeedStats, OneSeedHasNoIntervalAndBadInputThrows) {
