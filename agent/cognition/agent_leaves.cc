@@ -217,7 +217,7 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   d.index = gd.index;
   d.object = object;
   d.human = human;
-  d.method = config_.trust.method;
+  d.method = config_.trust.MethodName();
   d.tau = tau;
   d.threshold = gd.threshold;
   d.ask = gd.ask;
@@ -226,7 +226,7 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   if (g) d.grasp = *g;
   decisions_out_.push_back(d);
   decision_ = Decision{human, object, last_scene_s_, gd.ask, shape};
-  Trace({{"trust", config_.trust.method}, {"object", object}, {"human", human}, {"decision", gd.index},
+  Trace({{"trust", config_.trust.MethodName()}, {"object", object}, {"human", human}, {"decision", gd.index},
          {"tau", std::round(tau * 1e9) / 1e9}, {"threshold", gd.threshold}, {"act", gd.ask ? "ask" : "act"}});
   return gd.ask ? bt::Status::kFailure : bt::Status::kSuccess;
 }

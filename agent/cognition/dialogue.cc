@@ -325,7 +325,7 @@ std::string IrlAgent::Explain(language::Intent intent) const {
     in.preference_part = last_grasp_part_;
   }
   if (pending_) {
-    in.pending_question = ImpasseName(pending_->type);
+    in.pending_question = pending_->type;
     in.pending_about = pending_->about;
   }
   switch (intent) {

@@ -21,15 +21,16 @@ std::string Hand(const ExplanationInput& in) {
   return in.dominant_hand.empty() ? std::string("your hand") : "your " + in.dominant_hand + " hand";
 }
 
-std::string Waiting(const ExplanationInput& in) {
-  const std::string& q = in.pending_question;
-  if (q == "unknown_human") return "I am waiting for your name and dominant hand.";
-  if (q == "unknown_goal") return "I am waiting for you to tell me the goal of " + in.pending_about + ".";
-  if (q == "unknown_object") return "I am waiting for you to point at the " + in.pending_about + ".";
-  if (q == "unknown_procedure_step") return "I am waiting for the next step of " + in.pending_about + ".";
-  if (q == "missing_affordance") return "I am waiting for you to show me where to take the " + in.pending_about + ".";
-  if (q == "uncertain_prediction") {
-    return "I am not sure where to take the " + in.pending_about + ": I am waiting for you to show me.";
+std::string Waiting(ImpasseType q, const std::string& about) {
+  switch (q) {
+    case ImpasseType::kUnknownHuman: return "I am waiting for your name and dominant hand.";
+    case ImpasseType::kUnknownGoal: return "I am waiting for you to tell me the goal of " + about + ".";
+    case ImpasseType::kUnknownObject: return "I am waiting for you to point at the " + about + ".";
+    case ImpasseType::kUnknownProcedureStep: return "I am waiting for the next step of " + about + ".";
+    case ImpasseType::kMissingAffordance: return "I am waiting for you to show me where to take the " + about + ".";
+    case ImpasseType::kUncertainPrediction:
+      return "I am not sure where to take the " + about + ": I am waiting for you to show me.";
+    case ImpasseType::kUnclearSpeech: break;
   }
   return "I am waiting for your answer.";
 }
@@ -47,7 +48,7 @@ std::string Gerund(const std::vector<std::string>& path, const std::string& obje
 }
 
 std::string ExplainWhat(const ExplanationInput& in) {
-  if (!in.pending_question.empty()) return Waiting(in);
+  if (in.pending_question) return Waiting(*in.pending_question, in.pending_about);
   if (in.request_text.empty()) return "I am waiting for a request.";
   std::string g = Gerund(in.running_path, in.object);
   std::string s = g.empty() ? "I am working on \"" + in.request_text + "\"." : "I am " + g + ".";
@@ -64,7 +65,7 @@ std::string ExplainWhat(const ExplanationInput& in) {
 }
 
 std::string ExplainWhy(const ExplanationInput& in) {
-  if (!in.pending_question.empty()) return Waiting(in) + " I need it to go on.";
+  if (in.pending_question) return Waiting(*in.pending_question, in.pending_about) + " I need it to go on.";
   if (in.request_text.empty()) return "Nobody has asked me anything yet.";
   std::string who = in.person_name.empty() ? std::string("you") : in.person_name;
   const std::string g = Gerund(in.running_path, in.object);

@@ -3,8 +3,11 @@
 // running branch of its behaviour tree and from its memories.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "agent/cognition/impasse.h"
 
 namespace irl::agent::cognition {
 
@@ -20,7 +23,7 @@ struct ExplanationInput {
   std::string dominant_hand;                // "right"
   std::string preference_owner;             // whose grasp branch is used ("Alice"), "" if none
   std::string preference_part;              // the part named when it was shown ("head"), may be ""
-  std::string pending_question;             // impasse type awaiting an answer, "" if none
+  std::optional<ImpasseType> pending_question;  // the impasse awaiting an answer, if any
   std::string pending_about;
 };
 

@@ -78,11 +78,11 @@ const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key
   if (it == estimators_.end()) {
     const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
     std::unique_ptr<learning::TrustEstimator> e;
-    const std::string& method = config_.trust.method;
+    const std::optional<learning::TrustMethod> method = config_.trust.method;
     const std::size_t nets = m ? m->trust_nets.size() : 0;
-    if (method == "trustnet" && nets >= 1) {
+    if (method == learning::TrustMethod::kTrustNet && nets >= 1) {
       e = learning::MakeTrustNetEstimator(learning::TrustNet::Load(m->trust_nets[0]));
-    } else if (method == "trustnet_weighted_ensemble" && nets >= 2) {
+    } else if (method == learning::TrustMethod::kTrustNetWeightedEnsemble && nets >= 2) {
       e = learning::MakeWeightedTrustNetEnsemble(learning::TrustNet::Load(m->trust_nets[0]),
                                                  learning::TrustNet::Load(m->trust_nets[1]));
     } else {
@@ -115,7 +115,9 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
                                                const learning::AffordanceModel& net, const memory::AffordanceModel& m,
                                                json* report) const {
   const TrustConfig& tc = config_.trust;
-  if (tc.method != "trustnet" && tc.method != "trustnet_weighted_ensemble") return {};
+  if (tc.method != learning::TrustMethod::kTrustNet && tc.method != learning::TrustMethod::kTrustNetWeightedEnsemble) {
+    return {};
+  }
   // The calibration set comes only from what the agent knows (thesis 7.2): held-out
   // augmented views of its demonstrations, labelled by where the network's grasp falls on the
   // demonstrated label map, plus the grasps it executed and sensed failing.
@@ -131,7 +133,7 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
   for (const learning::TrustSample& t : cal) failures += t.wrong ? 1 : 0;
   std::vector<std::string> nets;
   json trained = json::array();
-  const std::vector<double> gammas = tc.method == "trustnet" ? std::vector<double>{1.0} : std::vector<double>{1.0, 100.0};
+  const std::vector<double> gammas = tc.method == learning::TrustMethod::kTrustNet ? std::vector<double>{1.0} : std::vector<double>{1.0, 100.0};
   for (double gamma : gammas) {
     learning::TrustNetOptions to;
     to.gamma = gamma;

@@ -4,9 +4,34 @@
 
 namespace irl::agent::cognition {
 
+const char* TrustConfig::MethodName() const { return method ? learning::TrustMethodName(*method) : "none"; }
+
+bool IsAgentTrustMethod(learning::TrustMethod method) {
+  switch (method) {
+    case learning::TrustMethod::kMapValue:
+    case learning::TrustMethod::kTrustNet:
+    case learning::TrustMethod::kTrustNetWeightedEnsemble:
+      return true;
+    case learning::TrustMethod::kMcDropout:
+    case learning::TrustMethod::kEnsemble:
+      return false;
+  }
+  return false;
+}
+
+const std::vector<std::string>& AgentTrustMethodNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"none"};
+    for (learning::TrustMethod m : learning::AllTrustMethods()) {
+      if (IsAgentTrustMethod(m)) n.push_back(learning::TrustMethodName(m));
+    }
+    return n;
+  }();
+  return names;
+}
+
 std::string ValidateTrustConfig(const TrustConfig& c) {
-  if (c.method != "none" && c.method != "map_value" && c.method != "trustnet" &&
-      c.method != "trustnet_weighted_ensemble") {
+  if (c.method && !IsAgentTrustMethod(*c.method)) {
     return "method: expected \"none\", \"map_value\", \"trustnet\" or \"trustnet_weighted_ensemble\"";
   }
   if (c.schedule.empty()) return "schedule: expected at least one step";

@@ -11,8 +11,11 @@
 // (decisions counted from 0). A schedule of one step is a fixed threshold.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "agent/learning/trust_method.h"
 
 namespace irl::agent::cognition {
 
@@ -22,9 +25,9 @@ struct TrustScheduleStep {
 };
 
 struct TrustConfig {
-  // "none" (every grasp is trusted, no decision is recorded), "map_value", "trustnet",
-  // "trustnet_weighted_ensemble" (agent/learning/trust_uncertainty.h).
-  std::string method = "none";
+  // No method ("none": every grasp is trusted, no decision is recorded) or one the agent
+  // runs (IsAgentTrustMethod: map_value, trustnet, trustnet_weighted_ensemble).
+  std::optional<learning::TrustMethod> method;
   std::vector<TrustScheduleStep> schedule = {{0, 0.5}};  // from_decision strictly increasing, first 0
   int calibration_views = 300;     // held-out views per (re)calibration (learning::CalibrationSet)
   int trustnet_epochs = 40;
@@ -34,8 +37,16 @@ struct TrustConfig {
   int retrain_tuples = 800;
   int retrain_epochs = 1;
   double failed_grasp_weight = 5.0;  // weight of a sensed failed grasp in the calibration set
-  bool Enabled() const { return method != "none"; }
+  bool Enabled() const { return method.has_value(); }
+  // "none" or TrustMethodName(*method): what result.json and the trace print.
+  const char* MethodName() const;
 };
+
+// The trust methods the agent can run on its own grasps (the others need an ensemble or
+// dropout passes of the acting network, which only protocols train).
+bool IsAgentTrustMethod(learning::TrustMethod method);
+// "none" then the names of the agent's trust methods, in enum order: what a file may name.
+const std::vector<std::string>& AgentTrustMethodNames();
 
 // Checks the configuration; returns "" or what is wrong ("schedule/1/from_decision: ...").
 std::string ValidateTrustConfig(const TrustConfig& config);

@@ -9,6 +9,7 @@ add_library(irl_learning STATIC
   synthetic_shapes.cc
   torch_unit.cc  # = affordance_model.cc + trust_net.cc, the files that include torch
   trust_calibration.cc
+  trust_method.cc
   trust_uncertainty.cc
 )
 target_link_libraries(irl_learning PUBLIC irl_io irl_geometry Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES})

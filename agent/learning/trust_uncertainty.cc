@@ -12,10 +12,10 @@ namespace {
 
 class MapValue final : public TrustEstimator {
  public:
-  std::string name() const override { return "map_value"; }
+  TrustMethod method() const override { return TrustMethod::kMapValue; }
   TrustEstimate Estimate(const ShapeImage&, const GraspMap&, const GraspPixel& grasp) const override {
     TrustEstimate e;
-    e.method = name();
+    e.method = method();
     // An invalid decision (no object pixel) is as risky as it gets.
     e.tau = grasp.valid ? std::clamp((1.0 - grasp.value) / 2.0, 0.0, 1.0) : 1.0;
     return e;
@@ -27,10 +27,10 @@ class TrustNetMethod final : public TrustEstimator {
   explicit TrustNetMethod(TrustNet net) : net_(std::move(net)) {
     if (!net_.Valid()) throw std::invalid_argument("MakeTrustNetEstimator: untrained TrustNet");
   }
-  std::string name() const override { return "trustnet"; }
+  TrustMethod method() const override { return TrustMethod::kTrustNet; }
   TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel&) const override {
     TrustEstimate e;
-    e.method = name();
+    e.method = method();
     e.tau = net_.Predict(shape, map);
     return e;
   }
@@ -44,10 +44,10 @@ class WeightedEnsemble final : public TrustEstimator {
   WeightedEnsemble(TrustNet a, TrustNet b) : a_(std::move(a)), b_(std::move(b)) {
     if (!a_.Valid() || !b_.Valid()) throw std::invalid_argument("MakeWeightedTrustNetEnsemble: untrained TrustNet");
   }
-  std::string name() const override { return "trustnet_weighted_ensemble"; }
+  TrustMethod method() const override { return TrustMethod::kTrustNetWeightedEnsemble; }
   TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel&) const override {
     TrustEstimate e;
-    e.method = name();
+    e.method = method();
     e.member_tau[0] = a_.Predict(shape, map);
     e.member_tau[1] = b_.Predict(shape, map);
     e.tau = 0.5 * (e.member_tau[0] + e.member_tau[1]);
@@ -64,9 +64,9 @@ class McDropout final : public TrustEstimator {
     if (!model_.Valid()) throw std::invalid_argument("MakeMcDropoutEstimator: untrained model");
     if (o.passes < 2) throw std::invalid_argument("MakeMcDropoutEstimator: passes must be >= 2");
   }
-  std::string name() const override { return "mc_dropout"; }
+  TrustMethod method() const override { return TrustMethod::kMcDropout; }
   TrustEstimate Estimate(const ShapeImage& shape, const GraspMap&, const GraspPixel& grasp) const override {
-    return SpreadEstimate(name(), shape, grasp, model_.PredictMcDropoutPasses(shape, options_.passes, options_.seed),
+    return SpreadEstimate(method(), shape, grasp, model_.PredictMcDropoutPasses(shape, options_.passes, options_.seed),
                           options_);
   }
 
@@ -82,11 +82,11 @@ class Ensemble final : public TrustEstimator {
     for (const auto& x : members_)
       if (!x.Valid()) throw std::invalid_argument("MakeEnsembleEstimator: untrained member");
   }
-  std::string name() const override { return "ensemble"; }
+  TrustMethod method() const override { return TrustMethod::kEnsemble; }
   TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
     std::vector<GraspMap> maps = {map};
     for (std::size_t k = 1; k < members_.size(); ++k) maps.push_back(members_[k].Predict(shape));
-    return SpreadEstimate(name(), shape, grasp, maps, options_);
+    return SpreadEstimate(method(), shape, grasp, maps, options_);
   }
 
  private:
@@ -96,7 +96,7 @@ class Ensemble final : public TrustEstimator {
 
 }  // namespace
 
-TrustEstimate SpreadEstimate(const std::string& method, const ShapeImage& shape, const GraspPixel& grasp,
+TrustEstimate SpreadEstimate(TrustMethod method, const ShapeImage& shape, const GraspPixel& grasp,
                              const std::vector<GraspMap>& maps, const SpreadOptions& o) {
   if (maps.empty()) throw std::invalid_argument("SpreadEstimate: no map");
   TrustEstimate e;

@@ -35,12 +35,13 @@
 #include <vector>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/trust_method.h"
 #include "agent/learning/trust_net.h"
 
 namespace irl::agent::learning {
 
 struct TrustEstimate {
-  std::string method;
+  TrustMethod method = TrustMethod::kMapValue;
   double tau = 0.0;           // in [0, 1], higher = riskier
   double spread = 0.0;        // spread methods: s (std of G at g*); 0 otherwise
   double disagreement = 0.0;  // spread methods: d; 0 otherwise
@@ -50,7 +51,7 @@ struct TrustEstimate {
 class TrustEstimator {
  public:
   virtual ~TrustEstimator() = default;
-  virtual std::string name() const = 0;
+  virtual TrustMethod method() const = 0;
   // `map` is the acting network's G of `shape`, `grasp` = GraspFromMap(shape, map) (the decision).
   // Deterministic. Throws std::invalid_argument on size mismatches.
   virtual TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const = 0;
@@ -63,7 +64,7 @@ struct SpreadOptions {
 };
 
 // tau of the spread methods from the T maps (exposed for tests).
-TrustEstimate SpreadEstimate(const std::string& method, const ShapeImage& shape, const GraspPixel& grasp,
+TrustEstimate SpreadEstimate(TrustMethod method, const ShapeImage& shape, const GraspPixel& grasp,
                              const std::vector<GraspMap>& maps, const SpreadOptions& options);
 
 std::unique_ptr<TrustEstimator> MakeMapValueEstimator();

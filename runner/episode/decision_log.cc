@@ -58,7 +58,7 @@ json Counts(const std::vector<Labelled>& d, std::size_t first, std::size_t last)
 }  // namespace
 
 DecisionLog::DecisionLog(const Scenario& sc, const std::string& urdf_path, std::uint64_t agent_seed)
-    : scenario_(&sc), options_(sc.trust_report), method_(sc.agent_trust.method), robot_(urdf_path),
+    : scenario_(&sc), options_(sc.trust_report), method_(sc.agent_trust.MethodName()), robot_(urdf_path),
       agent_seed_(agent_seed) {}
 
 void DecisionLog::Add(const io::GraspDecision& d, double now_s, const sim::World& world, const sim::SimState& state,

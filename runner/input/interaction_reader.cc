@@ -177,11 +177,12 @@ agent::cognition::TrustConfig ReadTrustConfig(const JsonReader& r) {
                   "failed_grasp_weight"});
   agent::cognition::TrustConfig c;
   if (const auto m = r.Find("method")) {
-    c.method = m->String();
-    const std::vector<std::string> methods = {"none", "map_value", "trustnet", "trustnet_weighted_ensemble"};
-    if (std::find(methods.begin(), methods.end(), c.method) == methods.end()) {
-      m->Fail("found `" + c.method + "`;" + DidYouMean(c.method, methods) + " expected one of " + JoinQuoted(methods));
+    const std::string name = m->String();
+    const std::vector<std::string>& methods = agent::cognition::AgentTrustMethodNames();
+    if (std::find(methods.begin(), methods.end(), name) == methods.end()) {
+      m->Fail("found `" + name + "`;" + DidYouMean(name, methods) + " expected one of " + JoinQuoted(methods));
     }
+    c.method = agent::learning::TrustMethodFromName(name);  // "none": no method
   }
   if (const auto sch = r.Find("schedule")) {
     c.schedule.clear();

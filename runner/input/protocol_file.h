@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agent/learning/trust_method.h"
 #include "runner/input/scenario.h"
 #include "sim/sensor_noise.h"
 
@@ -93,23 +94,16 @@ struct TrustSubset {
 
 // A figure of thesis table A.2 for one method, printed beside ours (fractions in [0, 1]).
 struct TrustThesisFigure {
-  std::string method;   // one of kTrustMethods
+  agent::learning::TrustMethod method = agent::learning::TrustMethod::kMapValue;
   std::string label;    // "TrustNet, Cornell"
   std::optional<double> auroc, gs_at_15_fpr, fpr_at_100_tpr, fpr_at_95_tpr;
 };
-
-// The trust methods of agent/learning/trust_uncertainty.h, in report order.
-inline const std::vector<std::string>& TrustMethodNames() {
-  static const std::vector<std::string> kNames = {"map_value", "trustnet", "trustnet_weighted_ensemble", "mc_dropout",
-                                                  "ensemble"};
-  return kNames;
-}
 
 // The "trust" section: per cell, besides the acting network, the deep-ensemble
 // members, a calibration set from the agent's own demonstrations only and TrustNets gamma = 1 and
 // gamma = 100; every method scores every evaluation decision of the acting network.
 struct ProtocolTrust {
-  std::vector<std::string> methods;  // default: all of TrustMethodNames()
+  std::vector<agent::learning::TrustMethod> methods;  // default: all (learning::AllTrustMethods)
   int calibration_views = 300;       // n held-out augmented views (CalibrationSet)
   int trustnet_epochs = 40;
   int mc_passes = 20;                // mc_dropout: T

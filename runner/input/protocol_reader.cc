@@ -176,24 +176,27 @@ TrustSubset ReadSubset(const JsonReader& r, const ObjectLibrary& library) {
   return s;
 }
 
+bool Lists(const std::vector<agent::learning::TrustMethod>& methods, agent::learning::TrustMethod m) {
+  return std::find(methods.begin(), methods.end(), m) != methods.end();
+}
+
 ProtocolTrust ReadTrust(const JsonReader& r, const ObjectLibrary& library) {
   r.ExpectObject({"methods", "calibration_views", "trustnet", "mc_passes", "ensemble_members", "tau_thresh", "beta",
                   "bins", "subsets", "thesis"});
   ProtocolTrust t;
-  const std::vector<std::string>& all = TrustMethodNames();
+  const std::vector<std::string>& all = agent::learning::TrustMethodNames();
   if (const auto m = r.Find("methods")) {
     for (const JsonReader& e : m->Elements(1, all.size())) {
       const std::string name = e.NonEmptyString();
-      if (std::find(all.begin(), all.end(), name) == all.end()) {
+      const std::optional<agent::learning::TrustMethod> method = agent::learning::TrustMethodFromName(name);
+      if (!method) {
         e.Fail("unknown trust method `" + name + "`;" + DidYouMean(name, all) + " the methods are " + JoinQuoted(all));
       }
-      if (std::find(t.methods.begin(), t.methods.end(), name) != t.methods.end()) {
-        e.Fail("method `" + name + "` is listed twice");
-      }
-      t.methods.push_back(name);
+      if (Lists(t.methods, *method)) e.Fail("method `" + name + "` is listed twice");
+      t.methods.push_back(*method);
     }
   } else {
-    t.methods = all;
+    t.methods = agent::learning::AllTrustMethods();
   }
   if (const auto v = r.Find("calibration_views")) t.calibration_views = static_cast<int>(v->Integer(10, 100000));
   if (const auto v = r.Find("trustnet")) {
@@ -223,10 +226,12 @@ ProtocolTrust ReadTrust(const JsonReader& r, const ObjectLibrary& library) {
       e.ExpectObject({"method", "label", "auroc", "gs_at_15_fpr", "fpr_at_100_tpr", "fpr_at_95_tpr"});
       TrustThesisFigure f;
       const JsonReader m = e.At("method");
-      f.method = m.NonEmptyString();
-      if (std::find(t.methods.begin(), t.methods.end(), f.method) == t.methods.end()) {
-        m.Fail("method `" + f.method + "` is not among trust.methods (" + JoinQuoted(t.methods) + ")");
+      const std::string name = m.NonEmptyString();
+      const std::optional<agent::learning::TrustMethod> method = agent::learning::TrustMethodFromName(name);
+      if (!method || !Lists(t.methods, *method)) {
+        m.Fail("method `" + name + "` is not among trust.methods (" + JoinQuoted(agent::learning::TrustMethodNames(t.methods)) + ")");
       }
+      f.method = *method;
       f.label = e.At("label").NonEmptyString();
       if (const auto x = e.Find("auroc")) f.auroc = x->Number({0.0, 1.0});
       if (const auto x = e.Find("gs_at_15_fpr")) f.gs_at_15_fpr = x->Number({0.0, 1.0});
@@ -251,9 +256,11 @@ void CheckTrustMetricPath(const std::string& metric, const JsonReader& b, const 
   const char* kShape =
       "expected trust.<method>.<key>, trust.<method>.at_threshold.<key> or trust.<method>.auroc_by_subset.<subset>";
   if (parts.size() < 3 || parts.size() > 4) b.Fail("unknown metric `" + metric + "`; " + kShape);
-  if (std::find(trust->methods.begin(), trust->methods.end(), parts[1]) == trust->methods.end()) {
+  const std::optional<agent::learning::TrustMethod> method = agent::learning::TrustMethodFromName(parts[1]);
+  if (!method || !Lists(trust->methods, *method)) {
+    const std::vector<std::string> names = agent::learning::TrustMethodNames(trust->methods);
     b.Fail("unknown metric `" + metric + "`: `" + parts[1] + "` is not among trust.methods;" +
-           DidYouMean(parts[1], trust->methods) + " the methods are " + JoinQuoted(trust->methods));
+           DidYouMean(parts[1], names) + " the methods are " + JoinQuoted(names));
   }
   if (parts.size() == 3) {
     if (std::find(TrustScalarKeys().begin(), TrustScalarKeys().end(), parts[2]) == TrustScalarKeys().end()) {

@@ -84,10 +84,25 @@ std::vector<Decision> Decisions(const ProtocolTrust& t, const json& list) {
     Decision d;
     d.subset = j.at("subset").get<std::string>();
     d.wrong = j.at("wrong").get<bool>();
-    for (const std::string& m : t.methods) d.tau.push_back(j.at("tau").at(m).get<double>());
+    for (learning::TrustMethod m : t.methods) d.tau.push_back(j.at("tau").at(learning::TrustMethodName(m)).get<double>());
     out.push_back(std::move(d));
   }
   return out;
+}
+
+// The estimator of one trust method from what the cell trained (nets: TrustNets gamma = 1, 100).
+std::unique_ptr<learning::TrustEstimator> MakeEstimator(learning::TrustMethod m, const learning::TrustNet (&nets)[2],
+                                                        const learning::AffordanceModel& model,
+                                                        const std::vector<learning::AffordanceModel>& ensemble,
+                                                        const learning::SpreadOptions& so) {
+  switch (m) {
+    case learning::TrustMethod::kMapValue: return learning::MakeMapValueEstimator();
+    case learning::TrustMethod::kTrustNet: return learning::MakeTrustNetEstimator(nets[0]);
+    case learning::TrustMethod::kTrustNetWeightedEnsemble: return learning::MakeWeightedTrustNetEnsemble(nets[0], nets[1]);
+    case learning::TrustMethod::kMcDropout: return learning::MakeMcDropoutEstimator(model, so);
+    case learning::TrustMethod::kEnsemble: return learning::MakeEnsembleEstimator(ensemble, so);
+  }
+  throw std::logic_error("MakeEstimator: unknown trust method");
 }
 
 }  // namespace
@@ -120,8 +135,10 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
                           (var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u");
   // The acting network's seed is the grasping tables' one: member 0 of the ensemble is that model.
   const std::uint64_t train_seed = io::StreamSeed(p_.seed, "protocol.train." + key);
-  const auto uses = [&](const char* m) { return std::find(t_.methods.begin(), t_.methods.end(), m) != t_.methods.end(); };
-  const int members = uses("ensemble") ? t_.ensemble_members : 1;
+  const auto uses = [&](learning::TrustMethod m) {
+    return std::find(t_.methods.begin(), t_.methods.end(), m) != t_.methods.end();
+  };
+  const int members = uses(learning::TrustMethod::kEnsemble) ? t_.ensemble_members : 1;
 
   double t0 = NowSeconds();
   std::vector<learning::TrainReport> reports;
@@ -135,8 +152,8 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   std::vector<learning::TrustSample> cal;
   int cal_failures = 0;
   learning::TrustNet nets[2];
-  const bool need_g1 = uses("trustnet") || uses("trustnet_weighted_ensemble");
-  const bool need_g100 = uses("trustnet_weighted_ensemble");
+  const bool need_g1 = uses(learning::TrustMethod::kTrustNet) || uses(learning::TrustMethod::kTrustNetWeightedEnsemble);
+  const bool need_g100 = uses(learning::TrustMethod::kTrustNetWeightedEnsemble);
   if (need_g1) {
     t0 = NowSeconds();
     cal = learning::CalibrationSet(model, examples, t_.calibration_views,
@@ -162,14 +179,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   so.passes = t_.mc_passes;
   so.seed = io::StreamSeed(p_.seed, "protocol.trust.mc_dropout." + key);
   std::vector<std::unique_ptr<learning::TrustEstimator>> methods;
-  for (const std::string& m : t_.methods) {
-    if (m == "map_value") methods.push_back(learning::MakeMapValueEstimator());
-    else if (m == "trustnet") methods.push_back(learning::MakeTrustNetEstimator(nets[0]));
-    else if (m == "trustnet_weighted_ensemble") methods.push_back(learning::MakeWeightedTrustNetEnsemble(nets[0], nets[1]));
-    else if (m == "mc_dropout") methods.push_back(learning::MakeMcDropoutEstimator(model, so));
-    else if (m == "ensemble") methods.push_back(learning::MakeEnsembleEstimator(ensemble, so));
-    else throw std::logic_error("unknown trust method " + m);
-  }
+  for (learning::TrustMethod m : t_.methods) methods.push_back(MakeEstimator(m, nets, model, ensemble, so));
   out.train_s = 0;
   for (const char* k : {"ensemble_training_s", "calibration_set_s", "trustnet_gamma1_training_s",
                         "trustnet_gamma100_training_s"})
@@ -238,7 +248,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
         t0 = NowSeconds();
         const double tau = methods[m]->Estimate(shape, map, gp).tau;
         method_s[m] += NowSeconds() - t0;
-        taus[t_.methods[m]] = Round9(tau);
+        taus[learning::TrustMethodName(t_.methods[m])] = Round9(tau);
       }
       Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
       const bool wrong = !(a.in_authorised && !a.prohibited);
@@ -300,7 +310,7 @@ json TrustMetricsSection(const ProtocolTrust& t, const json& decisions) {
       by_subset[s.name] = Opt(reports::Auroc(reports::FullRocCurve(sub)));
     }
     j["auroc_by_subset"] = by_subset;
-    out[t.methods[m]] = j;
+    out[learning::TrustMethodName(t.methods[m])] = j;
   }
   return out;
 }
@@ -322,7 +332,7 @@ json TrustResultSection(const ProtocolTrust& t, const json& decisions) {
       thesis.push_back({{"label", f.label}, {"auroc", Opt(f.auroc)}, {"gs_at_15_fpr", Opt(f.gs_at_15_fpr)},
                         {"fpr_at_100_tpr", Opt(f.fpr_at_100_tpr)}, {"fpr_at_95_tpr", Opt(f.fpr_at_95_tpr)}});
     }
-    table.push_back({{"method", t.methods[m]},
+    table.push_back({{"method", learning::TrustMethodName(t.methods[m])},
                      {"auroc", Opt(r.auroc)},
                      {"gs_at_beta_fpr", Opt(r.at_beta_fpr ? r.at_beta_fpr->npv : std::nullopt)},
                      {"fpr_at_100_tpr", Opt(reports::FprAtTpr(r.roc, 1.0))},
@@ -346,7 +356,7 @@ json TrustResultSection(const ProtocolTrust& t, const json& decisions) {
     }
     subsets.push_back(j);
   }
-  return {{"methods", t.methods},
+  return {{"methods", learning::TrustMethodNames(t.methods)},
           {"tau_thresh", t.tau_thresh},
           {"beta", t.beta},
           {"bins", t.bins},
@@ -375,7 +385,7 @@ json TrustTimingSection(const ProtocolTrust& t, const std::vector<json>& cell_ti
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, decisions));
   json per_method = json::object();
-  for (std::size_t m = 0; m < t.methods.size(); ++m) per_method[t.methods[m]] = 1e3 * method_s[m] / n;
+  for (std::size_t m = 0; m < t.methods.size(); ++m) per_method[learning::TrustMethodName(t.methods[m])] = 1e3 * method_s[m] / n;
   double worst_trustnet = 0.0;
   for (const json& c : cells)
     for (const char* k : {"trustnet_gamma1_training_s", "trustnet_gamma100_training_s"})

@@ -34,6 +34,7 @@
 
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "agent/learning/trust_method.h"
 #include "agent/learning/trust_net.h"
 #include "agent/learning/trust_uncertainty.h"
 #include "reports/trust_metrics.h"
@@ -55,8 +56,9 @@ int PartIndex(const Object& o, const std::string& name) {
   return -1;
 }
 
-const char* const kMethods[] = {"map_value", "trustnet", "trustnet_weighted_ensemble", "mc_dropout", "ensemble"};
-constexpr int kMethodCount = 5;
+// Every trust method, in enum order (the order of the table and of `methods` below).
+constexpr int kMethodCount = static_cast<int>(TrustMethod::kEnsemble) + 1;
+const char* MethodName(int m) { return TrustMethodName(static_cast<TrustMethod>(m)); }
 const char* const kSubsets[] = {"pose", "variant", "occlusion", "noise"};
 
 struct Decision {
@@ -246,13 +248,13 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
     const auto r = irl::reports::ComputeTrustMetrics(td, mo);
     const auto fpr100 = irl::reports::FprAtTpr(r.roc, 1.0);
     const auto& at = r.at_threshold;
-    std::printf("%-27s %7s %9s %10s %9s %7s %7s %7s %6lld %10.2f\n", kMethods[m], Pct(r.auroc).c_str(),
+    std::printf("%-27s %7s %9s %10s %9s %7s %7s %7s %6lld %10.2f\n", MethodName(m), Pct(r.auroc).c_str(),
                 Pct(r.at_beta_fpr ? r.at_beta_fpr->npv : std::nullopt).c_str(), Pct(fpr100).c_str(),
                 Pct(r.fpr_at_95_tpr).c_str(), Pct(r.calibration.ece).c_str(), Pct(at.npv).c_str(),
                 Pct(at.acc).c_str(), static_cast<long long>(at.tp + at.fp), 1e3 * method_s[m] / n);
     if (!csv_dir.empty()) {
       fs::create_directories(csv_dir);
-      std::ofstream out(fs::path(csv_dir) / (std::string(kMethods[m]) + ".csv"));
+      std::ofstream out(fs::path(csv_dir) / (std::string(MethodName(m)) + ".csv"));
       out << "tau,wrong\n";
       char b[64];
       for (const Decision& d : decisions) {
@@ -263,7 +265,7 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
   }
   std::printf("\nAUROC per subset (pose / variant / occlusion / noise):\n");
   for (int m = 0; m < kMethodCount; ++m) {
-    std::printf("  %-27s", kMethods[m]);
+    std::printf("  %-27s", MethodName(m));
     for (int s = 0; s < 4; ++s) {
       std::vector<TrustDecision> td;
       for (const Decision& d : decisions)

@@ -66,22 +66,23 @@ TEST(Explainer, LaterLeavesOfTheProcedure) {
 
 TEST(Explainer, PendingQuestion) {
   ExplanationInput in = GraspingUnderAlicesBranch();
-  in.pending_question = "missing_affordance";
+  in.pending_question = ImpasseType::kMissingAffordance;
   in.pending_about = "wrench";
   EXPECT_EQ(ExplainWhat(in), "I am waiting for you to show me where to take the wrench.");
   EXPECT_EQ(ExplainWhy(in), "I am waiting for you to show me where to take the wrench. I need it to go on.");
   // How still describes the procedure.
   EXPECT_EQ(ExplainHow(in), "To give the wrench I pick up the wrench, then I put it in your right hand.");
-  const std::pair<const char*, const char*> cases[] = {
-      {"unknown_human", "I am waiting for your name and dominant hand."},
-      {"unknown_goal", "I am waiting for you to tell me the goal of wrench."},
-      {"unknown_object", "I am waiting for you to point at the wrench."},
-      {"unknown_procedure_step", "I am waiting for the next step of wrench."},
-      {"unclear_speech", "I am waiting for your answer."},
+  const std::pair<ImpasseType, const char*> cases[] = {
+      {ImpasseType::kUnknownHuman, "I am waiting for your name and dominant hand."},
+      {ImpasseType::kUnknownGoal, "I am waiting for you to tell me the goal of wrench."},
+      {ImpasseType::kUnknownObject, "I am waiting for you to point at the wrench."},
+      {ImpasseType::kUnknownProcedureStep, "I am waiting for the next step of wrench."},
+      {ImpasseType::kUnclearSpeech, "I am waiting for your answer."},
+      {ImpasseType::kUncertainPrediction, "I am not sure where to take the wrench: I am waiting for you to show me."},
   };
   for (const auto& [q, text] : cases) {
     in.pending_question = q;
-    EXPECT_EQ(ExplainWhat(in), text) << q;
+    EXPECT_EQ(ExplainWhat(in), text) << ImpasseName(q);
   }
 }
 

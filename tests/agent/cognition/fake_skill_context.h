@@ -31,7 +31,7 @@ class FakeSkillContext : public SkillContext {
   // on it falls through to the default branch's gate), as IrlAgent does. No tau left = trusted.
   TrustGate gate{[] {
     TrustConfig c;
-    c.method = "map_value";
+    c.method = learning::TrustMethod::kMapValue;
     c.schedule = {{0, 0.5}};
     return c;
   }()};

@@ -11,7 +11,7 @@ namespace {
 
 TrustConfig Schedule(std::vector<TrustScheduleStep> steps) {
   TrustConfig c;
-  c.method = "trustnet";
+  c.method = learning::TrustMethod::kTrustNet;
   c.schedule = std::move(steps);
   return c;
 }
@@ -55,16 +55,23 @@ TEST(TrustGate, ConfigurationChecksNameTheKey) {
   c = Schedule({});
   EXPECT_NE(ValidateTrustConfig(c).find("schedule"), std::string::npos);
   c = Schedule({{0, 0.5}});
-  c.method = "oracle";
+  c.method = learning::TrustMethod::kMcDropout;  // protocols only
   EXPECT_NE(ValidateTrustConfig(c).find("method"), std::string::npos);
-  c.method = "map_value";
+  c.method = learning::TrustMethod::kMapValue;
   c.calibration_views = 0;
   EXPECT_NE(ValidateTrustConfig(c).find("calibration_views"), std::string::npos);
 }
 
 TEST(TrustGate, NoMethodMeansNoDecisions) {
   EXPECT_FALSE(TrustConfig{}.Enabled());
+  EXPECT_STREQ(TrustConfig{}.MethodName(), "none");
   EXPECT_TRUE(Schedule({{0, 0.5}}).Enabled());
+  EXPECT_STREQ(Schedule({{0, 0.5}}).MethodName(), "trustnet");
+}
+
+TEST(TrustGate, AFileMayNameNoneOrAMethodTheAgentRuns) {
+  EXPECT_EQ(AgentTrustMethodNames(),
+            (std::vector<std::string>{"none", "map_value", "trustnet", "trustnet_weighted_ensemble"}));
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ GraspMap Flat(float v) {
 
 TEST(MapValue, TauIsHalfOneMinusTheBestValue) {
   const auto e = MakeMapValueEstimator();
-  EXPECT_EQ(e->name(), "map_value");
+  EXPECT_EQ(e->method(), TrustMethod::kMapValue);
   GraspPixel g;
   g.valid = true;
   g.value = 0.6f;
@@ -67,7 +67,7 @@ TEST(SpreadEstimate, StdAtTheGraspPixelAndArgmaxDisagreement) {
   // Identical maps peaking at g: s = 0, d = 0.
   GraspMap peak = Flat(-0.5f);
   peak.values[on] = 0.8f;
-  TrustEstimate e = SpreadEstimate("x", shape, g, {peak, peak, peak, peak}, o);
+  TrustEstimate e = SpreadEstimate(TrustMethod::kMcDropout, shape, g, {peak, peak, peak, peak}, o);
   EXPECT_EQ(e.spread, 0.0);
   EXPECT_EQ(e.disagreement, 0.0);
   EXPECT_EQ(e.tau, 0.0);
@@ -79,13 +79,13 @@ TEST(SpreadEstimate, StdAtTheGraspPixelAndArgmaxDisagreement) {
   GraspMap low = Flat(-0.5f);
   low.values[on] = 0.2f;
   low.values[far] = 0.9f;
-  e = SpreadEstimate("x", shape, g, {peak, peak, low, low}, o);
+  e = SpreadEstimate(TrustMethod::kMcDropout, shape, g, {peak, peak, low, low}, o);
   EXPECT_NEAR(e.spread, 0.3, 1e-6);
   EXPECT_NEAR(e.disagreement, 0.175, 1e-6);
   EXPECT_NEAR(e.tau, 0.3875, 1e-6);
   g.valid = false;
-  EXPECT_EQ(SpreadEstimate("x", shape, g, {peak}, o).tau, 1.0);
-  EXPECT_THROW(SpreadEstimate("x", shape, g, {}, o), std::invalid_argument);
+  EXPECT_EQ(SpreadEstimate(TrustMethod::kMcDropout, shape, g, {peak}, o).tau, 1.0);
+  EXPECT_THROW(SpreadEstimate(TrustMethod::kMcDropout, shape, g, {}, o), std::invalid_argument);
 }
 
 class TrainedMethods : public ::testing::Test {
@@ -161,7 +161,7 @@ TEST_F(TrainedMethods, WeightedTrustNetEnsembleIsTheMeanOfItsMembers) {
   const TrustNet b = TrustNet::Train(cal, o);
   const auto single = MakeTrustNetEstimator(a);
   const auto both = MakeWeightedTrustNetEnsemble(a, b);
-  EXPECT_EQ(both->name(), "trustnet_weighted_ensemble");
+  EXPECT_EQ(both->method(), TrustMethod::kTrustNetWeightedEnsemble);
   const ShapeImage s = Disc(0.0, {-2, 1});
   const GraspMap m = (*members_)[0].Predict(s);
   const GraspPixel g = GraspFromMap(s, m);

@@ -235,7 +235,7 @@ TEST_P(BadInteraction, LibraryNamesTheKeyPath) {
 TEST(InteractionReader, ActiveLearningScenarioReadsTrustStockAndTheNewSteps) {
   const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/active_learning/active_learning_short.json",
                                    std::string(irl::test_support::SourceDir()) + "/assets");
-  EXPECT_EQ(sc.agent_trust.method, "trustnet");
+  EXPECT_EQ(sc.agent_trust.method, irl::agent::learning::TrustMethod::kTrustNet);
   ASSERT_EQ(sc.agent_trust.schedule.size(), 2u);
   EXPECT_EQ(sc.agent_trust.schedule[1].from_decision, 3);
   EXPECT_DOUBLE_EQ(sc.agent_trust.schedule[1].threshold, 0.3);

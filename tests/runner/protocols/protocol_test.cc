@@ -110,7 +110,7 @@ TEST(ProtocolReader, TrustSectionKeysAndDefaults) {
   const Protocol p = ReadProtocol(kData + "good_trust.json", kAssets);
   ASSERT_TRUE(p.trust.has_value());
   const ProtocolTrust& t = *p.trust;
-  EXPECT_EQ(t.methods, (std::vector<std::string>{"map_value", "trustnet", "ensemble"}));
+  EXPECT_EQ(agent::learning::TrustMethodNames(t.methods), (std::vector<std::string>{"map_value", "trustnet", "ensemble"}));
   EXPECT_EQ(t.calibration_views, 50);
   EXPECT_EQ(t.trustnet_epochs, 3);
   EXPECT_EQ(t.mc_passes, 4);
@@ -131,7 +131,7 @@ TEST(ProtocolReader, TrustSectionKeysAndDefaults) {
   EXPECT_DOUBLE_EQ(t.subsets[3].depth_noise.speckle, 0.01);
   EXPECT_DOUBLE_EQ(t.subsets[3].depth_noise.sigma_m, 0.001);
   ASSERT_EQ(t.thesis.size(), 1u);
-  EXPECT_EQ(t.thesis[0].method, "trustnet");
+  EXPECT_EQ(t.thesis[0].method, agent::learning::TrustMethod::kTrustNet);
   EXPECT_DOUBLE_EQ(t.thesis[0].auroc.value(), 0.8);
   EXPECT_FALSE(t.thesis[0].gs_at_15_fpr.has_value());
   // expect: headline and trust paths, in file order.
@@ -145,7 +145,7 @@ TEST(ProtocolReader, TrustSectionKeysAndDefaults) {
 
   // Without "methods" / "subsets": every method, one "pose" subset.
   const Protocol ci = ReadProtocol(std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/ci_trust.json", kAssets);
-  EXPECT_EQ(ci.trust->methods, TrustMethodNames());
+  EXPECT_EQ(ci.trust->methods, agent::learning::AllTrustMethods());
   const Protocol full = ReadProtocol(std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/trust_methods.json", kAssets);
   EXPECT_EQ(full.trust->subsets.size(), 4u);
   EXPECT_EQ(full.trust->subsets[0].poses.size(), 36u);

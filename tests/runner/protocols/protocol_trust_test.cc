@@ -47,8 +47,8 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   test_support::ExpectRecordedHash("ci_trust.result", bytes);
   const json& tp = po.result.at("trust_protocol");
   const json& decisions = tp.at("decisions");
-  const std::vector<std::string>& methods = p.trust->methods;
-  ASSERT_EQ(methods, TrustMethodNames());
+  const std::vector<std::string> methods = agent::learning::TrustMethodNames(p.trust->methods);
+  ASSERT_EQ(methods, agent::learning::TrustMethodNames());
   ASSERT_EQ(decisions.size(), 8u);  // 2 poses x 4 subsets, one cell
 
   std::set<std::string> subsets;
