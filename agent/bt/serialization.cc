@@ -5,6 +5,7 @@
 #include "agent/bt/control_node.h"
 #include "agent/bt/decorators.h"
 #include "agent/bt/parallel.h"
+#include "sim/io/json_path.h"
 
 namespace irl::agent::bt {
 
@@ -32,34 +33,34 @@ std::unique_ptr<Node> Load(const nlohmann::json& j, const NodeRegistry& registry
   for (const auto& item : j.items()) {
     const std::string& k = item.key();
     if (k != "type" && k != "name" && k != "parameters" && k != "children") {
-      throw SerializationError(path + "/" + JsonPointerEscape(k),
+      throw SerializationError(io::JsonPathKey(path, k),
                                "unknown key '" + k + "' (expected type, name, parameters, children)");
     }
   }
   if (!j.contains("type")) throw SerializationError(path, "missing \"type\" (a string)");
   if (!j.at("type").is_string()) {
-    throw SerializationError(path + "/type", "expected a string, got " + JsonTypeName(j.at("type")));
+    throw SerializationError(io::JsonPathKey(path, "type"), "expected a string, got " + JsonTypeName(j.at("type")));
   }
   const std::string type = j.at("type").get<std::string>();
   if (!j.contains("name")) throw SerializationError(path, "missing \"name\" (a string)");
   if (!j.at("name").is_string()) {
-    throw SerializationError(path + "/name", "expected a string, got " + JsonTypeName(j.at("name")));
+    throw SerializationError(io::JsonPathKey(path, "name"), "expected a string, got " + JsonTypeName(j.at("name")));
   }
   const std::string name = j.at("name").get<std::string>();
   if (name.empty() || name.find('/') != std::string::npos) {
-    throw SerializationError(path + "/name", "node name '" + name +
+    throw SerializationError(io::JsonPathKey(path, "name"), "node name '" + name +
                                                  "' must be non-empty and contain no '/'");
   }
   nlohmann::json parameters = nlohmann::json::object();
   if (j.contains("parameters")) {
     parameters = j.at("parameters");
     if (!parameters.is_object()) {
-      throw SerializationError(path + "/parameters",
+      throw SerializationError(io::JsonPathKey(path, "parameters"),
                                "expected an object, got " + JsonTypeName(parameters));
     }
   }
   if (!registry.Contains(type)) {
-    throw SerializationError(path + "/type", "unknown node type '" + type + "' (registered: " +
+    throw SerializationError(io::JsonPathKey(path, "type"), "unknown node type '" + type + "' (registered: " +
                                                  Join(registry.types()) + ")");
   }
 
@@ -67,7 +68,7 @@ std::unique_ptr<Node> Load(const nlohmann::json& j, const NodeRegistry& registry
   try {
     node = registry.Create(type, name, parameters);
   } catch (const ParameterError& e) {
-    throw SerializationError(path + "/parameters/" + JsonPointerEscape(e.key()),
+    throw SerializationError(io::JsonPathKey(io::JsonPathKey(path, "parameters"), e.key()),
                              type + " '" + name + "': " + e.what());
   } catch (const std::exception& e) {
     throw SerializationError(path, "cannot make " + type + " '" + name + "': " + e.what());
@@ -76,15 +77,15 @@ std::unique_ptr<Node> Load(const nlohmann::json& j, const NodeRegistry& registry
   static const nlohmann::json kNoChildren = nlohmann::json::array();
   const nlohmann::json& children = j.contains("children") ? j.at("children") : kNoChildren;
   if (!children.is_array()) {
-    throw SerializationError(path + "/children", "expected an array, got " + JsonTypeName(children));
+    throw SerializationError(io::JsonPathKey(path, "children"), "expected an array, got " + JsonTypeName(children));
   }
-  const std::string children_path = path + "/children/";
+  const std::string children_path = io::JsonPathKey(path, "children");
   if (auto* control = dynamic_cast<ControlNode*>(node.get())) {
     for (std::size_t i = 0; i < children.size(); ++i) {
-      const std::string child_path = children_path + std::to_string(i);
+      const std::string child_path = io::JsonPathIndex(children_path, i);
       std::unique_ptr<Node> child = Load(children[i], registry, child_path, depth + 1);
       if (control->FindChild(child->name()) != nullptr) {
-        throw SerializationError(child_path + "/name", "duplicate sibling name '" +
+        throw SerializationError(io::JsonPathKey(child_path, "name"), "duplicate sibling name '" +
                                                            child->name() + "' under '" + name + "'");
       }
       control->AddChild(std::move(child));
@@ -93,21 +94,21 @@ std::unique_ptr<Node> Load(const nlohmann::json& j, const NodeRegistry& registry
       try {
         parallel->CheckThresholds();
       } catch (const std::logic_error& e) {
-        throw SerializationError(path + "/parameters", e.what());
+        throw SerializationError(io::JsonPathKey(path, "parameters"), e.what());
       }
     }
   } else if (auto* decorator = dynamic_cast<Decorator*>(node.get())) {
     if (children.size() != 1) {
-      throw SerializationError(children.size() > 1 ? children_path + "1" : path,
+      throw SerializationError(children.size() > 1 ? io::JsonPathIndex(children_path, 1) : path,
                                "decorator " + type + " '" + name + "' needs exactly one child, has " +
                                    std::to_string(children.size()));
     }
-    decorator->SetChild(Load(children[0], registry, children_path + "0", depth + 1));
+    decorator->SetChild(Load(children[0], registry, io::JsonPathIndex(children_path, 0), depth + 1));
   } else if (node->kind() == NodeKind::kControl || node->kind() == NodeKind::kDecorator) {
     throw SerializationError(path, type + " '" + name + "' is a " + std::string(ToString(node->kind())) +
                                        " that does not derive from ControlNode or Decorator");
   } else if (!children.empty()) {
-    throw SerializationError(children_path + "0", std::string("a ") + std::string(ToString(node->kind())) +
+    throw SerializationError(io::JsonPathIndex(children_path, 0), std::string("a ") + std::string(ToString(node->kind())) +
                                                       " (" + type + " '" + name + "') has no children");
   }
   return node;
@@ -120,20 +121,6 @@ SerializationError::SerializationError(std::string json_path, std::string messag
                          ": " + message),
       json_path_(std::move(json_path)),
       message_(std::move(message)) {}
-
-std::string JsonPointerEscape(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
 
 nlohmann::json ToJson(const Node& node) {
   nlohmann::json j = nlohmann::json::object();

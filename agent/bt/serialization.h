@@ -10,7 +10,7 @@
 // Loading is strict: unknown keys, a missing or non-string "type" or "name", an unknown
 // type, bad parameters, a leaf with children, a decorator without exactly one child,
 // duplicate sibling names or an impossible Parallel threshold throw a SerializationError
-// naming the JSON path (RFC 6901 pointer, e.g. "/children/1/children/0/type").
+// naming the key path (sim/io/json_path.h, e.g. "children[1].children[0].type").
 #pragma once
 
 #include <memory>
@@ -30,7 +30,7 @@ class SerializationError : public std::runtime_error {
  public:
   // what() = "behaviour-tree JSON at <json_path or (root)>: <message>".
   SerializationError(std::string json_path, std::string message);
-  // RFC 6901 JSON pointer to the offending value; "" is the document itself.
+  // The key path of the offending value (sim/io/json_path.h); "" is the document itself.
   const std::string& json_path() const { return json_path_; }
   const std::string& message() const { return message_; }
 
@@ -51,7 +51,5 @@ Tree TreeFromJson(const nlohmann::json& json, const NodeRegistry& registry);
 // Parses text first; a syntax error is a SerializationError at "" with the byte offset.
 std::unique_ptr<Node> NodeFromJsonString(std::string_view text, const NodeRegistry& registry);
 
-// Escapes a key for a JSON pointer ('~' -> "~0", '/' -> "~1").
-std::string JsonPointerEscape(std::string_view key);
 
 }  // namespace irl::agent::bt

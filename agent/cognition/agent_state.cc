@@ -1,5 +1,5 @@
 // IrlAgent's state and reports: the memories saved to and loaded from the agent-state JSON
-// (strictly checked, each error with its JSON pointer), what it learned this episode and
+// (strictly checked, each error with its key path), what it learned this episode and
 // its skills as behaviour-tree JSON.
 #include "agent/cognition/irl_agent.h"
 
@@ -10,6 +10,7 @@
 #include "agent/learning/example_codec.h"
 #include "agent/learning/trust_net.h"
 #include "agent/memory/json_check.h"
+#include "sim/io/json_path.h"
 
 namespace irl::agent::cognition {
 using nlohmann::json;
@@ -24,13 +25,13 @@ json IrlAgent::SaveState() const {
 void IrlAgent::LoadState(const json& state) {
   namespace jc = memory::json_check;
   jc::Keys(state, {"format", "version", "semantic", "procedural", "perceptual", "part_words"}, "");
-  if (jc::String(state, "format", "") != "irlbench-agent-state") jc::Fail("/format", "expected \"irlbench-agent-state\"");
-  if (jc::Integer(state, "version", "") != 1) jc::Fail("/version", "expected 1");
+  if (jc::String(state, "format", "") != "irlbench-agent-state") jc::Fail("format", "expected \"irlbench-agent-state\"");
+  if (jc::Integer(state, "version", "") != 1) jc::Fail("version", "expected 1");
   auto prefixed = [](const std::string& prefix, auto&& f) {
     try {
       return f();
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(prefix + std::string(e.what()).substr(std::string(e.what()).rfind("(root)", 0) == 0 ? 6 : 0));
+    } catch (const io::JsonInputError& e) {
+      throw io::JsonInputError(io::JsonPathJoin(prefix, e.path()), e.message());
     }
   };
   // The members first: a missing one is an error at the root, not inside it.
@@ -38,19 +39,19 @@ void IrlAgent::LoadState(const json& state) {
   const json& proc_json = jc::Member(state, "procedural", "");
   const json& perc_json = jc::Member(state, "perceptual", "");
   jc::Member(state, "part_words", "");
-  memory::SemanticMemory sem = prefixed("/semantic", [&] { return memory::SemanticMemory::FromJson(sem_json); });
-  memory::ProceduralMemory proc = prefixed("/procedural", [&] { return memory::ProceduralMemory::FromJson(proc_json); });
-  memory::PerceptualMemory perc = prefixed("/perceptual", [&] { return memory::PerceptualMemory::FromJson(perc_json); });
+  memory::SemanticMemory sem = prefixed("semantic", [&] { return memory::SemanticMemory::FromJson(sem_json); });
+  memory::ProceduralMemory proc = prefixed("procedural", [&] { return memory::ProceduralMemory::FromJson(proc_json); });
+  memory::PerceptualMemory perc = prefixed("perceptual", [&] { return memory::PerceptualMemory::FromJson(perc_json); });
   // The prior skills must be there, and every tree must load.
   for (const char* prior : {"pickup", "putin"}) {
     const memory::SkillRecord* s = proc.Find(prior);
-    if (!s || !s->prior) jc::Fail("/procedural", std::string("the prior skill \"") + prior + "\" is missing");
+    if (!s || !s->prior) jc::Fail("procedural", std::string("the prior skill \"") + prior + "\" is missing");
   }
   for (const auto& [name, s] : proc.skills()) {
     if (!s.prior) {
       for (std::size_t i = 0; i < s.steps.size(); ++i) {
         if (!proc.Find(s.steps[i].skill) || s.steps[i].skill == name) {
-          jc::Fail("/procedural", "skill \"" + name + "\" step " + std::to_string(i) + " uses an unknown skill");
+          jc::Fail("procedural", "skill \"" + name + "\" step " + std::to_string(i) + " uses an unknown skill");
         }
       }
       continue;
@@ -58,7 +59,7 @@ void IrlAgent::LoadState(const json& state) {
     try {
       bt::NodeFromJson(BindVariables(s.tree, {{"?obj", "x"}, {"?loc", "hand"}, {"?human", "human_0"}}), *registry_);
     } catch (const std::exception& e) {
-      jc::Fail("/procedural", "skill \"" + name + "\" tree does not load: " + e.what());
+      jc::Fail("procedural", "skill \"" + name + "\" tree does not load: " + e.what());
     }
   }
   // Learning a grasp grows pickup's grasp_by_preference fallback (AddHumanBranch): it must be there.
@@ -66,7 +67,7 @@ void IrlAgent::LoadState(const json& state) {
     json pickup = proc.Find("pickup")->tree;
     AddHumanBranch(&pickup, "human_probe");
   } catch (const std::exception& e) {
-    jc::Fail("/procedural", std::string("skill \"pickup\" cannot take a person's branch: ") + e.what());
+    jc::Fail("procedural", std::string("skill \"pickup\" cannot take a person's branch: ") + e.what());
   }
   for (const auto& [key, m] : perc.affordances()) {
     if (m.method != "cnn") continue;
@@ -74,20 +75,20 @@ void IrlAgent::LoadState(const json& state) {
     try {
       learning::AffordanceModel::Load(m.weights);
     } catch (const std::exception& e) {
-      jc::Fail("/perceptual/affordances", "the network of " + pair + " does not load: " + e.what());
+      jc::Fail("perceptual.affordances", "the network of " + pair + " does not load: " + e.what());
     }
     try {
       for (const std::string& b : m.examples) learning::DecodeExample(b);
       for (const std::string& b : m.failed_grasps) learning::DecodeExample(b);
       for (const std::string& b : m.trust_nets) learning::TrustNet::Load(b);
     } catch (const std::exception& e) {
-      jc::Fail("/perceptual/affordances", "the dataset or trust networks of " + pair + " do not load: " + e.what());
+      jc::Fail("perceptual.affordances", "the dataset or trust networks of " + pair + " do not load: " + e.what());
     }
   }
   std::map<std::pair<std::string, std::string>, std::string> parts;
-  const json& pw = jc::Array(jc::Member(state, "part_words", ""), "/part_words");
+  const json& pw = jc::Array(jc::Member(state, "part_words", ""), "part_words");
   for (std::size_t i = 0; i < pw.size(); ++i) {
-    const std::string p = "/part_words/" + std::to_string(i);
+    const std::string p = jc::Item("part_words", i);
     jc::Keys(pw[i], {"human", "object", "part"}, p);
     parts[{jc::String(pw[i], "human", p), jc::String(pw[i], "object", p)}] = jc::String(pw[i], "part", p);
   }

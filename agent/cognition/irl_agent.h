@@ -91,8 +91,9 @@ class IrlAgent : public SkillContext {
 
   io::AgentOutput Tick(const io::Observation& obs, const io::Heard& heard);
 
-  // The agent state (memories) as JSON, and back. LoadState throws std::invalid_argument
-  // "<json pointer>: <what>" on a malformed state and leaves the agent unchanged.
+  // The agent state (memories) as JSON, and back. LoadState throws io::JsonInputError (the
+  // key path, e.g. "semantic.humans[0].tag_id", and what is wrong) on a malformed state and
+  // leaves the agent unchanged.
   nlohmann::json SaveState() const;
   void LoadState(const nlohmann::json& state);
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/io/json_path.h"
+
 namespace irl::agent::cognition {
 
 const char* TrustConfig::MethodName() const { return method ? learning::TrustMethodName(*method) : "none"; }
@@ -36,12 +38,12 @@ std::string ValidateTrustConfig(const TrustConfig& c) {
   }
   if (c.schedule.empty()) return "schedule: expected at least one step";
   for (std::size_t k = 0; k < c.schedule.size(); ++k) {
-    const std::string at = "schedule/" + std::to_string(k);
-    if (k == 0 && c.schedule[0].from_decision != 0) return at + "/from_decision: the first step must start at 0";
+    const std::string at = io::JsonPathIndex("schedule", k);
+    if (k == 0 && c.schedule[0].from_decision != 0) return at + ".from_decision: the first step must start at 0";
     if (k > 0 && c.schedule[k].from_decision <= c.schedule[k - 1].from_decision) {
-      return at + "/from_decision: expected more than the previous step's";
+      return at + ".from_decision: expected more than the previous step's";
     }
-    if (!std::isfinite(c.schedule[k].threshold)) return at + "/threshold: expected a finite number";
+    if (!std::isfinite(c.schedule[k].threshold)) return at + ".threshold: expected a finite number";
   }
   if (c.calibration_views < 1) return "calibration_views: expected at least 1";
   if (c.trustnet_epochs < 1) return "trustnet_epochs: expected at least 1";

@@ -48,7 +48,7 @@ bool IsAgentTrustMethod(learning::TrustMethod method);
 // "none" then the names of the agent's trust methods, in enum order: what a file may name.
 const std::vector<std::string>& AgentTrustMethodNames();
 
-// Checks the configuration; returns "" or what is wrong ("schedule/1/from_decision: ...").
+// Checks the configuration; returns "" or what is wrong ("schedule[1].from_decision: ...").
 std::string ValidateTrustConfig(const TrustConfig& config);
 
 struct GateDecision {

@@ -1,23 +1,26 @@
 #include "agent/memory/json_check.h"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace irl::agent::memory::json_check {
-std::string PointerKey(const std::string& key) {
+namespace {
+
+std::string Printable(const std::string& key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) out += '?';
-    else out += c;
+    const bool control = static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f;
+    out += control ? '?' : c;
   }
   return out;
 }
 
-void Fail(const std::string& path, const std::string& what) {
-  throw std::invalid_argument((path.empty() ? std::string("(root)") : path) + ": " + what);
-}
+}  // namespace
+
+std::string Child(const std::string& path, const std::string& key) { return io::JsonPathKey(path, Printable(key)); }
+
+std::string Item(const std::string& path, std::size_t index) { return io::JsonPathIndex(path, index); }
+
+void Fail(const std::string& path, const std::string& what) { throw io::JsonInputError(path, what); }
 
 const nlohmann::json& Object(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) Fail(path, "expected an object");
@@ -32,33 +35,33 @@ const nlohmann::json& Array(const nlohmann::json& j, const std::string& path) {
 const nlohmann::json& Member(const nlohmann::json& j, const std::string& key, const std::string& path) {
   Object(j, path);
   const auto it = j.find(key);
-  if (it == j.end()) Fail(path, "missing key \"" + PointerKey(key) + "\"");
+  if (it == j.end()) Fail(path, "missing key \"" + Printable(key) + "\"");
   return *it;
 }
 
 std::string String(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_string()) Fail(path + "/" + PointerKey(key), "expected a string");
+  if (!v.is_string()) Fail(Child(path, key), "expected a string");
   return v.get<std::string>();
 }
 
 double Number(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_number()) Fail(path + "/" + PointerKey(key), "expected a number");
+  if (!v.is_number()) Fail(Child(path, key), "expected a number");
   const double d = v.get<double>();
-  if (!std::isfinite(d)) Fail(path + "/" + PointerKey(key), "expected a finite number");
+  if (!std::isfinite(d)) Fail(Child(path, key), "expected a finite number");
   return d;
 }
 
 long long Integer(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_number_integer()) Fail(path + "/" + PointerKey(key), "expected an integer");
+  if (!v.is_number_integer()) Fail(Child(path, key), "expected an integer");
   return v.get<long long>();
 }
 
 bool Boolean(const nlohmann::json& j, const std::string& key, const std::string& path) {
   const auto& v = Member(j, key, path);
-  if (!v.is_boolean()) Fail(path + "/" + PointerKey(key), "expected true or false");
+  if (!v.is_boolean()) Fail(Child(path, key), "expected true or false");
   return v.get<bool>();
 }
 
@@ -67,7 +70,7 @@ void Keys(const nlohmann::json& j, std::initializer_list<std::string_view> allow
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (auto a : allowed) ok = ok || it.key() == a;
-    if (!ok) Fail(path + "/" + PointerKey(it.key()), "unknown key");
+    if (!ok) Fail(Child(path, it.key()), "unknown key");
   }
 }
 

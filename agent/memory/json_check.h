@@ -1,7 +1,7 @@
 // Strict reading of the memories' JSON (the agent-state file is user input): each getter
-// checks presence and type and throws std::invalid_argument("<path>: <what>") with the
-// RFC 6901 pointer of the offending value, e.g. "/semantic/humans/0/tag_id: expected an
-// integer". The runner adds the file name.
+// checks presence and type and throws io::JsonInputError with the key path of the offending
+// value (sim/io/json_path.h), e.g. "semantic.humans[0].tag_id", and what is wrong ("expected an
+// integer"). The runner adds the file name.
 #pragma once
 
 #include <initializer_list>
@@ -10,13 +10,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/io/json_path.h"
+
 namespace irl::agent::memory::json_check {
 
+// Throws io::JsonInputError(path, what).
 [[noreturn]] void Fail(const std::string& path, const std::string& what);
 
-// An object key as a JSON pointer component: '~' -> "~0", '/' -> "~1" (RFC 6901); control
-// and non-ASCII bytes become '?' so that the message stays printable.
-std::string PointerKey(const std::string& key);
+// The path of member `key` of the value at `path` ("a.b" + "c" -> "a.b.c"); control and
+// non-ASCII bytes of the key become '?' so that the message stays printable.
+std::string Child(const std::string& path, const std::string& key);
+// The path of element `index` of the array at `path` ("a.b" + 3 -> "a.b[3]").
+std::string Item(const std::string& path, std::size_t index);
 
 const nlohmann::json& Object(const nlohmann::json& j, const std::string& path);
 const nlohmann::json& Array(const nlohmann::json& j, const std::string& path);

@@ -94,12 +94,12 @@ json Vec(const Eigen::VectorXd& v) {
 }
 
 Eigen::VectorXd ReadVec(const json& j, const std::string& key, int n, const std::string& p) {
-  const json& a = jc::Array(jc::Member(j, key, p), p + "/" + key);
-  if (static_cast<int>(a.size()) != n) jc::Fail(p + "/" + key, "expected " + std::to_string(n) + " numbers");
+  const json& a = jc::Array(jc::Member(j, key, p), jc::Child(p, key));
+  if (static_cast<int>(a.size()) != n) jc::Fail(jc::Child(p, key), "expected " + std::to_string(n) + " numbers");
   Eigen::VectorXd v(n);
   for (int i = 0; i < n; ++i) {
     if (!a[i].is_number() || !std::isfinite(a[i].get<double>())) {
-      jc::Fail(p + "/" + key + "/" + std::to_string(i), "expected a finite number");
+      jc::Fail(jc::Item(jc::Child(p, key), i), "expected a finite number");
     }
     v[i] = a[i].get<double>();
   }
@@ -143,9 +143,9 @@ json PerceptualMemory::ToJson() const {
 PerceptualMemory PerceptualMemory::FromJson(const json& j) {
   jc::Keys(j, {"objects", "affordances"}, "");
   PerceptualMemory m;
-  const json& objects = jc::Object(jc::Member(j, "objects", ""), "/objects");
+  const json& objects = jc::Object(jc::Member(j, "objects", ""), "objects");
   for (auto it = objects.begin(); it != objects.end(); ++it) {
-    const std::string p = "/objects/" + jc::PointerKey(it.key());
+    const std::string p = jc::Child("objects", it.key());
     jc::Keys(*it, {"mean_rgb", "height_m", "length_m", "width_m"}, p);
     knowledge::ObjectAppearance a;
     const Eigen::VectorXd rgb = ReadVec(*it, "mean_rgb", 3, p);
@@ -155,9 +155,9 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     a.width_m = jc::Number(*it, "width_m", p);
     m.appearances_[it.key()] = a;
   }
-  const json& affs = jc::Array(jc::Member(j, "affordances", ""), "/affordances");
+  const json& affs = jc::Array(jc::Member(j, "affordances", ""), "affordances");
   for (std::size_t i = 0; i < affs.size(); ++i) {
-    const std::string p = "/affordances/" + std::to_string(i);
+    const std::string p = jc::Item("affordances", i);
     jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from", "weights_base64", "examples_base64",
                        "failed_grasps_base64", "trust_nets_base64"}, p);
     AffordanceModel model;
@@ -165,21 +165,21 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     const std::string object = jc::String(affs[i], "object", p);
     model.method = jc::String(affs[i], "method", p);
     if (model.method != "demonstrated_point" && model.method != "cnn") {
-      jc::Fail(p + "/method", "expected \"cnn\" or \"demonstrated_point\"");
+      jc::Fail(jc::Child(p, "method"), "expected \"cnn\" or \"demonstrated_point\"");
     }
     try {
       model.weights = Base64Decode(jc::String(affs[i], "weights_base64", p));
     } catch (const std::invalid_argument& e) {
-      jc::Fail(p + "/weights_base64", e.what());
+      jc::Fail(jc::Child(p, "weights_base64"), e.what());
     }
-    if (model.method == "cnn" && model.weights.empty()) jc::Fail(p + "/weights_base64", "a cnn model needs its weights");
+    if (model.method == "cnn" && model.weights.empty()) jc::Fail(jc::Child(p, "weights_base64"), "a cnn model needs its weights");
     model.learned_from = jc::String(affs[i], "learned_from", p);
     const auto get = [&](const char* k, std::vector<std::string>* v) {
       if (!affs[i].contains(k)) return;
-      const std::string q = p + "/" + k;
+      const std::string q = jc::Child(p, k);
       const json& arr = jc::Array(jc::Member(affs[i], k, p), q);
       for (std::size_t e = 0; e < arr.size(); ++e) {
-        const std::string r = q + "/" + std::to_string(e);
+        const std::string r = jc::Item(q, e);
         if (!arr[e].is_string()) jc::Fail(r, "expected a base64 string");
         try {
           v->push_back(Base64Decode(arr[e].get<std::string>()));
@@ -193,9 +193,9 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     get("trust_nets_base64", &model.trust_nets);
     if (model.method != "cnn" && !(model.examples.empty() && model.trust_nets.empty() && model.failed_grasps.empty()))
       jc::Fail(p, "only a cnn model has a dataset and trust networks");
-    const json& demos = jc::Array(jc::Member(affs[i], "demos", p), p + "/demos");
+    const json& demos = jc::Array(jc::Member(affs[i], "demos", p), jc::Child(p, "demos"));
     for (std::size_t k = 0; k < demos.size(); ++k) {
-      const std::string q = p + "/demos/" + std::to_string(k);
+      const std::string q = jc::Item(jc::Child(p, "demos"), k);
       jc::Keys(demos[k], {"authorised", "thumb_B", "index_B", "midpoint_O", "height_m", "closing_O", "time_s"}, q);
       AffordanceDemo d;
       d.authorised = jc::Boolean(demos[k], "authorised", q);
@@ -207,7 +207,7 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
       d.time_s = jc::Number(demos[k], "time_s", q);
       model.demos.push_back(d);
     }
-    if (!model.GraspPoint_O()) jc::Fail(p + "/demos", "expected at least one authorised demonstration");
+    if (!model.GraspPoint_O()) jc::Fail(jc::Child(p, "demos"), "expected at least one authorised demonstration");
     if (m.affordances_.count({human, object})) jc::Fail(p, "duplicate (human, object) pair");
     m.affordances_[{human, object}] = model;
   }

@@ -71,7 +71,7 @@ class PerceptualMemory {
   }
 
   nlohmann::json ToJson() const;
-  // Throws std::invalid_argument("<json path>: <what>") on a malformed document.
+  // Throws io::JsonInputError (sim/io/json_path.h: key path, what is wrong) on a malformed document.
   static PerceptualMemory FromJson(const nlohmann::json& j);
 
  private:

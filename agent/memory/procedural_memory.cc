@@ -40,7 +40,7 @@ std::vector<std::string> Strings(const json& a, const std::string& p) {
   jc::Array(a, p);
   std::vector<std::string> out;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!a[i].is_string()) jc::Fail(p + "/" + std::to_string(i), "expected a string");
+    if (!a[i].is_string()) jc::Fail(jc::Item(p, i), "expected a string");
     out.push_back(a[i].get<std::string>());
   }
   return out;
@@ -51,22 +51,22 @@ ProceduralMemory ProceduralMemory::FromJson(const json& j) {
   ProceduralMemory m;
   jc::Array(j, "");
   for (std::size_t i = 0; i < j.size(); ++i) {
-    const std::string p = "/" + std::to_string(i);
+    const std::string p = jc::Item("", i);
     jc::Keys(j[i], {"name", "params", "prior", "steps", "tree", "learned_from"}, p);
     SkillRecord s;
     s.name = jc::String(j[i], "name", p);
-    if (s.name.empty()) jc::Fail(p + "/name", "expected a skill name");
-    if (m.skills_.count(s.name)) jc::Fail(p + "/name", "duplicate skill \"" + s.name + "\"");
-    s.params = Strings(jc::Member(j[i], "params", p), p + "/params");
+    if (s.name.empty()) jc::Fail(jc::Child(p, "name"), "expected a skill name");
+    if (m.skills_.count(s.name)) jc::Fail(jc::Child(p, "name"), "duplicate skill \"" + s.name + "\"");
+    s.params = Strings(jc::Member(j[i], "params", p), jc::Child(p, "params"));
     s.prior = jc::Boolean(j[i], "prior", p);
-    const json& steps = jc::Array(jc::Member(j[i], "steps", p), p + "/steps");
+    const json& steps = jc::Array(jc::Member(j[i], "steps", p), jc::Child(p, "steps"));
     for (std::size_t k = 0; k < steps.size(); ++k) {
-      const std::string q = p + "/steps/" + std::to_string(k);
+      const std::string q = jc::Item(jc::Child(p, "steps"), k);
       jc::Keys(steps[k], {"skill", "args"}, q);
-      s.steps.push_back({jc::String(steps[k], "skill", q), Strings(jc::Member(steps[k], "args", q), q + "/args")});
+      s.steps.push_back({jc::String(steps[k], "skill", q), Strings(jc::Member(steps[k], "args", q), jc::Child(q, "args"))});
     }
     s.tree = jc::Member(j[i], "tree", p);
-    if (!s.tree.is_object() && !s.tree.is_null()) jc::Fail(p + "/tree", "expected a behaviour tree or null");
+    if (!s.tree.is_object() && !s.tree.is_null()) jc::Fail(jc::Child(p, "tree"), "expected a behaviour tree or null");
     s.learned_from = jc::String(j[i], "learned_from", p);
     m.skills_[s.name] = s;
   }
@@ -88,7 +88,7 @@ ProceduralMemory ProceduralMemory::FromJson(const json& j) {
     for (std::size_t k = 0; k < s.steps.size(); ++k) {
       std::set<std::string> seen;
       if (reaches(s.steps[k].skill, s.name, seen)) {
-        jc::Fail("/" + std::to_string(i) + "/steps/" + std::to_string(k) + "/skill",
+        jc::Fail(jc::Child(jc::Item(jc::Child(jc::Item("", i), "steps"), k), "skill"),
                  "skill \"" + s.name + "\" calls itself through step \"" + s.steps[k].skill + "\"");
       }
     }

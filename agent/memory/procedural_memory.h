@@ -33,7 +33,7 @@ class ProceduralMemory {
   const std::map<std::string, SkillRecord>& skills() const { return skills_; }
 
   nlohmann::json ToJson() const;
-  // Throws std::invalid_argument("<json path>: <what>") on a malformed document.
+  // Throws io::JsonInputError (sim/io/json_path.h: key path, what is wrong) on a malformed document.
   static ProceduralMemory FromJson(const nlohmann::json& j);
 
  private:

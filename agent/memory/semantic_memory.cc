@@ -127,39 +127,39 @@ json SemanticMemory::ToJson() const {
 SemanticMemory SemanticMemory::FromJson(const json& j) {
   jc::Keys(j, {"concepts", "edges", "task_goals", "humans"}, "");
   SemanticMemory m;
-  const json& concepts = jc::Array(jc::Member(j, "concepts", ""), "/concepts");
+  const json& concepts = jc::Array(jc::Member(j, "concepts", ""), "concepts");
   for (std::size_t i = 0; i < concepts.size(); ++i) {
-    const std::string p = "/concepts/" + std::to_string(i);
+    const std::string p = jc::Item("concepts", i);
     const json& c = concepts[i];
     jc::Keys(c, {"id", "kind", "label", "words", "learned_from"}, p);
     Concept out;
     const long long id = jc::Integer(c, "id", p);  // range-checked before the conversion to int
-    if (id < 1 || id > 1000000) jc::Fail(p + "/id", "expected an id in 1..1000000");
+    if (id < 1 || id > 1000000) jc::Fail(jc::Child(p, "id"), "expected an id in 1..1000000");
     out.id = static_cast<int>(id);
     for (const Concept& prev : m.concepts_) {
-      if (prev.id == out.id) jc::Fail(p + "/id", "duplicate id " + std::to_string(out.id));
+      if (prev.id == out.id) jc::Fail(jc::Child(p, "id"), "duplicate id " + std::to_string(out.id));
     }
     const auto kind = ConceptKindFromName(jc::String(c, "kind", p));
-    if (!kind) jc::Fail(p + "/kind", "expected task, skill, object, location, relation or human");
+    if (!kind) jc::Fail(jc::Child(p, "kind"), "expected task, skill, object, location, relation or human");
     out.kind = *kind;
     out.label = jc::String(c, "label", p);
-    const json& words = jc::Array(jc::Member(c, "words", p), p + "/words");
+    const json& words = jc::Array(jc::Member(c, "words", p), jc::Child(p, "words"));
     for (std::size_t k = 0; k < words.size(); ++k) {
-      if (!words[k].is_string()) jc::Fail(p + "/words/" + std::to_string(k), "expected a string");
+      if (!words[k].is_string()) jc::Fail(jc::Item(jc::Child(p, "words"), k), "expected a string");
       out.words.push_back(words[k].get<std::string>());
     }
     out.learned_from = jc::String(c, "learned_from", p);
     m.next_id_ = std::max(m.next_id_, out.id + 1);
     m.concepts_.push_back(out);
   }
-  const json& edges = jc::Array(jc::Member(j, "edges", ""), "/edges");
+  const json& edges = jc::Array(jc::Member(j, "edges", ""), "edges");
   for (std::size_t i = 0; i < edges.size(); ++i) {
-    const std::string p = "/edges/" + std::to_string(i);
+    const std::string p = jc::Item("edges", i);
     jc::Keys(edges[i], {"from", "relation", "to"}, p);
     // Ids are in 1..1000000: anything else names no concept (and must not wrap into one as an int).
     const auto endpoint = [&](const char* key) {
       const long long id = jc::Integer(edges[i], key, p);
-      if (id < 1 || id > 1000000 || !m.Get(static_cast<int>(id))) jc::Fail(p + "/" + key, "no concept has this id");
+      if (id < 1 || id > 1000000 || !m.Get(static_cast<int>(id))) jc::Fail(jc::Child(p, key), "no concept has this id");
       return static_cast<int>(id);
     };
     const int from = endpoint("from");
@@ -167,28 +167,28 @@ SemanticMemory SemanticMemory::FromJson(const json& j) {
     const ConceptEdge e{from, relation, endpoint("to")};
     m.edges_.push_back(e);
   }
-  const json& goals = jc::Object(jc::Member(j, "task_goals", ""), "/task_goals");
+  const json& goals = jc::Object(jc::Member(j, "task_goals", ""), "task_goals");
   for (auto it = goals.begin(); it != goals.end(); ++it) {
-    const std::string p = "/task_goals/" + jc::PointerKey(it.key());
+    const std::string p = jc::Child("task_goals", it.key());
     if (!it->is_string()) jc::Fail(p, "expected a goal such as \"In(?obj, hand)\"");
     const auto g = knowledge::ParseGoal(it->get<std::string>());
     if (!g) jc::Fail(p, "expected a goal such as \"In(?obj, hand)\"");
     m.task_goals_[it.key()] = *g;
   }
-  const json& humans = jc::Array(jc::Member(j, "humans", ""), "/humans");
+  const json& humans = jc::Array(jc::Member(j, "humans", ""), "humans");
   for (std::size_t i = 0; i < humans.size(); ++i) {
-    const std::string p = "/humans/" + std::to_string(i);
+    const std::string p = jc::Item("humans", i);
     jc::Keys(humans[i], {"tag_id", "name", "dominant_hand"}, p);
     knowledge::Human h;
     const long long tag = jc::Integer(humans[i], "tag_id", p);
-    if (tag < 0 || tag > 49) jc::Fail(p + "/tag_id", "expected an ArUco 4x4_50 id in 0..49");
+    if (tag < 0 || tag > 49) jc::Fail(jc::Child(p, "tag_id"), "expected an ArUco 4x4_50 id in 0..49");
     h.tag_id = static_cast<int>(tag);
     h.name = jc::String(humans[i], "name", p);
     h.dominant_hand = jc::String(humans[i], "dominant_hand", p);
     if (h.dominant_hand != "left" && h.dominant_hand != "right" && !h.dominant_hand.empty()) {
-      jc::Fail(p + "/dominant_hand", "expected \"left\", \"right\" or \"\"");
+      jc::Fail(jc::Child(p, "dominant_hand"), "expected \"left\", \"right\" or \"\"");
     }
-    if (m.humans_.count(h.tag_id)) jc::Fail(p + "/tag_id", "duplicate tag id");
+    if (m.humans_.count(h.tag_id)) jc::Fail(jc::Child(p, "tag_id"), "duplicate tag id");
     m.humans_[h.tag_id] = h;
   }
   return m;

@@ -62,7 +62,7 @@ class SemanticMemory {
   const std::vector<ConceptEdge>& edges() const { return edges_; }
 
   nlohmann::json ToJson() const;
-  // Throws std::invalid_argument("<json path>: <what>") on a malformed document.
+  // Throws io::JsonInputError (sim/io/json_path.h: key path, what is wrong) on a malformed document.
   static SemanticMemory FromJson(const nlohmann::json& j);
 
  private:

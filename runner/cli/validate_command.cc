@@ -13,6 +13,7 @@
 #include "runner/input/scenario.h"
 #include "runner/input/script_knowledge.h"
 #include "runner/input/suite.h"
+#include "sim/io/json_path.h"
 
 namespace irl::runner {
 namespace {
@@ -29,11 +30,8 @@ void ValidateAgentState(const std::string& file, const std::string& text, const 
   agent::cognition::IrlAgent agent(config);
   try {
     agent.LoadState(nlohmann::json::parse(text));
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const std::size_t colon = what.find(": ");
-    throw InputError(file, colon == std::string::npos ? "" : what.substr(0, colon),
-                     colon == std::string::npos ? what : what.substr(colon + 2));
+  } catch (const io::JsonInputError& e) {
+    throw InputError(file, e.path(), e.message());
   }
 }
 

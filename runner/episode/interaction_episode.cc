@@ -19,6 +19,7 @@
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
+#include "sim/io/json_path.h"
 #include "sim/io/seed.h"
 #include "sim/recording.h"
 #include "sim/renderer.h"
@@ -64,11 +65,8 @@ EpisodeOutput RunInteractionEpisode(const Scenario& sc, const RunOptions& option
   if (!options.agent_state.is_null()) {
     try {
       agent.LoadState(options.agent_state);
-    } catch (const std::invalid_argument& e) {
-      const std::string what = e.what();
-      const std::size_t colon = what.find(": ");
-      throw InputError(options.agent_state_file, colon == std::string::npos ? "" : what.substr(0, colon),
-                       colon == std::string::npos ? what : what.substr(colon + 2));
+    } catch (const io::JsonInputError& e) {
+      throw InputError(options.agent_state_file, e.path(), e.message());
     }
   }
   // The oracle starts from what the testbench knows the robot was taught: the scenario's prior

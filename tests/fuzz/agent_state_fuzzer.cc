@@ -1,6 +1,6 @@
 // libFuzzer target: IrlAgent::LoadState on arbitrary bytes parsed as JSON (the file of
-// `irlbench run --agent-state`). A JSON syntax error or std::invalid_argument is the expected
-// outcome for bad input, with a printable message naming a JSON pointer, and a rejected state
+// `irlbench run --agent-state`). A JSON syntax error or an io::JsonInputError (a key path and a
+// printable message as fields) is the expected outcome for bad input, and a rejected state
 // leaves the agent unchanged. A state that loads must be usable: its skills expand
 // (SkillTrees), a person's branch can be added to pickup, and it saves and loads back
 // identically. Any other exception, a crash or a sanitizer report is a bug.
@@ -15,6 +15,7 @@
 
 #include "agent/cognition/irl_agent.h"
 #include "agent/cognition/skill_library.h"
+#include "sim/io/json_path.h"
 #include "tests/fuzz/fuzz_util.h"
 #include "tests/support/build_paths.h"
 
@@ -48,10 +49,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const nlohmann::json before = agent.SaveState();
   try {
     agent.LoadState(state);
-  } catch (const std::invalid_argument& e) {
+  } catch (const irl::io::JsonInputError& e) {
     irl::fuzz::CheckMessage(e.what());
     const std::string what = e.what();
-    if (what.rfind("/", 0) != 0 && what.rfind("(root)", 0) != 0) irl::fuzz::Bug("no JSON pointer in: " + what);
+    if (e.message().empty()) irl::fuzz::Bug("no message in: " + what);
     if (agent.SaveState() != before) irl::fuzz::Bug("a rejected state changed the agent: " + what);
     return 0;
   } catch (const std::exception& e) {

@@ -163,15 +163,15 @@ TEST(SerializationTest, UnknownTypeNamesItsJsonPath) {
       {"type": "Flag", "name": "a", "parameters": {"value": true}},
       {"type": "Fallback", "name": "b", "children": [{"type": "Grab", "name": "g"}]}]})",
                                          registry);
-  EXPECT_EQ(path, "/children/1/children/0/type");
+  EXPECT_EQ(path, "children[1].children[0].type");
   EXPECT_NE(message.find("unknown node type 'Grab'"), std::string::npos) << message;
   EXPECT_NE(message.find("IsInHand"), std::string::npos) << message;  // lists the known types
   try {
     NodeFromJson(nlohmann::json{{"type", "Grab"}, {"name", "g"}}, registry);
     FAIL();
   } catch (const SerializationError& e) {
-    EXPECT_EQ(e.json_path(), "/type");
-    EXPECT_NE(std::string(e.what()).find("behaviour-tree JSON at /type: unknown node type 'Grab'"),
+    EXPECT_EQ(e.json_path(), "type");
+    EXPECT_NE(std::string(e.what()).find("behaviour-tree JSON at type: unknown node type 'Grab'"),
               std::string::npos)
         << e.what();
   }
@@ -188,41 +188,41 @@ TEST(SerializationTest, StructuralErrorsNameTheirJsonPath) {
   const Case cases[] = {
       {R"([1, 2])", "", "expected a node object"},
       {R"({"name": "x"})", "", "missing \"type\""},
-      {R"({"type": 3, "name": "x"})", "/type", "expected a string"},
+      {R"({"type": 3, "name": "x"})", "type", "expected a string"},
       {R"({"type": "Sequence"})", "", "missing \"name\""},
-      {R"({"type": "Sequence", "name": ""})", "/name", "non-empty"},
-      {R"({"type": "Sequence", "name": "a/b"})", "/name", "no '/'"},
-      {R"({"type": "Sequence", "name": "s", "colour": "red"})", "/colour", "unknown key 'colour'"},
-      {R"({"type": "Sequence", "name": "s", "parameters": []})", "/parameters", "expected an object"},
-      {R"({"type": "Sequence", "name": "s", "parameters": {"x": 1}})", "/parameters/x",
+      {R"({"type": "Sequence", "name": ""})", "name", "non-empty"},
+      {R"({"type": "Sequence", "name": "a/b"})", "name", "no '/'"},
+      {R"({"type": "Sequence", "name": "s", "colour": "red"})", "colour", "unknown key 'colour'"},
+      {R"({"type": "Sequence", "name": "s", "parameters": []})", "parameters", "expected an object"},
+      {R"({"type": "Sequence", "name": "s", "parameters": {"x": 1}})", "parameters.x",
        "unknown parameter 'x'"},
-      {R"({"type": "Sequence", "name": "s", "children": {}})", "/children", "expected an array"},
+      {R"({"type": "Sequence", "name": "s", "children": {}})", "children", "expected an array"},
       {R"({"type": "Sequence", "name": "s", "children": [{"type": "Flag", "name": "a", "parameters": {"value": true}},
                                                          {"type": "Flag", "name": "a", "parameters": {"value": false}}]})",
-       "/children/1/name", "duplicate sibling name 'a'"},
+       "children[1].name", "duplicate sibling name 'a'"},
       {R"({"type": "Retry", "name": "r", "parameters": {"num_attempts": "three"}, "children": [
             {"type": "Flag", "name": "a", "parameters": {"value": true}}]})",
-       "/parameters/num_attempts", "expected an integer"},
+       "parameters.num_attempts", "expected an integer"},
       {R"({"type": "Retry", "name": "r", "parameters": {"num_attempts": 0}, "children": [
             {"type": "Flag", "name": "a", "parameters": {"value": true}}]})",
-       "/parameters/num_attempts", "1..1000000"},
+       "parameters.num_attempts", "1..1000000"},
       {R"({"type": "Retry", "name": "r", "children": [{"type": "Flag", "name": "a", "parameters": {"value": true}}]})",
-       "/parameters/num_attempts", "missing parameter 'num_attempts'"},
+       "parameters.num_attempts", "missing parameter 'num_attempts'"},
       {R"({"type": "Inverter", "name": "i"})", "", "needs exactly one child, has 0"},
       {R"({"type": "Inverter", "name": "i", "children": [{"type": "Flag", "name": "a", "parameters": {"value": true}},
                                                          {"type": "Flag", "name": "b", "parameters": {"value": true}}]})",
-       "/children/1", "needs exactly one child, has 2"},
+       "children[1]", "needs exactly one child, has 2"},
       {R"({"type": "Flag", "name": "a", "parameters": {"value": true}, "children": [{"type": "Sequence", "name": "s"}]})",
-       "/children/0", "has no children"},
+       "children[0]", "has no children"},
       {R"({"type": "Parallel", "name": "p", "parameters": {"success_threshold": 3, "failure_threshold": 1},
            "children": [{"type": "Flag", "name": "a", "parameters": {"value": true}}]})",
-       "/parameters", "can never succeed"},
+       "parameters", "can never succeed"},
       {R"({"type": "Parallel", "name": "p", "parameters": {"success_threshold": 0, "failure_threshold": 1}})",
-       "/parameters/success_threshold", "non-zero"},
+       "parameters.success_threshold", "non-zero"},
       {R"({"type": "Sequence", "name": "s", "children": [{"type": "IsInHand", "name": "h", "parameters": {"object": 7}}]})",
-       "/children/0/parameters/object", "expected a string"},
+       "children[0].parameters.object", "expected a string"},
       {R"({"type": "Sequence", "name": "s", "children": [{"type": "IsInHand", "name": "h"}]})",
-       "/children/0/parameters/object", "missing parameter 'object'"},
+       "children[0].parameters.object", "missing parameter 'object'"},
       {R"({"type": "Sequence", "name": "s",)", "", "invalid JSON"},
   };
   for (const Case& c : cases) {
@@ -232,11 +232,10 @@ TEST(SerializationTest, StructuralErrorsNameTheirJsonPath) {
   }
 }
 
-TEST(SerializationTest, JsonPointerEscapesKeys) {
-  EXPECT_EQ(JsonPointerEscape("a/b~c"), "a~1b~0c");
+TEST(SerializationTest, KeyPathsWriteKeysAsTheyAre) {
   const NodeRegistry registry;
   const auto [path, message] = LoadError(R"({"type": "Sequence", "name": "s", "a/b": 1})", registry);
-  EXPECT_EQ(path, "/a~1b");
+  EXPECT_EQ(path, "a/b");
 }
 
 TEST(NodeRegistryTest, BuiltInsAndRegistration) {

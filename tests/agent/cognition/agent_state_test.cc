@@ -1,6 +1,6 @@
 // Tests of IrlAgent::SaveState / LoadState (agent/cognition/irl_agent.h): the saved memories load
 // back to the same state, and a malformed state (user input: `--agent-state FILE`) throws
-// std::invalid_argument "<json pointer>: <what>" and leaves the agent as it was. Also
+// io::JsonInputError (key path, what is wrong) and leaves the agent as it was. Also
 // replays the inputs the agent-state fuzzer found (tests/data/fuzz_regressions/agent_state/).
 #include "agent/cognition/irl_agent.h"
 
@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "sim/io/json_path.h"
 #include "tests/support/build_paths.h"
 
 namespace irl::agent::cognition {
@@ -94,20 +96,19 @@ class AgentState : public ::testing::Test {
     learned_ = LearnedState(*agent_);
   }
 
-  // LoadState(edited learned state) throws with `pointer` and `what`, and the agent (which
+  // LoadState(edited learned state) throws at `path` with `what`, and the agent (which
   // had loaded the learned state) is unchanged.
-  void ExpectRejected(const std::function<void(json&)>& edit, const std::string& pointer, const std::string& what) {
+  void ExpectRejected(const std::function<void(json&)>& edit, const std::string& path, const std::string& what) {
     agent_->LoadState(learned_);
     const json before = agent_->SaveState();
     json bad = learned_;
     edit(bad);
     try {
       agent_->LoadState(bad);
-      ADD_FAILURE() << "accepted a malformed state; expected " << pointer << ": " << what;
-    } catch (const std::invalid_argument& e) {
-      const std::string msg = e.what();
-      EXPECT_EQ(msg.rfind(pointer + ": ", 0), 0u) << "expected pointer `" << pointer << "` in: " << msg;
-      EXPECT_NE(msg.find(what), std::string::npos) << "expected `" << what << "` in: " << msg;
+      ADD_FAILURE() << "accepted a malformed state; expected " << path << ": " << what;
+    } catch (const io::JsonInputError& e) {
+      EXPECT_EQ(e.path(), path) << e.what();
+      EXPECT_NE(e.message().find(what), std::string::npos) << "expected `" << what << "` in: " << e.what();
     }
     EXPECT_EQ(agent_->SaveState(), before) << "a rejected state changed the agent";
   }
@@ -160,52 +161,52 @@ TEST_F(AgentState, TheScenarioPeopleStayKnown) {
 }
 
 TEST_F(AgentState, WrongFormatOrVersion) {
-  ExpectRejected([](json& s) { s["format"] = "irlbench-agent"; }, "/format", "expected \"irlbench-agent-state\"");
-  ExpectRejected([](json& s) { s["format"] = 1; }, "/format", "expected a string");
-  ExpectRejected([](json& s) { s["version"] = 2; }, "/version", "expected 1");
-  ExpectRejected([](json& s) { s["version"] = "1"; }, "/version", "expected an integer");
-  ExpectRejected([](json& s) { s.erase("version"); }, "(root)", "missing key \"version\"");
-  ExpectRejected([](json& s) { s["extra"] = true; }, "/extra", "unknown key");
-  ExpectRejected([](json& s) { s = json::array(); }, "(root)", "expected an object");
+  ExpectRejected([](json& s) { s["format"] = "irlbench-agent"; }, "format", "expected \"irlbench-agent-state\"");
+  ExpectRejected([](json& s) { s["format"] = 1; }, "format", "expected a string");
+  ExpectRejected([](json& s) { s["version"] = 2; }, "version", "expected 1");
+  ExpectRejected([](json& s) { s["version"] = "1"; }, "version", "expected an integer");
+  ExpectRejected([](json& s) { s.erase("version"); }, "", "missing key \"version\"");
+  ExpectRejected([](json& s) { s["extra"] = true; }, "extra", "unknown key");
+  ExpectRejected([](json& s) { s = json::array(); }, "", "expected an object");
 }
 
 TEST_F(AgentState, AMissingMemoryIsNamedAtTheRoot) {
-  ExpectRejected([](json& s) { s.erase("semantic"); }, "(root)", "missing key \"semantic\"");
-  ExpectRejected([](json& s) { s.erase("procedural"); }, "(root)", "missing key \"procedural\"");
-  ExpectRejected([](json& s) { s.erase("perceptual"); }, "(root)", "missing key \"perceptual\"");
-  ExpectRejected([](json& s) { s.erase("part_words"); }, "(root)", "missing key \"part_words\"");
+  ExpectRejected([](json& s) { s.erase("semantic"); }, "", "missing key \"semantic\"");
+  ExpectRejected([](json& s) { s.erase("procedural"); }, "", "missing key \"procedural\"");
+  ExpectRejected([](json& s) { s.erase("perceptual"); }, "", "missing key \"perceptual\"");
+  ExpectRejected([](json& s) { s.erase("part_words"); }, "", "missing key \"part_words\"");
 }
 
 TEST_F(AgentState, ErrorsInsideAMemoryArePrefixedWithItsPointer) {
   ExpectRejected([](json& s) { s["semantic"]["humans"][0]["dominant_hand"] = "up"; },
-                 "/semantic/humans/0/dominant_hand", "expected \"left\"");
-  ExpectRejected([](json& s) { s["semantic"] = 3; }, "/semantic", "expected an object");
-  ExpectRejected([](json& s) { s["semantic"]["edges"][0]["to"] = 12345; }, "/semantic/edges/0/to",
+                 "semantic.humans[0].dominant_hand", "expected \"left\"");
+  ExpectRejected([](json& s) { s["semantic"] = 3; }, "semantic", "expected an object");
+  ExpectRejected([](json& s) { s["semantic"]["edges"][0]["to"] = 12345; }, "semantic.edges[0].to",
                  "no concept has this id");
-  ExpectRejected([](json& s) { s["procedural"] = json::object(); }, "/procedural", "expected an array");
-  ExpectRejected([](json& s) { s["procedural"][0]["prior"] = 1; }, "/procedural/0/prior", "expected true or false");
+  ExpectRejected([](json& s) { s["procedural"] = json::object(); }, "procedural", "expected an array");
+  ExpectRejected([](json& s) { s["procedural"][0]["prior"] = 1; }, "procedural[0].prior", "expected true or false");
   ExpectRejected([](json& s) { s["perceptual"]["objects"]["screwdriver"]["height_m"] = "tall"; },
-                 "/perceptual/objects/screwdriver/height_m", "expected a number");
-  ExpectRejected([](json& s) { s["part_words"][0].erase("part"); }, "/part_words/0", "missing key \"part\"");
-  ExpectRejected([](json& s) { s["part_words"][0]["part"] = 3; }, "/part_words/0/part", "expected a string");
-  ExpectRejected([](json& s) { s["part_words"] = "handle"; }, "/part_words", "expected an array");
+                 "perceptual.objects.screwdriver.height_m", "expected a number");
+  ExpectRejected([](json& s) { s["part_words"][0].erase("part"); }, "part_words[0]", "missing key \"part\"");
+  ExpectRejected([](json& s) { s["part_words"][0]["part"] = 3; }, "part_words[0].part", "expected a string");
+  ExpectRejected([](json& s) { s["part_words"] = "handle"; }, "part_words", "expected an array");
 }
 
 TEST_F(AgentState, MissingPriorSkill) {
-  ExpectRejected([](json& s) { s["procedural"].erase(SkillIndex(s, "putin")); }, "/procedural",
+  ExpectRejected([](json& s) { s["procedural"].erase(SkillIndex(s, "putin")); }, "procedural",
                  "the prior skill \"putin\" is missing");
-  ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "pickup")]["prior"] = false; }, "/procedural",
+  ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "pickup")]["prior"] = false; }, "procedural",
                  "the prior skill \"pickup\" is missing");
 }
 
 TEST_F(AgentState, LearnedStepNamingAnUnknownSkill) {
   ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "give")]["steps"][1]["skill"] = "dance"; },
-                 "/procedural", "skill \"give\" step 1 uses an unknown skill");
+                 "procedural", "skill \"give\" step 1 uses an unknown skill");
 }
 
 TEST_F(AgentState, ProcedureCallingItself) {
   ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "give")]["steps"][0]["skill"] = "give"; },
-                 "/procedural/0/steps/0/skill", "calls itself");
+                 "procedural[0].steps[0].skill", "calls itself");
   // Through another learned task: SkillTrees() would recurse forever.
   ExpectRejected(
       [](json& s) {
@@ -215,25 +216,25 @@ TEST_F(AgentState, ProcedureCallingItself) {
         s["procedural"].push_back(take);
         s["procedural"][SkillIndex(s, "give")]["steps"].push_back({{"skill", "take"}, {"args", {"?obj"}}});
       },
-      "/procedural/0/steps/2/skill", "calls itself");
+      "procedural[0].steps[2].skill", "calls itself");
 }
 
 TEST_F(AgentState, CorruptTrees) {
   ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "pickup")]["tree"]["type"] = "Teleport"; },
-                 "/procedural", "skill \"pickup\" tree does not load");
-  ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "putin")]["tree"] = nullptr; }, "/procedural",
+                 "procedural", "skill \"pickup\" tree does not load");
+  ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "putin")]["tree"] = nullptr; }, "procedural",
                  "skill \"putin\" tree does not load");
   ExpectRejected(
       [](json& s) { s["procedural"][SkillIndex(s, "pickup")]["tree"]["children"][0]["parameters"]["impasse"] = 7; },
-      "/procedural", "skill \"pickup\" tree does not load");
+      "procedural", "skill \"pickup\" tree does not load");
   ExpectRejected([](json& s) { s["procedural"][SkillIndex(s, "putin")]["tree"]["children"][0]["children"] =
                       json::array({{{"type", "Retreat"}, {"name", "r"}, {"parameters", json::object()}}}); },
-                 "/procedural", "skill \"putin\" tree does not load");
+                 "procedural", "skill \"putin\" tree does not load");
   // A tree that loads but is not a pickup the agent can grow (no grasp_by_preference
   // fallback): learning a grasp would fail in the middle of an episode.
   ExpectRejected(
       [](json& s) { s["procedural"][SkillIndex(s, "pickup")]["tree"] = s["procedural"][SkillIndex(s, "putin")]["tree"]; },
-      "/procedural", "skill \"pickup\"");
+      "procedural", "skill \"pickup\"");
 }
 
 // Every input the agent-state fuzzer found: a clean load or a std::invalid_argument, and a

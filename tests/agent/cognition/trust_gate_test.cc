@@ -47,11 +47,11 @@ TEST(TrustGate, ConfigurationChecksNameTheKey) {
   EXPECT_EQ(ValidateTrustConfig(TrustConfig{}), "");
   EXPECT_EQ(ValidateTrustConfig(Schedule({{0, 0.1}, {4, 0.5}})), "");
   TrustConfig c = Schedule({{1, 0.1}});
-  EXPECT_NE(ValidateTrustConfig(c).find("schedule/0/from_decision"), std::string::npos);
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule[0].from_decision"), std::string::npos);
   c = Schedule({{0, 0.1}, {0, 0.2}});
-  EXPECT_NE(ValidateTrustConfig(c).find("schedule/1/from_decision"), std::string::npos);
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule[1].from_decision"), std::string::npos);
   c = Schedule({{0, std::numeric_limits<double>::quiet_NaN()}});
-  EXPECT_NE(ValidateTrustConfig(c).find("schedule/0/threshold"), std::string::npos);
+  EXPECT_NE(ValidateTrustConfig(c).find("schedule[0].threshold"), std::string::npos);
   c = Schedule({});
   EXPECT_NE(ValidateTrustConfig(c).find("schedule"), std::string::npos);
   c = Schedule({{0, 0.5}});

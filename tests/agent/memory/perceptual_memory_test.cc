@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/io/json_path.h"
+
 namespace irl::agent::memory {
 namespace {
 using nlohmann::json;
@@ -46,14 +48,13 @@ PerceptualMemory Example() {
   return m;
 }
 
-void ExpectError(const json& j, const std::string& pointer, const std::string& what) {
+void ExpectError(const json& j, const std::string& path, const std::string& what) {
   try {
     PerceptualMemory::FromJson(j);
     ADD_FAILURE() << "accepted " << j.dump();
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(pointer + ": ", 0), 0u) << "expected pointer `" << pointer << "` in: " << msg;
-    EXPECT_NE(msg.find(what), std::string::npos) << "expected `" << what << "` in: " << msg;
+  } catch (const io::JsonInputError& e) {
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(e.message().find(what), std::string::npos) << "expected `" << what << "` in: " << e.what();
   }
 }
 
@@ -106,64 +107,64 @@ TEST(PerceptualMemory, JsonRoundTrip) {
 }
 
 TEST(PerceptualMemoryJson, MissingKeysAndWrongTypes) {
-  ExpectError(json::array(), "(root)", "expected an object");
-  ExpectError(Edited([](json& j) { j.erase("objects"); }), "(root)", "missing key \"objects\"");
-  ExpectError(Edited([](json& j) { j["objects"]["wrench"].erase("width_m"); }), "/objects/wrench",
+  ExpectError(json::array(), "", "expected an object");
+  ExpectError(Edited([](json& j) { j.erase("objects"); }), "", "missing key \"objects\"");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"].erase("width_m"); }), "objects.wrench",
               "missing key \"width_m\"");
-  ExpectError(Edited([](json& j) { j["affordances"][0].erase("human"); }), "/affordances/0",
+  ExpectError(Edited([](json& j) { j["affordances"][0].erase("human"); }), "affordances[0]",
               "missing key \"human\"");
-  ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][1].erase("time_s"); }), "/affordances/0/demos/1",
+  ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][1].erase("time_s"); }), "affordances[0].demos[1]",
               "missing key \"time_s\"");
-  ExpectError(Edited([](json& j) { j["objects"] = json::array(); }), "/objects", "expected an object");
-  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["height_m"] = "1"; }), "/objects/wrench/height_m",
+  ExpectError(Edited([](json& j) { j["objects"] = json::array(); }), "objects", "expected an object");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["height_m"] = "1"; }), "objects.wrench.height_m",
               "expected a number");
-  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["mean_rgb"] = {1, 2}; }), "/objects/wrench/mean_rgb",
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["mean_rgb"] = {1, 2}; }), "objects.wrench.mean_rgb",
               "expected 3 numbers");
   ExpectError(Edited([](json& j) { j["objects"]["wrench"]["mean_rgb"][1] = "red"; }),
-              "/objects/wrench/mean_rgb/1", "expected a finite number");
+              "objects.wrench.mean_rgb[1]", "expected a finite number");
   ExpectError(Edited([](json& j) { j["affordances"][1]["demos"][0]["authorised"] = 1; }),
-              "/affordances/1/demos/0/authorised", "expected true or false");
+              "affordances[1].demos[0].authorised", "expected true or false");
   ExpectError(Edited([](json& j) { j["affordances"][1]["demos"][0]["midpoint_O"] = {0.1, 0.2, 0.3}; }),
-              "/affordances/1/demos/0/midpoint_O", "expected 2 numbers");
-  ExpectError(Edited([](json& j) { j["affordances"] = json::object(); }), "/affordances", "expected an array");
+              "affordances[1].demos[0].midpoint_O", "expected 2 numbers");
+  ExpectError(Edited([](json& j) { j["affordances"] = json::object(); }), "affordances", "expected an array");
 }
 
 TEST(PerceptualMemoryJson, UnknownKeysAndMethod) {
-  ExpectError(Edited([](json& j) { j["networks"] = json::array(); }), "/networks", "unknown key");
-  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["shape"] = "long"; }), "/objects/wrench/shape",
+  ExpectError(Edited([](json& j) { j["networks"] = json::array(); }), "networks", "unknown key");
+  ExpectError(Edited([](json& j) { j["objects"]["wrench"]["shape"] = "long"; }), "objects.wrench.shape",
               "unknown key");
   ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][0]["force"] = 1; }),
-              "/affordances/0/demos/0/force", "unknown key");
-  ExpectError(Edited([](json& j) { j["affordances"][2]["method"] = "network"; }), "/affordances/2/method",
+              "affordances[0].demos[0].force", "unknown key");
+  ExpectError(Edited([](json& j) { j["affordances"][2]["method"] = "network"; }), "affordances[2].method",
               "\"demonstrated_point\"");
 }
 
 TEST(PerceptualMemoryJson, DuplicatePairAndNoAuthorisedDemonstration) {
   ExpectError(Edited([](json& j) { j["affordances"][2]["human"] = j["affordances"][1]["human"]; }),
-              "/affordances/2", "duplicate (human, object) pair");
+              "affordances[2]", "duplicate (human, object) pair");
   ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][0]["authorised"] = false; }),
-              "/affordances/0/demos", "at least one authorised demonstration");
-  ExpectError(Edited([](json& j) { j["affordances"][1]["demos"] = json::array(); }), "/affordances/1/demos",
+              "affordances[0].demos", "at least one authorised demonstration");
+  ExpectError(Edited([](json& j) { j["affordances"][1]["demos"] = json::array(); }), "affordances[1].demos",
               "at least one authorised demonstration");
 }
 
 TEST(PerceptualMemoryJson, NonFiniteNumbers) {
   const double inf = std::numeric_limits<double>::infinity();
-  ExpectError(Edited([&](json& j) { j["objects"]["wrench"]["height_m"] = inf; }), "/objects/wrench/height_m",
+  ExpectError(Edited([&](json& j) { j["objects"]["wrench"]["height_m"] = inf; }), "objects.wrench.height_m",
               "expected a finite number");
   ExpectError(Edited([](json& j) { j["objects"]["screwdriver"]["mean_rgb"][0] = std::nan(""); }),
-              "/objects/screwdriver/mean_rgb/0", "expected a finite number");
+              "objects.screwdriver.mean_rgb[0]", "expected a finite number");
   ExpectError(Edited([&](json& j) { j["affordances"][0]["demos"][1]["thumb_B"][2] = -inf; }),
-              "/affordances/0/demos/1/thumb_B/2", "expected a finite number");
+              "affordances[0].demos[1].thumb_B[2]", "expected a finite number");
   ExpectError(Edited([](json& j) { j["affordances"][0]["demos"][0]["closing_O"] = std::nan(""); }),
-              "/affordances/0/demos/0/closing_O", "expected a finite number");
+              "affordances[0].demos[0].closing_O", "expected a finite number");
 }
 
 TEST(PerceptualMemoryJson, ObjectWordsAreEscapedInThePointer) {
   json j = Example().ToJson();
   j["objects"]["a/b~c"] = j["objects"]["wrench"];
   j["objects"]["a/b~c"]["length_m"] = nullptr;
-  ExpectError(j, "/objects/a~1b~0c/length_m", "expected a number");
+  ExpectError(j, "objects.a/b~c.length_m", "expected a number");
 }
 
 }  // namespace

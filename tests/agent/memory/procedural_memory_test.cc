@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/io/json_path.h"
+
 namespace irl::agent::memory {
 namespace {
 using nlohmann::json;
@@ -25,14 +27,13 @@ ProceduralMemory Example() {
   return m;
 }
 
-void ExpectError(const json& j, const std::string& pointer, const std::string& what) {
+void ExpectError(const json& j, const std::string& path, const std::string& what) {
   try {
     ProceduralMemory::FromJson(j);
     ADD_FAILURE() << "accepted " << j.dump();
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(pointer + ": ", 0), 0u) << "expected pointer `" << pointer << "` in: " << msg;
-    EXPECT_NE(msg.find(what), std::string::npos) << "expected `" << what << "` in: " << msg;
+  } catch (const io::JsonInputError& e) {
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(e.message().find(what), std::string::npos) << "expected `" << what << "` in: " << e.what();
   }
 }
 
@@ -73,31 +74,31 @@ TEST(ProceduralMemory, JsonRoundTrip) {
 }
 
 TEST(ProceduralMemoryJson, MissingKeysAndWrongTypes) {
-  ExpectError(json::object(), "(root)", "expected an array");
-  ExpectError(Edited([](json& j) { j[0].erase("prior"); }), "/0", "missing key \"prior\"");
-  ExpectError(Edited([](json& j) { j[1].erase("tree"); }), "/1", "missing key \"tree\"");
-  ExpectError(Edited([](json& j) { j[0]["steps"][0].erase("args"); }), "/0/steps/0", "missing key \"args\"");
-  ExpectError(Edited([](json& j) { j[0]["prior"] = "false"; }), "/0/prior", "expected true or false");
-  ExpectError(Edited([](json& j) { j[0]["name"] = 7; }), "/0/name", "expected a string");
-  ExpectError(Edited([](json& j) { j[0]["params"] = "?obj"; }), "/0/params", "expected an array");
-  ExpectError(Edited([](json& j) { j[0]["params"].push_back(1); }), "/0/params/1", "expected a string");
-  ExpectError(Edited([](json& j) { j[0]["steps"][1]["args"][0] = nullptr; }), "/0/steps/1/args/0",
+  ExpectError(json::object(), "", "expected an array");
+  ExpectError(Edited([](json& j) { j[0].erase("prior"); }), "[0]", "missing key \"prior\"");
+  ExpectError(Edited([](json& j) { j[1].erase("tree"); }), "[1]", "missing key \"tree\"");
+  ExpectError(Edited([](json& j) { j[0]["steps"][0].erase("args"); }), "[0].steps[0]", "missing key \"args\"");
+  ExpectError(Edited([](json& j) { j[0]["prior"] = "false"; }), "[0].prior", "expected true or false");
+  ExpectError(Edited([](json& j) { j[0]["name"] = 7; }), "[0].name", "expected a string");
+  ExpectError(Edited([](json& j) { j[0]["params"] = "?obj"; }), "[0].params", "expected an array");
+  ExpectError(Edited([](json& j) { j[0]["params"].push_back(1); }), "[0].params[1]", "expected a string");
+  ExpectError(Edited([](json& j) { j[0]["steps"][1]["args"][0] = nullptr; }), "[0].steps[1].args[0]",
               "expected a string");
-  ExpectError(Edited([](json& j) { j[0]["steps"] = nullptr; }), "/0/steps", "expected an array");
-  ExpectError(Edited([](json& j) { j[0]["steps"][0] = "pickup(?obj)"; }), "/0/steps/0", "expected an object");
-  ExpectError(Edited([](json& j) { j[1]["tree"] = json::array(); }), "/1/tree", "expected a behaviour tree or null");
-  ExpectError(Edited([](json& j) { j[1]["tree"] = "tree"; }), "/1/tree", "expected a behaviour tree or null");
-  ExpectError(Edited([](json& j) { j[2] = 3; }), "/2", "expected an object");
+  ExpectError(Edited([](json& j) { j[0]["steps"] = nullptr; }), "[0].steps", "expected an array");
+  ExpectError(Edited([](json& j) { j[0]["steps"][0] = "pickup(?obj)"; }), "[0].steps[0]", "expected an object");
+  ExpectError(Edited([](json& j) { j[1]["tree"] = json::array(); }), "[1].tree", "expected a behaviour tree or null");
+  ExpectError(Edited([](json& j) { j[1]["tree"] = "tree"; }), "[1].tree", "expected a behaviour tree or null");
+  ExpectError(Edited([](json& j) { j[2] = 3; }), "[2]", "expected an object");
 }
 
 TEST(ProceduralMemoryJson, UnknownKeys) {
-  ExpectError(Edited([](json& j) { j[1]["cost"] = 1; }), "/1/cost", "unknown key");
-  ExpectError(Edited([](json& j) { j[0]["steps"][1]["when"] = 1; }), "/0/steps/1/when", "unknown key");
+  ExpectError(Edited([](json& j) { j[1]["cost"] = 1; }), "[1].cost", "unknown key");
+  ExpectError(Edited([](json& j) { j[0]["steps"][1]["when"] = 1; }), "[0].steps[1].when", "unknown key");
 }
 
 TEST(ProceduralMemoryJson, DuplicateAndEmptySkillNames) {
-  ExpectError(Edited([](json& j) { j[2]["name"] = "give"; }), "/2/name", "duplicate skill \"give\"");
-  ExpectError(Edited([](json& j) { j[0]["name"] = ""; }), "/0/name", "expected a skill name");
+  ExpectError(Edited([](json& j) { j[2]["name"] = "give"; }), "[2].name", "duplicate skill \"give\"");
+  ExpectError(Edited([](json& j) { j[0]["name"] = ""; }), "[0].name", "expected a skill name");
 }
 
 TEST(ProceduralMemoryJson, AProcedureThatCallsItselfIsRejected) {
@@ -107,10 +108,10 @@ TEST(ProceduralMemoryJson, AProcedureThatCallsItselfIsRejected) {
                {"steps", {{{"skill", "give"}, {"args", {"?obj"}}}}}, {"tree", nullptr}, {"learned_from", "x"}});
   j[0]["steps"].push_back({{"skill", "take"}, {"args", {"?obj"}}});  // j[0] is give (sorted)
   ASSERT_EQ(j[0]["name"], "give");
-  ExpectError(j, "/0/steps/2/skill", "calls itself");
+  ExpectError(j, "[0].steps[2].skill", "calls itself");
   json self = Example().ToJson();
   self[0]["steps"][0]["skill"] = "give";
-  ExpectError(self, "/0/steps/0/skill", "calls itself");
+  ExpectError(self, "[0].steps[0].skill", "calls itself");
 }
 
 }  // namespace

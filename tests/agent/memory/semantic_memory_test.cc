@@ -1,6 +1,6 @@
 // Tests of agent/memory/semantic_memory.h: concepts with unique ids grounded to words,
 // relations, task goals, the database of people, and the strict JSON reading of the
-// agent-state file (each error names its RFC 6901 pointer).
+// agent-state file (each error names its key path, sim/io/json_path.h).
 #include "agent/memory/semantic_memory.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+
+#include "sim/io/json_path.h"
 
 namespace irl::agent::memory {
 namespace {
@@ -38,16 +40,14 @@ SemanticMemory Example() {
   return m;
 }
 
-// FromJson(j) throws std::invalid_argument whose message starts with "<pointer>: " and
-// contains `what`.
-void ExpectError(const json& j, const std::string& pointer, const std::string& what) {
+// FromJson(j) throws io::JsonInputError at `path` whose message contains `what`.
+void ExpectError(const json& j, const std::string& path, const std::string& what) {
   try {
     SemanticMemory::FromJson(j);
     ADD_FAILURE() << "accepted " << j.dump();
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(pointer + ": ", 0), 0u) << "expected pointer `" << pointer << "` in: " << msg;
-    EXPECT_NE(msg.find(what), std::string::npos) << "expected `" << what << "` in: " << msg;
+  } catch (const io::JsonInputError& e) {
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(e.message().find(what), std::string::npos) << "expected `" << what << "` in: " << e.what();
   }
 }
 
@@ -166,81 +166,81 @@ TEST(SemanticMemory, NewIdsAfterLoadingAreFresh) {
 }
 
 TEST(SemanticMemoryJson, MissingKeys) {
-  ExpectError(Edited([](json& j) { j.erase("concepts"); }), "(root)", "missing key \"concepts\"");
-  ExpectError(Edited([](json& j) { j.erase("humans"); }), "(root)", "missing key \"humans\"");
-  ExpectError(Edited([](json& j) { j["concepts"][2].erase("label"); }), "/concepts/2", "missing key \"label\"");
-  ExpectError(Edited([](json& j) { j["edges"][0].erase("to"); }), "/edges/0", "missing key \"to\"");
-  ExpectError(Edited([](json& j) { j["humans"][1].erase("dominant_hand"); }), "/humans/1",
+  ExpectError(Edited([](json& j) { j.erase("concepts"); }), "", "missing key \"concepts\"");
+  ExpectError(Edited([](json& j) { j.erase("humans"); }), "", "missing key \"humans\"");
+  ExpectError(Edited([](json& j) { j["concepts"][2].erase("label"); }), "concepts[2]", "missing key \"label\"");
+  ExpectError(Edited([](json& j) { j["edges"][0].erase("to"); }), "edges[0]", "missing key \"to\"");
+  ExpectError(Edited([](json& j) { j["humans"][1].erase("dominant_hand"); }), "humans[1]",
               "missing key \"dominant_hand\"");
 }
 
 TEST(SemanticMemoryJson, WrongTypes) {
-  ExpectError(json::array(), "(root)", "expected an object");
-  ExpectError(Edited([](json& j) { j["concepts"] = json::object(); }), "/concepts", "expected an array");
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = "1"; }), "/concepts/0/id", "expected an integer");
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 1.5; }), "/concepts/0/id", "expected an integer");
-  ExpectError(Edited([](json& j) { j["concepts"][1]["words"] = "pickup"; }), "/concepts/1/words",
+  ExpectError(json::array(), "", "expected an object");
+  ExpectError(Edited([](json& j) { j["concepts"] = json::object(); }), "concepts", "expected an array");
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = "1"; }), "concepts[0].id", "expected an integer");
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 1.5; }), "concepts[0].id", "expected an integer");
+  ExpectError(Edited([](json& j) { j["concepts"][1]["words"] = "pickup"; }), "concepts[1].words",
               "expected an array");
-  ExpectError(Edited([](json& j) { j["concepts"][1]["words"][0] = 3; }), "/concepts/1/words/0",
+  ExpectError(Edited([](json& j) { j["concepts"][1]["words"][0] = 3; }), "concepts[1].words[0]",
               "expected a string");
-  ExpectError(Edited([](json& j) { j["concepts"][0]["kind"] = "verb"; }), "/concepts/0/kind", "expected task");
-  ExpectError(Edited([](json& j) { j["edges"][0]["relation"] = nullptr; }), "/edges/0/relation",
+  ExpectError(Edited([](json& j) { j["concepts"][0]["kind"] = "verb"; }), "concepts[0].kind", "expected task");
+  ExpectError(Edited([](json& j) { j["edges"][0]["relation"] = nullptr; }), "edges[0].relation",
               "expected a string");
-  ExpectError(Edited([](json& j) { j["task_goals"] = json::array(); }), "/task_goals", "expected an object");
-  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = true; }), "/humans/0/tag_id",
+  ExpectError(Edited([](json& j) { j["task_goals"] = json::array(); }), "task_goals", "expected an object");
+  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = true; }), "humans[0].tag_id",
               "expected an integer");
-  ExpectError(Edited([](json& j) { j["humans"][0] = 1; }), "/humans/0", "expected an object");
+  ExpectError(Edited([](json& j) { j["humans"][0] = 1; }), "humans[0]", "expected an object");
 }
 
 TEST(SemanticMemoryJson, UnknownKeys) {
-  ExpectError(Edited([](json& j) { j["colour"] = 1; }), "/colour", "unknown key");
-  ExpectError(Edited([](json& j) { j["concepts"][3]["weight"] = 1; }), "/concepts/3/weight", "unknown key");
-  ExpectError(Edited([](json& j) { j["edges"][1]["label"] = "x"; }), "/edges/1/label", "unknown key");
-  ExpectError(Edited([](json& j) { j["humans"][0]["age"] = 30; }), "/humans/0/age", "unknown key");
-  // A key with '/' or '~' is escaped in the pointer.
-  ExpectError(Edited([](json& j) { j["humans"][0]["a/b~c"] = 30; }), "/humans/0/a~1b~0c", "unknown key");
+  ExpectError(Edited([](json& j) { j["colour"] = 1; }), "colour", "unknown key");
+  ExpectError(Edited([](json& j) { j["concepts"][3]["weight"] = 1; }), "concepts[3].weight", "unknown key");
+  ExpectError(Edited([](json& j) { j["edges"][1]["label"] = "x"; }), "edges[1].label", "unknown key");
+  ExpectError(Edited([](json& j) { j["humans"][0]["age"] = 30; }), "humans[0].age", "unknown key");
+  // A key is written as it is.
+  ExpectError(Edited([](json& j) { j["humans"][0]["a/b~c"] = 30; }), "humans[0].a/b~c", "unknown key");
 }
 
 TEST(SemanticMemoryJson, DuplicatesAndDanglingEdges) {
-  ExpectError(Edited([](json& j) { j["concepts"][3]["id"] = j["concepts"][1]["id"]; }), "/concepts/3/id",
+  ExpectError(Edited([](json& j) { j["concepts"][3]["id"] = j["concepts"][1]["id"]; }), "concepts[3].id",
               "duplicate id");
-  ExpectError(Edited([](json& j) { j["humans"][1]["tag_id"] = 1; }), "/humans/1/tag_id", "duplicate tag id");
-  ExpectError(Edited([](json& j) { j["edges"][1]["to"] = 999; }), "/edges/1/to", "no concept has this id");
-  ExpectError(Edited([](json& j) { j["edges"][0]["from"] = 0; }), "/edges/0/from", "no concept has this id");
+  ExpectError(Edited([](json& j) { j["humans"][1]["tag_id"] = 1; }), "humans[1].tag_id", "duplicate tag id");
+  ExpectError(Edited([](json& j) { j["edges"][1]["to"] = 999; }), "edges[1].to", "no concept has this id");
+  ExpectError(Edited([](json& j) { j["edges"][0]["from"] = 0; }), "edges[0].from", "no concept has this id");
 }
 
 TEST(SemanticMemoryJson, IdsAndTagsOutOfRange) {
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 0; }), "/concepts/0/id", "1..1000000");
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = -3; }), "/concepts/0/id", "1..1000000");
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 1000001; }), "/concepts/0/id", "1..1000000");
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 0; }), "concepts[0].id", "1..1000000");
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = -3; }), "concepts[0].id", "1..1000000");
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 1000001; }), "concepts[0].id", "1..1000000");
   // 2^32 + 1 must not be read as 1 (an int conversion would wrap it).
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 4294967297LL; }), "/concepts/0/id", "1..1000000");
-  ExpectError(Edited([](json& j) { j["edges"][0]["to"] = 4294967297LL + 2; }), "/edges/0/to",
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = 4294967297LL; }), "concepts[0].id", "1..1000000");
+  ExpectError(Edited([](json& j) { j["edges"][0]["to"] = 4294967297LL + 2; }), "edges[0].to",
               "no concept has this id");
-  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = 50; }), "/humans/0/tag_id", "0..49");
-  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = -1; }), "/humans/0/tag_id", "0..49");
-  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = 4294967297LL; }), "/humans/0/tag_id", "0..49");
+  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = 50; }), "humans[0].tag_id", "0..49");
+  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = -1; }), "humans[0].tag_id", "0..49");
+  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = 4294967297LL; }), "humans[0].tag_id", "0..49");
 }
 
 TEST(SemanticMemoryJson, BadGoalText) {
-  ExpectError(Edited([](json& j) { j["task_goals"]["give"] = "In(?obj, hand"; }), "/task_goals/give",
+  ExpectError(Edited([](json& j) { j["task_goals"]["give"] = "In(?obj, hand"; }), "task_goals.give",
               "expected a goal");
-  ExpectError(Edited([](json& j) { j["task_goals"]["give"] = ""; }), "/task_goals/give", "expected a goal");
-  ExpectError(Edited([](json& j) { j["task_goals"]["give"] = 3; }), "/task_goals/give", "expected a goal");
-  ExpectError(Edited([](json& j) { j["task_goals"]["a/b"] = "nonsense"; }), "/task_goals/a~1b", "expected a goal");
+  ExpectError(Edited([](json& j) { j["task_goals"]["give"] = ""; }), "task_goals.give", "expected a goal");
+  ExpectError(Edited([](json& j) { j["task_goals"]["give"] = 3; }), "task_goals.give", "expected a goal");
+  ExpectError(Edited([](json& j) { j["task_goals"]["a/b"] = "nonsense"; }), "task_goals.a/b", "expected a goal");
 }
 
 TEST(SemanticMemoryJson, BadDominantHand) {
-  ExpectError(Edited([](json& j) { j["humans"][0]["dominant_hand"] = "Right"; }), "/humans/0/dominant_hand",
+  ExpectError(Edited([](json& j) { j["humans"][0]["dominant_hand"] = "Right"; }), "humans[0].dominant_hand",
               "expected \"left\", \"right\" or \"\"");
-  ExpectError(Edited([](json& j) { j["humans"][0]["dominant_hand"] = "both"; }), "/humans/0/dominant_hand",
+  ExpectError(Edited([](json& j) { j["humans"][0]["dominant_hand"] = "both"; }), "humans[0].dominant_hand",
               "\"left\"");
 }
 
 TEST(SemanticMemoryJson, NonFiniteNumberIsNotAnInteger) {
-  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = std::nan(""); }), "/concepts/0/id",
+  ExpectError(Edited([](json& j) { j["concepts"][0]["id"] = std::nan(""); }), "concepts[0].id",
               "expected an integer");
-  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = INFINITY; }), "/humans/0/tag_id",
+  ExpectError(Edited([](json& j) { j["humans"][0]["tag_id"] = INFINITY; }), "humans[0].tag_id",
               "expected an integer");
 }
 

@@ -459,7 +459,7 @@ TEST(CliMetrics, BadOptionsExitTwoAndPrintNothing) {
 
 
 // --- `run --agent-state FILE` (interaction scenarios): a bad state file is bad input, exit 2,
-// the file (and the JSON pointer) named on stderr, no --out folder. Rejected before the
+// the file (and the key path) named on stderr, no --out folder. Rejected before the
 // episode loop starts, so these take seconds, not a whole interaction.
 
 const std::string kThesis = std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/give_h1_h2.json";
@@ -496,12 +496,12 @@ TEST(CliAgentState, InvalidJson) {
 
 TEST(CliAgentState, MalformedStateNamesThePointer) {
   ExpectAgentStateRejected(kThesis, WriteStateFile("version.json", R"({"format": "irlbench-agent-state", "version": 2})"),
-                           {"/version", "expected 1"});
+                           {": version: expected 1"});
   const std::string nested = R"({"format": "irlbench-agent-state", "version": 1,
     "semantic": {"concepts": [], "edges": [], "task_goals": {},
                  "humans": [{"tag_id": 1, "name": "Alice", "dominant_hand": "up"}]},
     "procedural": [], "perceptual": {"objects": {}, "affordances": []}, "part_words": []})";
-  ExpectAgentStateRejected(kThesis, WriteStateFile("hand.json", nested), {"/semantic/humans/0/dominant_hand", "\"left\""});
+  ExpectAgentStateRejected(kThesis, WriteStateFile("hand.json", nested), {": semantic.humans[0].dominant_hand: ", "\"left\""});
   ExpectAgentStateRejected(kThesis, WriteStateFile("array.json", "[1, 2]"), {"expected an object"});
 }
 
