@@ -12,6 +12,7 @@ add_library(irl_learning STATIC
   synthetic_shapes.cc
   torch_unit.cc  # = the files that include torch, listed below
   trust_calibration.cc
+  trust_method.cc
   trust_uncertainty.cc
   part_region.cc
 )
