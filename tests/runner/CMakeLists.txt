@@ -4,6 +4,7 @@
 
 add_executable(runner_scenario_tests
   input/scenario_test.cc
+  input/scenario_values_test.cc
   input/object_library_test.cc
 )
 target_link_libraries(runner_scenario_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
@@ -15,7 +16,7 @@ target_link_libraries(runner_metrics_csv_tests PRIVATE irl_runner GTest::gtest_m
 gtest_discover_tests(runner_metrics_csv_tests)
 
 # End-to-end tests of the binary.
-add_executable(runner_cli_tests cli/cli_test.cc)
+add_executable(runner_cli_tests cli/cli_test.cc cli/cli_metrics_test.cc)
 target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_cli_tests irlbench)
 gtest_discover_tests(runner_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 12 TIMEOUT 300)
