@@ -19,10 +19,12 @@ add_library(irl_runner_input STATIC
 )
 target_link_libraries(irl_runner_input PUBLIC irl_sim irl_agent irl_operators irl_reports nlohmann_json::nlohmann_json)
 
-# irl_runner: the episode loops and their grading (episode/), protocols (protocols/), suites
+# irl_runner: the episode loop, its task kinds and their grading (episode/), protocols (protocols/), suites
 # (suite/), compare (compare/) and the subcommands (cli/). irlbench: the CLI (cli/main.cc).
 add_library(irl_runner STATIC
   episode/episode.cc
+  episode/episode_loop.cc
+  episode/pick_by_part_episode.cc
   episode/episode_support.cc
   episode/cell_prior.cc
   episode/interaction_episode.cc

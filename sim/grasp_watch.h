@@ -1,11 +1,11 @@
 // The grasp watch: ground truth gathered while a grasp is under way, for metrics only (never
-// handed to the agent). Both episode loops and the grasp trials use it: which parts of which
-// object each finger pad touched, how far every object rose since the grasp started, and
-// whether an object is held (the one definition of "held", DESIGN.md §6).
+// handed to the agent). The episode loop's task kinds and the grasp trials use it: which
+// parts of which object each finger pad touched, how far every object rose since the grasp
+// started, and whether an object is held (the one definition of "held", DESIGN.md §6).
 //
-// The caller starts the watch (Start): a grasp trial at its start; the pick-by-part loop on the
-// tick the scripted operator gives the instruction; the interaction loop on the tick the agent
-// starts its grasp. Not on the tick the gripper's close command first appears
+// The caller starts the watch (Start): a grasp trial at its start; a pick-by-part episode on the
+// tick the scripted operator gives the instruction; an interaction episode on the tick the
+// agent starts its grasp. Not on the tick the gripper's close command first appears
 // (io::ArmCommand::gripper_closing rising from 0): the objects move between those ticks (by
 // 3e-9 to 4e-4 m on the CI suite's grasps), so every object_rise_m of result.json would
 // change, though the parts touched and "held" would not. Nor can the agent's command tell

@@ -1,4 +1,5 @@
-// One episode: the loop of DESIGN.md §1 over a scenario, in lock-step, single-threaded.
+// One episode of a scenario: its options and outputs, and the entry point that runs the
+// scenario's task kind in the episode loop of DESIGN.md §1 (episode_loop.h).
 #pragma once
 
 #include <cstdint>
@@ -47,7 +48,8 @@ struct EpisodeOutput {
 
 // Runs the scenario. Throws sim::SimError on a simulator failure it cannot report as an
 // episode outcome (e.g. no GL context).
-// Interaction scenarios dispatch to RunInteractionEpisode (interaction_episode.h).
+// Interaction scenarios run RunInteractionEpisode (interaction_episode.h), the others
+// RunPickByPartEpisode (pick_by_part_episode.h).
 // Throws InputError if options.agent_state is malformed.
 EpisodeOutput RunEpisode(const Scenario& scenario, const RunOptions& options);
 

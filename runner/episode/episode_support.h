@@ -1,6 +1,6 @@
-// What the two episode loops (pick_by_part: episode.cc; interaction: interaction_episode.cc)
-// share: JSON of speech and grasps, rounding, test-only fault injection, divergence
-// messages, threshold checks and timing.
+// What the episode loop (episode_loop.cc), its task kinds and the protocols share: JSON of
+// speech and grasps, rounding, test-only fault injection, divergence messages, threshold
+// checks and timing.
 #pragma once
 
 #include <chrono>

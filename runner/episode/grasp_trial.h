@@ -8,7 +8,7 @@
 // metric of DESIGN.md §6 (reports::EvaluateGrasp):
 //   held               sim::IsHeld: the evaluated object rose >= sim::kHeldMinRiseM since the
 //                      trial started and a finger pad touches it when the executor reports
-//                      (the grasp watch of sim/grasp_watch.h, as in the episode loops)
+//                      (the grasp watch of sim/grasp_watch.h, as in the episode loop)
 //   authorised_only    every pad contact with it during the trial lay on an authorised part
 //   prohibited_contact any pad contact, with any object, on a part its preference prohibits
 //   in_authorised_area held && authorised_only
@@ -60,13 +60,15 @@ struct GraspTrialOptions {
   // are left where they are. Applies to RunGraspTrial too (it then changes the given state).
   bool start_at_observation_pose = true;
   // The observation pose; nullopt = agent::ObservationPose for this cell, configured as
-  // runner/episode/episode.cc configures the agent (table height and workspace centre in B).
+  // runner/episode/pick_by_part_episode.cc configures the agent (table height and workspace
+  // centre in B).
   std::optional<io::JointVector> observation_pose;
 
   // Simulated time the trial may take from its start; then it ends with "time_limit".
   double max_sim_time_s = 30.0;
   // Record pad contacts after every physics step (true) or after every control tick only, as
-  // runner/episode/episode.cc does (false). The physics is the same either way.
+  // the episode loop does (false; runner/episode/episode_loop.cc). The physics is the same
+  // either way.
   bool contacts_every_physics_step = true;
 
   // The person's preference per object model name (ObjectModel::model). A model without an

@@ -20,6 +20,11 @@ target_link_libraries(runner_cli_tests PRIVATE GTest::gtest_main nlohmann_json::
 add_dependencies(runner_cli_tests irlbench)
 gtest_discover_tests(runner_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 12 TIMEOUT 300)
 
+# The episode loop with a hand-built task kind (no rendering).
+add_executable(runner_episode_loop_tests episode/episode_loop_test.cc)
+target_link_libraries(runner_episode_loop_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+gtest_discover_tests(runner_episode_loop_tests DISCOVERY_TIMEOUT 60)
+
 # Every library object picked by its default part (in-process episodes, no rendering).
 add_executable(runner_episode_tests episode/episode_test.cc)
 target_link_libraries(runner_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)

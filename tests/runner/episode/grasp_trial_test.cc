@@ -199,7 +199,7 @@ TEST_F(GraspTrialTest, CounterfactualLeavesTheStateBitIdenticalAndIsRepeatable) 
   EXPECT_EQ(state_->tick, tick_before + c.ticks);
 }
 
-// Sampling pad contacts once per control tick (as runner/episode/episode.cc) instead of after every
+// Sampling pad contacts once per control tick (as runner/episode/episode_loop.cc) instead of after every
 // physics step changes what is seen, never the physics.
 TEST_F(GraspTrialTest, ContactSamplingDoesNotChangeThePhysics) {
   GraspTrialOptions every_step = Options({"handle"}, {"shaft"});
