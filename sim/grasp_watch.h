@@ -4,13 +4,12 @@
 // started, and whether an object is held (the one definition of "held", DESIGN.md §6).
 //
 // The caller starts the watch (Start): a grasp trial at its start; a pick-by-part episode on the
-// tick the scripted operator gives the instruction; an interaction episode on the tick the
-// agent starts its grasp. Not on the tick the gripper's close command first appears
-// (io::ArmCommand::gripper_closing rising from 0): the objects move between those ticks (by
-// 3e-9 to 4e-4 m on the CI suite's grasps), so every object_rise_m of result.json would
-// change, though the parts touched and "held" would not. Nor can the agent's command tell
-// the start tick: on it the agent repeats the command it already held (arm at rest at its
-// observation pose, gripper open).
+// tick the scripted operator gives the instruction; an interaction episode on every tick the
+// arm is commanded to hold the observation pose, so that the rise of a grasp counts from the
+// last tick before the arm leaves that pose for it. Not on the tick the gripper's close
+// command first appears (io::ArmCommand::gripper_closing rising from 0), nor on the arm's
+// first step away: the objects move in between, and every object_rise_m of result.json
+// would change.
 // Frames: W = MuJoCo world, +z up. Metres.
 #pragma once
 

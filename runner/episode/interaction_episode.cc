@@ -1,6 +1,7 @@
 #include "runner/episode/interaction_episode.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -9,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "agent/agent.h"
 #include "agent/cognition/irl_agent.h"
+#include "agent/geometry/robot_model.h"
 #include "operators/operator_crew.h"
 #include "reports/grasp_metrics.h"
 #include "runner/episode/cell_prior.h"
@@ -30,6 +33,16 @@ using nlohmann::json;
 
 constexpr double kHandoverToleranceM = 0.05;  // "delivered to the dominant hand (within 5 cm)"
 constexpr double kQuietEndS = 1.0;            // the episode ends this long after the script is done
+// A joint target within this of the observation pose is the observation pose, rad: far below
+// the arm's first step away from it (2e-5 rad and more on the repository's scenarios).
+constexpr double kAtPoseTolRad = 1e-9;
+
+bool AtPose(const io::JointVector& q, const io::JointVector& pose) {
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (std::abs(q[i] - pose[i]) > kAtPoseTolRad) return false;
+  }
+  return true;
+}
 
 // The requests and hand-overs of the episode, graded.
 struct RequestGrades {
@@ -103,6 +116,8 @@ class InteractionKind : public EpisodeKind {
       k.dominant_hand = h.dominant_hand;
       config.known_humans.push_back(k);
     }
+    // The cell's observation pose (where the arm looks at the table from), for the grasp watch.
+    observation_pose_ = agent::ObservationPose(agent::geometry::RobotModel(config.body.urdf_path), config.body);
     agent_ = std::make_unique<agent::cognition::IrlAgent>(config);
     if (!options_.agent_state.is_null()) {
       try {
@@ -164,15 +179,13 @@ class InteractionKind : public EpisodeKind {
                             {"text", r.text}, {"asked_of", crew_->current()}});
       ++questions_by_type_[r.question];
     }
-    for (const std::string& entry : t.out.trace) {
-      const json e = json::parse(entry);
-      t.timeline["agent"].push_back(e);
-      // The grasp is watched from the tick the agent starts it, which only its trace tells
-      // (sim/grasp_watch.h: the gripper command starts it later and moves every rise).
-      if (e.contains("action") && e["action"] == "grasp") {
-        watch_.Start(t.world, t.state);
-        watch_human_ = crew_->current();
-      }
+    for (const std::string& entry : t.out.trace) t.timeline["agent"].push_back(json::parse(entry));
+    // A grasp is watched from the last tick the arm is commanded to hold the observation pose
+    // before it (the commands the simulator applies, never the agent's account of itself):
+    // every such tick starts the watch again, and a grasp leaves the pose on its first step.
+    if (AtPose(t.out.command.position, observation_pose_)) {
+      watch_.Start(t.world, t.state);
+      watch_human_ = crew_->current();
     }
     // Every act-or-ask decision is labelled on a copy of the state as it is now.
     for (const io::GraspDecision& d : t.out.decisions) {
@@ -320,6 +333,7 @@ class InteractionKind : public EpisodeKind {
   const operators::InteractionSpec& spec_;
   const RunOptions& options_;
   std::unique_ptr<agent::cognition::IrlAgent> agent_;
+  io::JointVector observation_pose_{};  // the cell's observation pose, rad
   std::optional<operators::OperatorCrew> crew_;
   OracleCount oracle_;
   std::optional<DecisionLog> decisions_;  // the act-or-ask decisions (only when the agent decides)

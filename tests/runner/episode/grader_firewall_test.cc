@@ -1,7 +1,8 @@
 // The graders' firewall (DESIGN.md §2, runner/episode/): graders judge the agent from the world
 // and the scenario's script, never with the agent's own code. A source scan: nothing under
 // runner/ includes the agent's language parser, the question oracle includes nothing of the
-// agent, and the agent's knowledge report is only copied into result.json (its own view).
+// agent, the agent's knowledge report is only copied into result.json (its own view), and no
+// task kind reads an action from the agent's trace (the grasp watch starts from commands).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -70,6 +71,19 @@ TEST(GraderFirewall, TheKnowledgeReportIsOnlyCopiedIntoTheResult) {
     copies += copy;
   }
   EXPECT_EQ(copies, 1);
+}
+
+TEST(GraderFirewall, NoTaskKindReadsAnActionFromTheAgentsTrace) {
+  const fs::path episode = fs::path(irl::test_support::SourceDir()) / "runner" / "episode";
+  for (const char* name : {"episode_loop.cc", "interaction_episode.cc", "pick_by_part_episode.cc"}) {
+    std::ifstream in(episode / name);
+    ASSERT_TRUE(in) << name;
+    int n = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++n;
+      EXPECT_EQ(line.find("\"action\""), std::string::npos) << name << ":" << n << ": " << line;
+    }
+  }
 }
 
 }  // namespace
