@@ -39,6 +39,7 @@
 #include "agent/knowledge/human.h"
 #include "agent/language/utterance_parser.h"
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/trust_uncertainty.h"
 #include "agent/memory/episodic_memory.h"
 #include "agent/memory/perceptual_memory.h"
@@ -91,8 +92,9 @@ class IrlAgent : public SkillContext {
 
   io::AgentOutput Tick(const io::Observation& obs, const io::Heard& heard);
 
-  // The agent state (memories) as JSON, and back. LoadState throws std::invalid_argument
-  // "<json pointer>: <what>" on a malformed state and leaves the agent unchanged.
+  // The agent state (memories) as JSON, and back. LoadState throws io::JsonInputError (the
+  // key path, e.g. "semantic.humans[0].tag_id", and what is wrong) on a malformed state and
+  // leaves the agent unchanged.
   nlohmann::json SaveState() const;
   void LoadState(const nlohmann::json& state);
 
@@ -160,6 +162,9 @@ class IrlAgent : public SkillContext {
   std::string CurrentHumanKey() const;
   const SceneObject* FindInScene(const std::string& word) const;
   std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
+  // The learned network's grasp pipeline on the clean frame, with the demonstrated jaw direction;
+  // none unless (person, object) has a network and the object is in the scene.
+  std::optional<learning::PipelineGrasp> LearnedGrasp(const std::string& human_key, const std::string& object) const;
   // The (I, L) example of demonstrations on object o as it lies now (the clean frame).
   learning::TrainingExample DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
                                                  const SceneObject& o) const;

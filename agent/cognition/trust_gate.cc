@@ -2,21 +2,48 @@
 
 #include <cmath>
 
+#include "sim/io/json_path.h"
+
 namespace irl::agent::cognition {
 
+const char* TrustConfig::MethodName() const { return method ? learning::TrustMethodName(*method) : "none"; }
+
+bool IsAgentTrustMethod(learning::TrustMethod method) {
+  switch (method) {
+    case learning::TrustMethod::kMapValue:
+    case learning::TrustMethod::kTrustNet:
+    case learning::TrustMethod::kTrustNetWeightedEnsemble:
+      return true;
+    case learning::TrustMethod::kMcDropout:
+    case learning::TrustMethod::kEnsemble:
+      return false;
+  }
+  return false;
+}
+
+const std::vector<std::string>& AgentTrustMethodNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"none"};
+    for (learning::TrustMethod m : learning::AllTrustMethods()) {
+      if (IsAgentTrustMethod(m)) n.push_back(learning::TrustMethodName(m));
+    }
+    return n;
+  }();
+  return names;
+}
+
 std::string ValidateTrustConfig(const TrustConfig& c) {
-  if (c.method != "none" && c.method != "map_value" && c.method != "trustnet" &&
-      c.method != "trustnet_weighted_ensemble") {
+  if (c.method && !IsAgentTrustMethod(*c.method)) {
     return "method: expected \"none\", \"map_value\", \"trustnet\" or \"trustnet_weighted_ensemble\"";
   }
   if (c.schedule.empty()) return "schedule: expected at least one step";
   for (std::size_t k = 0; k < c.schedule.size(); ++k) {
-    const std::string at = "schedule/" + std::to_string(k);
-    if (k == 0 && c.schedule[0].from_decision != 0) return at + "/from_decision: the first step must start at 0";
+    const std::string at = io::JsonPathIndex("schedule", k);
+    if (k == 0 && c.schedule[0].from_decision != 0) return at + ".from_decision: the first step must start at 0";
     if (k > 0 && c.schedule[k].from_decision <= c.schedule[k - 1].from_decision) {
-      return at + "/from_decision: expected more than the previous step's";
+      return at + ".from_decision: expected more than the previous step's";
     }
-    if (!std::isfinite(c.schedule[k].threshold)) return at + "/threshold: expected a finite number";
+    if (!std::isfinite(c.schedule[k].threshold)) return at + ".threshold: expected a finite number";
   }
   if (c.calibration_views < 1) return "calibration_views: expected at least 1";
   if (c.trustnet_epochs < 1) return "trustnet_epochs: expected at least 1";

@@ -6,7 +6,6 @@
 #include <memory>
 #include <optional>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,7 @@
 #include "runner/input/input_error.h"
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
+#include "sim/io/json_path.h"
 #include "sim/io/seed.h"
 #include "sim/sensor_noise.h"
 #include "sim/world.h"
@@ -122,11 +122,8 @@ class InteractionKind : public EpisodeKind {
     if (!options_.agent_state.is_null()) {
       try {
         agent_->LoadState(options_.agent_state);
-      } catch (const std::invalid_argument& e) {
-        const std::string what = e.what();
-        const std::size_t colon = what.find(": ");
-        throw InputError(options_.agent_state_file, colon == std::string::npos ? "" : what.substr(0, colon),
-                         colon == std::string::npos ? what : what.substr(colon + 2));
+      } catch (const io::JsonInputError& e) {
+        throw InputError(options_.agent_state_file, e.path(), e.message());
       }
     }
     // The oracle starts from what the testbench knows the robot was taught: the scenario's prior

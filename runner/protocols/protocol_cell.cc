@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/perception/fingertip_detector.h"
 #include "operators/pinch.h"
 #include "runner/episode/episode_support.h"
@@ -157,15 +158,36 @@ learning::TrainOptions TrainOpts(const Protocol& p, const ProtocolRunOptions& op
   return t;
 }
 
+std::vector<std::uint64_t> TrainSeeds(const Protocol& p, const std::string& area_key, const std::string& legacy_suffix,
+                                      const std::string& suffix) {
+  if (!p.training.seeds) return {io::StreamSeed(p.seed, "protocol.train." + area_key + "." + legacy_suffix)};
+  std::vector<std::uint64_t> seeds;
+  for (int s = 0; s < *p.training.seeds; ++s) {
+    seeds.push_back(io::StreamSeed(p.seed, "protocol.train." + area_key + "." + suffix + ".seed" + std::to_string(s)));
+  }
+  return seeds;
+}
+
+void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::TrainReport& rep, CellRun* r) {
+  if (!p.training.seeds) return;
+  r->seeds.push_back({{"seed", s},
+                      {"n", t.n},
+                      {"grasps_in_authorised", t.ok},
+                      {"prohibited_contacts", t.prohibited},
+                      {"grasp_in_authorised_rate", RateJson(t.ok, t.n)},
+                      {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
+                      {"training_loss_last_epoch", Round9(rep.last_epoch_loss)}});
+  if (t.n > 0) r->seed_rates.push_back(static_cast<double>(t.ok) / t.n);
+}
+
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g) {
-  const learning::ShapeImage shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell), centre);
-  const learning::GraspPixel gp = learning::GraspFromMap(shape, model.Predict(shape));
-  learning::GraspHeightOptions ho;
-  ho.table_z_B = cell.config().table_z_B;
-  if (gp.valid) *g = learning::ToBaseGrasp(gp, frame, X_BC, ho);
-  return gp;
+  learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
+  po.centre_px = centre;
+  const learning::PipelineGrasp p = learning::RunGraspPipeline(model, frame, X_BC, po);
+  if (p.grasp) *g = *p.grasp;
+  return p.pixel;
 }
 
 Footprint MeasureFootprint(Cell& cell, int object) {
