@@ -12,6 +12,9 @@ GraspOutcome EvaluateGrasp(const GraspObservation& g) {
   }
   o.authorised_only = all_authorised;
   o.in_authorised_area = o.held && o.authorised_only;
+  bool final_authorised = !g.final_parts.empty();
+  for (const std::string& part : g.final_parts) final_authorised = final_authorised && g.authorised.count(part) > 0;
+  o.caught_by_authorised = o.held && final_authorised;
   return o;
 }
 

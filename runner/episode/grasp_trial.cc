@@ -108,11 +108,16 @@ void Evaluate(const sim::World& world, const sim::SimState& state, const sim::Gr
     for (const TrialContact& c : contacts) {
       if (c.object == r->evaluated_object) g.parts_touched.insert(c.part);
     }
+    for (const sim::PadContact& c : now) {
+      if (c.object == subject) g.final_parts.insert(c.part);
+    }
     r->preference = PreferenceFor(world, subject, options);
     g.authorised = r->preference.authorised;
     g.prohibited = r->preference.prohibited;
     const reports::GraspOutcome outcome = reports::EvaluateGrasp(g);
     r->parts_touched = g.parts_touched;
+    r->final_parts_touched = g.final_parts;
+    r->caught_by_authorised_area = outcome.caught_by_authorised;
     r->held = outcome.held;
     r->authorised_only = outcome.authorised_only;
     r->in_authorised_area = outcome.in_authorised_area;
@@ -248,6 +253,7 @@ json GraspTrialJson(const GraspTrialResult& r) {
           {"object", r.evaluated_object.empty() ? json(nullptr) : json(r.evaluated_object)},
           {"model", r.evaluated_model.empty() ? json(nullptr) : json(r.evaluated_model)},
           {"parts_touched", strings(r.parts_touched)},
+          {"final_parts_touched", strings(r.final_parts_touched)},
           {"contacts", contacts},
           {"authorised", strings(r.preference.authorised)},
           {"prohibited", strings(r.preference.prohibited)},
@@ -255,6 +261,7 @@ json GraspTrialJson(const GraspTrialResult& r) {
           {"authorised_contact_only", r.authorised_only},
           {"prohibited_contact", r.prohibited_contact},
           {"in_authorised_area", r.in_authorised_area},
+          {"caught_by_authorised_area", r.caught_by_authorised_area},
           {"wrong", r.wrong},
           {"start_time_s", Round9(r.start_time_s)},
           {"sim_time_s", Round9(r.sim_time_s)},

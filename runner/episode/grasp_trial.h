@@ -13,6 +13,8 @@
 //   prohibited_contact any pad contact, with any object, on a part its preference prohibits
 //   in_authorised_area held && authorised_only
 //   wrong              !in_authorised_area || prohibited_contact (the trust decisions' label)
+//   caught_by_authorised_area  the thesis's rule: held, and the pads touch it at the end on
+//                      authorised parts only (transient contacts on the way do not count)
 //
 // CounterfactualGrasp runs the same on a copy of the state (SimState::Clone): it labels a
 // decision the agent declined (DESIGN.md §6, trust decisions) and leaves the real episode
@@ -107,12 +109,14 @@ struct GraspTrialResult {
   std::string evaluated_object;  // the object the outcome is about (see target_object)
   std::string evaluated_model;
   std::set<std::string> parts_touched;  // parts of evaluated_object any pad touched
+  std::set<std::string> final_parts_touched;  // parts of evaluated_object a pad touches at the end
   std::vector<TrialContact> contacts;   // every pad-part contact of the trial, sorted, unique
   PartPreference preference;            // applied to evaluated_object
   bool held = false;
   bool authorised_only = false;
   bool prohibited_contact = false;
   bool in_authorised_area = false;
+  bool caught_by_authorised_area = false;
   bool wrong = true;
 
   double start_time_s = 0.0;     // state time when the trial started

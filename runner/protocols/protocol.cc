@@ -70,7 +70,8 @@ json MakePart(std::size_t k, const ProtocolCellSpec& spec, const CellRun& r) {
   const CellTally& t = r.tally;
   json c = {{"labels", spec.labels}, {"n", t.n}, {"grasp_in_authorised_rate", RateJson(t.ok, t.n)},
             {"prohibited_contact_rate", RateJson(t.prohibited, t.n)}, {"grasps_in_authorised", t.ok},
-            {"prohibited_contacts", t.prohibited}, {"physics_warnings", t.warnings}};
+            {"prohibited_contacts", t.prohibited}, {"physics_warnings", t.warnings},
+            {"caught_by_authorised", t.caught}, {"caught_by_authorised_rate", RateJson(t.caught, t.n)}};
   for (auto it = r.extra.begin(); it != r.extra.end(); ++it) c[it.key()] = it.value();
   std::vector<std::string> n = r.notes;
   if (!t.failures.empty()) n.push_back("failures: " + t.FailureSummary());
@@ -78,6 +79,9 @@ json MakePart(std::size_t k, const ProtocolCellSpec& spec, const CellRun& r) {
   row["ours"] = Percent(t.ok, t.n);
   row["ours_rate"] = RateJson(t.ok, t.n);
   row["prohibited_contact_rate"] = RateJson(t.prohibited, t.n);
+  // The thesis's rule beside the strict one (reports/grasp_metrics.h).
+  row["ours_thesis_rule"] = Percent(t.caught, t.n);
+  row["ours_thesis_rule_rate"] = RateJson(t.caught, t.n);
   // Over training seeds the cell's figure is the mean of the seeds' rates.
   bool has_rate = t.n > 0;
   double rate = has_rate ? static_cast<double>(t.ok) / t.n : 0.0;
@@ -119,7 +123,8 @@ json MakePart(std::size_t k, const ProtocolCellSpec& spec, const CellRun& r) {
   return {{"cell", c},
           {"row", row},
           {"notes", notes},
-          {"totals", {{"n", t.n}, {"ok", t.ok}, {"prohibited", t.prohibited}, {"warnings", t.warnings}}}};
+          {"totals",
+           {{"n", t.n}, {"ok", t.ok}, {"prohibited", t.prohibited}, {"warnings", t.warnings}, {"caught", t.caught}}}};
 }
 
 // The part of a cell that did not complete: no attempts, rates null, the error in the cell.
@@ -140,7 +145,7 @@ json ErrorPart(std::size_t k, const ProtocolCellSpec& spec, const json& error) {
   return {{"cell", c},
           {"row", row},
           {"notes", {LabelText(spec.labels) + ": error: " + reason}},
-          {"totals", {{"n", 0}, {"ok", 0}, {"prohibited", 0}, {"warnings", 0}}}};
+          {"totals", {{"n", 0}, {"ok", 0}, {"prohibited", 0}, {"warnings", 0}, {"caught", 0}}}};
 }
 
 // A grasping-table cell (tables 4.2-4.5).
@@ -302,7 +307,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
   json cells = json::array(), timing_cells = json::array(), notes = json::array(), rows = json::array();
   json decisions = json::array();
   std::vector<json> trust_timings;
-  int total_n = 0, total_ok = 0, total_prohibited = 0, total_warnings = 0;
+  int total_n = 0, total_ok = 0, total_prohibited = 0, total_warnings = 0, total_caught = 0;
   bool errored = false;
   for (std::size_t k = 0; k < specs.size(); ++k) {
     const ProtocolCellOutput& o = outputs[k];
@@ -316,6 +321,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
     total_ok += t["ok"].get<int>();
     total_prohibited += t["prohibited"].get<int>();
     total_warnings += t["warnings"].get<int>();
+    total_caught += t.value("caught", 0);
     if (part.contains("trust_decisions")) {
       for (const json& d : part["trust_decisions"]) decisions.push_back(d);
     }
@@ -336,6 +342,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
                   {"grasp_attempts", total_n},
                   {"grasp_in_authorised_rate", RateJson(total_ok, total_n)},
                   {"prohibited_contact_rate", RateJson(total_prohibited, total_n)},
+                  {"caught_by_authorised_rate", RateJson(total_caught, total_n)},
                   {"handover_max_error_m", nullptr},
                   {"physics_warnings", total_warnings},
                   {"cells", cells}};

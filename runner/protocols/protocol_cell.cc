@@ -131,12 +131,15 @@ Attempt Execute(Cell& cell, const learning::GraspPixel& gp, const io::Grasp& g, 
   const GraspTrialResult r = RunGraspTrial(cell.world(), cell.state(), g, o);
   a.in_authorised = r.in_authorised_area;
   a.prohibited = r.prohibited_contact;
+  a.caught = r.caught_by_authorised_area;
   a.warnings = r.physics_warnings;
   a.failure_kind = FailureKind(r, r.preference);
   a.j["grasp"] = GraspJson(g);
   a.j["held"] = r.held;
   a.j["held_object"] = r.held_object;
   a.j["in_authorised_area"] = r.in_authorised_area;
+  a.j["caught_by_authorised_area"] = r.caught_by_authorised_area;
+  a.j["final_parts_touched"] = std::vector<std::string>(r.final_parts_touched.begin(), r.final_parts_touched.end());
   a.j["prohibited_contact"] = r.prohibited_contact;
   a.j["wrong"] = r.wrong;
   a.j["parts_touched"] = std::vector<std::string>(r.parts_touched.begin(), r.parts_touched.end());
@@ -175,6 +178,7 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
                       {"grasps_in_authorised", t.ok},
                       {"prohibited_contacts", t.prohibited},
                       {"grasp_in_authorised_rate", RateJson(t.ok, t.n)},
+                      {"caught_by_authorised_rate", RateJson(t.caught, t.n)},
                       {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
                       {"training_loss_last_epoch", Round9(rep.last_epoch_loss)}});
   if (t.n > 0) r->seed_rates.push_back(static_cast<double>(t.ok) / t.n);

@@ -180,8 +180,9 @@ struct Attempt {
   json j;
   bool in_authorised = false;
   bool prohibited = false;
+  bool caught = false;  // the thesis's rule (GraspTrialResult::caught_by_authorised_area)
   int warnings = 0;
-  std::string failure_kind;  // empty on success
+  std::string failure_kind;  // empty on success (the strict rule)
 };
 
 // The failure kind of a judged trial ("" on success), e.g. "not held (no pad touched the object)".
@@ -195,11 +196,13 @@ Attempt Execute(Cell& cell, const learning::GraspPixel& gp, const io::Grasp& g, 
 // A cell's summary (metrics.cells entry) from its attempts.
 struct CellTally {
   int n = 0, ok = 0, prohibited = 0, warnings = 0;
+  int caught = 0;  // the thesis's rule
   std::map<std::string, int> failures;
   void Add(const Attempt& a) {
     ++n;
     ok += a.in_authorised && !a.prohibited;
     prohibited += a.prohibited;
+    caught += a.caught;
     warnings += a.warnings;
     if (!a.failure_kind.empty()) ++failures[a.failure_kind];
   }

@@ -46,6 +46,32 @@ TEST(GraspMetrics, NoContactAtAllIsNotAuthorised) {
   EXPECT_FALSE(o.in_authorised_area);
 }
 
+// The thesis's rule judges the end: a prohibited part brushed on the way fails the strict rule
+// only; the pads ending on an unlabelled or prohibited part, or no hold, fail both.
+TEST(GraspMetrics, ThesisRuleJudgesTheFinalContactsOnly) {
+  GraspObservation brushed = Obs(true, {"handle", "shaft"});
+  brushed.final_parts = {"handle"};
+  const GraspOutcome b = EvaluateGrasp(brushed);
+  EXPECT_TRUE(b.caught_by_authorised);
+  EXPECT_FALSE(b.in_authorised_area);
+  EXPECT_TRUE(b.prohibited_contact);
+  GraspObservation ends_on_shaft = Obs(true, {"handle", "shaft"});
+  ends_on_shaft.final_parts = {"handle", "shaft"};
+  EXPECT_FALSE(EvaluateGrasp(ends_on_shaft).caught_by_authorised);
+  GraspObservation ends_unlabelled = Obs(true, {"handle", "cap"});
+  ends_unlabelled.final_parts = {"cap"};
+  EXPECT_FALSE(EvaluateGrasp(ends_unlabelled).caught_by_authorised);
+  GraspObservation dropped = Obs(false, {"handle"});
+  dropped.final_parts = {"handle"};
+  EXPECT_FALSE(EvaluateGrasp(dropped).caught_by_authorised);
+  GraspObservation no_final = Obs(true, {"handle"});
+  EXPECT_FALSE(EvaluateGrasp(no_final).caught_by_authorised);
+  GraspObservation clean = Obs(true, {"handle"});
+  clean.final_parts = {"handle"};
+  EXPECT_TRUE(EvaluateGrasp(clean).caught_by_authorised);
+  EXPECT_TRUE(EvaluateGrasp(clean).in_authorised_area);
+}
+
 TEST(GraspMetrics, RatesOverAttempts) {
   const GraspRates r = Rates({EvaluateGrasp(Obs(true, {"handle"})), EvaluateGrasp(Obs(true, {"shaft"})),
                               EvaluateGrasp(Obs(false, {})), EvaluateGrasp(Obs(true, {"handle"}))});
