@@ -168,7 +168,8 @@ std::string ThesisTablesSection(const Json& tables) {
       }
       std::vector<std::string> headers;
       for (const auto& k : label_keys) headers.push_back(Escape(k));
-      for (const char* h : {"ours (grasp in authorised area)", "thesis", "ours \xE2\x89\xA5 thesis", "prohibited contact"}) {
+      for (const char* h : {"ours (grasp in authorised area)", "thesis", "ours \xE2\x89\xA5 thesis", "prohibited contact",
+                            "ours, thesis's rule (caught by the authorised area)"}) {
         headers.push_back(h);
       }
       Table table(id, headers, "thesis-table");
@@ -178,6 +179,7 @@ std::string ThesisTablesSection(const Json& tables) {
           Row row(meets.is_boolean() && !meets.get<bool>() ? "fail" : "");
           for (const auto& k : label_keys) row.TdValue(At(At(r, "labels"), k));
           row.TdValue(At(r, "ours")).TdValue(At(r, "thesis")).TdValue(meets, true).TdValue(At(r, "prohibited_contact_rate"));
+          row.TdValue(At(r, "ours_thesis_rule"));
           table.Add(row);
         }
       }
