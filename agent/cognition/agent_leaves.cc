@@ -93,7 +93,7 @@ bt::Status IrlAgent::Grasp(const std::string& human, const std::string& object, 
   if (report && !report->sensed_success && decision_ && decision_->object == object &&
       decision_->human == human) {
     // A sensed failure joins the calibration set of the next recalibration.
-    if (const memory::AffordanceModel* m = perceptual_.Affordance(decision_->human, object); m && m->method == "cnn") {
+    if (const memory::AffordanceModel* m = perceptual_.Affordance(decision_->human, object); m && m->method == memory::AffordanceMethod::kCnn) {
       memory::AffordanceModel updated = *m;
       learning::TrainingExample e;
       e.shape = decision_->shape;
@@ -191,7 +191,7 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   if (!config_.trust.Enabled()) return bt::Status::kSuccess;
   const memory::AffordanceModel* m = perceptual_.Affordance(human, object);
   // Nothing to score (the stand-in), or the person has just shown it during this request.
-  if (!m || m->method != "cnn" || shown_this_request_.count(object)) return bt::Status::kSuccess;
+  if (!m || m->method != memory::AffordanceMethod::kCnn || shown_this_request_.count(object)) return bt::Status::kSuccess;
   if (first && !AtObservation()) {
     motor_->MoveJoints(q_observation_, last_obs_, "to_observation");
     last_motion_ = "to_observation";

@@ -70,7 +70,7 @@ void IrlAgent::LoadState(const json& state) {
     jc::Fail("procedural", std::string("skill \"pickup\" cannot take a person's branch: ") + e.what());
   }
   for (const auto& [key, m] : perc.affordances()) {
-    if (m.method != "cnn") continue;
+    if (m.method != memory::AffordanceMethod::kCnn) continue;
     const std::string pair = "(" + key.first + ", " + key.second + ")";
     try {
       learning::AffordanceModel::Load(m.weights);
@@ -122,7 +122,7 @@ json IrlAgent::KnowledgeReport() const {
   json prefs = json::array();
   for (const auto& [key, m] : perceptual_.affordances()) {
     const auto it = part_words_.find(key);
-    prefs.push_back({{"human", key.first}, {"object", key.second}, {"method", m.method},
+    prefs.push_back({{"human", key.first}, {"object", key.second}, {"method", memory::AffordanceMethodName(m.method)},
                      {"part_word", it == part_words_.end() ? "" : it->second},
                      {"demonstrations", m.demos.size()}});
   }

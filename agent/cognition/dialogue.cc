@@ -237,7 +237,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         const memory::AffordanceModel m = LearnGrasp(human, p.about, p.demos, *o, refine, now, &train_report);
         networks_.erase({human, p.about});
         estimators_.erase({human, p.about});
-        if (m.method == "cnn") {
+        if (m.method == memory::AffordanceMethod::kCnn) {
           Trace({{"learning", refine ? "affordance network, refined" : "affordance network"}, {"human", human},
                  {"object", p.about}, {"report", train_report}});
         }
@@ -247,7 +247,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         memory::SkillRecord* pickup = procedural_.FindMutable("pickup");
         const bool added = AddHumanBranch(&pickup->tree, human);
         learned_.push_back({{"kind", "affordance"}, {"human", human}, {"object", p.about},
-                            {"method", m.method}, {"part_word", p.part_word}, {"asked", ImpasseName(p.type)},
+                            {"method", memory::AffordanceMethodName(m.method)}, {"part_word", p.part_word}, {"asked", ImpasseName(p.type)},
                             {"demonstrations", p.demos.size()}, {"training", train_report}, {"time_s", now}});
         Trace({{"memory", "perceptual"}, {"write", "affordance (" + human + ", " + p.about + ")"}});
         if (added) Trace({{"memory", "procedural"}, {"write", "pickup: branch " + human}});

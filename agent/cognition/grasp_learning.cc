@@ -19,7 +19,7 @@ std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string&
                                                               const std::string& object) const {
   const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
   const SceneObject* o = FindInScene(object);
-  if (!m || !o || m->method != "cnn") return std::nullopt;
+  if (!m || !o || m->method != memory::AffordanceMethod::kCnn) return std::nullopt;
   learning::GraspPipelineOptions po = learning::PipelineOnTable(config_.body.table_z_B);
   po.centre_px = o->proto.centroid_px;
   // The network says where; how the fingers pinched says how: the jaws close along the
@@ -37,7 +37,7 @@ std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const 
   const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
   const SceneObject* o = FindInScene(object);
   if (!m || !o) return std::nullopt;
-  if (m->method == "cnn") return LearnedGrasp(human_key, object)->grasp;
+  if (m->method == memory::AffordanceMethod::kCnn) return LearnedGrasp(human_key, object)->grasp;
   // Stand-in affordance (perceptual_memory.h): the mean authorised point and closing
   // direction, in the object frame, re-applied to the object as it lies now.
   Eigen::Vector2d mid(0, 0), dir(0, 0);
@@ -67,7 +67,7 @@ const learning::AffordanceModel& IrlAgent::Network(const std::string& human_key,
   auto it = networks_.find({human_key, object});
   if (it == networks_.end()) {
     const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
-    if (!m || m->method != "cnn") throw std::logic_error("IrlAgent::Network: no network for " + human_key + ", " + object);
+    if (!m || m->method != memory::AffordanceMethod::kCnn) throw std::logic_error("IrlAgent::Network: no network for " + human_key + ", " + object);
     it = networks_.emplace(std::make_pair(human_key, object), learning::AffordanceModel::Load(m->weights)).first;
   }
   return it->second;
@@ -153,18 +153,18 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
                                              const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
                                              bool refine, double now, json* report) const {
   const memory::AffordanceModel* old = perceptual_.Affordance(human_key, object);
-  refine = refine && old && old->method == "cnn" && config_.affordance_method == "cnn";
+  refine = refine && old && old->method == memory::AffordanceMethod::kCnn && config_.affordance_method == memory::AffordanceMethod::kCnn;
   memory::AffordanceModel m;
   if (refine) m = *old;
   m.demos.insert(m.demos.end(), demos.begin(), demos.end());
   m.learned_from = Learned(now);
   *report = nullptr;
-  if (config_.affordance_method != "cnn") {
-    m.method = "demonstrated_point";
+  if (config_.affordance_method != memory::AffordanceMethod::kCnn) {
+    m.method = memory::AffordanceMethod::kDemonstratedPoint;
     m.demos = demos;
     return m;
   }
-  m.method = "cnn";
+  m.method = memory::AffordanceMethod::kCnn;
   const learning::TrainingExample ex = DemonstrationExample(demos, o);
   std::vector<learning::TrainingExample> examples;
   for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));

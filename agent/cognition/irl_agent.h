@@ -61,7 +61,7 @@ struct IrlAgentConfig {
   // How a person's grasp preference is learned from their demonstrations: "cnn" (the
   // affordance network of agent/learning/, thesis 4.3) or "demonstrated_point" (a stand-in
   // that re-applies the demonstrated point; kept for comparison).
-  std::string affordance_method = "cnn";
+  memory::AffordanceMethod affordance_method = memory::AffordanceMethod::kCnn;
   std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
   int train_tuples = 1600;    // augmented tuples per training (thesis: 1600)
   // Act or ask on grasps: the trust method and its tau_thresh schedule. "none" (the

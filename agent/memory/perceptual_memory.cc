@@ -9,6 +9,22 @@
 #include "agent/memory/json_check.h"
 
 namespace irl::agent::memory {
+
+const char* AffordanceMethodName(AffordanceMethod m) {
+  switch (m) {
+    case AffordanceMethod::kCnn:
+      return "cnn";
+    case AffordanceMethod::kDemonstratedPoint:
+      return "demonstrated_point";
+  }
+  return "demonstrated_point";
+}
+
+std::optional<AffordanceMethod> AffordanceMethodFromName(const std::string& name) {
+  if (name == "cnn") return AffordanceMethod::kCnn;
+  if (name == "demonstrated_point") return AffordanceMethod::kDemonstratedPoint;
+  return std::nullopt;
+}
 namespace jc = json_check;
 using nlohmann::json;
 
@@ -121,7 +137,7 @@ json PerceptualMemory::ToJson() const {
                        {"midpoint_O", Vec(d.midpoint_O)}, {"height_m", d.height_m},
                        {"closing_O", d.closing_O}, {"time_s", d.time_s}});
     }
-    json a = {{"human", key.first}, {"object", key.second}, {"method", m.method},
+    json a = {{"human", key.first}, {"object", key.second}, {"method", AffordanceMethodName(m.method)},
               {"demos", demos}, {"learned_from", m.learned_from},
               {"weights_base64", Base64Encode(m.weights)}};
     // The dataset and trust networks only when there are any (a state without trust decisions
@@ -163,16 +179,15 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     AffordanceModel model;
     const std::string human = jc::String(affs[i], "human", p);
     const std::string object = jc::String(affs[i], "object", p);
-    model.method = jc::String(affs[i], "method", p);
-    if (model.method != "demonstrated_point" && model.method != "cnn") {
-      jc::Fail(jc::Child(p, "method"), "expected \"cnn\" or \"demonstrated_point\"");
-    }
+    const std::optional<AffordanceMethod> method = AffordanceMethodFromName(jc::String(affs[i], "method", p));
+    if (!method) jc::Fail(jc::Child(p, "method"), "expected \"cnn\" or \"demonstrated_point\"");
+    model.method = *method;
     try {
       model.weights = Base64Decode(jc::String(affs[i], "weights_base64", p));
     } catch (const std::invalid_argument& e) {
       jc::Fail(jc::Child(p, "weights_base64"), e.what());
     }
-    if (model.method == "cnn" && model.weights.empty()) jc::Fail(jc::Child(p, "weights_base64"), "a cnn model needs its weights");
+    if (model.method == AffordanceMethod::kCnn && model.weights.empty()) jc::Fail(jc::Child(p, "weights_base64"), "a cnn model needs its weights");
     model.learned_from = jc::String(affs[i], "learned_from", p);
     const auto get = [&](const char* k, std::vector<std::string>* v) {
       if (!affs[i].contains(k)) return;
@@ -191,7 +206,7 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     get("examples_base64", &model.examples);
     get("failed_grasps_base64", &model.failed_grasps);
     get("trust_nets_base64", &model.trust_nets);
-    if (model.method != "cnn" && !(model.examples.empty() && model.trust_nets.empty() && model.failed_grasps.empty()))
+    if (model.method != AffordanceMethod::kCnn && !(model.examples.empty() && model.trust_nets.empty() && model.failed_grasps.empty()))
       jc::Fail(p, "only a cnn model has a dataset and trust networks");
     const json& demos = jc::Array(jc::Member(affs[i], "demos", p), jc::Child(p, "demos"));
     for (std::size_t k = 0; k < demos.size(); ++k) {

@@ -35,12 +35,19 @@ struct AffordanceDemo {
   double time_s = 0.0;
 };
 
+// How a grasp preference is learned, named "cnn" and "demonstrated_point" in files.
+enum class AffordanceMethod {
+  kCnn,                // the affordance network of agent/learning/ trained on the demonstrations
+  kDemonstratedPoint,  // the stand-in described above
+};
+const char* AffordanceMethodName(AffordanceMethod m);
+// The method of a name; none for any other string.
+std::optional<AffordanceMethod> AffordanceMethodFromName(const std::string& name);
+
 struct AffordanceModel {
-  // "cnn": the affordance network of agent/learning/ trained on the demonstrations (weights
-  // below); "demonstrated_point": the stand-in described above.
-  std::string method = "demonstrated_point";
+  AffordanceMethod method = AffordanceMethod::kDemonstratedPoint;
   std::vector<AffordanceDemo> demos;
-  std::string weights;  // "cnn": learning::AffordanceModel::Save() bytes (base64 in JSON)
+  std::string weights;  // kCnn: learning::AffordanceModel::Save() bytes (base64 in JSON)
   // The agent's dataset for this model (empty unless the agent decides with a trust
   // method), as learning/example_codec.h bytes: the (I, L) example of every demonstration, and
   // the shapes I of executed grasps it sensed failing (labels all 0). Base64 in JSON.

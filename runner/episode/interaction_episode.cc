@@ -22,6 +22,7 @@
 #include "runner/input/input_error.h"
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
+#include "sim/io/check.h"
 #include "sim/io/json_path.h"
 #include "sim/io/seed.h"
 #include "sim/sensor_noise.h"
@@ -106,7 +107,11 @@ class InteractionKind : public EpisodeKind {
     config.body = CalibratedCellConfig(world, state, io::StreamSeed(sc_.seed, "agent"), options_.assets_dir);
     sim::RefreshKinematics(world, state);
     config.X_BS = sim::SceneCameraPoseInBase(world, state);
-    config.affordance_method = spec_.agent_affordance;
+    const std::optional<agent::memory::AffordanceMethod> affordance =
+        agent::memory::AffordanceMethodFromName(spec_.agent_affordance);
+    IRL_CHECK(affordance.has_value(),
+              "the interaction reader let the affordance method `" + spec_.agent_affordance + "` through");
+    config.affordance_method = *affordance;
     config.encoder_file = options_.assets_dir + "/learning/encoder.pt";
     config.trust = sc_.agent_trust;
     for (const operators::KnownHuman& h : spec_.known_humans) {

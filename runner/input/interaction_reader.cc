@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "agent/memory/perceptual_memory.h"
 #include "runner/input/object_library.h"
 
 namespace irl::runner {
@@ -227,7 +228,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     agent->ExpectObject({"known_humans", "affordance", "trust"});
     if (const auto a = agent->Find("affordance")) {
       spec.agent_affordance = a->String();
-      if (spec.agent_affordance != "cnn" && spec.agent_affordance != "demonstrated_point") {
+      if (!agent::memory::AffordanceMethodFromName(spec.agent_affordance)) {
         a->Fail("found `" + spec.agent_affordance + "`; expected \"cnn\" (the affordance network) or "
                 "\"demonstrated_point\" (the stand-in)");
       }

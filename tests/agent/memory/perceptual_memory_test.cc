@@ -91,7 +91,7 @@ TEST(PerceptualMemory, GraspPointIsTheMeanOfAuthorisedDemonstrations) {
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR(g->x(), -0.03, 1e-12);
   EXPECT_NEAR(g->y(), -0.001, 1e-12);
-  EXPECT_EQ(model.method, "demonstrated_point");
+  EXPECT_EQ(model.method, AffordanceMethod::kDemonstratedPoint);
 }
 
 TEST(PerceptualMemory, JsonRoundTrip) {
