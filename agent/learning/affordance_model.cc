@@ -140,14 +140,7 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
   Dataset data = MakeDataset(tuples, o.lambda1);
   tuples.clear();
 
-  std::vector<torch::Tensor> trainable;
-  for (std::size_t i = 0; i < p.w.size(); ++i) {
-    if (static_cast<int>(i) < kEncoderLayers && !train_encoder) continue;
-    p.w[i].set_requires_grad(true);
-    p.b[i].set_requires_grad(true);
-    trainable.push_back(p.w[i]);
-    trainable.push_back(p.b[i]);
-  }
+  std::vector<torch::Tensor> trainable = TrainableLayers(p.w, p.b, train_encoder ? 0 : kEncoderLayers);
   torch::Tensor features;  // frozen encoder: computed once
   if (!train_encoder) {
     torch::NoGradGuard no_grad;

@@ -46,13 +46,7 @@ std::string PretrainEncoder(const PretrainOptions& o, PretrainReport* report) {
   Dataset data = MakeDataset(tuples, 20.0);
   tuples.clear();
   Params p = InitParams(gen);
-  std::vector<torch::Tensor> trainable;
-  for (std::size_t i = 0; i < p.w.size(); ++i) {
-    p.w[i].set_requires_grad(true);
-    p.b[i].set_requires_grad(true);
-    trainable.push_back(p.w[i]);
-    trainable.push_back(p.b[i]);
-  }
+  std::vector<torch::Tensor> trainable = TrainableLayers(p.w, p.b);
   torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
   const MinibatchLosses losses =
       TrainMinibatches(data.x.size(0), o.batch_size, o.epochs, rng, optimiser, [&](const torch::Tensor& idx) {

@@ -36,6 +36,20 @@ inline MinibatchLosses TrainMinibatches(std::int64_t samples, std::int64_t batch
   });
 }
 
+// Layers first.. of a network made trainable (requires_grad), returned in the order the optimiser
+// keeps their state: w[first], b[first], w[first + 1], b[first + 1], ...
+inline std::vector<torch::Tensor> TrainableLayers(std::vector<torch::Tensor>& w, std::vector<torch::Tensor>& b,
+                                                  std::size_t first = 0) {
+  std::vector<torch::Tensor> trainable;
+  for (std::size_t i = first; i < w.size(); ++i) {
+    w[i].set_requires_grad(true);
+    b[i].set_requires_grad(true);
+    trainable.push_back(w[i]);
+    trainable.push_back(b[i]);
+  }
+  return trainable;
+}
+
 // Sum of the squared elements of `tensors`, accumulated in order (the L2 regularisation term).
 inline torch::Tensor SumOfSquares(const std::vector<torch::Tensor>& tensors) {
   torch::Tensor reg = torch::zeros({});

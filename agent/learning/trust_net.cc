@@ -236,13 +236,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   const long N = static_cast<long>(samples.size());
   const torch::Tensor ty = torch::from_blob(y.data(), {N}).clone();
   const torch::Tensor ts = torch::from_blob(s.data(), {N}).clone();
-  std::vector<torch::Tensor> trainable;
-  for (int i = 0; i < kLayerCount; ++i) {
-    p.w[i].set_requires_grad(true);
-    p.b[i].set_requires_grad(true);
-    trainable.push_back(p.w[i]);
-    trainable.push_back(p.b[i]);
-  }
+  std::vector<torch::Tensor> trainable = TrainableLayers(p.w, p.b);
   torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
   const MinibatchLosses losses =
       TrainMinibatches(N, o.batch_size, o.epochs, rng, optimiser, [&](const torch::Tensor& idx) {
