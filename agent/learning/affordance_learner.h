@@ -65,6 +65,11 @@ ShapeImage ShapeFromDepth(const io::RgbdFrame& frame, const Eigen::Isometry3d& X
                           const ShapeOptions& options,
                           const std::optional<Eigen::Vector2d>& centre_px = std::nullopt);
 
+// The 8-connected components of the nonzero pixels of an n x n row-major mask: a component id per
+// pixel (0, 1, ... in row-major order of their first pixel; -1 off the mask), and, if sizes is
+// given, the pixel count of each. Throws std::invalid_argument when pixels is not n x n.
+std::vector<int> ComponentIds(const std::vector<std::uint8_t>& pixels, int n, std::vector<int>* sizes = nullptr);
+
 // The pixels (row-major indices) outside the largest 8-connected component of the nonzero pixels
 // of an n x n row-major mask (the first in row-major order wins a tie), zero pixels included;
 // empty when the mask has fewer than two components. ShapeFromDepth's keep_largest_component

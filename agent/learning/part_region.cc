@@ -66,23 +66,8 @@ Mask UnionOfDiscs(const std::vector<double>& dist, int n, double threshold) {
 Mask Component(const Mask& m, int n, int seed) {
   Mask out(m.size(), 0);
   if (!m[seed]) return out;
-  std::vector<int> stack{seed};
-  out[seed] = 1;
-  while (!stack.empty()) {
-    const int j = stack.back();
-    stack.pop_back();
-    const int r = j / n, c = j % n;
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        const int rr = r + dr, cc = c + dc;
-        if (rr < 0 || rr >= n || cc < 0 || cc >= n) continue;
-        const int q = rr * n + cc;
-        if (m[q] && !out[q]) {
-          out[q] = 1;
-          stack.push_back(q);
-        }
-      }
-  }
+  const std::vector<int> ids = ComponentIds(m, n);
+  for (std::size_t i = 0; i < m.size(); ++i) out[i] = ids[i] == ids[seed];
   return out;
 }
 

@@ -48,9 +48,9 @@ int LabelMap::Count(int label) const {
   return n;
 }
 
-std::vector<int> OutsideLargestComponent(const std::vector<std::uint8_t>& pixels, int n) {
+std::vector<int> ComponentIds(const std::vector<std::uint8_t>& pixels, int n, std::vector<int>* sizes_out) {
   if (n < 0 || pixels.size() != static_cast<std::size_t>(n) * n)
-    throw std::invalid_argument("OutsideLargestComponent: mask is not n x n");
+    throw std::invalid_argument("ComponentIds: mask is not n x n");
   std::vector<int> comp(static_cast<std::size_t>(n) * n, -1);  // component id per pixel, -1 = off the mask
   std::vector<int> sizes;
   std::vector<int> stack;
@@ -78,6 +78,15 @@ std::vector<int> OutsideLargestComponent(const std::vector<std::uint8_t>& pixels
     }
     sizes.push_back(sz);
   }
+  if (sizes_out) *sizes_out = std::move(sizes);
+  return comp;
+}
+
+std::vector<int> OutsideLargestComponent(const std::vector<std::uint8_t>& pixels, int n) {
+  if (n < 0 || pixels.size() != static_cast<std::size_t>(n) * n)
+    throw std::invalid_argument("OutsideLargestComponent: mask is not n x n");
+  std::vector<int> sizes;
+  const std::vector<int> comp = ComponentIds(pixels, n, &sizes);
   std::vector<int> outside;
   if (sizes.size() <= 1) return outside;
   const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
