@@ -9,6 +9,7 @@
 // affordance_learner.h.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include <Eigen/Core>
@@ -34,12 +35,24 @@ struct GraspPipelineOptions {
 // The defaults with the table-top height (in B, m) set for the shape and for the grasp height.
 GraspPipelineOptions PipelineOnTable(double table_z_B);
 
+// One finger pad's footprint on the crop where it first touches the object while the jaws close
+// (an oriented rectangle in crop pixels (col, row)): for the pictures of a decision and for the
+// gripper-aware grasp's scores.
+struct PadPatch {
+  Eigen::Vector2d centre_crop{0, 0};       // crop px
+  Eigen::Vector2d closing_dir_crop{1, 0};  // unit, the direction this pad moves while closing
+  double half_thickness_px = 0.0;          // along closing_dir_crop, crop px
+  double half_width_px = 0.0;              // across it, crop px
+};
+
 // Every intermediate of one run, for the trust methods that score the decision (I, G, pixel).
 struct PipelineGrasp {
   ShapeImage shape;                // I
   GraspMap map;                    // G = Predict(I)
   GraspPixel pixel;                // argmax of G over the object pixels, PCA angle
   std::optional<io::Grasp> grasp;  // g in B; none when the shape has no object pixel
+  // The two pads' first-contact patches of the executed grasp, when the rule computes them.
+  std::optional<std::array<PadPatch, 2>> pads;
 };
 
 PipelineGrasp RunGraspPipeline(const AffordanceModel& model, const io::RgbdFrame& frame,
