@@ -13,6 +13,7 @@ add_library(irl_reports STATIC
   html/table.cc
   html/metric_tables.cc
   html/cells_section.cc
+  html/decision_figures.cc
   html/trust_section.cc
   html/decisions_section.cc
   html/episode_report.cc

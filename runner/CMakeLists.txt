@@ -32,6 +32,7 @@ add_library(irl_runner STATIC
   episode/question_oracle.cc
   output_dir.cc
   episode/replay.cc
+  episode/decision_picture.cc
   suite/child_pool.cc
   suite/suite_runner.cc
   suite/suite_result.cc
@@ -40,6 +41,7 @@ add_library(irl_runner STATIC
   episode/grasp_trial.cc
   protocols/protocol.cc
   protocols/protocol_cell.cc
+  protocols/cell_pictures.cc
   protocols/protocol_trust.cc
   compare/compare.cc
   compare/compare_html.cc

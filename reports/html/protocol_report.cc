@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "reports/html/cells_section.h"
+#include "reports/html/decision_figures.h"
 #include "reports/html/json_fields.h"
 #include "reports/html/metric_tables.h"
 #include "reports/html/page.h"
@@ -237,11 +238,12 @@ std::string TimingSection(const Json& timing) {
 
 }  // namespace
 
-std::string ProtocolReportHtml(const Json& result, const Json& timing) {
+std::string ProtocolReportHtml(const Json& result, const Json& timing, const Json& pictures) {
   const Json& protocol = At(result, "protocol");
   const Json& metrics = At(result, "metrics");
   const std::string name = Str(At(protocol, "name"), "(unnamed protocol)");
   const std::string outcome = Str(At(result, "outcome"), "unknown");
+  const std::string pictures_html = DecisionPicturesSection(At(metrics, "cells"), pictures);
   std::string s = PageOpen("irlbench protocol: " + name + " (" + outcome + ")");
   s += "<header>\n<h1>" + Escape(name) + " " + Badge(outcome, "outcome") + "</h1>\n";
   const std::string description = Str(At(protocol, "description"));
@@ -257,6 +259,7 @@ std::string ProtocolReportHtml(const Json& result, const Json& timing) {
        " s</dd></dl>\n";
   s += "<nav><a href=\"#s-tables\">thesis tables</a><a href=\"#s-thresholds\">thresholds</a><a href=\"#s-notes\">notes</a>"
        "<a href=\"#s-cells\">cells</a><a href=\"#s-attempts\">failed attempts</a><a href=\"#s-timing\">timing</a>" +
+       std::string(pictures_html.empty() ? "" : "<a href=\"#s-pictures\">pictures</a>") +
        std::string(At(result, "trust_protocol").is_object() ? "<a href=\"#s-trust-protocol\">trust methods</a>" : "") +
        "</nav>\n</header>\n";
   s += ThesisTablesSection(At(result, "tables"));
@@ -275,6 +278,7 @@ std::string ProtocolReportHtml(const Json& result, const Json& timing) {
   s += TrustProtocolSection(result, timing);
   s += CellsSection(At(metrics, "cells"));
   s += FailedAttemptsSection(At(metrics, "cells"));
+  s += pictures_html;
   s += TimingSection(timing);
   return s + PageClose("result.json and timing.json");
 }

@@ -4,7 +4,9 @@
 //
 // Element ids: #outcome, table#thesis-table-<table> (ours beside the thesis, one per thesis
 // table), table#thresholds, ul#notes, table#metrics, table#cells + svg#plot-cells,
-// table#attempts (the failed grasp attempts), table#timing (training and wall time per cell).
+// table#attempts (the failed grasp attempts), table#timing (training and wall time per cell),
+// and, when `pictures` holds any (one array per cell, ProtocolOutput::pictures), section#s-pictures:
+// per cell the pictures of one success and of the first failure (decision_figures.h).
 // A trust protocol (result.json "trust_protocol", runner/protocols/protocol_trust.h) adds
 // section#s-trust-protocol: table#trust-table (table A.2's columns per method, the thesis's
 // figures under each, extra ms from timing.json "trust"), table#trust-subsets (decisions,
@@ -20,6 +22,7 @@
 
 namespace irl::reports::html {
 
-std::string ProtocolReportHtml(const nlohmann::json& result, const nlohmann::json& timing);
+std::string ProtocolReportHtml(const nlohmann::json& result, const nlohmann::json& timing,
+                               const nlohmann::json& pictures = nullptr);
 
 }  // namespace irl::reports::html

@@ -130,7 +130,7 @@ int CmdProtocol(const std::string& file, const std::string& out, const std::stri
   irl::runner::OutputDir dir(out);
   dir.Write("result.json", po.result.dump(2) + "\n");
   dir.Write("timing.json", po.timing.dump(2) + "\n");
-  dir.Write("report.html", irl::reports::html::ProtocolReportHtml(po.result, po.timing));
+  dir.Write("report.html", irl::reports::html::ProtocolReportHtml(po.result, po.timing, po.pictures));
   dir.Commit();
   return PrintProtocol(po, out);
 }

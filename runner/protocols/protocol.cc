@@ -23,6 +23,7 @@
 #include "runner/episode/grasp_trial.h"
 #include "runner/input/json_reader.h"
 #include "runner/input/object_library.h"
+#include "runner/protocols/cell_pictures.h"
 #include "runner/protocols/protocol_cell.h"
 #include "runner/protocols/protocol_trust.h"
 #include "sim/ground_truth.h"
@@ -166,6 +167,7 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
   std::size_t poses = p.evaluation_poses.size();
   if (opt.max_evaluations > 0) poses = std::min<std::size_t>(poses, opt.max_evaluations);
   learning::TrainReport rep;  // of the first seed
+  CellPictures pictures(examples.empty() ? nullptr : &examples.front());
   for (std::size_t s = 0; s < seeds.size(); ++s) {
     learning::TrainReport seed_rep;
     const double t_train = NowSeconds();
@@ -181,16 +183,19 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
       Eigen::Isometry3d X_BC;
       const io::RgbdFrame frame = cell.Render(&X_BC);
       io::Grasp g;
-      const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, std::nullopt, &g);
+      learning::PipelineGrasp run;
+      const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, std::nullopt, &g, &run);
       Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
       a.j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}};
       if (p.training.seeds) a.j["training_seed"] = s;
+      pictures.Offer(a, run);
       r.tally.Add(a);
       seed_tally.Add(a);
       r.attempts.push_back(a.j);
     }
     AddSeed(p, static_cast<int>(s), seed_tally, seed_rep, &r);
   }
+  r.pictures = pictures.Pictures();
   r.extra = {{"trained_on", obj.train.model},
              {"evaluated_on", eval.model},
              {"authorised", eval.authorised},
@@ -276,6 +281,7 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
   }
   ProtocolCellOutput out;
   out.part = MakePart(k, spec, r);
+  out.pictures = r.pictures;
   if (spec.kind == ProtocolCellSpec::Kind::kTrust) out.part["trust_decisions"] = decisions;
   const double wall_s = NowSeconds() - t_cell;
   out.timing = {{"labels", spec.labels}, {"training_s", r.train_s}, {"wall_s", wall_s}};
@@ -305,6 +311,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
   IRL_CHECK(outputs.size() == specs.size(),
             std::to_string(outputs.size()) + " cell output(s) for " + std::to_string(specs.size()) + " cell(s)");
   json cells = json::array(), timing_cells = json::array(), notes = json::array(), rows = json::array();
+  json pictures = json::array();
   json decisions = json::array();
   std::vector<json> trust_timings;
   int total_n = 0, total_ok = 0, total_prohibited = 0, total_warnings = 0, total_caught = 0;
@@ -314,6 +321,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
     errored = errored || !o.error.is_null();
     const json part = o.error.is_null() ? o.part : ErrorPart(k, specs[k], o.error);
     cells.push_back(part["cell"]);
+    pictures.push_back(o.error.is_null() ? o.pictures : json::array());
     rows.push_back(part["row"]);
     for (const json& s : part["notes"]) notes.push_back(s);
     const json& t = part["totals"];
@@ -336,6 +344,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
   const bool trust = p.trust.has_value();
 
   ProtocolOutput out;
+  out.pictures = pictures;
   json metrics = {{"success", true},
                   {"questions_asked", 0},
                   {"questions_oracle_min", 0},

@@ -36,6 +36,9 @@ struct ProtocolRunOptions {
 struct ProtocolOutput {
   nlohmann::json result;  // result.json ("kind": "protocol"); deterministic
   nlohmann::json timing;  // timing.json (wall times)
+  // report.html's decision pictures: one array per cell (ProtocolCellOutput::pictures), never
+  // in result.json.
+  nlohmann::json pictures = nlohmann::json::array();
   bool thresholds_met = true;
 };
 
@@ -67,6 +70,9 @@ struct ProtocolCellOutput {
   nlohmann::json part;
   nlohmann::json timing;
   nlohmann::json error;
+  // The pictures of one success and of the first failure for report.html
+  // (runner/protocols/cell_pictures.h); deterministic but not part of result.json.
+  nlohmann::json pictures = nlohmann::json::array();
 };
 
 // Runs cell k (an index into ProtocolCells) alone, whatever ran before it in this process.

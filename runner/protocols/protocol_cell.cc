@@ -186,11 +186,12 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
 
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
-                                  io::Grasp* g) {
+                                  io::Grasp* g, learning::PipelineGrasp* run) {
   learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
   po.centre_px = centre;
   const learning::PipelineGrasp p = learning::RunGraspPipeline(model, frame, X_BC, po);
   if (p.grasp) *g = *p.grasp;
+  if (run) *run = p;
   return p.pixel;
 }
 

@@ -21,6 +21,7 @@
 
 #include "agent/agent.h"
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/geometry/kinematics.h"
 #include "agent/geometry/robot_model.h"
 #include "runner/episode/grasp_trial.h"
@@ -225,6 +226,7 @@ struct CellRun {
   // With training.seeds: one record per training seed, and its success rate.
   json seeds = json::array();
   std::vector<double> seed_rates;
+  json pictures = json::array();  // for report.html only (cell_pictures.h)
 };
 
 // The training seeds of a cell (ProtocolTraining::seeds), from the stream
@@ -241,9 +243,10 @@ CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const a
                        std::uint64_t agent_seed, const ClutterGroup& g);
 
 // The agent's grasp on a single-object frame: shape around all object pixels, predict, argmax.
+// run (may be null): the pipeline's intermediates, for the report's pictures.
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
-                                  io::Grasp* g);
+                                  io::Grasp* g, learning::PipelineGrasp* run = nullptr);
 
 // Horizontal footprint of a model in its own frame: the segment [x0, x1] on its x axis and a
 // half-width w (a capsule containing every part's footprint), from the compiled geoms.

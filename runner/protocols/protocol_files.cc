@@ -48,6 +48,8 @@ ProtocolCellOutput ReadCellOutput(const fs::path& dir, const Protocol& p, std::s
     o.part = part["part"];
     o.timing = ParseFileOrNull(dir / "timing.json");
     if (!o.timing.is_object()) o.timing = {{"training_s", 0.0}, {"wall_s", 0.0}};
+    const json pictures = ParseFileOrNull(dir / kCellPicturesFile);
+    if (pictures.is_array()) o.pictures = pictures;
     return o;
   }
   const json err = ParseFileOrNull(dir / "error.json");
@@ -61,7 +63,7 @@ ProtocolCellOutput ReadCellOutput(const fs::path& dir, const Protocol& p, std::s
 
 void WriteAssembledProtocol(const fs::path& out, const ProtocolOutput& po) {
   WriteFileAtomic((out / "timing.json").string(), po.timing.dump(2) + "\n");
-  WriteFileAtomic((out / "report.html").string(), reports::html::ProtocolReportHtml(po.result, po.timing));
+  WriteFileAtomic((out / "report.html").string(), reports::html::ProtocolReportHtml(po.result, po.timing, po.pictures));
   WriteFileAtomic((out / "result.json").string(), po.result.dump(2) + "\n");
 }
 

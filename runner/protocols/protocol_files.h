@@ -1,6 +1,6 @@
 // The files of a protocol run's output directory, written by child cells and read back by the
-// scheduler and the shard merge: DIR/cells/<cell>/{part.json, timing.json, error.json} and the
-// assembled DIR/{timing.json, report.html, result.json}.
+// scheduler and the shard merge: DIR/cells/<cell>/{part.json, timing.json, error.json,
+// pictures.json} and the assembled DIR/{timing.json, report.html, result.json}.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +16,10 @@ namespace irl::runner {
 std::string SlurpFile(const std::filesystem::path& p);
 nlohmann::json ParseFileOrNull(const std::filesystem::path& p);
 
+// A cell's decision pictures for report.html (ProtocolCellOutput::pictures); a cell without
+// the file has none.
+inline constexpr const char* kCellPicturesFile = "pictures.json";
+
 // FNV-1a 64 of the protocol file's bytes: a cell's part belongs to the file that made it.
 std::string ProtocolHash(const Protocol& p);
 
@@ -24,7 +28,7 @@ std::string ProtocolHash(const Protocol& p);
 nlohmann::json CompleteCellPart(const std::filesystem::path& dir, const Protocol& p, std::size_t k,
                                 const ProtocolCellSpec& spec, int max_evaluations);
 
-// The output of cell k read back from dir: its part and timing, or its error.
+// The output of cell k read back from dir: its part, timing and pictures, or its error.
 ProtocolCellOutput ReadCellOutput(const std::filesystem::path& dir, const Protocol& p, std::size_t k,
                                   const ProtocolCellSpec& spec, int max_evaluations);
 

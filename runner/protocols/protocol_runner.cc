@@ -307,6 +307,7 @@ void RunProtocolCellChild(const Protocol& p, const ProtocolRunOptions& opt, std:
   OutputDir d(cell_dir);
   d.Write("part.json", part.dump(2) + "\n");
   d.Write("timing.json", o.timing.dump(2) + "\n");
+  d.Write(kCellPicturesFile, o.pictures.dump() + "\n");
   d.Commit();
 }
 

@@ -44,7 +44,7 @@ struct ProtocolJobsResult {
 ProtocolJobsResult RunProtocolJobs(const Protocol& protocol, const ProtocolJobsOptions& options);
 
 // The child side (`irlbench protocol FILE --cell K --out CELLDIR`): runs cell k in this process
-// and writes CELLDIR/{part.json, timing.json} atomically. Throws InputError if k is out of range.
+// and writes CELLDIR/{part.json, timing.json, pictures.json} atomically. Throws InputError if k is out of range.
 // Test only: IRLBENCH_TEST_CELL_FAULT="K:abort|segfault|spin" makes cell K fail that way.
 void RunProtocolCellChild(const Protocol& protocol, const ProtocolRunOptions& options, std::size_t k,
                           const std::string& cell_dir);

@@ -64,6 +64,12 @@ add_executable(runner_grasp_trial_tests episode/grasp_trial_test.cc)
 target_link_libraries(runner_grasp_trial_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_grasp_trial_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The decision pictures of the reports (runner/episode/decision_picture.h): decoded back and
+# checked pixel by pixel.
+add_executable(runner_decision_picture_tests episode/decision_picture_test.cc)
+target_link_libraries(runner_decision_picture_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+gtest_discover_tests(runner_decision_picture_tests)
+
 # The thesis scenario end to end (thesis table 6.4): two runs (determinism) and the saved-state reuse.
 add_executable(runner_interaction_episode_tests episode/interaction_episode_test.cc)
 target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)

@@ -58,5 +58,35 @@ TEST(ProtocolReport, TrustProtocolHasTableA2AndThePlots) {
                                      json()));
 }
 
+// The decision pictures (ProtocolOutput::pictures, one array per cell): section#s-pictures with
+// one heading per cell that has pictures, each picture a figure with its caption, the src as
+// given; no section without pictures.
+TEST(ProtocolReport, DecisionPicturesPerCell) {
+  const json result = {{"protocol", {{"name", "p"}}},
+                       {"metrics",
+                        {{"cells",
+                          {{{"labels", {{"object", "mug"}, {"demos", 1}}}},
+                           {{"labels", {{"object", "wrench"}, {"demos", 3}}}}}}}}};
+  const std::string png = "data:image/png;base64,iVBORw0KGgo=";
+  const json pictures = {json::array(),
+                         {{{"kind", "success"}, {"caption", "success: grasp in the authorised area"}, {"src", png}},
+                          {{"kind", "failure"}, {"caption", "first failure: touched a prohibited part (head) <x>"},
+                           {"src", png}}}};
+  const std::string h = ProtocolReportHtml(result, json(), pictures);
+  ExpectSelfContained(h);
+  EXPECT_TRUE(Has(h, "<section id=\"s-pictures\">"));
+  EXPECT_TRUE(Has(h, "href=\"#s-pictures\""));
+  EXPECT_FALSE(Has(h, "id=\"pictures-0\""));  // the first cell has none
+  EXPECT_TRUE(Has(h, "<h3 id=\"pictures-1\">3 wrench</h3>"));
+  EXPECT_EQ(Count(h, "<img src=\"data:image/png;base64,iVBORw0KGgo=\""), 2);
+  EXPECT_TRUE(Has(h, "<figure class=\"decision success\""));
+  EXPECT_TRUE(Has(h, "<figure class=\"decision failure\""));
+  EXPECT_TRUE(Has(h, "<figcaption>first failure: touched a prohibited part (head) &lt;x&gt;</figcaption>"));
+  for (const json& none : {json(), json::array(), json::array({json::array(), nullptr})}) {
+    EXPECT_FALSE(Has(ProtocolReportHtml(result, json(), none), "s-pictures")) << none.dump();
+  }
+  EXPECT_FALSE(Has(ProtocolReportHtml(result, json()), "s-pictures"));
+}
+
 }  // namespace
 }  // namespace irl::reports::html

@@ -215,6 +215,15 @@ TEST(ProtocolCiShort, ReachesEightOfNineDeterministically) {
   test_support::ExpectRecordedHash("ci_short.result", bytes);
   const std::string html = Slurp(out / "report.html");
   EXPECT_NE(html.find("id=\"thesis-table-4-2--subset-\""), std::string::npos);
+  // The report pictures one success and, when the cell failed, its first failure; result.json
+  // holds no picture.
+  EXPECT_NE(html.find("<figure class=\"decision success\" style=\"margin: 4px 0\"><img src=\"data:image/png;base64,"),
+            std::string::npos);
+  const bool failed = cell["grasps_in_authorised"].get<int>() < cell["n"].get<int>();
+  EXPECT_EQ(html.find("<figure class=\"decision failure\" style=\"margin: 4px 0\"><img src=\"data:image/png;base64,") !=
+                std::string::npos,
+            failed);
+  EXPECT_EQ(bytes.find("data:image"), std::string::npos);
   fs::remove_all(out);
 }
 

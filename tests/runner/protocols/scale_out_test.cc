@@ -83,6 +83,19 @@ TEST_F(ScaleOutTest, JobsShardsAndResumeGiveTheInProcessResultJson) {
   const CmdResult m = Cli("merge " + Dir("s1") + " " + Dir("s2") + " --out " + Dir("merged"));
   ASSERT_EQ(m.exit_code, po.thresholds_met ? 0 : 1) << m.output;
   EXPECT_EQ(Slurp(Dir("merged") + "/result.json"), reference);
+  // The cells' decision pictures travel in cells/K/pictures.json: the merged report shows the
+  // in-process run's, and result.json none.
+  int figures = 0;
+  const std::string merged_html = Slurp(Dir("merged") + "/report.html");
+  for (const json& cell : po.pictures) {
+    for (const json& picture : cell) {
+      ++figures;
+      EXPECT_NE(merged_html.find(picture["src"].get<std::string>()), std::string::npos) << picture["caption"];
+    }
+  }
+  EXPECT_EQ(figures, 3);  // one attempt per cell: its success or its failure
+  EXPECT_EQ(json::parse(Slurp(Dir("s1") + "/cells/2/pictures.json")), po.pictures[2]);
+  EXPECT_EQ(reference.find("data:image"), std::string::npos);
   const CmdResult m2 = Cli("merge " + Dir("s2") + " " + Dir("s1") + " --out " + Dir("merged2"));
   ASSERT_EQ(m2.exit_code, m.exit_code) << m2.output;
   EXPECT_EQ(Slurp(Dir("merged2") + "/result.json"), reference);
