@@ -223,6 +223,11 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   if (p.grasp) d.grasp = *p.grasp;
   decisions_out_.push_back(d);
   decision_ = Decision{human, object, last_scene_s_, gd.ask, p.shape};
+  last_decision_run_ = DecisionRun{gd.index, human, object, p, std::nullopt};
+  if (p.grasp) {  // theta in B seen in the image of the camera looking down (crop axes = image axes)
+    const Eigen::Vector3d d_C = clean_X_BC_.rotation().transpose() * Eigen::Vector3d(std::cos(p.grasp->theta), std::sin(p.grasp->theta), 0.0);
+    last_decision_run_->closing_angle_crop_rad = std::atan2(d_C.y(), d_C.x());
+  }
   Trace({{"trust", config_.trust.MethodName()}, {"object", object}, {"human", human}, {"decision", gd.index},
          {"tau", std::round(tau * 1e9) / 1e9}, {"threshold", gd.threshold}, {"act", gd.ask ? "ask" : "act"}});
   return gd.ask ? bt::Status::kFailure : bt::Status::kSuccess;

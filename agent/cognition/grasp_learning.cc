@@ -33,6 +33,17 @@ std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string&
   return learning::RunGraspPipeline(Network(human_key, object), clean_frame_, clean_X_BC_, po);
 }
 
+std::optional<IrlAgent::DecisionIntermediates> IrlAgent::LastDecisionIntermediates() const {
+  if (!last_decision_run_) return std::nullopt;
+  DecisionIntermediates d;
+  d.index = last_decision_run_->index;
+  d.run = last_decision_run_->run;
+  d.closing_angle_crop_rad = last_decision_run_->closing_angle_crop_rad;
+  const memory::AffordanceModel* m = perceptual_.Affordance(last_decision_run_->human, last_decision_run_->object);
+  if (m && !m->examples.empty()) d.example = learning::DecodeExample(m->examples.back());
+  return d;
+}
+
 std::optional<io::Grasp> IrlAgent::GraspFor(const std::string& human_key, const std::string& object) const {
   const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
   const SceneObject* o = FindInScene(object);

@@ -131,6 +131,20 @@ class IrlAgent : public SkillContext {
   const memory::EpisodicMemory& episodic() const { return episodic_; }
   const std::vector<SceneObject>& scene() const { return scene_; }
 
+  // For the pictures of the replay page only (runner/episode/decision_picture.h): what the grasp
+  // pipeline saw and chose at the last act-or-ask decision (io::GraspDecision::index), and the
+  // last (I, L) example the network of that (person, object) learned from, when kept. Nothing
+  // grades with it: every verdict comes from the world (DESIGN.md §2).
+  struct DecisionIntermediates {
+    int index = -1;
+    learning::PipelineGrasp run;
+    std::optional<learning::TrainingExample> example;
+    // The executed jaw-closing direction in the crop, atan2(d row, d col) (the demonstrated one
+    // when it replaced the map's PCA); none without a grasp.
+    std::optional<double> closing_angle_crop_rad;
+  };
+  std::optional<DecisionIntermediates> LastDecisionIntermediates() const;
+
  private:
   struct Pending {
     ImpasseType type = ImpasseType::kUnclearSpeech;
@@ -247,6 +261,13 @@ class IrlAgent : public SkillContext {
     learning::ShapeImage shape;  // what the network saw
   };
   std::optional<Decision> decision_;              // the last decision (a failing branch re-asks it)
+  struct DecisionRun {
+    int index = -1;
+    std::string human, object;
+    learning::PipelineGrasp run;
+    std::optional<double> closing_angle_crop_rad;
+  };
+  std::optional<DecisionRun> last_decision_run_;  // LastDecisionIntermediates()
   std::vector<io::GraspDecision> decisions_out_;  // made this tick
   std::set<std::string> shown_this_request_;      // objects demonstrated during this request
 

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/html/decision_figures.h"
 #include "reports/html/page.h"
 #include "reports/html/table.h"
 #include "reports/svg_plot.h"
@@ -304,6 +305,10 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
          " m (right), clipped; black = no return.</p>\n";
   }
 
+  const bool pictured = std::any_of(data.frames.begin(), data.frames.end(),
+                                    [&](const ReplayFrame& f) { return data.decision_pictures.count(f.tick) > 0; });
+  if (pictured) s += "<p class=\"muted\" id=\"decision-legend\">Grasp decisions: " + Escape(kDecisionPictureLegend) + "</p>\n";
+
   // The player and the frames.
   s += "<h2>Frames</h2>\n<div id=\"player\"><button id=\"prev-event\" type=\"button\">&#8676; event</button>"
        "<button id=\"prev\" type=\"button\">&#8592;</button><button id=\"play\" type=\"button\">play</button>"
@@ -345,7 +350,13 @@ std::string ReplayPageHtml(const ReplayPageData& data) {
       s += "<figure><img src=\"" + Escape(*href) + "\" alt=\"" + Escape(std::string(caption) + " at tick " + std::to_string(f.tick)) +
            image_size + " loading=\"lazy\"><figcaption>" + Escape(caption) + "</figcaption></figure>";
     }
-    s += "</div>\n<aside class=\"timeline\">";
+    s += "</div>\n";
+    if (const auto pictures = data.decision_pictures.find(f.tick); pictures != data.decision_pictures.end()) {
+      s += "<div class=\"decision-pictures\">";
+      for (const ReplayPicture& p : pictures->second) s += DecisionFigure("decision", p.caption, p.src);
+      s += "</div>\n";
+    }
+    s += "<aside class=\"timeline\">";
     if (event) {
       s += "<strong>At this tick:</strong><ul>";
       for (const std::string& d : DescribeTimelineEntry(ParseTimelineEntry(self->timeline))) s += "<li>" + Escape(d) + "</li>";

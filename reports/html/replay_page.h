@@ -8,10 +8,12 @@
 //
 // Element ids: #hash-check (class ok|mismatch), table#events, svg#phase-strip,
 // input#slider, section.frame (one per frame, id "f-<tick>", data-tick), table.hashes in
-// each frame (recorded and re-rendered wrist hash, class ok|mismatch|none).
+// each frame (recorded and re-rendered wrist hash, class ok|mismatch|none), div.decision-pictures
+// in a frame with grasp decisions (their pictures, decision_figures.h) and p#decision-legend.
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,12 @@ struct ReplayTickInfo {
   std::int64_t tick = 0;
   double time_s = 0.0;
   std::string timeline;  // JSON text, "{}" when nothing happened
+};
+
+// The picture of a grasp decision made at a frame's tick (decision_figures.h).
+struct ReplayPicture {
+  std::string caption;  // plain text
+  std::string src;      // image source (a data: URI)
 };
 
 struct ReplayFrame {
@@ -53,6 +61,8 @@ struct ReplayPageData {
   std::string initial_phase;             // the agent's phase before the range's first tick
   std::vector<ReplayTickInfo> ticks;     // every tick of the replayed range, in order
   std::vector<ReplayFrame> frames;       // the ticks with frames, in order
+  // The pictures of the act-or-ask decisions by tick, shown with the frame of that tick.
+  std::map<std::int64_t, std::vector<ReplayPicture>> decision_pictures;
 };
 
 std::string ReplayPageHtml(const ReplayPageData& data);

@@ -78,8 +78,11 @@ void InstallProgressReporting(irl::runner::RunOptions* opt) {
 // The replay page of a run (replay.html, self-contained) in its output folder, from the
 // episode.rec just written there. Returns the page's link for report.html.
 std::string WriteRunReplayPage(const std::string& dir, const std::string& title, const nlohmann::json& result,
-                               const std::string& assets) {
+                               const nlohmann::json& decision_pictures, const std::string& assets) {
   irl::runner::ReplayOptions opt;
+  for (const nlohmann::json& p : decision_pictures) {
+    opt.html_pictures.push_back({p.at("tick").get<std::int64_t>(), p.at("caption").get<std::string>(), p.at("src").get<std::string>()});
+  }
   opt.assets_dir = assets;
   const auto failure = result.find("failure");
   if (failure != result.end() && failure->is_object() && failure->contains("tick") && (*failure)["tick"].is_number_integer()) {
@@ -148,7 +151,7 @@ int CmdRun(const std::string& file, const std::string& out, const std::string& a
   if (ep.taught) dir.Write(irl::runner::TaughtFileFor("agent_state.json"), irl::runner::ScriptKnowledgeText(*ep.taught));
   // A failed episode (or any, with --replay-html) gets its replay page; report.html links it.
   std::string replay_href;
-  if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result, assets);
+  if (record && (!ep.thresholds_met || replay_page)) replay_href = WriteRunReplayPage(dir.temp_dir(), sc.name, ep.result, ep.decision_pictures, assets);
   dir.Write("report.html", irl::reports::html::EpisodeReportHtml(ep.result, replay_href));
   dir.Commit();
   const auto& m = ep.result["metrics"];

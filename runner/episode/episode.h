@@ -44,6 +44,9 @@ struct EpisodeOutput {
   // oracle's initial knowledge and all the script taught), for agent_state.taught.json.
   std::optional<ScriptKnowledge> taught;
   bool thresholds_met = false;
+  // Interaction scenarios: a picture of each act-or-ask decision for the replay page
+  // (runner/episode/decision_picture.h), [{"tick", "index", "caption", "src"}]; never in result.json.
+  nlohmann::json decision_pictures = nlohmann::json::array();
 };
 
 // Runs the scenario. Throws sim::SimError on a simulator failure it cannot report as an

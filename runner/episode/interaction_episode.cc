@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -16,6 +18,7 @@
 #include "reports/grasp_metrics.h"
 #include "runner/episode/cell_prior.h"
 #include "runner/episode/decision_log.h"
+#include "runner/episode/decision_picture.h"
 #include "runner/episode/episode_loop.h"
 #include "runner/episode/episode_support.h"
 #include "runner/episode/question_oracle.h"
@@ -169,6 +172,7 @@ class InteractionKind : public EpisodeKind {
   }
 
   io::AgentOutput TickAgent(const io::Observation& obs, const io::Heard& heard) override {
+    tick_ = obs.tick;
     return agent_->Tick(obs, heard);
   }
 
@@ -195,6 +199,7 @@ class InteractionKind : public EpisodeKind {
       decisions_->Add(d, t.now_s, t.world, t.state, *crew_);
       t.timeline["decision"].push_back({{"index", d.index}, {"object", d.object}, {"tau", Round9(d.tau)},
                                         {"threshold", Round9(d.threshold)}, {"asked", d.ask}});
+      if (options_.record) PictureDecision(d);
     }
     // The grasp outcomes, from ground truth at the moment the agent judges its grasp.
     for (const io::GraspReport& r : t.out.grasp_reports) Grade(t, r);
@@ -271,6 +276,7 @@ class InteractionKind : public EpisodeKind {
     }
     out->agent_state = agent.SaveState();
     out->taught = oracle_.taught;
+    out->decision_pictures = decision_pictures_;
   }
 
   bool TimesAgentTicks() const override { return true; }
@@ -331,6 +337,22 @@ class InteractionKind : public EpisodeKind {
     watch_.Stop();
   }
 
+  // The replay page's picture of decision d, from what the agent's pipeline saw and chose (the
+  // agent's intermediates serve the reader only; the decision's label comes from the world).
+  void PictureDecision(const io::GraspDecision& d) {
+    const std::optional<agent::cognition::IrlAgent::DecisionIntermediates> in = agent_->LastDecisionIntermediates();
+    if (!in || in->index != d.index) return;
+    char tau[96];
+    std::snprintf(tau, sizeof tau, "tau %.3f, threshold %.3f", d.tau, d.threshold);
+    const std::string caption = "decision " + std::to_string(d.index) + ": " + d.object + " for " + d.human + " (" +
+                                d.method + ", " + tau + "): " + (d.ask ? "ask" : "act") +
+                                (in->example ? "" : "; no demonstration example kept, L empty");
+    DecisionPictureInput picture = PictureInput(in->run, in->example ? &*in->example : nullptr);
+    if (in->closing_angle_crop_rad && picture.pads.empty()) picture.closing_angle_rad = *in->closing_angle_crop_rad;
+    decision_pictures_.push_back({{"tick", tick_}, {"index", d.index}, {"caption", caption},
+                                  {"src", DecisionPictureDataUri(picture)}});
+  }
+
   const Scenario& sc_;
   const operators::InteractionSpec& spec_;
   const RunOptions& options_;
@@ -347,6 +369,8 @@ class InteractionKind : public EpisodeKind {
   json grasps_ = json::array();
   RequestGrades requests_;
   double quiet_since_ = -1.0;  // sim time the script was first seen done, s (-1: not done)
+  std::int64_t tick_ = 0;      // the control tick the agent last ran
+  json decision_pictures_ = json::array();
 };
 
 }  // namespace

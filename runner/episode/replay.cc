@@ -180,7 +180,8 @@ ReplayReport Replay(const ReplayOptions& options) {
     return report;
   }
   reports::html::ReplayPageData page;
-  const std::set<std::int64_t> extra(options.html_extra_ticks.begin(), options.html_extra_ticks.end());
+  std::set<std::int64_t> extra(options.html_extra_ticks.begin(), options.html_extra_ticks.end());
+  for (const ReplayOptions::TickPicture& p : options.html_pictures) extra.insert(p.tick);
   for (std::int64_t t = 0; html && t < from; ++t) {  // the phase the range starts in
     const nlohmann::json j = nlohmann::json::parse(rec.ticks[t].timeline, nullptr, false);
     if (j.is_object() && j.contains("phase") && j["phase"].is_string()) page.initial_phase = j["phase"].get<std::string>();
@@ -216,6 +217,9 @@ ReplayReport Replay(const ReplayOptions& options) {
       f.scene_rgb = PageImage(Bgr(*scene), options.html_shrink, options.html_quality);
       f.recorded_hash = r.wrist_hash;
       f.rerendered_hash = h;
+      for (const ReplayOptions::TickPicture& p : options.html_pictures) {
+        if (p.tick == t) page.decision_pictures[t].push_back({p.caption, p.src});
+      }
       page.frames.push_back(std::move(f));
     }
   }

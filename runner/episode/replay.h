@@ -28,6 +28,13 @@ struct ReplayOptions {
   // timeline entry is not "{}", every mismatched tick and the range's last tick.
   int html_every = 5;
   std::vector<std::int64_t> html_extra_ticks;  // more ticks with frames (e.g. the failure's)
+  // Pictures of the run's grasp decisions, shown with the frame of their tick (which gets a
+  // frame): EpisodeOutput::decision_pictures' entries.
+  struct TickPicture {
+    std::int64_t tick = 0;
+    std::string caption, src;
+  };
+  std::vector<TickPicture> html_pictures;
   std::string html_title;   // page title; empty = the scenario name from the recording
   std::string report_href;  // link from the page back to the report; empty = none
   std::string recording_label;  // the recording's name on the page; empty = recording_path

@@ -60,6 +60,29 @@ TEST(ReplayPage, FramesEventsAndMismatchesAreShown) {
   EXPECT_TRUE(Has(ReplayPageHtml(d), "id=\"hash-check\" class=\"ok\""));
 }
 
+// A frame with grasp decisions shows their pictures (after its camera images) and the page
+// explains the panels once; a page without decisions has neither.
+TEST(ReplayPage, DecisionPicturesAreShownAtTheirFrame) {
+  ReplayPageData d;
+  d.ticks = {{0, 0.0, "{}"}, {1, 0.02, "{\"decision\":[{\"index\":0}]}"}};
+  const std::string jpg = "data:image/jpeg;base64,/9j/";
+  d.frames = {{0, jpg, jpg, jpg, 1, 1}, {1, jpg, jpg, jpg, 2, 2}};
+  EXPECT_FALSE(Has(ReplayPageHtml(d), "decision-pictures"));
+  EXPECT_FALSE(Has(ReplayPageHtml(d), "decision-legend"));
+  d.decision_pictures[1] = {{"decision 0: mug for human_1: act", "data:image/png;base64,iVBORw0KGgo="}};
+  d.decision_pictures[5] = {{"no frame at tick 5: not shown", "data:image/png;base64,AAAA"}};
+  const std::string h = ReplayPageHtml(d);
+  EXPECT_EQ(Count(h, "<div class=\"decision-pictures\">"), 1);
+  EXPECT_TRUE(Has(h, "id=\"decision-legend\""));
+  const std::size_t frame1 = h.find("id=\"f-000001\"");
+  const std::size_t picture = h.find("<img src=\"data:image/png;base64,iVBORw0KGgo=\"");
+  ASSERT_NE(frame1, std::string::npos);
+  ASSERT_NE(picture, std::string::npos);
+  EXPECT_GT(picture, frame1);
+  EXPECT_TRUE(Has(h, "<figcaption>decision 0: mug for human_1: act</figcaption>"));
+  EXPECT_FALSE(Has(h, "no frame at tick 5"));
+}
+
 TEST(ReplayPage, DataUriIsBase64AndHashesAreHex) {
   EXPECT_EQ(DataUri("image/png", ""), "data:image/png;base64,");
   EXPECT_EQ(DataUri("image/jpeg", "f"), "data:image/jpeg;base64,Zg==");

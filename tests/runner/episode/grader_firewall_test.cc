@@ -73,6 +73,21 @@ TEST(GraderFirewall, TheKnowledgeReportIsOnlyCopiedIntoTheResult) {
   EXPECT_EQ(copies, 1);
 }
 
+// The agent's decision intermediates serve the replay page's pictures only: one call under
+// runner/, in the interaction kind's picture hook.
+TEST(GraderFirewall, TheAgentsDecisionIntermediatesOnlyFeedThePictures) {
+  std::vector<Line> uses;
+  for (const Line& l : SourceLines(fs::path(irl::test_support::SourceDir()) / "runner")) {
+    if (l.text.find("LastDecisionIntermediates") != std::string::npos) uses.push_back(l);
+  }
+  ASSERT_EQ(uses.size(), 1u);
+  EXPECT_EQ(fs::path(uses[0].file).filename(), "interaction_episode.cc");
+  std::ifstream in(uses[0].file);
+  std::string before;
+  for (int n = 1; n < uses[0].number && std::getline(in, before);) ++n;
+  EXPECT_NE(before.find("void PictureDecision("), std::string::npos) << "the call is not the first line of PictureDecision";
+}
+
 TEST(GraderFirewall, NoTaskKindReadsAnActionFromTheAgentsTrace) {
   const fs::path episode = fs::path(irl::test_support::SourceDir()) / "runner" / "episode";
   for (const char* name : {"episode_loop.cc", "interaction_episode.cc", "pick_by_part_episode.cc"}) {
