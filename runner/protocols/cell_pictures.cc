@@ -8,13 +8,13 @@ namespace {
 // "x 0.05, y -0.03, yaw 90", "layout 2, cup" or "": where the attempt was, from its JSON.
 std::string Where(const json& a) {
   const auto text = [](const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
-  std::string s;
+  std::string s = a.contains("subset") ? "subset " + text(a["subset"]) + ", " : "";
   if (a.contains("pose") && a["pose"].is_object()) {
     const json& p = a["pose"];
-    s = "pose x " + text(p.value("x", json())) + ", y " + text(p.value("y", json())) + ", yaw " +
+    s += "pose x " + text(p.value("x", json())) + ", y " + text(p.value("y", json())) + ", yaw " +
         text(p.value("yaw_deg", json()));
   } else if (a.contains("layout")) {
-    s = "layout " + text(a["layout"]) + (a.contains("target") ? ", " + text(a["target"]) : "");
+    s += "layout " + text(a["layout"]) + (a.contains("target") ? ", " + text(a["target"]) : "");
   }
   if (a.contains("training_seed")) s += (s.empty() ? "" : ", ") + std::string("training seed ") + text(a["training_seed"]);
   return s;

@@ -276,6 +276,7 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
       r.train_s = t.train_s;
       decisions = std::move(t.decisions);
       trust_timing = std::move(t.timing);
+      r.pictures = std::move(t.pictures);
       break;
     }
   }

@@ -10,6 +10,7 @@
 
 #include "agent/perception/proto_object_detector.h"
 #include "runner/episode/episode_support.h"
+#include "runner/protocols/cell_pictures.h"
 #include "runner/wall_clock.h"
 #include "sim/ground_truth.h"
 #include "sim/io/seed.h"
@@ -24,7 +25,8 @@ namespace {
 // "protocol.clutter.<group>.<k>", the same for every seed; `layouts` gets the layouts not yet in it.
 void ClutterPass(const Protocol& p, Cell& cell, const ClutterGroup& g, const learning::AffordanceModel& model,
                  const std::map<std::string, PartPreference>& prefs, const std::vector<Footprint>& fp,
-                 int max_attempts, int seed_index, json* layouts, CellTally* seed_tally, CellRun* r) {
+                 int max_attempts, int seed_index, json* layouts, CellTally* seed_tally, CellRun* r,
+                 CellPictures* pictures) {
   for (int layout = 0; seed_tally->n < max_attempts; ++layout) {
     std::mt19937_64 rng(io::StreamSeed(p.seed, "protocol.clutter." + g.name + "." + std::to_string(layout)));
     const std::vector<ProtocolPose> poses = Layout(g, fp, rng);
@@ -55,12 +57,15 @@ void ClutterPass(const Protocol& p, Cell& cell, const ClutterGroup& g, const lea
           agent::perception::DetectProtoObjects(frame, X_BC, po);
       learning::GraspPixel best;
       io::Grasp best_g;
+      learning::PipelineGrasp best_run;
       for (const agent::perception::ProtoObject& proto : protos) {
         io::Grasp gg;
-        const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, proto.centroid_px, &gg);
+        learning::PipelineGrasp run;
+        const learning::GraspPixel gp = PredictGrasp(cell, model, frame, X_BC, proto.centroid_px, &gg, &run);
         if (gp.valid && (!best.valid || gp.value > best.value)) {
           best = gp;
           best_g = gg;
+          best_run = std::move(run);
         }
       }
       // Ground truth: the object the grasp is about is the one with a part nearest the grasp.
@@ -92,6 +97,7 @@ void ClutterPass(const Protocol& p, Cell& cell, const ClutterGroup& g, const lea
       r->tally.Add(a);
       seed_tally->Add(a);
       r->attempts.push_back(a.j);
+      pictures->Offer(a, best_run);
       // Cleared: the held object, or (a failure: "we remove the object manually") the target.
       int removed = target;
       const std::string held = a.j.value("held_object", std::string());
@@ -123,6 +129,7 @@ CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const a
   if (opt.max_evaluations > 0) max_attempts = std::min(max_attempts, opt.max_evaluations);
   json layouts = json::array();
   learning::TrainReport rep;  // of the first seed
+  CellPictures pictures(examples.empty() ? nullptr : &examples.front());
   const std::vector<std::uint64_t> seeds = TrainSeeds(p, AreaKey(g.train), "3.pw", "pw");
   for (std::size_t s = 0; s < seeds.size(); ++s) {
     learning::TrainReport seed_rep;
@@ -132,9 +139,10 @@ CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const a
     r.train_s += NowSeconds() - t_train;
     if (s == 0) rep = seed_rep;
     CellTally seed_tally;
-    ClutterPass(p, cell, g, model, prefs, fp, max_attempts, static_cast<int>(s), &layouts, &seed_tally, &r);
+    ClutterPass(p, cell, g, model, prefs, fp, max_attempts, static_cast<int>(s), &layouts, &seed_tally, &r, &pictures);
     AddSeed(p, static_cast<int>(s), seed_tally, seed_rep, &r);
   }
+  r.pictures = pictures.Pictures();
   std::vector<std::string> member_models;
   for (const ProtocolArea& m : g.members) member_models.push_back(m.model);
   r.extra = {{"trained_on", g.train.model},

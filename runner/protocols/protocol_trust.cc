@@ -12,6 +12,7 @@
 #include "agent/learning/trust_uncertainty.h"
 #include "reports/trust_metrics.h"
 #include "runner/episode/episode_support.h"
+#include "runner/protocols/cell_pictures.h"
 #include "sim/sensor_noise.h"
 #include "sim/io/seed.h"
 
@@ -132,6 +133,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   DemoStats ds;
   const std::vector<learning::TrainingExample> examples =
       Demonstrate(cell, p_, 0, obj.train, demos, var.prohibited_areas, &out.notes, &ds);
+  CellPictures pictures(examples.empty() ? nullptr : &examples.front());
   const std::string key = AreaKey(obj.train) + "." + std::to_string(demos) + "." +
                           (var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u");
   // The acting network's seed is the grasping tables' one: member 0 of the ensemble is that model.
@@ -256,6 +258,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       if (!occluder_j.is_null()) a.j["occluder"] = occluder_j;
       out.tally.Add(a);
       out.attempts.push_back(a.j);
+      pictures.Offer(a, p);
       out.decisions.push_back({{"cell", cell_index},
                                {"subset", sub.name},
                                {"model", area.model},
@@ -270,6 +273,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
     subset_counts[sub.name] = {{"decisions", n_sub}, {"wrong", wrong_sub}};
   }
   for (std::size_t o = 0; o < ids.size(); ++o) cell.Park(static_cast<int>(o));
+  out.pictures = pictures.Pictures();
   out.extra = {{"trained_on", obj.train.model},
                {"evaluated_on", obj.evaluate ? json::array({obj.train.model, obj.evaluate->model})
                                              : json::array({obj.train.model})},

@@ -46,6 +46,7 @@ struct TrustCellResult {
   double train_s = 0.0;              // wall: acting network + ensemble + calibration + TrustNets
   json decisions = json::array();    // as trust_protocol.decisions lists them
   json timing = json::object();      // {"cell": {...}, "method_s": [s per method], "acting_predict_s", "decisions"}
+  json pictures = json::array();     // for report.html only (cell_pictures.h)
 };
 
 class TrustProtocolRun {

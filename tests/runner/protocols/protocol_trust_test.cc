@@ -114,6 +114,15 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
                          "id=\"plot-tau-trustnet\"", "id=\"plot-reliability-ensemble\"", "id=\"trust-decisions\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
+  // The cell's pictures: its first success and its first failure over every subset, named by
+  // their subset; none in result.json.
+  int wrong = 0;
+  for (const json& d : decisions) wrong += d.at("wrong").get<bool>();
+  EXPECT_EQ(html.find("<figure class=\"decision success\"") != std::string::npos, wrong < 8);
+  EXPECT_EQ(html.find("<figure class=\"decision failure\"") != std::string::npos, wrong > 0);
+  EXPECT_EQ(html.find("<figcaption>first failure: ") != std::string::npos, wrong > 0);
+  EXPECT_NE(html.find("(subset "), std::string::npos);
+  EXPECT_EQ(bytes.find("data:image"), std::string::npos);
   EXPECT_NE(r.output.find("trust methods (8 decisions"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("thesis: TrustNet, Cornell"), std::string::npos) << r.output;
   fs::remove_all(out);
