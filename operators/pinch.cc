@@ -8,6 +8,19 @@
 #include "sim/world_spec.h"
 
 namespace irl::operators {
+namespace {
+
+constexpr double kGapM = 0.002;            // fingertip surface to part surface, metres
+constexpr double kNarrowToleranceM = 0.002;  // widths within this of the narrowest are "narrow"
+constexpr double kMinCentreAboveTableM = 0.013;
+constexpr double kMarkerAboveTableM = 0.001;  // marker bottom above the table top
+
+Eigen::Vector3d AboveTable(Eigen::Vector3d p) {
+  p.z() = std::max(p.z(), sim::kTableTopZ + sim::kFingertipMarkerRadius + kMarkerAboveTableM);
+  return p;
+}
+
+}  // namespace
 
 bool PinchPoints(const sim::World& world, const sim::SimState& state, int object, const std::string& part,
                  const std::function<Eigen::Vector3d()>& jitter, Eigen::Vector3d* thumb_W,
@@ -16,45 +29,51 @@ bool PinchPoints(const sim::World& world, const sim::SimState& state, int object
   const auto it = std::find(ids.part_names.begin(), ids.part_names.end(), part);
   if (it == ids.part_names.end()) return false;
   const int geom = ids.part_geoms[it - ids.part_names.begin()];
-  const Eigen::Vector3d centre_W = sim::GeomPose(world, state, geom).translation();
-  // A person pinches a part across its narrowest side; among near-equal sides (a round
-  // part) they pinch where their fingers stay farthest from the object's other parts.
+  Eigen::Vector3d centre_W = sim::GeomPose(world, state, geom).translation();
+  centre_W.z() = std::max(centre_W.z(), sim::kTableTopZ + kMinCentreAboveTableM);
   struct Candidate {
-    double width, clearance;
+    double width, half, clearance;
+    bool on_part;
     Eigen::Vector3d dir;
   };
   std::vector<Candidate> candidates;
-  double narrowest = 1e9;
   for (int k = 0; k < 72; ++k) {
     const double th = k * M_PI / 72.0;
     const Eigen::Vector3d dir(std::cos(th), std::sin(th), 0.0);
     const double w = 2.0 * sim::GeomHalfExtent(world, state, geom, dir);
+    const double half = 0.5 * w + sim::kFingertipMarkerRadius + kGapM;
     double clearance = 1e9;
+    bool on_part = true;
     for (int side : {-1, 1}) {
-      const Eigen::Vector3d tip = centre_W + side * (0.5 * w + sim::kFingertipMarkerRadius) * dir;
-      for (std::size_t g = 0; g < ids.part_geoms.size(); ++g) {
-        if (ids.part_geoms[g] == geom) continue;
-        clearance = std::min(clearance, (sim::GeomPose(world, state, ids.part_geoms[g]).translation() - tip).norm());
+      const Eigen::Vector3d tip = AboveTable(centre_W + side * half * dir);
+      const double own = sim::GeomSurfaceDistance(world, state, geom, tip);
+      for (int other : ids.part_geoms) {
+        if (other == geom) continue;
+        const double d = sim::GeomSurfaceDistance(world, state, other, tip);
+        clearance = std::min(clearance, d);
+        if (d <= own) on_part = false;
       }
     }
-    candidates.push_back({w, clearance, dir});
-    narrowest = std::min(narrowest, w);
+    candidates.push_back({w, half, clearance, on_part, dir});
+  }
+  const bool any_on_part =
+      std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.on_part; });
+  double narrowest = 1e9;
+  for (const Candidate& c : candidates) {
+    if (c.on_part || !any_on_part) narrowest = std::min(narrowest, c.width);
   }
   const Candidate* best = nullptr;
   for (const Candidate& c : candidates) {
-    if (c.width > narrowest + 0.002) continue;
+    if (any_on_part && !c.on_part) continue;
+    if (c.width > narrowest + kNarrowToleranceM) continue;
     if (!best || c.clearance > best->clearance + 1e-9) best = &c;
   }
-  const double half = 0.5 * best->width + sim::kFingertipMarkerRadius + 0.002;
-  Eigen::Vector3d centre = centre_W;
-  centre.z() = std::max(centre.z(), sim::kTableTopZ + 0.013);
-  *thumb_W = centre - half * best->dir;
+  *thumb_W = centre_W - best->half * best->dir;
   if (jitter) *thumb_W += jitter();
-  *index_W = centre + half * best->dir;
+  *index_W = centre_W + best->half * best->dir;
   if (jitter) *index_W += jitter();
-  const double z_min = sim::kTableTopZ + sim::kFingertipMarkerRadius + 0.001;
-  thumb_W->z() = std::max(thumb_W->z(), z_min);
-  index_W->z() = std::max(index_W->z(), z_min);
+  *thumb_W = AboveTable(*thumb_W);
+  *index_W = AboveTable(*index_W);
   return true;
 }
 

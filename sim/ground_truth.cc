@@ -98,6 +98,34 @@ double GeomHalfExtent(const World& world, const SimState& state, int geom, const
   }
 }
 
+double GeomSurfaceDistance(const World& world, const SimState& state, int geom, const Eigen::Vector3d& p_W) {
+  const mjModel* m = world.model();
+  const Eigen::Isometry3d X = GeomPose(world, state, geom);
+  const Eigen::Vector3d p = X.inverse() * p_W;  // p in the geom frame
+  const mjtNum* s = m->geom_size + 3 * geom;
+  switch (m->geom_type[geom]) {
+    case mjGEOM_SPHERE: return p.norm() - s[0];
+    case mjGEOM_CAPSULE: {
+      const Eigen::Vector3d on_axis(0.0, 0.0, std::clamp(p.z(), -s[1], s[1]));
+      return (p - on_axis).norm() - s[0];
+    }
+    case mjGEOM_CYLINDER: {
+      const double radial = std::hypot(p.x(), p.y()) - s[0];
+      const double axial = std::abs(p.z()) - s[1];
+      return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) + std::min(std::max(radial, axial), 0.0);
+    }
+    case mjGEOM_ELLIPSOID: {
+      const double n = p.norm();
+      if (n < 1e-12) return -std::min({s[0], s[1], s[2]});
+      return n - GeomHalfExtent(world, state, geom, X.linear() * (p / n));
+    }
+    default: {  // box
+      const Eigen::Vector3d q = p.cwiseAbs() - Eigen::Vector3d(s[0], s[1], s[2]);
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    }
+  }
+}
+
 bool GraspForPart(const World& world, const SimState& state, int object, const std::string& part,
                   io::Grasp* grasp_B, double* width_m) {
   const ObjectIds& ids = world.objects().at(object);

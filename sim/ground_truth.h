@@ -38,6 +38,11 @@ Eigen::Isometry3d GeomPose(const World& world, const SimState& state, int geom);
 // Half-extent of a geom along a unit direction u (W): its support function.
 double GeomHalfExtent(const World& world, const SimState& state, int geom, const Eigen::Vector3d& u);
 
+// Signed distance from point p_W (W, metres) to a geom's surface: > 0 outside, < 0 inside.
+// Exact for spheres, capsules, cylinders and boxes; for an ellipsoid, |p| minus its half-extent
+// along the direction to p (an approximation).
+double GeomSurfaceDistance(const World& world, const SimState& state, int geom, const Eigen::Vector3d& p_W);
+
 // The scenario's grasp of a named part (stand-in for the learned affordance): the TCP at the
 // part's centre (height clamped so the fingers stay 3 mm above the table), the jaws closing
 // along the horizontal direction in which the part is narrowest. In B. Returns false if the

@@ -1,0 +1,92 @@
+// The virtual person's pinch (operators/pinch.h) on every library object and every part
+// (assets/objects/*.json), each object alone on the table at a few yaws: both fingertip
+// markers are nearer to the pinched part's surface than to any other part's surface, and
+// they straddle the part. The screw's head is pinched across its diameter. Ground truth is
+// what the person may read.
+#include "operators/pinch.h"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "runner/input/object_library.h"
+#include "sim/ground_truth.h"
+#include "sim/world.h"
+#include "sim/world_spec.h"
+#include "tests/support/build_paths.h"
+
+namespace irl::operators {
+namespace {
+
+constexpr double kYawsDeg[] = {0.0, 35.0, 110.0, 200.0};
+
+struct Cell {
+  std::unique_ptr<const sim::World> world;
+  std::unique_ptr<sim::SimState> state;
+
+  Cell(const sim::ObjectModel& model, double yaw_deg) {
+    sim::WorldSpec spec;
+    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
+    sim::ObjectInstance o;
+    o.id = model.model + "_1";
+    o.model = model;
+    o.x = 0.02;
+    o.y = -0.03;
+    o.yaw_deg = yaw_deg;
+    spec.objects.push_back(o);
+    world = sim::World::Create(spec);
+    state = std::make_unique<sim::SimState>(*world);
+    for (int i = 0; i < 25; ++i) sim::StepTick(*world, *state);  // let the object settle
+    sim::RefreshKinematics(*world, *state);
+  }
+};
+
+TEST(PinchOnEveryPart, BothFingertipsAreNearerToThePinchedPartThanToAnyOther) {
+  const runner::ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
+  int checked = 0;
+  for (const std::string& name : lib.ModelNames()) {
+    const sim::ObjectModel model = lib.Load(name);
+    for (double yaw : kYawsDeg) {
+      const Cell cell(model, yaw);
+      const sim::ObjectIds& ids = cell.world->objects()[0];
+      ASSERT_GE(ids.part_names.size(), 2u) << name;
+      for (std::size_t p = 0; p < ids.part_names.size(); ++p) {
+        Eigen::Vector3d thumb, index;
+        ASSERT_TRUE(PinchPoints(*cell.world, *cell.state, 0, ids.part_names[p], nullptr, &thumb, &index));
+        for (const Eigen::Vector3d& tip : {thumb, index}) {
+          const double own = sim::GeomSurfaceDistance(*cell.world, *cell.state, ids.part_geoms[p], tip);
+          EXPECT_GT(own, 0.0) << name << "/" << ids.part_names[p] << " yaw " << yaw;  // outside the part
+          EXPECT_LT(own, sim::kFingertipMarkerRadius + 0.006) << name << "/" << ids.part_names[p] << " yaw " << yaw;
+          for (std::size_t q = 0; q < ids.part_geoms.size(); ++q) {
+            if (q == p) continue;
+            EXPECT_LT(own, sim::GeomSurfaceDistance(*cell.world, *cell.state, ids.part_geoms[q], tip))
+                << name << "/" << ids.part_names[p] << " yaw " << yaw << ": a fingertip is nearer to "
+                << ids.part_names[q];
+          }
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 2 * 10 * 4);  // 10 library objects of 2 parts, 4 yaws
+}
+
+TEST(PinchOnEveryPart, TheScrewHeadIsPinchedAcrossItsDiameter) {
+  const runner::ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
+  for (double yaw : kYawsDeg) {
+    const Cell cell(lib.Load("screw"), yaw);
+    Eigen::Vector3d thumb, index;
+    ASSERT_TRUE(PinchPoints(*cell.world, *cell.state, 0, "head", nullptr, &thumb, &index));
+    // The screw's axis is the object's x axis turned by yaw; the 18 mm head is pinched across it.
+    const Eigen::Vector2d axis(std::cos(yaw * M_PI / 180.0), std::sin(yaw * M_PI / 180.0));
+    const Eigen::Vector2d span = (index - thumb).head<2>();
+    EXPECT_LT(std::abs(span.normalized().dot(axis)), 0.1) << "yaw " << yaw << ": " << span.transpose();
+    EXPECT_GT(span.norm(), 0.018 + 2 * sim::kFingertipMarkerRadius);
+  }
+}
+
+}  // namespace
+}  // namespace irl::operators
