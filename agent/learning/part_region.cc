@@ -124,7 +124,8 @@ void Validate(const ShapeImage& shape, const PartRegionOptions& o) {
   if (shape.size <= 0 || shape.pixels.size() != static_cast<std::size_t>(shape.size) * shape.size)
     throw std::invalid_argument("GrowPartRegion: invalid shape");
   if (!(shape.metres_per_px > 0)) throw std::invalid_argument("GrowPartRegion: shape.metres_per_px must be > 0");
-  if (!(o.thin_scale > 0) || !(o.jump_ratio > 1) || !(o.rise_ratio > 1) || !(o.jump_slack_px >= 0) || o.rim_steps < 0 ||
+  if (!(o.thin_scale > 0) || !(o.jump_ratio > 1) || !(o.rise_ratio > 1) ||
+      !(o.fall_ratio > 1) || !(o.jump_slack_px >= 0) || o.rim_steps < 0 ||
       !(o.fingertip_radius_m >= 0) || !(o.snap_radius_px >= 0) || !(o.min_opening_px >= 0) ||
       !(o.corner_px_per_r2 >= 0))
     throw std::invalid_argument("GrowPartRegion: invalid options");
@@ -294,6 +295,20 @@ PartRegion GrowPartRegion(const ShapeImage& shape, const FingertipGesture& gestu
           stop = "narrower";
         }
         break;
+      }
+      if (typical > o.fall_ratio * len && typical - len > o.jump_slack_px) {
+        // Below the part's typical chord: a thinner neighbour when the chord then stays at this
+        // width (within jump_slack_px) for rim_steps more steps; the part's own rounded end
+        // keeps shrinking to the object's end, and the walk goes on over it.
+        bool steady = true;
+        for (int j = 1; j <= o.rim_steps && steady; ++j) {
+          const double l = ChordRun(band, n, m + side * (k + j) * a + centre * d, d).Length();
+          steady = l > 0.0 && std::abs(l - len) <= o.jump_slack_px;
+        }
+        if (steady) {
+          stop = "narrower";
+          break;
+        }
       }
       const Step s = clipped(run, centre);
       narrowest = std::min(narrowest, len);

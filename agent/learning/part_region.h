@@ -48,7 +48,14 @@
 //                    than jump_slack_px) and the object does not end within rim_steps more
 //                    steps (a thinner neighbour: the shaft after the handle). A drop that
 //                    ends within rim_steps is the rounded end of the part itself (a disc's
-//                    rim, a head's edge) and is kept;
+//                    rim, a head's edge) and is kept. Or the chord falls below 1/fall_ratio
+//                    of this side's median chord (the same median as "wider", and by more
+//                    than jump_slack_px) and then stays at that width (within
+//                    jump_slack_px, the object not ending) for rim_steps more steps: a
+//                    thinner neighbour reached through a junction column of intermediate
+//                    width (the screw's thread after its head pinched across its diameter).
+//                    A fall that keeps shrinking is the part's own rounded end: the walk
+//                    goes on;
 //      - "edge":     the walk leaves the crop.
 //    Jumps are judged on the unclipped chords, so a pinch whose span along d also covers a
 //    neighbour (the screw's head pinched across its 7 mm thickness, the thread continuing
@@ -73,6 +80,7 @@ struct PartRegionOptions {
   double min_opening_px = 2.0;        // below this disc radius the thin-neighbour cut is skipped, crop px
   double jump_ratio = 1.5;            // chord ratio between two steps that ends the part
   double rise_ratio = 1.2;            // chord ratio to the pinch's chord that ends the part (slow widening)
+  double fall_ratio = 1.3;            // typical chord to a steady narrower chord that ends the part
   double jump_slack_px = 1.5;         // a jump or rise must also exceed this, crop px (rasterisation)
   int rim_steps = 2;                  // a drop followed by the object's end within this many steps is a rim
   double snap_radius_px = 3.0;        // the pinch pixel m is the object pixel nearest the midpoint within this

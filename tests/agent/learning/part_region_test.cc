@@ -44,8 +44,9 @@ const std::map<std::string, KnownMiss>& KnownMisses() {
   static const std::map<std::string, KnownMiss> m = {
       {"bulb2/foot", {0.82, "the tube globe's rounded end meets the foot at the foot's width, so the silhouette "
                             "holds no cut there; the globe's first 1-2 columns go with the foot (yaws 35, 110)"}},
-      {"screw/head", {0.36, "the head is 2 x 5 crop px and pinched across its 7 mm thickness along the thread; "
-                            "a one-pixel error is 10-20 % of it"}},
+      {"screw/head", {0.53, "the head is 2 x 5 crop px; at yaws 35 and 110 the junction column with the thread "
+                            "(a chord between the head's and the thread's) stays with the head and one head "
+                            "column is lost, and a one-pixel error is 10-20 % of it"}},
       {"screw/thread", {0.89, "yaw 0: one column of the head stays with the 3 px wide thread at the junction"}},
       {"socket_wrench/head", {0.86, "yaw 110: the round head keeps the handle's first column at the junction"}},
   };
