@@ -9,6 +9,7 @@
 
 #include "agent/cognition/object_frame.h"
 #include "agent/learning/example_codec.h"
+#include "agent/learning/part_region.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
 
@@ -98,7 +99,8 @@ const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key
 learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
                                                          const SceneObject& o) const {
   // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
-  // map from the demonstrated fingertip positions.
+  // map from the demonstrated fingertip positions, each grown to the part it shows
+  // (learning/part_region.h).
   learning::ShapeOptions so;
   so.table_z_B = config_.body.table_z_B;
   learning::TrainingExample ex;
@@ -107,7 +109,7 @@ learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memor
   for (const memory::AffordanceDemo& d : demos) {
     gestures.push_back(learning::GestureFromBase(d.thumb_B, d.index_B, d.authorised, clean_frame_.intrinsics, clean_X_BC_));
   }
-  ex.labels = learning::MakeLabelMap(ex.shape, gestures);
+  ex.labels = learning::MakePartLabelMap(ex.shape, gestures);
   return ex;
 }
 

@@ -68,10 +68,17 @@ struct ClutterGroup {
   std::optional<ThesisFigure> thesis;  // demos/variant unused
 };
 
+// How a demonstration's gestures become training labels: the part each gesture shows, grown
+// over the shape (agent/learning/part_region.h, MakePartLabelMap), or the thesis's band of
+// 12 mm around the thumb-index segment (MakeLabelMap). Protocol key "training.labels":
+// "part_region" (default) or "band".
+enum class TrainingLabels { kPartRegion, kBand };
+
 struct ProtocolTraining {
   int tuples = 1600;
   int epochs = 2;
   bool use_pretrained = true;
+  TrainingLabels labels = TrainingLabels::kPartRegion;
   // Training seeds per grasping-table or clutter cell: each trains its own network on the same
   // demonstrations and is evaluated on every pose; the seeds do not depend on the number of
   // demonstrations, so 1 -> 2 -> 3 compares like with like. None: one seed per cell, derived

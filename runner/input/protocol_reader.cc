@@ -8,6 +8,7 @@
 #include <set>
 
 #include "runner/input/json_reader.h"
+#include "runner/input/message_text.h"
 #include "runner/input/object_library.h"
 #include "runner/input/protocol_file.h"
 #include "sim/world_spec.h"
@@ -366,11 +367,18 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
     if (const auto c = t->Find("citation")) p.citation = c->String();
   }
   if (const auto t = r.Find("training")) {
-    t->ExpectObject({"tuples", "epochs", "use_pretrained", "seeds"});
+    t->ExpectObject({"tuples", "epochs", "use_pretrained", "seeds", "labels"});
     if (const auto v = t->Find("tuples")) p.training.tuples = static_cast<int>(v->Integer(1, 100000));
     if (const auto v = t->Find("epochs")) p.training.epochs = static_cast<int>(v->Integer(1, 100));
     if (const auto v = t->Find("use_pretrained")) p.training.use_pretrained = v->Bool();
     if (const auto v = t->Find("seeds")) p.training.seeds = static_cast<int>(v->Integer(1, 20));
+    if (const auto v = t->Find("labels")) {
+      const std::string name = v->String();
+      const std::vector<std::string> names = {"part_region", "band"};
+      if (name == "part_region") p.training.labels = TrainingLabels::kPartRegion;
+      else if (name == "band") p.training.labels = TrainingLabels::kBand;
+      else v->Fail("found `" + name + "`;" + DidYouMean(name, names) + " expected one of " + JoinQuoted(names));
+    }
   }
   if (const auto s = r.Find("settle_s")) p.settle_s = s->Number({0.0, 5.0});
 

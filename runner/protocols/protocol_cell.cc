@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "agent/learning/grasp_pipeline.h"
+#include "agent/learning/part_region.h"
 #include "agent/perception/fingertip_detector.h"
 #include "operators/pinch.h"
 #include "runner/episode/episode_support.h"
@@ -90,7 +91,8 @@ std::vector<learning::TrainingExample> Demonstrate(Cell& cell, const Protocol& p
     const io::RgbdFrame frame = cell.Render(&X_BC);
     learning::TrainingExample ex;
     ex.shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell));
-    ex.labels = learning::MakeLabelMap(ex.shape, gestures);
+    ex.labels = p.training.labels == TrainingLabels::kBand ? learning::MakeLabelMap(ex.shape, gestures)
+                                                          : learning::MakePartLabelMap(ex.shape, gestures);
     if (!prohibited_areas) {
       for (std::int8_t& l : ex.labels.labels) l = l < 0 ? 0 : l;
     }

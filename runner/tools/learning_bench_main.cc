@@ -2,15 +2,16 @@
 //
 //   learning_bench [--encoder FILE]             training time (1600 tuples) and per-image inference
 //                                               + grasp time on a synthetic wrist depth frame
-//   learning_bench --ablation [--encoder FILE] [--objects N] [--threads T]
+//   learning_bench --ablation [--encoder FILE] [--objects N] [--threads T] [--band-labels]
 //       the thesis 4.3.3-II protocol on the top-view footprints of the object library
 //       (assets/objects/*.json: boxes, cylinders, spheres, capsules seen from above): for each object
 //       and each part as the authorised area (the other part prohibited), one demonstration at yaw 0,
 //       then the argmax on 36 unseen poses (yaw 5, 15, ..., 355 deg, random offsets); a pose counts
 //       when the argmax lies on the authorised part. Modes: pretrained frozen encoder (default),
 //       pretrained + fine-tuned, no pretraining (random init, trained end to end), and the
-//       unweighted loss (table 4.4). The footprints use the library's part geometry as ground truth,
-//       which only a benchmark may read.
+//       unweighted loss (table 4.4). Labels: each gesture grown to its part (MakePartLabelMap), or
+//       with --band-labels the 12 mm band around the thumb-index segment (MakeLabelMap). The
+//       footprints use the library's part geometry as ground truth, which only a benchmark may read.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/part_region.h"
 #include "agent/learning/synthetic_shapes.h"
 #include "runner/assets_location.h"
 #include "runner/tools/library_footprints.h"
@@ -146,7 +148,7 @@ int Timing(const std::string& encoder, int threads) {
 // --- ablation on library footprints -------------------------------------------------------------
 
 
-int Ablation(const std::string& encoder, int max_objects, int threads) {
+int Ablation(const std::string& encoder, int max_objects, int threads, bool band_labels) {
   const double mpp = 0.0035;  // ShapeOptions' default crop pitch at 0.55 m (stride 3, fx 469)
   std::vector<Object> lib = LoadLibrary(fs::path(irl::runner::DefaultAssetsDir()) / "objects", mpp);
   if (max_objects > 0 && static_cast<int>(lib.size()) > max_objects) lib.resize(max_objects);
@@ -177,7 +179,7 @@ int Ablation(const std::string& encoder, int max_objects, int threads) {
         g.authorised = i == auth;
         gestures.push_back(g);
       }
-      ex.labels = MakeLabelMap(ex.shape, gestures);
+      ex.labels = band_labels ? MakeLabelMap(ex.shape, gestures) : MakePartLabelMap(ex.shape, gestures);
       std::printf("  %-14s %-8s:", o.model.c_str(), o.parts[auth].name.c_str());
       for (const Mode& m : modes) {
         TrainOptions opt;
@@ -224,7 +226,7 @@ int Ablation(const std::string& encoder, int max_objects, int threads) {
 
 int main(int argc, char** argv) {
   std::string encoder = std::string(irl::runner::DefaultAssetsDir()) + "/learning/encoder.pt";
-  bool ablation = false;
+  bool ablation = false, band_labels = false;
   int objects = 0, threads = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -232,13 +234,14 @@ int main(int argc, char** argv) {
     else if (a == "--encoder" && i + 1 < argc) encoder = argv[++i];
     else if (a == "--objects" && i + 1 < argc) objects = std::atoi(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if (a == "--band-labels") band_labels = true;
     else {
-      std::cerr << "usage: learning_bench [--ablation [--objects N]] [--encoder FILE] [--threads T]\n";
+      std::cerr << "usage: learning_bench [--ablation [--objects N] [--band-labels]] [--encoder FILE] [--threads T]\n";
       return 2;
     }
   }
   try {
-    return ablation ? Ablation(encoder, objects, threads) : Timing(encoder, threads);
+    return ablation ? Ablation(encoder, objects, threads, band_labels) : Timing(encoder, threads);
   } catch (const std::exception& e) {
     std::cerr << "learning_bench: " << e.what() << "\n";
     return 1;

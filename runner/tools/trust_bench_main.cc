@@ -33,6 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/part_region.h"
 #include "agent/learning/synthetic_shapes.h"
 #include "agent/learning/trust_method.h"
 #include "agent/learning/trust_net.h"
@@ -110,7 +111,7 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
         g.authorised = i == auth;
         gestures.push_back(g);
       }
-      ex.labels = MakeLabelMap(ex.shape, gestures);
+      ex.labels = MakePartLabelMap(ex.shape, gestures);
       const std::vector<TrainingExample> demos = {ex};
 
       TrainOptions opt;

@@ -55,6 +55,7 @@ const BadCase kBad[] = {
     {"bad_evaluation_grid.json", "evaluation_poses.positions_m[1]", "0.3"},
     {"bad_training_tuples.json", "training.tuples", "0"},
     {"bad_training_seeds.json", "training.seeds", "0"},
+    {"bad_training_labels.json", "training.labels", "did you mean `band`"},
     {"bad_truncated.json", "line", ""},
     {"bad_trust_method.json", "trust.methods[0]", "unknown trust method `trustnett`"},
     {"bad_trust_subset_kind.json", "trust.subsets[0].kind", "unknown subset kind `occlude`"},
@@ -101,6 +102,7 @@ TEST(ProtocolReader, GoodMinimalDefaults) {
   EXPECT_TRUE(p.variants[0].prohibited_areas);
   EXPECT_TRUE(p.variants[0].weighted_loss);
   EXPECT_EQ(p.training.tuples, 1600);
+  EXPECT_EQ(p.training.labels, TrainingLabels::kPartRegion);
   ASSERT_EQ(p.evaluation_poses.size(), 36u);  // 9 positions x 4 yaws
   EXPECT_EQ(p.evaluation_poses[1].yaw_deg, 90.0);
   ASSERT_EQ(p.objects.size(), 1u);
