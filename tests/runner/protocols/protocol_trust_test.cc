@@ -110,10 +110,14 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
 
   // The report's trust plots, the printed table.
   const std::string html = Slurp(out / "report.html");
-  for (const char* id : {"id=\"trust-table\"", "id=\"trust-subsets\"", "id=\"plot-sfpr\"", "id=\"plot-roc\"",
+  for (const char* id : {"id=\"trust-table\"", "id=\"trust-subsets\"", "id=\"plot-sfpr\"",
                          "id=\"plot-tau-trustnet\"", "id=\"plot-reliability-ensemble\"", "id=\"trust-decisions\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
+  // A ROC needs both a wrong and a good decision among the 8.
+  int wrong = 0;
+  for (const json& d : decisions) wrong += d.at("wrong").get<bool>() ? 1 : 0;
+  EXPECT_EQ(html.find("id=\"plot-roc\"") != std::string::npos, wrong > 0 && wrong < 8) << wrong << " wrong";
   EXPECT_NE(r.output.find("trust methods (8 decisions"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("thesis: TrustNet, Cornell"), std::string::npos) << r.output;
   fs::remove_all(out);
