@@ -109,7 +109,11 @@ const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key
 learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
                                                          const SceneObject& o) const {
   // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
-  // map from the demonstrated fingertip positions.
+  // map from the demonstrated fingertip positions: the 12 mm band around each thumb-index
+  // segment (learning::MakeLabelMap). The grown part regions (MakePartLabelMap, which the
+  // protocols train on) reach the socket wrench head's junction with its handle, where the
+  // grasp, closing along the demonstrated pinch direction, touches the prohibited handle
+  // (give_h1_h2); the agent switches to them with a grasp that knows the gripper.
   learning::ShapeOptions so;
   so.table_z_B = config_.body.table_z_B;
   learning::TrainingExample ex;

@@ -110,7 +110,7 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
 
   // The report's trust plots, the printed table.
   const std::string html = Slurp(out / "report.html");
-  for (const char* id : {"id=\"trust-table\"", "id=\"trust-subsets\"", "id=\"plot-sfpr\"", "id=\"plot-roc\"",
+  for (const char* id : {"id=\"trust-table\"", "id=\"trust-subsets\"", "id=\"plot-sfpr\"",
                          "id=\"plot-tau-trustnet\"", "id=\"plot-reliability-ensemble\"", "id=\"trust-decisions\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
@@ -123,6 +123,8 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   EXPECT_EQ(html.find("<figcaption>first failure: ") != std::string::npos, wrong > 0);
   EXPECT_NE(html.find("(subset "), std::string::npos);
   EXPECT_EQ(bytes.find("data:image"), std::string::npos);
+  // A ROC needs both a wrong and a good decision among the 8.
+  EXPECT_EQ(html.find("id=\"plot-roc\"") != std::string::npos, wrong > 0 && wrong < 8) << wrong << " wrong";
   EXPECT_NE(r.output.find("trust methods (8 decisions"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("thesis: TrustNet, Cornell"), std::string::npos) << r.output;
   fs::remove_all(out);
