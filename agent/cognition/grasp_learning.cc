@@ -22,14 +22,6 @@ std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string&
   if (!m || !o || m->method != memory::AffordanceMethod::kCnn) return std::nullopt;
   learning::GraspPipelineOptions po = learning::PipelineOnTable(config_.body.table_z_B);
   po.centre_px = o->proto.centroid_px;
-  // The network says where; how the fingers pinched says how: the jaws close along the
-  // demonstrated thumb -> index line (in the object frame), which the PCA of the map
-  // cannot tell on a round part such as the wrench's head.
-  Eigen::Vector2d dir(0, 0);
-  for (const memory::AffordanceDemo& d : m->demos) {
-    if (d.authorised) dir += Eigen::Vector2d(std::cos(2.0 * d.closing_O), std::sin(2.0 * d.closing_O));
-  }
-  if (dir.norm() > 1e-9) po.closing_theta_B = o->proto.heading_rad + 0.5 * std::atan2(dir.y(), dir.x());
   return learning::RunGraspPipeline(Network(human_key, object), clean_frame_, clean_X_BC_, po);
 }
 

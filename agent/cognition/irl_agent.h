@@ -162,7 +162,7 @@ class IrlAgent : public SkillContext {
   std::string CurrentHumanKey() const;
   const SceneObject* FindInScene(const std::string& word) const;
   std::optional<io::Grasp> GraspFor(const std::string& human_key, const std::string& object) const;
-  // The learned network's grasp pipeline on the clean frame, with the demonstrated jaw direction;
+  // The learned network's grasp pipeline (its default, gripper-aware rule) on the clean frame;
   // none unless (person, object) has a network and the object is in the scene.
   std::optional<learning::PipelineGrasp> LearnedGrasp(const std::string& human_key, const std::string& object) const;
   // The (I, L) example of demonstrations on object o as it lies now (the clean frame).

@@ -6,6 +6,8 @@ find_package(Torch REQUIRED)
 add_library(irl_learning STATIC
   shape.cc
   grasp_pipeline.cc
+  grasp_rule.cc
+  gripper_grasp.cc
   cpu_kernels.cc
   example_codec.cc
   minibatch_loop.cc

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agent/learning/grasp_rule.h"
 #include "agent/learning/trust_method.h"
 #include "runner/input/scenario.h"
 #include "sim/sensor_noise.h"
@@ -128,6 +129,9 @@ struct Protocol {
   std::string table;                 // the thesis table this protocol rebuilds, e.g. "4.2"
   std::string citation;              // where the thesis numbers come from
   ProtocolTraining training;
+  // How the agent takes its grasp from the learned map (agent/learning/grasp_rule.h), the same rule
+  // in every cell: "grasp_rule", "gripper" (default) or "thesis_argmax_pca".
+  agent::learning::GraspRule grasp_rule = agent::learning::GraspRule::kGripperAware;
   std::vector<int> demos;            // numbers of demonstrations, e.g. {1, 2, 3}
   std::vector<ProtocolPose> demonstration_poses;  // at least max(demos)
   std::vector<ProtocolPose> evaluation_poses;     // default: 3 x 3 positions x 4 yaws

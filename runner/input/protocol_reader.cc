@@ -345,8 +345,8 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
   const Json root = ParseJsonText(text, file);
   const JsonReader r(root, file, "");
   r.ExpectVersionedRoot("a protocol", kProtocolSchemaVersion);
-  r.ExpectObject({"schema_version", "kind", "name", "description", "seed", "thesis", "training", "demos",
-                  "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s", "trust",
+  r.ExpectObject({"schema_version", "kind", "name", "description", "seed", "thesis", "training", "grasp_rule",
+                  "demos", "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s", "trust",
                   "expect"});
   Protocol p;
   p.file = file;
@@ -371,6 +371,13 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
     if (const auto v = t->Find("epochs")) p.training.epochs = static_cast<int>(v->Integer(1, 100));
     if (const auto v = t->Find("use_pretrained")) p.training.use_pretrained = v->Bool();
     if (const auto v = t->Find("seeds")) p.training.seeds = static_cast<int>(v->Integer(1, 20));
+  }
+  if (const auto g = r.Find("grasp_rule")) {
+    const std::string name = g->NonEmptyString();
+    const std::optional<agent::learning::GraspRule> rule = agent::learning::GraspRuleFromName(name);
+    const std::vector<std::string>& all = agent::learning::GraspRuleNames();
+    if (!rule) g->Fail("unknown grasp rule `" + name + "`;" + DidYouMean(name, all) + " the rules are " + JoinQuoted(all));
+    p.grasp_rule = *rule;
   }
   if (const auto s = r.Find("settle_s")) p.settle_s = s->Number({0.0, 5.0});
 

@@ -376,6 +376,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
                  {{"tuples", p.training.tuples},
                   {"epochs", p.training.epochs},
                   {"use_pretrained", p.training.use_pretrained}}},
+                {"grasp_rule", learning::GraspRuleName(p.grasp_rule)},
                 {"evaluation_poses", opt.max_evaluations > 0
                                          ? std::min<int>(opt.max_evaluations, static_cast<int>(p.evaluation_poses.size()))
                                          : static_cast<int>(p.evaluation_poses.size())},

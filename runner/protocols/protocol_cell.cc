@@ -184,10 +184,16 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
   if (t.n > 0) r->seed_rates.push_back(static_cast<double>(t.ok) / t.n);
 }
 
+learning::GraspPipelineOptions PipelineOpts(const Cell& cell) {
+  learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
+  po.rule = cell.protocol().grasp_rule;
+  return po;
+}
+
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g) {
-  learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
+  learning::GraspPipelineOptions po = PipelineOpts(cell);
   po.centre_px = centre;
   const learning::PipelineGrasp p = learning::RunGraspPipeline(model, frame, X_BC, po);
   if (p.grasp) *g = *p.grasp;

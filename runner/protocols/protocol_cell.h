@@ -21,6 +21,7 @@
 
 #include "agent/agent.h"
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/geometry/kinematics.h"
 #include "agent/geometry/robot_model.h"
 #include "runner/episode/grasp_trial.h"
@@ -89,6 +90,7 @@ class Cell {
   const sim::World& world() const { return *world_; }
   sim::SimState& state() { return *state_; }
   const agent::AgentConfig& config() const { return config_; }
+  const Protocol& protocol() const { return protocol_; }
 
   void Park(int object) {
     SetObject(object, Eigen::Vector3d(sim::kWorkspaceCentreX, 2.0 + 0.4 * object, 0.001), 0.0);
@@ -240,7 +242,11 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
 CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
                        std::uint64_t agent_seed, const ClutterGroup& g);
 
-// The agent's grasp on a single-object frame: shape around all object pixels, predict, argmax.
+// The agent's grasp pipeline of a cell: the table height and the protocol's grasp rule.
+learning::GraspPipelineOptions PipelineOpts(const Cell& cell);
+
+// The agent's grasp on a frame (the one grasp pipeline with PipelineOpts): the shape around
+// `centre` (none: all object pixels), the map, the protocol's rule; g is set when the pixel is valid.
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g);

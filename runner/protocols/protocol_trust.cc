@@ -235,7 +235,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       // The agent's decision (the one grasp pipeline), keeping I and G for the trust methods.
       t0 = NowSeconds();
       const learning::PipelineGrasp p =
-          learning::RunGraspPipeline(model, frame, X_BC, learning::PipelineOnTable(cell.config().table_z_B));
+          learning::RunGraspPipeline(model, frame, X_BC, PipelineOpts(cell));
       const learning::ShapeImage& shape = p.shape;
       const learning::GraspMap& map = p.map;
       const learning::GraspPixel& gp = p.pixel;

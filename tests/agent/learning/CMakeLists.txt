@@ -3,6 +3,7 @@
 add_executable(agent_learning_tests
   shape_label_test.cc
   grasp_from_map_test.cc
+  gripper_grasp_test.cc
   minibatch_loop_test.cc
   model_test.cc
   torch_boundary_test.cc

@@ -232,9 +232,9 @@ TEST(GestureFromBase, ProjectsFingertipsLikeCameraGeometry) {
   EXPECT_LT((g.index_px - *agent::geometry::ProjectToPixel(s.X_BC.inverse() * index, s.frame.intrinsics)).norm(), 1e-9);
 }
 
-// The one grasp pipeline is the composition of its steps, and a demonstrated jaw direction
-// replaces theta only.
-TEST(GraspPipeline, IsShapePredictArgmaxAndBaseGraspWithAnOptionalJawDirection) {
+// The one grasp pipeline is the composition of its steps, with either rule: the thesis's is
+// GraspFromMap, the default the gripper-aware grasp; the protocols and the agent run it.
+TEST(GraspPipeline, IsShapePredictRuleAndBaseGrasp) {
   const Scene s = MakeScene();
   PlacedShape bar;
   Primitive r;
@@ -250,38 +250,61 @@ TEST(GraspPipeline, IsShapePredictArgmaxAndBaseGraspWithAnOptionalJawDirection) 
   GraspPipelineOptions po = PipelineOnTable(s.table_z);
   EXPECT_EQ(po.shape.table_z_B, s.table_z);
   EXPECT_EQ(po.height.table_z_B, s.table_z);
-  const PipelineGrasp p = RunGraspPipeline(model, s.frame, s.X_BC, po);
+  EXPECT_EQ(po.rule, GraspRule::kGripperAware);
   ShapeOptions so;
   so.table_z_B = s.table_z;
   const ShapeImage shape = ShapeFromDepth(s.frame, s.X_BC, so);
+  const GraspMap map = model.Predict(shape);
+  GraspHeightOptions h;
+  h.table_z_B = s.table_z;
+
+  po.rule = GraspRule::kThesisArgmaxPca;
+  const PipelineGrasp p = RunGraspPipeline(model, s.frame, s.X_BC, po);
   EXPECT_EQ(p.shape.pixels, shape.pixels);
-  EXPECT_EQ(p.map.values, model.Predict(shape).values);
-  const GraspPixel g = GraspFromMap(shape, p.map);
+  EXPECT_EQ(p.map.values, map.values);
+  const GraspPixel g = GraspFromMap(shape, map);
   ASSERT_TRUE(p.pixel.valid);
   EXPECT_EQ(p.pixel.col, g.col);
   EXPECT_EQ(p.pixel.row, g.row);
-  GraspHeightOptions h;
-  h.table_z_B = s.table_z;
+  EXPECT_EQ(p.pixel.value, g.value);
+  EXPECT_EQ(p.pixel.closing_angle_rad, g.closing_angle_rad);
   const io::Grasp expected = ToBaseGrasp(g, s.frame, s.X_BC, h);
   ASSERT_TRUE(p.grasp.has_value());
   EXPECT_EQ(p.grasp->x, expected.x);
   EXPECT_EQ(p.grasp->y, expected.y);
   EXPECT_EQ(p.grasp->z, expected.z);
   EXPECT_EQ(p.grasp->theta, expected.theta);
+  EXPECT_FALSE(p.fell_back);
 
-  po.closing_theta_B = 1.25;
-  const PipelineGrasp jaw = RunGraspPipeline(model, s.frame, s.X_BC, po);
-  ASSERT_TRUE(jaw.grasp.has_value());
-  EXPECT_EQ(jaw.grasp->theta, 1.25);
-  EXPECT_EQ(jaw.grasp->x, expected.x);
-  EXPECT_EQ(jaw.grasp->z, expected.z);
+  po.rule = GraspRule::kGripperAware;
+  const PipelineGrasp q = RunGraspPipeline(model, s.frame, s.X_BC, po);
+  const GripperGrasp gg = GripperAwareGrasp(shape, map);
+  ASSERT_TRUE(gg.pixel.valid);
+  ASSERT_TRUE(q.pixel.valid);
+  EXPECT_EQ(q.pixel.image_px, gg.pixel.image_px);
+  EXPECT_EQ(q.pixel.closing_angle_rad, gg.pixel.closing_angle_rad);
+  EXPECT_EQ(q.accepted, gg.accepted);
+  EXPECT_FALSE(q.fell_back);
+  ASSERT_TRUE(q.pads.has_value());
+  EXPECT_EQ((*q.pads)[0].centre_crop, gg.pads[0].centre_crop);
+  const io::Grasp eg = ToBaseGrasp(gg.pixel, s.frame, s.X_BC, h);
+  ASSERT_TRUE(q.grasp.has_value());
+  EXPECT_EQ(q.grasp->x, eg.x);
+  EXPECT_EQ(q.grasp->theta, eg.theta);
+  // The box is 120 mm long: the jaws never close along it (the stroke is 85 mm).
+  EXPECT_GT(std::abs(std::remainder(q.grasp->theta - s.yaw, M_PI)), M_PI / 6);
 
-  // Nothing of an object in view: no grasp pixel, no grasp.
+  // Nothing of an object in view: no grasp pixel, no grasp, with either rule.
   io::RgbdFrame empty = s.frame;
   for (float& d : empty.depth) d = 0.0f;
-  const PipelineGrasp none = RunGraspPipeline(model, empty, s.X_BC, po);
-  EXPECT_FALSE(none.pixel.valid);
-  EXPECT_FALSE(none.grasp.has_value());
+  for (GraspRule rule : {GraspRule::kGripperAware, GraspRule::kThesisArgmaxPca}) {
+    po.rule = rule;
+    const PipelineGrasp none = RunGraspPipeline(model, empty, s.X_BC, po);
+    EXPECT_FALSE(none.pixel.valid);
+    EXPECT_FALSE(none.grasp.has_value());
+    EXPECT_FALSE(none.pads.has_value());
+    EXPECT_FALSE(none.fell_back);
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ const BadCase kBad[] = {
     {"bad_evaluation_grid.json", "evaluation_poses.positions_m[1]", "0.3"},
     {"bad_training_tuples.json", "training.tuples", "0"},
     {"bad_training_seeds.json", "training.seeds", "0"},
+    {"bad_grasp_rule.json", "grasp_rule", "did you mean `gripper`"},
     {"bad_truncated.json", "line", ""},
     {"bad_trust_method.json", "trust.methods[0]", "unknown trust method `trustnett`"},
     {"bad_trust_subset_kind.json", "trust.subsets[0].kind", "unknown subset kind `occlude`"},
@@ -101,10 +103,20 @@ TEST(ProtocolReader, GoodMinimalDefaults) {
   EXPECT_TRUE(p.variants[0].prohibited_areas);
   EXPECT_TRUE(p.variants[0].weighted_loss);
   EXPECT_EQ(p.training.tuples, 1600);
+  EXPECT_EQ(p.grasp_rule, agent::learning::GraspRule::kGripperAware);
   ASSERT_EQ(p.evaluation_poses.size(), 36u);  // 9 positions x 4 yaws
   EXPECT_EQ(p.evaluation_poses[1].yaw_deg, 90.0);
   ASSERT_EQ(p.objects.size(), 1u);
   EXPECT_EQ(p.objects[0].thesis.at(0).variant, "default");
+}
+
+TEST(ProtocolReader, GraspRuleByName) {
+  std::ifstream in(kData + "good_minimal.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["grasp_rule"] = "thesis_argmax_pca";
+  EXPECT_EQ(ParseProtocol(j.dump(), "rule.json", kAssets).grasp_rule, agent::learning::GraspRule::kThesisArgmaxPca);
+  j["grasp_rule"] = "gripper";
+  EXPECT_EQ(ParseProtocol(j.dump(), "rule.json", kAssets).grasp_rule, agent::learning::GraspRule::kGripperAware);
 }
 
 TEST(ProtocolReader, TrustSectionKeysAndDefaults) {

@@ -1,0 +1,203 @@
+#include "agent/learning/gripper_grasp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+namespace irl::agent::learning {
+namespace {
+
+double NormaliseHalfTurn(double a) {  // to (-pi/2, pi/2]
+  a = std::remainder(a, M_PI);
+  if (a <= -M_PI / 2.0) a += M_PI;
+  return a;
+}
+
+// The pads' geometry in crop pixels.
+struct PadPx {
+  double half_width, thickness, open, finger;
+};
+
+PadPx InPixels(const GripperGeometry& g, double metres_per_px) {
+  return {0.5 * g.pad_width_m / metres_per_px, g.pad_thickness_m / metres_per_px, 0.5 * g.stroke_m / metres_per_px,
+          g.finger_thickness_m / metres_per_px};
+}
+
+// Where the jaws close: the closing line through `centre` along d, and each object pixel's
+// signed coordinates along (a) and across (b) it.
+struct Line {
+  Eigen::Vector2d centre, d, n;
+  double extent;  // half the projection of a unit pixel square on d (and on n)
+};
+
+Line MakeLine(const Eigen::Vector2d& centre, double angle) {
+  Line l;
+  l.centre = centre;
+  l.d = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  l.n = Eigen::Vector2d(-l.d.y(), l.d.x());
+  l.extent = 0.5 * (std::abs(l.d.x()) + std::abs(l.d.y()));
+  return l;
+}
+
+PadClosing Close(const ShapeImage& shape, const Line& l, const PadPx& p) {
+  PadClosing c;
+  double plus = -std::numeric_limits<double>::infinity(), minus = std::numeric_limits<double>::infinity();
+  const int n = shape.size;
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      if (!shape.at(col, row)) continue;
+      const Eigen::Vector2d q = Eigen::Vector2d(col, row) - l.centre;
+      if (std::abs(q.dot(l.n)) >= p.half_width + l.extent) continue;  // beside the pads
+      const double a = q.dot(l.d), lo = a - l.extent, hi = a + l.extent;
+      if ((hi > p.open && lo < p.open + p.finger) || (lo < -p.open && hi > -p.open - p.finger)) c.blocked = true;
+      if (hi <= p.open && lo >= -p.open) {
+        plus = std::max(plus, hi);
+        minus = std::min(minus, lo);
+      }
+    }
+  c.feasible = !c.blocked && plus >= minus;
+  if (!c.feasible) return c;
+  c.contact_minus = minus;
+  c.contact_plus = plus;
+  const double ht = 0.5 * p.thickness;
+  c.pads[0] = {l.centre + (minus - ht) * l.d, l.d, ht, p.half_width};
+  c.pads[1] = {l.centre + (plus + ht) * l.d, -l.d, ht, p.half_width};
+  return c;
+}
+
+// What the pads press at contact: the values of G on the object pixels under each pad's width
+// within `depth` of its inner face (inward), and how flush each pad is: the across-extent of its
+// pressed pixels over the across-extent of the closed-on piece under the pads (1 = the pad
+// touches along the whole piece, small = on a corner).
+struct Press {
+  std::vector<float> minus, plus;
+  double flush = 0.0;  // min over the two pads
+};
+
+void Pressed(const ShapeImage& shape, const GraspMap& map, const Line& l, const PadPx& p, const PadClosing& c,
+             double depth, Press* out) {
+  out->minus.clear();
+  out->plus.clear();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo_b[3] = {kInf, kInf, kInf}, hi_b[3] = {-kInf, -kInf, -kInf};  // minus pad, plus pad, piece
+  const auto extend = [&](int i, double b) {
+    lo_b[i] = std::min(lo_b[i], b);
+    hi_b[i] = std::max(hi_b[i], b);
+  };
+  const int n = shape.size;
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      if (!shape.at(col, row)) continue;
+      const Eigen::Vector2d q = Eigen::Vector2d(col, row) - l.centre;
+      const double b = q.dot(l.n);
+      if (std::abs(b) >= p.half_width + l.extent) continue;
+      const double a = q.dot(l.d), lo = a - l.extent, hi = a + l.extent;
+      if (hi > p.open || lo < -p.open) continue;  // outside the closed-on piece
+      extend(2, b);
+      if (lo < c.contact_minus + depth) {
+        out->minus.push_back(map.at(col, row));
+        extend(0, b);
+      }
+      if (hi > c.contact_plus - depth) {
+        out->plus.push_back(map.at(col, row));
+        extend(1, b);
+      }
+    }
+  const double piece = hi_b[2] - lo_b[2] + 2.0 * l.extent;
+  out->flush = (std::min(hi_b[0] - lo_b[0], hi_b[1] - lo_b[1]) + 2.0 * l.extent) / piece;
+}
+
+// Object pixels in decreasing G (row-major first on ties), each farther than `separation` (px)
+// from every one kept before, at most `k`.
+std::vector<int> Peaks(const ShapeImage& shape, const GraspMap& map, int k, double separation) {
+  const int n = shape.size;
+  std::vector<int> order;
+  for (int i = 0; i < n * n; ++i)
+    if (shape.pixels[i]) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return map.values[a] > map.values[b]; });
+  std::vector<int> kept;
+  const double s2 = separation * separation;
+  for (int i : order) {
+    if (static_cast<int>(kept.size()) >= k) break;
+    bool far = true;
+    for (int j : kept) {
+      const double dc = i % n - j % n, dr = i / n - j / n;
+      if (dc * dc + dr * dr <= s2) far = false;
+    }
+    if (far) kept.push_back(i);
+  }
+  return kept;
+}
+
+double Mean(const std::vector<float>& v) {
+  double s = 0.0;
+  for (float x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+PadClosing ClosePads(const ShapeImage& shape, const Eigen::Vector2d& centre_crop, double closing_angle_rad,
+                     const GripperGeometry& gripper) {
+  if (!(shape.metres_per_px > 0)) throw std::invalid_argument("ClosePads: shape.metres_per_px must be > 0");
+  return Close(shape, MakeLine(centre_crop, closing_angle_rad), InPixels(gripper, shape.metres_per_px));
+}
+
+GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, const GripperGraspOptions& options) {
+  if (map.size != shape.size || map.values.size() != shape.pixels.size())
+    throw std::invalid_argument("GripperAwareGrasp: map and shape sizes differ");
+  if (options.peaks < 1 || options.angles < 1)
+    throw std::invalid_argument("GripperAwareGrasp: peaks and angles must be >= 1");
+  if (!(shape.metres_per_px > 0)) throw std::invalid_argument("GripperAwareGrasp: shape.metres_per_px must be > 0");
+  if (!(options.contact_depth_m > 0)) throw std::invalid_argument("GripperAwareGrasp: contact_depth_m must be > 0");
+  const PadPx p = InPixels(options.gripper, shape.metres_per_px);
+  const double depth = options.contact_depth_m / shape.metres_per_px;
+  const int n = shape.size;
+  GripperGrasp best;
+  Press press;
+  for (int peak : Peaks(shape, map, options.peaks, options.peak_separation_m / shape.metres_per_px)) {
+    for (int k = 0; k < options.angles; ++k) {
+      ++best.candidates;
+      const double angle = M_PI * k / options.angles;
+      // Close, centre the tool on the chord, close again, until the chord is centred.
+      Line l = MakeLine(Eigen::Vector2d(peak % n, peak / n), angle);
+      PadClosing c = Close(shape, l, p);
+      for (int it = 0; it < 4 && c.feasible; ++it) {
+        const double mid = 0.5 * (c.contact_minus + c.contact_plus);
+        if (std::abs(mid) < 1e-9) break;
+        l.centre += mid * l.d;
+        c = Close(shape, l, p);
+      }
+      if (!c.feasible || std::abs(0.5 * (c.contact_minus + c.contact_plus)) >= 1e-9) continue;
+      ++best.feasible;
+      Pressed(shape, map, l, p, c, depth, &press);
+      const double score = std::min(Mean(press.minus), Mean(press.plus));
+      const double low = std::min(*std::min_element(press.minus.begin(), press.minus.end()),
+                                  *std::min_element(press.plus.begin(), press.plus.end()));
+      const bool accepted = low >= options.min_pad_value;
+      const double rank = score + options.flush_weight * press.flush;
+      const bool better = !best.pixel.valid || (accepted && !best.accepted) ||
+                          (accepted == best.accepted && rank > best.rank);
+      if (!better) continue;
+      best.pixel.valid = true;
+      best.pixel.col = std::clamp(static_cast<int>(std::lround(l.centre.x())), 0, n - 1);
+      best.pixel.row = std::clamp(static_cast<int>(std::lround(l.centre.y())), 0, n - 1);
+      best.pixel.image_px = shape.CropToImage(l.centre.x(), l.centre.y());
+      best.pixel.value = static_cast<float>(score);
+      best.pixel.closing_angle_rad = NormaliseHalfTurn(angle);
+      best.pixel.axis_angle_rad = NormaliseHalfTurn(angle + M_PI / 2.0);
+      best.pads = c.pads;
+      best.accepted = accepted;
+      best.score = score;
+      best.flush = press.flush;
+      best.rank = rank;
+      best.min_pressed = low;
+    }
+  }
+  return best;
+}
+
+}  // namespace irl::agent::learning

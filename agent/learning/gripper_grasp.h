@@ -1,0 +1,102 @@
+// The gripper-aware grasp: where and how to close the robot's own parallel gripper on the shape I,
+// from the map G (thesis 4.3's G, a rule that knows the pads instead of the argmax + PCA angle).
+//
+//   candidates = the top of G over the object pixels (up to `peaks` maxima, at least
+//                peak_separation_m apart) x `angles` closing directions over [0, pi)
+//   for each: close the two pads on I along the closing line from the open stroke (a sweep of
+//             their footprint rectangles); each pad stops at its first object pixel;
+//             infeasible when an object pixel is under a finger at the open stroke (the object is
+//             wider than the stroke there, or another part is in the way) or no object pixel is
+//             between the pads;
+//             the tool moves along the closing line to the middle of the chord (the two contacts),
+//             and the pads are closed again from there (until the chord is centred);
+//             score = min over the two pads of the mean of G on the object pixels each pad presses
+//             (within contact_depth_m inward of its inner face, across its width);
+//             flush = min over the two pads of the across-extent of its pressed pixels over that
+//             of the closed-on piece under the pads (1: the pad lies along the piece's side, small:
+//             it touches a corner and would turn the object);
+//             rank = score + flush_weight * flush;
+//             accepted when no pixel a pad presses has G < min_pad_value (prohibited, or
+//             unlabelled and risky);
+//   chosen = the accepted candidate of highest rank, or, when none is accepted, the feasible one
+//            of highest rank; ties go to the earlier candidate (peak rank, then angle index).
+//
+// Crop pixels (col, row) as in affordance_learner.h; the closing angle is atan2(drow, dcol) in
+// the image, as GraspPixel::closing_angle_rad. Metres are turned into crop pixels with
+// shape.metres_per_px (the table-plane pitch at the crop centre). Deterministic: no randomness,
+// fixed loop order. Torch-free.
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "agent/learning/affordance_learner.h"
+
+namespace irl::agent::learning {
+
+// The agent's prior knowledge of its own gripper: a Robotiq 2F-85 with two flat pads, as built
+// (data sheet: 85 mm stroke; the pads of its fingers). Metres. The fingers are coupled: both move
+// the same distance, so the tool centre point stays midway between the pads.
+struct GripperGeometry {
+  double stroke_m = 0.085;            // between the pads' inner faces, fully open
+  double pad_width_m = 0.022;         // a pad across the closing direction
+  double pad_thickness_m = 0.006;     // a pad along the closing direction
+  double finger_thickness_m = 0.012;  // pad + the finger link behind it: what comes down at the open stroke
+};
+inline constexpr GripperGeometry kRobotiq2F85{};
+
+// One finger pad's footprint on the crop where it first touches the object while the jaws close
+// (an oriented rectangle in crop pixels (col, row)): for the pictures of a decision and for the
+// gripper-aware grasp's scores.
+struct PadPatch {
+  Eigen::Vector2d centre_crop{0, 0};       // crop px
+  Eigen::Vector2d closing_dir_crop{1, 0};  // unit, the direction this pad moves while closing
+  double half_thickness_px = 0.0;          // along closing_dir_crop, crop px
+  double half_width_px = 0.0;              // across it, crop px
+};
+
+// The closing of both pads from the open stroke, centred at `centre_crop`, along the closing
+// direction d = (cos a, sin a). Pad 0 starts on the -d side and moves along +d, pad 1 on the +d
+// side and moves along -d. A pixel is under a pad's band when its square's projection across d
+// overlaps the pad's width. Contacts are signed distances along d from the centre (crop px, the
+// pixel squares' extent included).
+struct PadClosing {
+  bool feasible = false;       // both pads touch the object and neither finger lands on it
+  bool blocked = false;        // an object pixel is under a finger at the open stroke
+  double contact_minus = 0.0;  // pad 0's inner face at first contact, along d (< contact_plus)
+  double contact_plus = 0.0;   // pad 1's
+  std::array<PadPatch, 2> pads;  // the pads' footprints at first contact (when feasible)
+};
+PadClosing ClosePads(const ShapeImage& shape, const Eigen::Vector2d& centre_crop, double closing_angle_rad,
+                     const GripperGeometry& gripper = kRobotiq2F85);
+
+struct GripperGraspOptions {
+  GripperGeometry gripper = kRobotiq2F85;
+  int peaks = 8;                    // candidate positions: maxima of G over the object pixels
+  double peak_separation_m = 0.01;  // a maximum is kept when farther than this from every kept one
+  int angles = 16;                  // closing directions k pi / angles, k = 0 .. angles-1
+  double contact_depth_m = 0.006;   // how far inward of a pad's inner face its pressed pixels reach
+  double min_pad_value = 0.0;       // a pressed pixel with G below this rejects the candidate
+  double flush_weight = 0.1;        // weight of the pads' flushness in the rank
+};
+
+struct GripperGrasp {
+  // Centre of the chord (col, row rounded into the crop; image_px exact), closing angle and
+  // its axis; value = the score. valid = false: no feasible candidate (or no object pixel).
+  GraspPixel pixel;
+  std::array<PadPatch, 2> pads;  // of the chosen candidate
+  bool accepted = false;         // no pressed pixel below min_pad_value
+  double score = 0.0;            // min over the pads of the mean G they press
+  double min_pressed = 0.0;      // the lowest G a pad presses
+  double flush = 0.0;            // min over the pads of their flushness, in (0, 1]
+  double rank = 0.0;             // score + flush_weight * flush
+  int candidates = 0;            // positions x angles tried
+  int feasible = 0;              // of which the gripper closes on
+};
+
+// Throws std::invalid_argument when the map and shape sizes differ, peaks or angles are < 1, or
+// shape.metres_per_px or contact_depth_m is not > 0.
+GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, const GripperGraspOptions& options = {});
+
+}  // namespace irl::agent::learning
