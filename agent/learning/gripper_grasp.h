@@ -76,7 +76,7 @@ struct GripperGraspOptions {
   int peaks = 8;                    // candidate positions: maxima of G over the object pixels
   double peak_separation_m = 0.01;  // a maximum is kept when farther than this from every kept one
   int angles = 16;                  // closing directions k pi / angles, k = 0 .. angles-1
-  double contact_depth_m = 0.006;   // how far inward of a pad's inner face its pressed pixels reach
+  double contact_depth_m = 0.002;   // how far inward of a pad's inner face its pressed pixels reach
   double min_pad_value = 0.0;       // a pressed pixel with G below this rejects the candidate
   double flush_weight = 0.1;        // weight of the pads' flushness in the rank
 };
