@@ -346,8 +346,8 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
   const Json root = ParseJsonText(text, file);
   const JsonReader r(root, file, "");
   r.ExpectVersionedRoot("a protocol", kProtocolSchemaVersion);
-  r.ExpectObject({"schema_version", "kind", "name", "description", "seed", "thesis", "training", "demos",
-                  "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s", "trust",
+  r.ExpectObject({"schema_version", "kind", "name", "description", "seed", "thesis", "training", "grasp_rule",
+                  "demos", "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s", "trust",
                   "expect"});
   Protocol p;
   p.file = file;
@@ -379,6 +379,13 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
       else if (name == "band") p.training.labels = TrainingLabels::kBand;
       else v->Fail("found `" + name + "`;" + DidYouMean(name, names) + " expected one of " + JoinQuoted(names));
     }
+  }
+  if (const auto g = r.Find("grasp_rule")) {
+    const std::string name = g->NonEmptyString();
+    const std::optional<agent::learning::GraspRule> rule = agent::learning::GraspRuleFromName(name);
+    const std::vector<std::string>& all = agent::learning::GraspRuleNames();
+    if (!rule) g->Fail("unknown grasp rule `" + name + "`;" + DidYouMean(name, all) + " the rules are " + JoinQuoted(all));
+    p.grasp_rule = *rule;
   }
   if (const auto s = r.Find("settle_s")) p.settle_s = s->Number({0.0, 5.0});
 
