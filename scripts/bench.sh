@@ -77,10 +77,24 @@ if [ "${IRL_BENCH_COLD_BUILD:-1}" = 1 ]; then
   rm -rf "$cold" "$cold.log"
 fi
 # Affordance learning (agent/learning/, thesis 4.3), one intra-op thread: training time of one model
-# on 1600 augmented tuples (target <= 10 s), shape + inference + grasp per 640x360 image (target
-# <= 50 ms); then the pretrained-encoder ablation on 3 library footprints (all objects:
-# ./build/learning_bench --ablation).
-./build/learning_bench
+# from 1, 2 and 3 demonstrations with the default options (online augmentation, the budget per
+# demonstration; target <= 10 s per model for 3 demonstrations, checked below), shape + inference +
+# grasp per 640x360 image (target <= 50 ms); then the pretrained-encoder ablation on 3 library
+# footprints (all objects: ./build/learning_bench --ablation).
+learning_out=$(mktemp)
+./build/learning_bench | tee "$learning_out"
+python3 - "$learning_out" "$(date -u +%Y-%m-%dT%H:%MZ)" "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+m = re.search(r"from 3 demonstration\(s\).*?: ([0-9.]+) s", text)
+if not m:
+    print("learning target: no 3-demonstration training time in learning_bench's output")
+else:
+    s = float(m.group(1))
+    print("learning target: one model from 3 demonstrations %.2f s on one thread (target <= 10 s): %s [%s, %s]"
+          % (s, "met" if s <= 10.0 else "NOT MET", sys.argv[3], sys.argv[2]))
+PY
+rm -f "$learning_out"
 ./build/learning_bench --ablation --objects 3 | tail -5
 # Counterfactual grasp trial (runner/episode/grasp_trial.h, the labels of declined decisions): wall time
 # of one trial of the screwdriver's handle on a copy of the state, no rendering.

@@ -4,6 +4,7 @@
 // refining, recalibrating the trust networks). Frames: B = robot base, O = object, m, rad.
 #include "agent/cognition/irl_agent.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -171,7 +172,7 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
   examples.push_back(ex);
   if (config_.trust.Enabled()) m.examples.push_back(learning::EncodeExample(ex));
   learning::TrainOptions to;
-  to.tuples = config_.train_tuples;
+  to.tuples_per_demonstration = config_.train_tuples_per_demonstration;
   to.encoder_file = config_.encoder_file;
   to.seed = io::StreamSeed(config_.body.seed, "agent.affordance." + human_key + "." + object +
                                                   (refine ? "." + std::to_string(examples.size()) : std::string()));
@@ -180,14 +181,17 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
     // Thesis 7.3.1: a few epochs from the current weights, on every example so far.
     current = Network(human_key, object);
     to.init_from = &current;
-    to.tuples = config_.trust.retrain_tuples;
+    // retrain_tuples is the retraining's budget in all, shared by the examples so far.
+    to.tuples_per_demonstration = std::max<int>(
+        1, (config_.trust.retrain_tuples + static_cast<int>(examples.size()) - 1) / static_cast<int>(examples.size()));
     to.epochs = config_.trust.retrain_epochs;
   }
   learning::TrainReport tr;
   const learning::AffordanceModel net = learning::AffordanceModel::Train(examples, to, &tr);
   m.weights = net.Save();
   // Deterministic figures only (the wall time goes to no result).
-  *report = {{"tuples", to.tuples}, {"epochs", to.epochs}, {"from_current_weights", refine},
+  *report = {{"tuples_per_demonstration", to.tuples_per_demonstration}, {"tuples", tr.tuples}, {"epochs", to.epochs},
+             {"from_current_weights", refine},
              {"examples", examples.size()}, {"steps", tr.steps}, {"first_epoch_loss", tr.first_epoch_loss},
              {"last_epoch_loss", tr.last_epoch_loss}, {"authorised_pixels", ex.labels.Count(1)},
              {"prohibited_pixels", ex.labels.Count(-1)}, {"object_pixels", ex.shape.ObjectPixels()}};

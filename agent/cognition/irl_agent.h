@@ -63,7 +63,7 @@ struct IrlAgentConfig {
   // that re-applies the demonstrated point; kept for comparison).
   memory::AffordanceMethod affordance_method = memory::AffordanceMethod::kCnn;
   std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
-  int train_tuples = 1600;    // augmented tuples per training (thesis: 1600)
+  int train_tuples_per_demonstration = learning::TrainOptions{}.tuples_per_demonstration;  // per example and epoch
   // Act or ask on grasps: the trust method and its tau_thresh schedule. "none" (the
   // default) trusts every grasp, as the agent of chapter 6 did.
   TrustConfig trust;

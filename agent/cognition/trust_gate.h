@@ -32,8 +32,9 @@ struct TrustConfig {
   int calibration_views = 300;     // held-out views per (re)calibration (learning::CalibrationSet)
   int trustnet_epochs = 40;
   // After an uncertain prediction: the new demonstration joins the dataset and the network is
-  // trained on it from its current weights for this many tuples x epochs (7.3.1: "training on
-  // few epochs from the current weights"), then the trust networks are trained again.
+  // trained on it from its current weights for retrain_epochs epochs of about retrain_tuples fresh
+  // tuples each, shared by the examples so far (ceil(retrain_tuples / examples) per example; 7.3.1:
+  // "training on few epochs from the current weights"), then the trust networks are trained again.
   int retrain_tuples = 800;
   int retrain_epochs = 1;
   double failed_grasp_weight = 5.0;  // weight of a sensed failed grasp in the calibration set

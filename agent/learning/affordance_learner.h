@@ -2,7 +2,8 @@
 //
 //   depth frame --ShapeFromDepth--> I in {0,1}^(n x n)   (table 0, object 1; a crop around the object)
 //   fingertip gestures --MakeLabelMap--> L in {-1,0,1}^(n x n)   (authorised 1, prohibited -1)
-//   (I, L) pairs --Augment (translation, rotation, random erasing)--> 1600 tuples
+//   (I, L) pairs --Augment (translation, rotation, random erasing), fresh every epoch-->
+//   tuples_per_demonstration tuples per demonstration and epoch
 //   --AffordanceModel::Train (light CNN, tanh output, weighted L2 of eq. 4.7-4.8)-->
 //   G = Predict(I) in [-1,1]^(n x n) --GraspFromMap (argmax, PCA angle)--> pixel + angle
 //   --ToBaseGrasp (intrinsics, X_BC, depth)--> io::Grasp g = (x, y, z, theta) in B.
@@ -130,6 +131,11 @@ TrainingExample Augment(const TrainingExample& example, const AugmentOptions& op
                         std::mt19937_64& rng);
 // Same, with explicit parameters (used by Augment; exposed for tests).
 TrainingExample Transform(const TrainingExample& example, double angle_rad, double dx_px, double dy_px);
+// One epoch's training tuples: per_demonstration augmentations of each of the examples, round-robin
+// (tuple k augments examples[k % examples.size()]), drawn in that order from `rng` only. Throws
+// std::invalid_argument when examples is empty or per_demonstration is not positive.
+std::vector<TrainingExample> AugmentEpoch(const std::vector<TrainingExample>& examples, int per_demonstration,
+                                          const AugmentOptions& options, std::mt19937_64& rng);
 
 // ---------------------------------------------------------------------------------------------
 // Loss (eq. 4.7-4.8), on plain arrays; the training uses the same formula on tensors.
@@ -155,9 +161,14 @@ struct UncertainGraspMap {
 
 class AffordanceModel;
 
+// Online augmentation (thesis 4.3: the tuples are generated during the training): every epoch
+// draws a fresh AugmentEpoch of tuples_per_demonstration tuples per example and makes one pass
+// over it, so the data and the steps grow with the demonstrations (3 examples: 3x the tuples of
+// one). Everything is drawn from the seed's streams: the same examples, options and seed give
+// the same tuples and weights.
 struct TrainOptions {
-  int tuples = 1600;      // augmented (I, L) tuples generated per training
-  int epochs = 2;         // passes over the tuples
+  int tuples_per_demonstration = 800;  // augmented (I, L) tuples per example and epoch
+  int epochs = 2;                      // epochs, each on its own fresh tuples
   int batch_size = 32;
   double learning_rate = 3e-3;  // Adam (faster than the thesis's SGD 1e-4 + momentum 0.9 on CPU)
   double lambda1 = 20.0;
@@ -179,6 +190,9 @@ struct TrainOptions {
 struct TrainReport {
   double first_epoch_loss = 0.0, last_epoch_loss = 0.0;  // mean data loss per epoch
   int steps = 0;
+  int tuples = 0;  // augmented tuples over all epochs
+  // FNV-1a 64 of each epoch's tuples (the bytes of I then L of every tuple, in order): one per epoch.
+  std::vector<std::uint64_t> epoch_tuple_hashes;
   int trainable_parameters = 0, total_parameters = 0;
 };
 

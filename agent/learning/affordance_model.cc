@@ -2,8 +2,10 @@
 // bytes, on the network of affordance_network.h.
 //
 // Training: Adam (the thesis used SGD, lr 1e-4, momentum 0.9, for minutes on a GPU; Adam at 3e-3
-// converges in a few hundred steps on one CPU thread). With a frozen encoder, its features of
-// the fixed augmented tuples are computed once and only the head is trained.
+// converges in a few hundred steps on one CPU thread). Online augmentation: every epoch trains on
+// a fresh AugmentEpoch of the examples (the augmentation stream, then that epoch's shuffle, drawn
+// in that order). With a frozen encoder, each epoch's tuples are encoded once, without autograd,
+// and only the head is trained on those features.
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -65,6 +67,20 @@ std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
+// FNV-1a 64 of the tuples' I then L bytes, tuple by tuple.
+std::uint64_t TupleHash(const std::vector<TrainingExample>& tuples) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto add = [&](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ULL;
+  };
+  for (const TrainingExample& t : tuples) {
+    add(t.shape.pixels.data(), t.shape.pixels.size());
+    add(t.labels.labels.data(), t.labels.labels.size());
+  }
+  return h;
+}
+
 int Count(const std::vector<torch::Tensor>& ts) {
   long n = 0;
   for (const auto& t : ts) n += t.numel();
@@ -106,8 +122,8 @@ int AffordanceModel::input_size() const { return impl_ ? impl_->input_size : 0; 
 AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examples, const TrainOptions& o,
                                        TrainReport* report) {
   Validate(examples);
-  if (o.tuples <= 0 || o.epochs <= 0 || o.batch_size <= 0)
-    throw std::invalid_argument("AffordanceModel::Train: tuples, epochs and batch_size must be positive");
+  if (o.tuples_per_demonstration <= 0 || o.epochs <= 0 || o.batch_size <= 0)
+    throw std::invalid_argument("AffordanceModel::Train: tuples_per_demonstration, epochs and batch_size must be positive");
   Configure(o.threads);
   const std::uint64_t torch_seed = io::StreamSeed(o.seed, "learning.torch");
   torch::manual_seed(torch_seed);  // DESIGN.md §3; all draws below use the local generator
@@ -133,34 +149,34 @@ AffordanceModel AffordanceModel::Train(const std::vector<TrainingExample>& examp
   }
   const bool train_encoder = o.finetune_encoder || (!o.use_pretrained && !o.init_from);
 
-  // The augmented tuples (round-robin over the demonstrations).
-  std::vector<TrainingExample> tuples;
-  tuples.reserve(o.tuples);
-  for (int k = 0; k < o.tuples; ++k) tuples.push_back(Augment(examples[k % examples.size()], o.augment, rng));
-  Dataset data = MakeDataset(tuples, o.lambda1);
-  tuples.clear();
-
   std::vector<torch::Tensor> trainable = TrainableLayers(p.w, p.b, train_encoder ? 0 : kEncoderLayers);
-  torch::Tensor features;  // frozen encoder: computed once
-  if (!train_encoder) {
-    torch::NoGradGuard no_grad;
-    features = Encode(p, data.x);
-  }
   torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
-  const MinibatchLosses losses =
-      TrainMinibatches(data.x.size(0), o.batch_size, o.epochs, rng, optimiser, [&](const torch::Tensor& idx) {
-        const torch::Tensor x = data.x.index_select(0, idx);
-        const torch::Tensor f = train_encoder ? Encode(p, x) : features.index_select(0, idx);
-        const torch::Tensor pred = Head(p, Dropout(f, o.dropout, gen), x);
-        const torch::Tensor loss_data =
-            DataLoss(pred, data.y.index_select(0, idx), data.inv_count.index_select(0, idx), o.weighted);
-        const torch::Tensor reg = SumOfSquares(trainable);
-        return BatchLoss{loss_data + o.lambda2 * reg, loss_data};
-      });
   TrainReport r;
-  r.first_epoch_loss = losses.first_epoch_loss;
-  r.last_epoch_loss = losses.last_epoch_loss;
-  r.steps = losses.steps;
+  for (int epoch = 0; epoch < o.epochs; ++epoch) {
+    std::vector<TrainingExample> tuples = AugmentEpoch(examples, o.tuples_per_demonstration, o.augment, rng);
+    r.epoch_tuple_hashes.push_back(TupleHash(tuples));
+    r.tuples += static_cast<int>(tuples.size());
+    const Dataset data = MakeDataset(tuples, o.lambda1);
+    tuples.clear();
+    torch::Tensor features;  // frozen encoder: this epoch's features, no autograd graph
+    if (!train_encoder) {
+      torch::NoGradGuard no_grad;
+      features = Encode(p, data.x);
+    }
+    const MinibatchLosses losses =
+        TrainMinibatches(data.x.size(0), o.batch_size, 1, rng, optimiser, [&](const torch::Tensor& idx) {
+          const torch::Tensor x = data.x.index_select(0, idx);
+          const torch::Tensor f = train_encoder ? Encode(p, x) : features.index_select(0, idx);
+          const torch::Tensor pred = Head(p, Dropout(f, o.dropout, gen), x);
+          const torch::Tensor loss_data =
+              DataLoss(pred, data.y.index_select(0, idx), data.inv_count.index_select(0, idx), o.weighted);
+          const torch::Tensor reg = SumOfSquares(trainable);
+          return BatchLoss{loss_data + o.lambda2 * reg, loss_data};
+        });
+    if (epoch == 0) r.first_epoch_loss = losses.first_epoch_loss;
+    r.last_epoch_loss = losses.last_epoch_loss;
+    r.steps += losses.steps;
+  }
   for (auto& t : p.w) t = t.detach();
   for (auto& t : p.b) t = t.detach();
   r.trainable_parameters = Count(trainable);

@@ -271,6 +271,17 @@ TrainingExample Augment(const TrainingExample& ex, const AugmentOptions& o, std:
   return out;
 }
 
+std::vector<TrainingExample> AugmentEpoch(const std::vector<TrainingExample>& examples, int per_demonstration,
+                                          const AugmentOptions& options, std::mt19937_64& rng) {
+  if (examples.empty() || per_demonstration <= 0)
+    throw std::invalid_argument("AugmentEpoch: needs a demonstration and a positive per_demonstration");
+  const std::size_t count = examples.size() * static_cast<std::size_t>(per_demonstration);
+  std::vector<TrainingExample> tuples;
+  tuples.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) tuples.push_back(Augment(examples[k % examples.size()], options, rng));
+  return tuples;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 GraspPixel GraspFromMap(const ShapeImage& shape, const GraspMap& map, const GraspFromMapOptions& options) {

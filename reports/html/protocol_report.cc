@@ -250,7 +250,7 @@ std::string ProtocolReportHtml(const Json& result, const Json& timing) {
   s += "<dl class=\"facts\"><dt>kind</dt><dd>" + Escape(Str(At(result, "kind"), "?")) + "</dd><dt>seed</dt><dd>" +
        Escape(Text(At(result, "seed"))) + "</dd><dt>grasp attempts</dt><dd>" + Escape(Text(At(metrics, "grasp_attempts"))) +
        "</dd><dt>evaluation poses per cell</dt><dd>" + Escape(Text(At(result, "evaluation_poses"))) +
-       "</dd><dt>training tuples</dt><dd>" + Escape(Text(At(training, "tuples"))) + " x " +
+       "</dd><dt>training tuples per demonstration</dt><dd>" + Escape(Text(At(training, "tuples_per_demonstration"))) + " x " +
        Escape(Text(At(training, "epochs"))) + " epochs</dd><dt>pretrained encoder</dt><dd>" +
        Escape(Text(At(training, "use_pretrained"))) + "</dd><dt>protocol hash</dt><dd>" +
        Escape(Text(At(protocol, "source_fnv1a64"))) + "</dd><dt>wall time</dt><dd>" + Escape(Text(At(timing, "wall_s"))) +

@@ -68,9 +68,11 @@ struct ClutterGroup {
   std::optional<ThesisFigure> thesis;  // demos/variant unused
 };
 
+// The affordance trainings of the cells (learning::TrainOptions; "training" in the file).
 struct ProtocolTraining {
-  int tuples = 1600;
+  int tuples_per_demonstration = 800;  // fresh augmented tuples per demonstration and epoch
   int epochs = 2;
+  std::optional<double> learning_rate;  // Adam; none: TrainOptions' default
   bool use_pretrained = true;
   // Training seeds per grasping-table or clutter cell: each trains its own network on the same
   // demonstrations and is evaluated on every pose; the seeds do not depend on the number of

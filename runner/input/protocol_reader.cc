@@ -366,9 +366,14 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
     if (const auto c = t->Find("citation")) p.citation = c->String();
   }
   if (const auto t = r.Find("training")) {
-    t->ExpectObject({"tuples", "epochs", "use_pretrained", "seeds"});
-    if (const auto v = t->Find("tuples")) p.training.tuples = static_cast<int>(v->Integer(1, 100000));
+    if (const auto v = t->Find("tuples"))
+      v->Fail("not a training key: the budget is \"tuples_per_demonstration\" (fresh augmented tuples per "
+              "demonstration and epoch)");
+    t->ExpectObject({"tuples_per_demonstration", "epochs", "learning_rate", "use_pretrained", "seeds"});
+    if (const auto v = t->Find("tuples_per_demonstration"))
+      p.training.tuples_per_demonstration = static_cast<int>(v->Integer(1, 20000));
     if (const auto v = t->Find("epochs")) p.training.epochs = static_cast<int>(v->Integer(1, 100));
+    if (const auto v = t->Find("learning_rate")) p.training.learning_rate = v->Number({1e-6, 1.0});
     if (const auto v = t->Find("use_pretrained")) p.training.use_pretrained = v->Bool();
     if (const auto v = t->Find("seeds")) p.training.seeds = static_cast<int>(v->Integer(1, 20));
   }

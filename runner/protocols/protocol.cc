@@ -198,7 +198,8 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
              {"gestures_shown", ds.shown},
              {"gestures_detected", ds.detected},
              {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
-             {"training_loss_last_epoch", Round9(rep.last_epoch_loss)}};
+             {"training_loss_last_epoch", Round9(rep.last_epoch_loss)},
+             {"training_steps", rep.steps}};
   return r;
 }
 
@@ -373,8 +374,9 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
                 {"thresholds", checks},
                 {"tables", json::array({table})},
                 {"training",
-                 {{"tuples", p.training.tuples},
+                 {{"tuples_per_demonstration", p.training.tuples_per_demonstration},
                   {"epochs", p.training.epochs},
+                  {"learning_rate", p.training.learning_rate.value_or(learning::TrainOptions{}.learning_rate)},
                   {"use_pretrained", p.training.use_pretrained}}},
                 {"evaluation_poses", opt.max_evaluations > 0
                                          ? std::min<int>(opt.max_evaluations, static_cast<int>(p.evaluation_poses.size()))

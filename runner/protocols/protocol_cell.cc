@@ -151,8 +151,9 @@ Attempt Execute(Cell& cell, const learning::GraspPixel& gp, const io::Grasp& g, 
 
 learning::TrainOptions TrainOpts(const Protocol& p, const ProtocolRunOptions& opt, bool weighted, std::uint64_t seed) {
   learning::TrainOptions t;
-  t.tuples = p.training.tuples;
+  t.tuples_per_demonstration = p.training.tuples_per_demonstration;
   t.epochs = p.training.epochs;
+  if (p.training.learning_rate) t.learning_rate = *p.training.learning_rate;
   t.use_pretrained = p.training.use_pretrained;
   t.weighted = weighted;
   t.encoder_file = opt.assets_dir + "/learning/encoder.pt";

@@ -1,6 +1,8 @@
 // learning_bench: figures for scripts/bench.sh (wall time, not a test).
 //
-//   learning_bench [--encoder FILE]             training time (1600 tuples) and per-image inference
+//   learning_bench [--encoder FILE]             training time per model from 1, 2 and 3 demonstrations
+//                                               (the default TrainOptions: online augmentation, the
+//                                               budget per demonstration) and per-image inference
 //                                               + grasp time on a synthetic wrist depth frame
 //   learning_bench --ablation [--encoder FILE] [--objects N] [--threads T]
 //       the thesis 4.3.3-II protocol on the top-view footprints of the object library
@@ -92,15 +94,23 @@ int Timing(const std::string& encoder, int threads) {
   o.encoder_file = encoder;
   o.threads = threads;
   o.seed = 7;
-  const std::vector<TrainingExample> demos = {HammerExample(0.3)};
+  // 1, 2 and 3 demonstrations: the hammer at three yaws (the budget grows with them).
+  const std::vector<TrainingExample> all_demos = {HammerExample(0.3), HammerExample(2.4), HammerExample(4.4)};
+  AffordanceModel model;
   TrainReport rep;
-  const double t0 = irl::runner::NowSeconds();
-  AffordanceModel model = AffordanceModel::Train(demos, o, &rep);
-  const double train_s = irl::runner::NowSeconds() - t0;
-  std::printf("learning: train one model, %d tuples x %d epochs (%d steps, %d/%d trainable params, %d thread): "
-              "%.2f s (target <= 10 s); loss %.4f -> %.4f\n",
-              o.tuples, o.epochs, rep.steps, rep.trainable_parameters, rep.total_parameters, threads, train_s,
-              rep.first_epoch_loss, rep.last_epoch_loss);
+  for (std::size_t n = 1; n <= all_demos.size(); ++n) {
+    const std::vector<TrainingExample> demos(all_demos.begin(), all_demos.begin() + n);
+    const double t0 = irl::runner::NowSeconds();
+    AffordanceModel trained = AffordanceModel::Train(demos, o, &rep);
+    const double train_s = irl::runner::NowSeconds() - t0;
+    if (n == 1) model = trained;
+    std::printf("learning: train one model from %zu demonstration(s), %d tuples per demonstration x %d epochs "
+                "(%d tuples, %d steps, %d/%d trainable params, %d thread): %.2f s%s; loss %.4f -> %.4f\n",
+                n, o.tuples_per_demonstration, o.epochs, rep.tuples, rep.steps, rep.trainable_parameters,
+                rep.total_parameters, threads, train_s, n == all_demos.size() ? " (target <= 10 s)" : "",
+                rep.first_epoch_loss, rep.last_epoch_loss);
+  }
+  const std::vector<TrainingExample> demos = {all_demos.front()};
   TrainOptions scratch = o;
   scratch.use_pretrained = false;
   const double t1 = irl::runner::NowSeconds();

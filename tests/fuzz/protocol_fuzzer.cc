@@ -40,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!(f.rate >= 0.0 && f.rate <= 1.0)) irl::fuzz::Bug("accepted a thesis rate outside [0, 1]");
       }
     }
-    if (!(p.training.tuples >= 1 && p.training.epochs >= 1)) irl::fuzz::Bug("accepted empty training");
+    if (!(p.training.tuples_per_demonstration >= 1 && p.training.epochs >= 1)) irl::fuzz::Bug("accepted empty training");
   } catch (const irl::runner::InputError& e) {
     irl::fuzz::CheckMessage(e.what());
   } catch (const std::exception& e) {

@@ -243,7 +243,7 @@ TEST(GraspPipeline, IsShapePredictArgmaxAndBaseGraspWithAnOptionalJawDirection) 
   bar.position = {31.5, 31.5};
   TrainOptions t;
   t.encoder_file = std::string(irl::test_support::AssetsDir()) + "/learning/encoder.pt";
-  t.tuples = 64;
+  t.tuples_per_demonstration = 64;
   t.epochs = 1;
   const AffordanceModel model = AffordanceModel::Train({Rasterize(bar, 64)}, t);
 

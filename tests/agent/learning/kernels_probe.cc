@@ -15,7 +15,7 @@ int main() {
   TrainOptions o;
   o.encoder_file = std::string(irl::test_support::AssetsDir()) + "/learning/encoder.pt";
   o.use_pretrained = false;  // the whole network trains: every kernel kind is exercised
-  o.tuples = 64;
+  o.tuples_per_demonstration = 64;
   o.epochs = 1;
   o.seed = 11;
   PlacedShape h = HammerShape(36, 6, 20, 7, 1, true);

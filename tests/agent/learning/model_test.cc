@@ -34,7 +34,7 @@ double ObjectX(const PlacedShape& s, int col, int row) {
 TrainOptions Fast(std::uint64_t seed) {
   TrainOptions o;
   o.encoder_file = kEncoder;
-  o.tuples = 256;
+  o.tuples_per_demonstration = 256;
   o.epochs = 1;
   o.seed = seed;
   return o;
@@ -75,6 +75,83 @@ TEST(AffordanceModel, FrozenEncoderStaysThePretrainedOneAndFinetuningMovesIt) {
   const std::vector<float> frozen2 = AffordanceModel::Train(demo, o).Weights();
   EXPECT_EQ(std::memcmp(frozen.data(), frozen2.data(), 72 * sizeof(float)), 0);
   EXPECT_NE(std::memcmp(frozen.data(), tuned.data(), 72 * sizeof(float)), 0);
+}
+
+// Three demonstrations of the hammer (the first n of them) at different yaws.
+std::vector<TrainingExample> Demos(std::size_t n) {
+  std::vector<TrainingExample> d = {Rasterize(Hammer(1, 0.4), 64), Rasterize(Hammer(1, 2.3), 64),
+                                    Rasterize(Hammer(1, 4.1, {2, -1}), 64)};
+  d.resize(n);
+  return d;
+}
+
+TEST(AffordanceModel, EveryEpochTrainsOnFreshTuples) {
+  TrainOptions o = Fast(12);
+  o.tuples_per_demonstration = 64;
+  o.epochs = 3;
+  TrainReport a, b;
+  const AffordanceModel ma = AffordanceModel::Train(Demos(2), o, &a);
+  const AffordanceModel mb = AffordanceModel::Train(Demos(2), o, &b);
+  ASSERT_EQ(a.epoch_tuple_hashes.size(), 3u);
+  EXPECT_NE(a.epoch_tuple_hashes[0], a.epoch_tuple_hashes[1]);
+  EXPECT_NE(a.epoch_tuple_hashes[1], a.epoch_tuple_hashes[2]);
+  EXPECT_NE(a.epoch_tuple_hashes[0], a.epoch_tuple_hashes[2]);
+  // Drawn from the seed's stream: the same tuples and the same weights on a second run.
+  EXPECT_EQ(a.epoch_tuple_hashes, b.epoch_tuple_hashes);
+  const std::vector<float> wa = ma.Weights(), wb = mb.Weights();
+  ASSERT_EQ(wa.size(), wb.size());
+  EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(float)), 0);
+  o.seed = 13;
+  TrainReport c;
+  AffordanceModel::Train(Demos(2), o, &c);
+  EXPECT_NE(c.epoch_tuple_hashes[0], a.epoch_tuple_hashes[0]);
+}
+
+TEST(AffordanceModel, TuplesAndStepsGrowWithTheDemonstrations) {
+  TrainOptions o = Fast(14);
+  o.tuples_per_demonstration = 64;
+  o.epochs = 2;
+  for (std::size_t n = 1; n <= 3; ++n) {
+    TrainReport r;
+    AffordanceModel::Train(Demos(n), o, &r);
+    EXPECT_EQ(r.tuples, static_cast<int>(64 * 2 * n)) << n << " demonstration(s)";
+    EXPECT_EQ(r.steps, static_cast<int>(2 * n * 2)) << n << " demonstration(s)";  // 64 n tuples / batch 32, 2 epochs
+  }
+}
+
+TEST(AffordanceModel, AugmentEpochIsRoundRobinOverTheDemonstrations) {
+  const std::vector<TrainingExample> demos = Demos(3);
+  AugmentOptions ao;
+  std::mt19937_64 a(77), b(77);
+  const std::vector<TrainingExample> epoch = AugmentEpoch(demos, 4, ao, a);
+  ASSERT_EQ(epoch.size(), 12u);
+  for (std::size_t k = 0; k < epoch.size(); ++k) {
+    const TrainingExample one = Augment(demos[k % 3], ao, b);
+    EXPECT_EQ(epoch[k].shape.pixels, one.shape.pixels) << k;
+    EXPECT_EQ(epoch[k].labels.labels, one.labels.labels) << k;
+  }
+  EXPECT_THROW(AugmentEpoch({}, 4, ao, a), std::invalid_argument);
+  EXPECT_THROW(AugmentEpoch(demos, 0, ao, a), std::invalid_argument);
+}
+
+TEST(AffordanceModel, FrozenEncoderIsThePretrainedOneWhateverTheDataAndSeed) {
+  // Encoder layers e1..e4 (weights and biases) come first in Weights(): 15 136 floats. Their
+  // random initialisation depends on the seed, so equal encoders across seeds and data sets are
+  // the encoder file's, untouched by several epochs of fresh tuples.
+  constexpr std::size_t kEncoderFloats = 15136;
+  TrainOptions o = Fast(15);
+  o.tuples_per_demonstration = 64;
+  o.epochs = 3;
+  TrainReport r;
+  const std::vector<float> one = AffordanceModel::Train(Demos(1), o, &r).Weights();
+  EXPECT_EQ(static_cast<std::size_t>(r.total_parameters - r.trainable_parameters), kEncoderFloats);
+  o.seed = 16;
+  const std::vector<float> three = AffordanceModel::Train(Demos(3), o).Weights();
+  ASSERT_EQ(one.size(), three.size());
+  EXPECT_EQ(std::memcmp(one.data(), three.data(), kEncoderFloats * sizeof(float)), 0);
+  EXPECT_NE(std::memcmp(one.data() + kEncoderFloats, three.data() + kEncoderFloats,
+                        (one.size() - kEncoderFloats) * sizeof(float)),
+            0);
 }
 
 // Trains on ONE demonstration at yaw 0 and checks the argmax on 12 unseen poses.

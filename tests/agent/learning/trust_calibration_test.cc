@@ -97,7 +97,7 @@ class CalibrationSetTest : public ::testing::Test {
   static void SetUpTestSuite() {
     TrainOptions o;
     o.encoder_file = kEncoder;
-    o.tuples = 256;
+    o.tuples_per_demonstration = 256;
     o.epochs = 1;
     o.seed = 7;
     model_ = new AffordanceModel(AffordanceModel::Train({HammerDemo(0.2)}, o));

@@ -53,7 +53,8 @@ const BadCase kBad[] = {
     {"bad_clutter_members.json", "clutter[0].members", "2"},
     {"bad_expect_metric.json", "expect.grasp_rate", "unknown metric"},
     {"bad_evaluation_grid.json", "evaluation_poses.positions_m[1]", "0.3"},
-    {"bad_training_tuples.json", "training.tuples", "0"},
+    {"bad_training_tuples_per_demonstration.json", "training.tuples_per_demonstration", "0"},
+    {"bad_training_old_tuples.json", "training.tuples", "\"tuples_per_demonstration\""},
     {"bad_training_seeds.json", "training.seeds", "0"},
     {"bad_truncated.json", "line", ""},
     {"bad_trust_method.json", "trust.methods[0]", "unknown trust method `trustnett`"},
@@ -100,7 +101,8 @@ TEST(ProtocolReader, GoodMinimalDefaults) {
   EXPECT_EQ(p.variants[0].name, "default");
   EXPECT_TRUE(p.variants[0].prohibited_areas);
   EXPECT_TRUE(p.variants[0].weighted_loss);
-  EXPECT_EQ(p.training.tuples, 1600);
+  EXPECT_EQ(p.training.tuples_per_demonstration, 800);
+  EXPECT_FALSE(p.training.learning_rate.has_value());
   ASSERT_EQ(p.evaluation_poses.size(), 36u);  // 9 positions x 4 yaws
   EXPECT_EQ(p.evaluation_poses[1].yaw_deg, 90.0);
   ASSERT_EQ(p.objects.size(), 1u);
