@@ -199,7 +199,7 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
              {"gestures_detected", ds.detected},
              {"training_loss_first_epoch", Round9(rep.first_epoch_loss)},
              {"training_loss_last_epoch", Round9(rep.last_epoch_loss)},
-             {"training_steps", rep.steps}};
+             {"optimiser_steps", rep.steps}};
   return r;
 }
 
