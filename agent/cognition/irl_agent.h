@@ -63,7 +63,10 @@ struct IrlAgentConfig {
   // that re-applies the demonstrated point; kept for comparison).
   memory::AffordanceMethod affordance_method = memory::AffordanceMethod::kCnn;
   std::string encoder_file;   // assets/learning/encoder.pt (the pretrained encoder)
-  int train_tuples_per_demonstration = learning::TrainOptions{}.tuples_per_demonstration;  // per example and epoch
+  // Fresh augmented tuples per example and epoch of a first training (x 2 epochs): the agent
+  // learns a (person, object) from one lesson, and 1600 x 2 keeps the CI suite's grasps
+  // (give_h1_h2_noisy_speech has a prohibited contact with 800).
+  int train_tuples_per_demonstration = 1600;
   // Act or ask on grasps: the trust method and its tau_thresh schedule. "none" (the
   // default) trusts every grasp, as the agent of chapter 6 did.
   TrustConfig trust;
