@@ -75,9 +75,11 @@ struct ClutterGroup {
 // "part_region" (default) or "band".
 enum class TrainingLabels { kPartRegion, kBand };
 
+// The affordance trainings of the cells (learning::TrainOptions; "training" in the file).
 struct ProtocolTraining {
-  int tuples = 1600;
+  int tuples_per_demonstration = 800;  // fresh augmented tuples per demonstration and epoch
   int epochs = 2;
+  std::optional<double> learning_rate;  // Adam; none: TrainOptions' default
   bool use_pretrained = true;
   TrainingLabels labels = TrainingLabels::kPartRegion;
   // Training seeds per grasping-table or clutter cell: each trains its own network on the same

@@ -54,7 +54,8 @@ const BadCase kBad[] = {
     {"bad_clutter_members.json", "clutter[0].members", "2"},
     {"bad_expect_metric.json", "expect.grasp_rate", "unknown metric"},
     {"bad_evaluation_grid.json", "evaluation_poses.positions_m[1]", "0.3"},
-    {"bad_training_tuples.json", "training.tuples", "0"},
+    {"bad_training_tuples_per_demonstration.json", "training.tuples_per_demonstration", "0"},
+    {"bad_training_old_tuples.json", "training.tuples", "\"tuples_per_demonstration\""},
     {"bad_training_seeds.json", "training.seeds", "0"},
     {"bad_training_labels.json", "training.labels", "did you mean `band`"},
     {"bad_grasp_rule.json", "grasp_rule", "did you mean `gripper`"},
@@ -103,7 +104,8 @@ TEST(ProtocolReader, GoodMinimalDefaults) {
   EXPECT_EQ(p.variants[0].name, "default");
   EXPECT_TRUE(p.variants[0].prohibited_areas);
   EXPECT_TRUE(p.variants[0].weighted_loss);
-  EXPECT_EQ(p.training.tuples, 1600);
+  EXPECT_EQ(p.training.tuples_per_demonstration, 800);
+  EXPECT_FALSE(p.training.learning_rate.has_value());
   EXPECT_EQ(p.training.labels, TrainingLabels::kPartRegion);
   EXPECT_EQ(p.grasp_rule, agent::learning::GraspRule::kGripperAware);
   ASSERT_EQ(p.evaluation_poses.size(), 36u);  // 9 positions x 4 yaws
