@@ -102,6 +102,14 @@ target_link_libraries(runner_protocol_tests PRIVATE irl_runner GTest::gtest_main
 add_dependencies(runner_protocol_tests irlbench)
 gtest_discover_tests(runner_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The CI protocols of tables 4.3-4.6 (scenarios/protocols/ci_table_4_*.json, subsets of the development
+# protocols): through the binary, their expect bounds, cell labels and counts, and the recorded
+# result hashes (~15 s each).
+add_executable(runner_ci_tables_tests protocols/ci_tables_test.cc)
+target_link_libraries(runner_ci_tables_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
+add_dependencies(runner_ci_tables_tests irlbench)
+gtest_discover_tests(runner_ci_tables_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "e2e" COST 40)
+
 # The trust-methods protocol (runner/protocols/protocol_trust.h): scenarios/protocols/ci_trust.json with 2
 # decisions per subset, every method's tau in [0, 1], metrics.trust = irlbench metrics of the
 # per-decision list, the binary's result.json byte-identical (~1-2 min: 2 runs); the depth
