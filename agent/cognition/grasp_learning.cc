@@ -10,6 +10,7 @@
 
 #include "agent/cognition/object_frame.h"
 #include "agent/learning/example_codec.h"
+#include "agent/learning/part_region.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
 
@@ -102,11 +103,8 @@ const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key
 learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
                                                          const SceneObject& o) const {
   // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
-  // map from the demonstrated fingertip positions: the 12 mm band around each thumb-index
-  // segment (learning::MakeLabelMap). The grown part regions (MakePartLabelMap, which the
-  // protocols train on) reach the socket wrench head's junction with its handle, where the
-  // grasp, closing along the demonstrated pinch direction, touches the prohibited handle
-  // (give_h1_h2); the agent switches to them with a grasp that knows the gripper.
+  // map from the demonstrated fingertip positions: each gesture's area grown over the shape to
+  // the part the person meant (learning::MakePartLabelMap, as in the protocols).
   learning::ShapeOptions so;
   so.table_z_B = config_.body.table_z_B;
   learning::TrainingExample ex;
@@ -115,7 +113,7 @@ learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memor
   for (const memory::AffordanceDemo& d : demos) {
     gestures.push_back(learning::GestureFromBase(d.thumb_B, d.index_B, d.authorised, clean_frame_.intrinsics, clean_X_BC_));
   }
-  ex.labels = learning::MakeLabelMap(ex.shape, gestures);
+  ex.labels = learning::MakePartLabelMap(ex.shape, gestures);
   return ex;
 }
 

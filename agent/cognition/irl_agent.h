@@ -142,8 +142,7 @@ class IrlAgent : public SkillContext {
     int index = -1;
     learning::PipelineGrasp run;
     std::optional<learning::TrainingExample> example;
-    // The executed jaw-closing direction in the crop, atan2(d row, d col) (the demonstrated one
-    // when it replaced the map's PCA); none without a grasp.
+    // The executed jaw-closing direction in the crop, atan2(d row, d col); none without a grasp.
     std::optional<double> closing_angle_crop_rad;
   };
   std::optional<DecisionIntermediates> LastDecisionIntermediates() const;
