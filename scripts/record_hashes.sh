@@ -7,5 +7,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
 IRL_RECORD_HASHES=1 ctest --test-dir build --output-on-failure -j"$(nproc)" \
-  -R '^(runner_interaction_episode_tests|runner_protocol_trust_tests|runner_active_learning_tests|ProtocolCiShort\..*|Tables/ProtocolCiTables\..*)$'
+  -R '^(runner_interaction_episode_tests|runner_protocol_trust_tests|runner_active_learning_tests|ProtocolCiShort\..*|runner_ci_tables_tests)$'
 git --no-pager diff --stat -- tests/data/determinism || true
