@@ -15,31 +15,16 @@
 #include "sim/ground_truth.h"
 #include "sim/world.h"
 #include "sim/world_spec.h"
+#include "tests/operators/settled_cell.h"
 #include "tests/support/build_paths.h"
 
 namespace irl::operators {
 namespace {
 
-struct Cell {
-  std::unique_ptr<const sim::World> world;
-  std::unique_ptr<sim::SimState> state;
-
-  explicit Cell(double yaw_deg) {
-    const runner::ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
-    sim::WorldSpec spec;
-    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
-    sim::ObjectInstance o;
-    o.id = "screwdriver_1";
-    o.model = lib.Load("screwdriver");
-    o.x = 0.02;
-    o.y = -0.03;
-    o.yaw_deg = yaw_deg;
-    spec.objects.push_back(o);
-    world = sim::World::Create(spec);
-    state = std::make_unique<sim::SimState>(*world);
-    for (int i = 0; i < 25; ++i) sim::StepTick(*world, *state);  // let the object settle
-    sim::RefreshKinematics(*world, *state);
-  }
+// The library screwdriver, settled at the yaw.
+struct Cell : test_support::SettledCell {
+  explicit Cell(double yaw_deg)
+      : SettledCell(runner::ObjectLibrary(irl::test_support::AssetsDir() + "/objects").Load("screwdriver"), yaw_deg) {}
 
   Eigen::Vector3d PartCentre(const std::string& part) const {
     const auto& ids = world->objects()[0];

@@ -16,6 +16,7 @@
 #include "sim/ground_truth.h"
 #include "sim/world.h"
 #include "sim/world_spec.h"
+#include "tests/operators/settled_cell.h"
 #include "tests/support/build_paths.h"
 
 namespace irl::operators {
@@ -23,26 +24,7 @@ namespace {
 
 constexpr double kYawsDeg[] = {0.0, 35.0, 110.0, 200.0};
 
-struct Cell {
-  std::unique_ptr<const sim::World> world;
-  std::unique_ptr<sim::SimState> state;
-
-  Cell(const sim::ObjectModel& model, double yaw_deg) {
-    sim::WorldSpec spec;
-    spec.robot_mjcf_path = irl::test_support::AssetsDir() + "/robot/ur10e_2f85.xml";
-    sim::ObjectInstance o;
-    o.id = model.model + "_1";
-    o.model = model;
-    o.x = 0.02;
-    o.y = -0.03;
-    o.yaw_deg = yaw_deg;
-    spec.objects.push_back(o);
-    world = sim::World::Create(spec);
-    state = std::make_unique<sim::SimState>(*world);
-    for (int i = 0; i < 25; ++i) sim::StepTick(*world, *state);  // let the object settle
-    sim::RefreshKinematics(*world, *state);
-  }
-};
+using Cell = test_support::SettledCell;
 
 TEST(PinchOnEveryPart, BothFingertipsAreNearerToThePinchedPartThanToAnyOther) {
   const runner::ObjectLibrary lib(irl::test_support::AssetsDir() + "/objects");
