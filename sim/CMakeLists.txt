@@ -16,6 +16,7 @@ add_library(irl_sim STATIC
   state_edit.cc
   grasp_watch.cc
   sensor_noise.cc
+  heap.cc
 )
 target_link_libraries(irl_sim PUBLIC irl_io mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
 # The per-pixel flip and depth conversion are the renderer's only work beyond MuJoCo's own.

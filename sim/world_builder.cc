@@ -112,12 +112,43 @@ std::string CellXml() {
   return x.str();
 }
 
+// The bin's four walls (boxes on the table around K's origin, contacts like the table's) and the
+// drop zone's mat (visual only). Wall geoms are named "bin_wall_<+x|-x|+y|-y>".
+std::string BinXml(const BinSpec& bin) {
+  std::ostringstream x;
+  const double h = bin.wall_height_m, t = bin.wall_thickness_m, a = bin.inner_half_size_m;
+  x << "    <!-- bin: walls' inner faces at +-" << Num(a) << " m about the workspace centre, " << Num(h)
+    << " m high -->\n";
+  x << "    <body name=\"bin\" pos=\"" << Vec({kWorkspaceCentreX, kWorkspaceCentreY, kTableTopZ}) << "\">\n";
+  struct Wall {
+    const char* name;
+    double cx, cy, hx, hy;
+  };
+  // The x walls span the full outer width, the y walls fit between them.
+  const Wall walls[] = {{"+x", a + t / 2, 0, t / 2, a + t}, {"-x", -a - t / 2, 0, t / 2, a + t},
+                        {"+y", 0, a + t / 2, a, t / 2},     {"-y", 0, -a - t / 2, a, t / 2}};
+  for (const Wall& w : walls) {
+    x << "      <geom name=\"bin_wall_" << w.name << "\" type=\"box\" pos=\"" << Vec({w.cx, w.cy, h / 2})
+      << "\" size=\"" << Vec({w.hx, w.hy, h / 2}) << "\" rgba=\"0.3 0.42 0.6 1\""
+      << " contype=\"1\" conaffinity=\"3\" friction=\"0.8 0.005 0.0001\"/>\n";
+  }
+  x << "      <geom name=\"drop_zone\" type=\"box\" pos=\""
+    << Vec({bin.drop_zone_centre_x_K, bin.drop_zone_centre_y_K, 0.0005}) << "\" size=\""
+    << Vec({bin.drop_zone_half_size_m, bin.drop_zone_half_size_m, 0.0005})
+    << "\" rgba=\"0.25 0.55 0.3 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+  x << "    </body>\n";
+  return x.str();
+}
+
 std::string ObjectXml(const ObjectInstance& obj) {
   std::ostringstream x;
   const double yaw = obj.yaw_deg * kPi / 180.0;
+  const bool resting = obj.z == 0.0 && obj.roll_deg == 0.0 && obj.pitch_deg == 0.0;
+  const Quat q_WO = resting ? Quat{std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)}
+                            : FromEulerDeg({obj.roll_deg, obj.pitch_deg, obj.yaw_deg});
   x << "    <body name=\"" << ObjectBodyName(obj.id) << "\" pos=\""
-    << Vec({kWorkspaceCentreX + obj.x, kWorkspaceCentreY + obj.y, kTableTopZ + 0.001})
-    << "\" quat=\"" << Vec({std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)}) << "\">\n";
+    << Vec({kWorkspaceCentreX + obj.x, kWorkspaceCentreY + obj.y, kTableTopZ + 0.001 + obj.z})
+    << "\" quat=\"" << Vec({q_WO.w, q_WO.x, q_WO.y, q_WO.z}) << "\">\n";
   x << "      <freejoint name=\"" << ObjectBodyName(obj.id) << "\"/>\n";
   for (const PartModel& p : obj.model.parts) {
     const Quat q = FromEulerDeg(p.euler_deg);
@@ -235,6 +266,7 @@ std::string BuildWorldXml(const WorldSpec& spec) {
   }
   CheckTags(spec);
   std::string cell = CellXml();
+  if (spec.cell == CellKind::kBin) cell += BinXml(spec.bin);
   for (const ObjectInstance& obj : spec.objects) cell += ObjectXml(obj);
   // Props last: the ids of the cell's and the objects' elements do not depend on them.
   cell += PropXml(spec);

@@ -24,6 +24,30 @@ struct ObjectInstance {
   double x = 0.0;       // position of O in K, m
   double y = 0.0;
   double yaw_deg = 0.0; // rotation of O about K's z axis, deg
+  // A drop pose (heaps, sim/heap.h): O's origin z metres above its resting pose on the table,
+  // rotated by extrinsic x (roll), y (pitch), then z (yaw) rotations. All zero: resting on the
+  // table, the one pose a scenario's objects take.
+  double z = 0.0;
+  double roll_deg = 0.0;
+  double pitch_deg = 0.0;
+};
+
+// The cell's variants. kTable: the bare table (every scenario unless it says otherwise).
+// kBin: a bin of four walls standing on the table around the workspace square (the table top
+// is the bin floor) and a drop zone beside it, for clearing a heap (thesis 4.2).
+enum class CellKind { kTable, kBin };
+
+// The bin and its drop zone, in K (metres). The walls' inner faces are at +-inner_half_size_m
+// from K's origin, each wall wall_thickness_m thick and wall_height_m high above the table top.
+// The drop zone is a visual-only square mat on the table (no contacts), centred at
+// drop_zone_centre_K, drop_zone_half_size_m wide each way: where the robot puts what it took.
+struct BinSpec {
+  double inner_half_size_m = kWorkspaceHalfSize;
+  double wall_height_m = 0.05;
+  double wall_thickness_m = 0.01;
+  double drop_zone_centre_x_K = 0.0;
+  double drop_zone_centre_y_K = -0.32;
+  double drop_zone_half_size_m = 0.06;
 };
 
 // An operator's identity tag (thesis 6.2.3): an ArUco DICT_4X4_50 marker the operator shows
@@ -54,6 +78,8 @@ struct RenderSpec {
 
 struct WorldSpec {
   std::string robot_mjcf_path;        // assets/robot/ur10e_2f85.xml
+  CellKind cell = CellKind::kTable;
+  BinSpec bin;                        // used when cell == kBin
   std::vector<ObjectInstance> objects;
   std::vector<TagSpec> tags;          // one prop per entry; operator ids must be unique
   io::JointVector initial_joints{0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0};

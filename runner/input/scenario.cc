@@ -158,8 +158,15 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
 
 sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library,
                          std::map<std::string, std::string>* words, std::vector<std::string>* stock) {
-  r.ExpectObject({"objects", "initial_joints_deg", "physics_steps_per_tick"});
+  r.ExpectObject({"objects", "initial_joints_deg", "physics_steps_per_tick", "cell"});
   sim::WorldSpec world;
+  // "cell": the cell's variant (sim::CellKind), "table" unless the scenario says "bin".
+  if (const auto cell = r.Find("cell")) {
+    const std::string kind = cell->String();
+    if (kind == "table") world.cell = sim::CellKind::kTable;
+    else if (kind == "bin") world.cell = sim::CellKind::kBin;
+    else cell->Fail("found `" + kind + "`; expected one of `table`, `bin`");
+  }
   world.objects = ReadObjects(r.At("objects"), library, words, stock);
   if (const auto joints = r.Find("initial_joints_deg")) {
     const std::vector<JsonReader> q = joints->Elements(io::kArmDof, io::kArmDof);

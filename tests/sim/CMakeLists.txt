@@ -11,6 +11,7 @@ add_executable(sim_tests
   io/check_test.cc
   sensor_noise_test.cc
   ground_truth_test.cc
+  heap_test.cc
 )
-target_link_libraries(sim_tests PRIVATE irl_sim irl_agent GTest::gtest_main irl_test_paths)
+target_link_libraries(sim_tests PRIVATE irl_sim irl_agent irl_runner_input GTest::gtest_main irl_test_paths)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

@@ -91,6 +91,26 @@ TEST(ScenarioErrorTest, DefaultInstructAtNotBeforeMaxSimTime) {
   }
 }
 
+// world.cell: the bin cell on request, the table by default, anything else named.
+TEST(ScenarioCellTest, TableByDefaultBinOnRequestOtherNamesRejected) {
+  auto text = [](const std::string& cell) {
+    return R"({"schema_version": 1, "name": "s", "seed": 1,
+          "world": {)" + cell + R"("objects": [{"id": "c", "model": "cube", "pose": {"x": 0, "y": 0}}]},
+          "task": {"type": "pick_by_part", "object": "c", "part": "body"}})";
+  };
+  EXPECT_EQ(ParseScenario(text(""), "s.json", DataDir()).world.cell, sim::CellKind::kTable);
+  EXPECT_EQ(ParseScenario(text(R"("cell": "table", )"), "s.json", DataDir()).world.cell, sim::CellKind::kTable);
+  EXPECT_EQ(ParseScenario(text(R"("cell": "bin", )"), "s.json", DataDir()).world.cell, sim::CellKind::kBin);
+  try {
+    ParseScenario(text(R"("cell": "tray", )"), "s.json", DataDir());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "world.cell");
+    EXPECT_NE(std::string(e.what()).find("expected one of `table`, `bin`"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioErrorTest, InitialJointsWrongLength) {
   ExpectScenarioError("bad_initial_joints_length.json", "world.initial_joints_deg",
                       {"found 5 entries", "exactly 6"});
