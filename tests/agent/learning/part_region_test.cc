@@ -42,8 +42,14 @@ struct KnownMiss {
 };
 const std::map<std::string, KnownMiss>& KnownMisses() {
   static const std::map<std::string, KnownMiss> m = {
+      {"bolt/head", {0.15, "the head is 2-3 crop px wide; at yaw 110 the junction with the 5 px wide thread "
+                           "holds no cut and the head's columns go with the thread"}},
+      {"bolt/thread", {0.86, "yaws 35, 110: the junction columns of the head stay with the thread"}},
       {"bulb2/foot", {0.82, "the tube globe's rounded end meets the foot at the foot's width, so the silhouette "
                             "holds no cut there; the globe's first 1-2 columns go with the foot (yaws 35, 110)"}},
+      {"nut/collar", {0.74, "the lock nut's collar stands on its hex: the top-view silhouette is one disc, "
+                            "and a band across it cannot separate two concentric parts"}},
+      {"nut/hex", {0.27, "the hex is the ring around the collar in the silhouette; see nut/collar"}},
       {"screw/head", {0.53, "the head is 2 x 5 crop px; at yaws 35 and 110 the junction column with the thread "
                             "(a chord between the head's and the thread's) stays with the head and one head "
                             "column is lost, and a one-pixel error is 10-20 % of it"}},
@@ -167,7 +173,7 @@ class PartRegionOnLibrary : public ::testing::Test {
     models_ = new std::vector<std::string>(lib.ModelNames());
     std::vector<std::tuple<std::string, double, double, double>> objects;
     for (std::size_t i = 0; i < models_->size(); ++i)
-      objects.emplace_back((*models_)[i], -0.36 + 0.18 * (i % 5), i < 5 ? -0.25 : 0.25, 0.0);
+      objects.emplace_back((*models_)[i], -0.36 + 0.18 * (i % 5), i < 5 ? -0.25 : (i < 10 ? 0.25 : 0.0), 0.0);
     cell_ = new RenderedCell(objects);
     cell_->Park(sim::kThumbMarkerBody);
     cell_->Park(sim::kIndexMarkerBody);
