@@ -4,6 +4,7 @@ add_library(irl_agent STATIC
   motion/trajectory.cc
   motion/grasp_executor.cc
   motion/motor_controller.cc
+  motion/push_executor.cc
   bt/node.cc
   bt/control_node.cc
   bt/sequence.cc
@@ -42,6 +43,8 @@ add_library(irl_agent STATIC
   perception/tag_detector.cc
   perception/fingertip_detector.cc
   perception/hand_detector.cc
+  perception/heightmap.cc
+  perception/heap_measures.cc
 )
 target_link_libraries(irl_agent PUBLIC irl_io irl_geometry irl_learning Eigen3::Eigen ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json)

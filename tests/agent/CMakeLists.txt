@@ -16,6 +16,12 @@ add_executable(agent_motion_tests
 target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_motion_tests DISCOVERY_TIMEOUT 60)
 
+# Bin-picking motion on the simulated arm (the push primitive in the bin cell): links the simulator
+# to make the plant.
+add_executable(agent_motion_bin_tests motion/push_executor_test.cc)
+target_link_libraries(agent_motion_bin_tests PRIVATE irl_agent irl_sim irl_runner_input GTest::gtest_main irl_test_paths)
+gtest_discover_tests(agent_motion_bin_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(agent_firewall_tests firewall_test.cc)
 target_link_libraries(agent_firewall_tests PRIVATE GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_firewall_tests)
@@ -45,6 +51,8 @@ add_executable(agent_perception_tests
   perception/tag_detector_test.cc
   perception/fingertip_detector_test.cc
   perception/hand_detector_test.cc
+  perception/heightmap_test.cc
+  perception/heap_measures_test.cc
 )
 target_link_libraries(agent_perception_tests PRIVATE irl_agent irl_sim irl_runner_input GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_perception_tests DISCOVERY_TIMEOUT 60)
