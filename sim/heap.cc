@@ -76,29 +76,29 @@ std::vector<ObjectInstance> HeapDrop(const std::vector<ObjectModel>& models, std
 SettleResult SettleObjects(const World& world, SimState& state, const SettleOptions& options) {
   if (options.window_ticks <= 0) throw SimError("settle: window_ticks must be > 0");
   SettleResult result;
-  const int n = static_cast<int>(world.objects().size());
-  auto poses = [&] {
-    std::vector<Eigen::Vector3d> p(n);
-    std::vector<Eigen::Quaterniond> q(n);
-    for (int o = 0; o < n; ++o) {
-      const double* x = state.data()->qpos + world.objects()[o].qpos_adr;
-      p[o] = Eigen::Vector3d(x[0], x[1], x[2]);
-      q[o] = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).normalized();
+  const mjModel* m = world.model();
+  // Every part's centre in W, from the free joints' qpos and the geoms' offsets in their bodies.
+  auto centres = [&] {
+    std::vector<Eigen::Vector3d> c;
+    for (const ObjectIds& ids : world.objects()) {
+      const double* x = state.data()->qpos + ids.qpos_adr;
+      const Eigen::Quaterniond q = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).normalized();
+      for (int g : ids.part_geoms) {
+        const Eigen::Vector3d offset(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+        c.push_back(Eigen::Vector3d(x[0], x[1], x[2]) + q * offset);
+      }
     }
-    return std::make_pair(p, q);
+    return c;
   };
-  auto before = poses();
+  std::vector<Eigen::Vector3d> before = centres();
   while (result.ticks + options.window_ticks <= options.max_ticks) {
     for (int i = 0; i < options.window_ticks; ++i) StepTick(world, state);
     result.ticks += options.window_ticks;
-    const auto after = poses();
-    result.last_shift_m = result.last_turn_rad = 0.0;
-    for (int o = 0; o < n; ++o) {
-      result.last_shift_m = std::max(result.last_shift_m, (after.first[o] - before.first[o]).norm());
-      result.last_turn_rad = std::max(result.last_turn_rad, after.second[o].angularDistance(before.second[o]));
-    }
+    const std::vector<Eigen::Vector3d> after = centres();
+    result.last_shift_m = 0.0;
+    for (std::size_t i = 0; i < after.size(); ++i) result.last_shift_m = std::max(result.last_shift_m, (after[i] - before[i]).norm());
     before = after;
-    if (result.last_shift_m < options.max_shift_m && result.last_turn_rad < options.max_turn_rad) {
+    if (result.last_shift_m < options.max_shift_m) {
       result.settled = true;
       break;
     }

@@ -35,22 +35,21 @@ double BoundingRadius(const ObjectModel& model);
 std::vector<ObjectInstance> HeapDrop(const std::vector<ObjectModel>& models, std::uint64_t seed,
                                      const HeapOptions& options = HeapOptions());
 
-// Settled: over the last window_ticks control ticks, every object's origin moved less than
-// max_shift_m and its orientation turned less than max_turn_rad. (A displacement test, not a
-// velocity one: cylinders lying on each other keep creeping at well under 1 mm/s under
-// MuJoCo's soft contacts, which a velocity threshold would not call settled.)
+// Settled: over the last window_ticks control ticks, the centre of every part of every object
+// moved less than max_shift_m. (A displacement test on the parts' centres, not a velocity one:
+// cylinders lying on each other keep creeping at well under 1 mm/s under MuJoCo's soft contacts,
+// and a nut may keep spinning slowly about its own axis, which leaves its parts' centres, and
+// the heap as a camera sees it, in place.)
 struct SettleOptions {
-  int window_ticks = 25;        // 0.5 s at 20 ms ticks
+  int window_ticks = 25;       // 0.5 s at 20 ms ticks
   double max_shift_m = 0.001;
-  double max_turn_rad = 0.035;  // 2 deg
-  int max_ticks = 500;          // 10 s of simulated time at 20 ms ticks
+  int max_ticks = 500;         // 10 s of simulated time at 20 ms ticks
 };
 
 struct SettleResult {
   bool settled = false;
   int ticks = 0;              // control ticks stepped
-  double last_shift_m = 0.0;  // the largest shift and turn over the last full window
-  double last_turn_rad = 0.0;
+  double last_shift_m = 0.0;  // the largest part-centre shift over the last full window
 };
 
 // Steps whole control ticks (the arm holding its commanded joints) in windows of window_ticks

@@ -72,8 +72,7 @@ TEST(HeapDrop, SeededPosesStartClearOfEachOtherAndOfTheTable) {
 TEST(HeapSettle, ThreePartsSettleInsideTheBinAndTheSameTwice) {
   const BinCell one({"screw", "bolt", "nut"}, 3);
   const BinCell two({"screw", "bolt", "nut"}, 3);
-  EXPECT_TRUE(one.settle.settled) << one.settle.ticks << " ticks, " << one.settle.last_shift_m << " m, "
-                                  << one.settle.last_turn_rad << " rad";
+  EXPECT_TRUE(one.settle.settled) << one.settle.ticks << " ticks, " << one.settle.last_shift_m << " m";
   EXPECT_EQ(one.settle.ticks, two.settle.ticks);
   for (int o = 0; o < 3; ++o) {
     EXPECT_TRUE(ObjectInBin(*one.world, *one.state, o)) << o;
