@@ -20,7 +20,10 @@ gtest_discover_tests(agent_motion_tests DISCOVERY_TIMEOUT 60)
 # to make the plant.
 add_executable(agent_motion_bin_tests motion/push_executor_test.cc)
 target_link_libraries(agent_motion_bin_tests PRIVATE irl_agent irl_sim irl_runner_input GTest::gtest_main irl_test_paths)
-gtest_discover_tests(agent_motion_bin_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME agent_motion_bin_tests COMMAND agent_motion_bin_tests --gtest_filter=-PushFull.*)
+# Every push direction (8 pushes, a few seconds): the full tier.
+add_test(NAME agent_motion_bin_tests_every_direction COMMAND agent_motion_bin_tests --gtest_filter=PushFull.*)
+set_tests_properties(agent_motion_bin_tests_every_direction PROPERTIES TIMEOUT 600 LABELS "full")
 
 add_executable(agent_firewall_tests firewall_test.cc)
 target_link_libraries(agent_firewall_tests PRIVATE GTest::gtest_main irl_test_paths)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "agent/geometry/robot_model.h"
@@ -101,6 +102,28 @@ TEST(PushInTheBin, TowardsAWallNothingPassesThroughIt) {
   EXPECT_LT(after.y(), screw.y() - 0.01);  // pushed towards the wall ...
   EXPECT_TRUE(sim::ObjectInBin(*cell.world, *cell.state, 0)) << after.transpose();  // ... not through it
   EXPECT_GT(after.y(), bin.centre_B.y() - bin.inner_half_size_m);
+}
+
+// The full tier: a nut pushed in each of the 8 directions from the same settled start moves along
+// it. Prints the displacement along the direction and the angle between them.
+TEST(PushFull, EveryDirectionMovesTheNutAlongIt) {
+  const geometry::RobotModel robot(sim::testing::UrdfPath());
+  std::printf("%4s %10s %9s\n", "dir", "along_m", "err_deg");
+  for (int k = 0; k < kPushDirections; ++k) {
+    sim::testing::BinCell cell({"nut"}, 11);
+    const BinLayout bin = sim::testing::CalibratedBin(*cell.world, *cell.state);
+    const Eigen::Vector2d before = ObjectXyB(cell, 0);
+    const Eigen::Vector2d u(std::cos(PushDirectionAngle(k)), std::sin(PushDirectionAngle(k)));
+    const Eigen::Vector2d start = before - 0.035 * u;
+    PushExecutor push(robot, bin);
+    EXPECT_EQ(RunPush(cell, push, {start.x(), start.y(), k}), 0) << k;
+    EXPECT_EQ(push.Phase(), "done") << k;
+    const Eigen::Vector2d moved = ObjectXyB(cell, 0) - before;
+    const double err = std::atan2(moved.x() * u.y() - moved.y() * u.x(), moved.dot(u)) * 180.0 / M_PI;
+    std::printf("%4d %10.4f %9.2f\n", k, moved.dot(u), err);
+    EXPECT_GT(moved.dot(u), 0.04) << k;
+    EXPECT_LT(std::abs(err), 30.0) << k;
+  }
 }
 
 TEST(DropZone, AGraspedPartIsTakenOutOfTheBinAndLetGoOverTheDropZone) {
