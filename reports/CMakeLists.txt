@@ -2,6 +2,7 @@
 add_library(irl_reports STATIC
   grasp_metrics.cc
   trust_metrics.cc
+  trust_intervals.cc
   seed_stats.cc
   expectation.cc
   svg_plot.cc

@@ -17,6 +17,10 @@ void CheckFinite(const std::vector<TrustDecision>& decisions) {
       throw std::invalid_argument("trust metrics: decision " + std::to_string(i) +
                                   " has a non-finite tau");
     }
+    if (decisions[i].score && !std::isfinite(*decisions[i].score)) {
+      throw std::invalid_argument("trust metrics: decision " + std::to_string(i) +
+                                  " has a non-finite score");
+    }
   }
 }
 
@@ -30,11 +34,11 @@ std::int64_t CountFailures(const std::vector<TrustDecision>& decisions) {
                        [](const TrustDecision& d) { return d.wrong; });
 }
 
-// The decisions sorted by tau, decreasing or increasing. Equal tau values are adjacent; the
-// order inside a tie never matters because every curve groups ties.
-std::vector<TrustDecision> SortedByTau(std::vector<TrustDecision> d, bool descending) {
+// The decisions sorted by their ranking key (TrustDecision::Rank), decreasing or increasing.
+// Equal keys are adjacent; the order inside a tie never matters because every curve groups ties.
+std::vector<TrustDecision> SortedByRank(std::vector<TrustDecision> d, bool descending) {
   std::sort(d.begin(), d.end(), [descending](const TrustDecision& a, const TrustDecision& b) {
-    return descending ? a.tau > b.tau : a.tau < b.tau;
+    return descending ? a.Rank() > b.Rank() : a.Rank() < b.Rank();
   });
   return d;
 }
@@ -53,7 +57,7 @@ std::optional<double> RocCurve::Tpr(const RocPoint& p) const { return Ratio(p.tp
 
 RocCurve FullRocCurve(const std::vector<TrustDecision>& decisions) {
   CheckFinite(decisions);
-  const std::vector<TrustDecision> d = SortedByTau(decisions, /*descending=*/true);
+  const std::vector<TrustDecision> d = SortedByRank(decisions, /*descending=*/true);
   RocCurve roc;
   roc.positives = CountFailures(d);
   roc.negatives = static_cast<std::int64_t>(d.size()) - roc.positives;
@@ -61,7 +65,7 @@ RocCurve FullRocCurve(const std::vector<TrustDecision>& decisions) {
   std::int64_t tp = 0, fp = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {
     (d[i].wrong ? tp : fp) += 1;
-    if (i + 1 == d.size() || d[i + 1].tau != d[i].tau) roc.points.push_back({d[i].tau, tp, fp});
+    if (i + 1 == d.size() || d[i + 1].Rank() != d[i].Rank()) roc.points.push_back({d[i].Rank(), tp, fp});
   }
   return roc;
 }
@@ -112,9 +116,9 @@ std::optional<OperatingPoint> AtFprAtMost(const RocCurve& roc, double beta) {
 std::optional<double> AveragePrecision(const std::vector<TrustDecision>& decisions,
                                        bool errors_positive) {
   CheckFinite(decisions);
-  // Rank by the score of the positive class, highest first: tau for errors, -tau for
-  // successes (i.e. tau increasing).
-  const std::vector<TrustDecision> d = SortedByTau(decisions, /*descending=*/errors_positive);
+  // Rank by the score of the positive class, highest first: the ranking key for errors, its
+  // negation for successes (i.e. the key increasing).
+  const std::vector<TrustDecision> d = SortedByRank(decisions, /*descending=*/errors_positive);
   std::int64_t positives = 0;
   for (const TrustDecision& x : d) positives += x.wrong == errors_positive ? 1 : 0;
   if (positives == 0) return std::nullopt;
@@ -123,7 +127,7 @@ std::optional<double> AveragePrecision(const std::vector<TrustDecision>& decisio
   for (std::size_t i = 0; i < d.size(); ++i) {
     tp += d[i].wrong == errors_positive ? 1 : 0;
     ++seen;
-    if (i + 1 == d.size() || d[i + 1].tau != d[i].tau) {
+    if (i + 1 == d.size() || d[i + 1].Rank() != d[i].Rank()) {
       // (R_k - R_{k-1}) Prec_k = ((tp - tp_before) / P) (tp / seen).
       ap += static_cast<double>(tp - tp_before) / static_cast<double>(positives) *
             (static_cast<double>(tp) / static_cast<double>(seen));
@@ -155,16 +159,16 @@ Contingency AtThreshold(const std::vector<TrustDecision>& decisions, double thre
 
 std::vector<RiskCoveragePoint> RiskCoverageCurve(const std::vector<TrustDecision>& decisions) {
   CheckFinite(decisions);
-  const std::vector<TrustDecision> d = SortedByTau(decisions, /*descending=*/false);
+  const std::vector<TrustDecision> d = SortedByRank(decisions, /*descending=*/false);
   const auto n = static_cast<double>(d.size());
   std::vector<RiskCoveragePoint> curve;
   std::int64_t acted = 0, failures = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {
     ++acted;
     failures += d[i].wrong ? 1 : 0;
-    if (i + 1 == d.size() || d[i + 1].tau != d[i].tau) {
+    if (i + 1 == d.size() || d[i + 1].Rank() != d[i].Rank()) {
       RiskCoveragePoint p;
-      p.threshold = d[i].tau;
+      p.threshold = d[i].Rank();
       p.acted = acted;
       p.failures = failures;
       p.coverage = static_cast<double>(acted) / n;

@@ -24,6 +24,13 @@ namespace irl::reports {
 struct TrustDecision {
   double tau = 0.0;    // predicted risk of failure; higher = riskier
   bool wrong = false;  // outcome: true = the grasp failed (the positive class)
+  // The ranking key when it differs from tau: a raw score increasing with tau (e.g. the logit
+  // of a sigmoid tau, which a float32 sigmoid saturates to exactly 1 and so ties). The ranking
+  // metrics (ROC, AUROC, FPR@95TPR, TPR@beta-FPR, AP, risk-coverage) order by Rank(); the
+  // thresholded and calibration ones (AtThreshold, ECE, Brier, the histogram) use tau. The
+  // thresholds of the ranking curves are then in score units.
+  std::optional<double> score;
+  double Rank() const { return score ? *score : tau; }
 };
 
 struct TrustMetricsOptions {

@@ -1,4 +1,4 @@
-add_executable(reports_tests grasp_metrics_test.cc expectation_test.cc trust_metrics_test.cc seed_stats_test.cc)
+add_executable(reports_tests grasp_metrics_test.cc expectation_test.cc trust_metrics_test.cc trust_intervals_test.cc seed_stats_test.cc)
 target_link_libraries(reports_tests PRIVATE irl_reports GTest::gtest_main)
 gtest_discover_tests(reports_tests)
 
