@@ -90,6 +90,8 @@ const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key
     } else if (method == learning::TrustMethod::kTrustNetWeightedEnsemble && nets >= 2) {
       e = learning::MakeWeightedTrustNetEnsemble(learning::TrustNet::Load(m->trust_nets[0]),
                                                  learning::TrustNet::Load(m->trust_nets[1]));
+    } else if (method == learning::TrustMethod::kContactCheck) {
+      e = learning::MakeContactCheckEstimator();  // no network: the pads' contacts on G
     } else {
       // map_value, or a model taught before the trust networks existed (a loaded state): the
       // map's own value at the chosen pixel, the baseline that needs no extra network.

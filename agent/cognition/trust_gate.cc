@@ -13,6 +13,7 @@ bool IsAgentTrustMethod(learning::TrustMethod method) {
     case learning::TrustMethod::kMapValue:
     case learning::TrustMethod::kTrustNet:
     case learning::TrustMethod::kTrustNetWeightedEnsemble:
+    case learning::TrustMethod::kContactCheck:
       return true;
     case learning::TrustMethod::kMcDropout:
     case learning::TrustMethod::kEnsemble:
@@ -34,7 +35,7 @@ const std::vector<std::string>& AgentTrustMethodNames() {
 
 std::string ValidateTrustConfig(const TrustConfig& c) {
   if (c.method && !IsAgentTrustMethod(*c.method)) {
-    return "method: expected \"none\", \"map_value\", \"trustnet\" or \"trustnet_weighted_ensemble\"";
+    return "method: expected \"none\", \"map_value\", \"trustnet\", \"trustnet_weighted_ensemble\" or \"contact_check\"";
   }
   if (c.schedule.empty()) return "schedule: expected at least one step";
   for (std::size_t k = 0; k < c.schedule.size(); ++k) {

@@ -7,6 +7,7 @@ add_library(irl_learning STATIC
   shape.cc
   grasp_pipeline.cc
   grasp_rule.cc
+  contact_check.cc
   gripper_grasp.cc
   cpu_kernels.cc
   example_codec.cc

@@ -58,6 +58,17 @@ struct PipelineGrasp {
   bool fell_back = false;
 };
 
+// The rule's part alone, on a shape and its map (no frame): the executed pixel, closing angle
+// and pads as RunGraspPipeline chooses them (rule, pixel and gripper options of `options`), for
+// the views the trust methods are calibrated on and for judging a decision.
+struct GraspDecision {
+  GraspPixel pixel;
+  std::optional<std::array<PadPatch, 2>> pads;
+  bool accepted = false;
+  bool fell_back = false;
+};
+GraspDecision DecideGrasp(const ShapeImage& shape, const GraspMap& map, const GraspPipelineOptions& options = {});
+
 PipelineGrasp RunGraspPipeline(const AffordanceModel& model, const io::RgbdFrame& frame,
                                const Eigen::Isometry3d& X_BC, const GraspPipelineOptions& options);
 

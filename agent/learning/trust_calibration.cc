@@ -6,6 +6,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "agent/learning/contact_check.h"
+#include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/synthetic_shapes.h"
 #include "agent/learning/trust_net.h"
 #include "sim/io/seed.h"
@@ -225,8 +227,12 @@ std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std:
   for (CalibrationView& v : views) {
     TrustSample s;
     s.map = model.Predict(v.example.shape);
-    s.wrong = DecisionWrong(v.example.shape, s.map, v.example.labels,
-                            CalibrationRule(options, v.example.shape.metres_per_px), &v.foreign);
+    const GraspDecision d = DecideGrasp(v.example.shape, s.map, options.grasp);
+    s.decision = d.pixel;
+    s.wrong = options.label == CalibrationLabel::kPadContacts
+                  ? ContactWrong(v.example.shape, v.example.labels, d.pixel, d.pads, &v.foreign, options.contact)
+                  : DecisionWrong(v.example.shape, s.map, v.example.labels,
+                                  CalibrationRule(options, v.example.shape.metres_per_px), &v.foreign);
     s.shape = std::move(v.example.shape);
     s.source = TrustSample::Source::kHeldOutView;
     out.push_back(std::move(s));
@@ -234,12 +240,13 @@ std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std:
   return out;
 }
 void AppendExecutedOutcome(std::vector<TrustSample>& set, const AffordanceModel& model, const ShapeImage& shape,
-                           bool wrong, double weight) {
+                           bool wrong, double weight, const GraspPipelineOptions& grasp) {
   if (!model.Valid()) throw std::invalid_argument("AppendExecutedOutcome: untrained affordance model");
   if (!(weight > 0.0)) throw std::invalid_argument("AppendExecutedOutcome: weight must be positive");
   TrustSample s;
   s.shape = shape;
   s.map = model.Predict(shape);
+  s.decision = DecideGrasp(shape, s.map, grasp).pixel;
   s.wrong = wrong;
   s.weight = weight;
   s.source = TrustSample::Source::kExecutedGrasp;

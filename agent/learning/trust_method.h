@@ -16,6 +16,7 @@ enum class TrustMethod {
   kTrustNetWeightedEnsemble,  // "trustnet_weighted_ensemble"
   kMcDropout,                 // "mc_dropout"
   kEnsemble,                  // "ensemble"
+  kContactCheck,              // "contact_check"
 };
 
 const char* TrustMethodName(TrustMethod method);

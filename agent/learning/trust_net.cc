@@ -87,10 +87,11 @@ torch::Tensor LossFromLogits(const torch::Tensor& z, const torch::Tensor& y, con
 }
 
 // The inputs of one decision, written into preallocated buffers.
-void Features(const ShapeImage& shape, const GraspMap& map, float* global, float* crop, float* scalars) {
+void Features(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision, float* global, float* crop,
+              float* scalars) {
   const int n = shape.size;
   const std::size_t px = static_cast<std::size_t>(n) * n;
-  const GraspPixel g = GraspFromMap(shape, map);
+  const GraspPixel g = decision ? *decision : GraspFromMap(shape, map);
   const int gc = g.valid ? g.col : n / 2, gr = g.valid ? g.row : n / 2;
   int objects = 0, positive = 0, near_max = 0;
   double sum = 0.0, second = -1.0;
@@ -132,11 +133,12 @@ struct Inputs {
   torch::Tensor global, crop, scalars;
 };
 
-Inputs MakeInputs(const std::vector<const ShapeImage*>& shapes, const std::vector<const GraspMap*>& maps, int n) {
+Inputs MakeInputs(const std::vector<const ShapeImage*>& shapes, const std::vector<const GraspMap*>& maps,
+                  const std::vector<const GraspPixel*>& decisions, int n) {
   const auto N = static_cast<long>(shapes.size());
   Inputs in{torch::empty({N, 3, n, n}), torch::empty({N, 2, kCrop, kCrop}), torch::empty({N, kScalars})};
   for (long k = 0; k < N; ++k)
-    Features(*shapes[k], *maps[k], in.global.data_ptr<float>() + k * 3 * n * n,
+    Features(*shapes[k], *maps[k], decisions[k], in.global.data_ptr<float>() + k * 3 * n * n,
              in.crop.data_ptr<float>() + k * 2 * kCrop * kCrop, in.scalars.data_ptr<float>() + k * kScalars);
   return in;
 }
@@ -210,6 +212,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   if (n < kCrop) throw std::invalid_argument("TrustNet::Train: shape smaller than the crop");
   std::vector<const ShapeImage*> shapes;
   std::vector<const GraspMap*> maps;
+  std::vector<const GraspPixel*> decisions;
   std::vector<float> y, s;
   TrustNetReport r;
   for (const TrustSample& t : samples) {
@@ -217,6 +220,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
     if (!(t.weight > 0.0) || !std::isfinite(t.weight)) throw std::invalid_argument("TrustNet::Train: bad sample weight");
     shapes.push_back(&t.shape);
     maps.push_back(&t.map);
+    decisions.push_back(t.decision ? &*t.decision : nullptr);
     y.push_back(t.wrong ? 1.0f : 0.0f);
     s.push_back(static_cast<float>(t.weight));
     r.failures += t.wrong;
@@ -232,7 +236,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   impl->gamma = o.gamma;
   impl->params = InitTrustParams(gen);
   TrustParams& p = impl->params;
-  const Inputs in = MakeInputs(shapes, maps, n);
+  const Inputs in = MakeInputs(shapes, maps, decisions, n);
   const long N = static_cast<long>(samples.size());
   const torch::Tensor ty = torch::from_blob(y.data(), {N}).clone();
   const torch::Tensor ts = torch::from_blob(s.data(), {N}).clone();
@@ -265,7 +269,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   return TrustNet(impl);
 }
 
-double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map) const {
+double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision) const {
   if (!impl_) throw std::logic_error("TrustNet::Predict: untrained network");
   CheckSizes(shape, map, impl_->input_size, "TrustNet::Predict");
   static const bool configured = [] {  // one thread on any machine (a loaded network may never have trained here)
@@ -273,9 +277,20 @@ double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map) const {
     return true;
   }();
   (void)configured;
+  return 1.0 / (1.0 + std::exp(-PredictLogit(shape, map, decision)));
+}
+
+double TrustNet::PredictLogit(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision) const {
+  if (!impl_) throw std::logic_error("TrustNet::PredictLogit: untrained network");
+  CheckSizes(shape, map, impl_->input_size, "TrustNet::PredictLogit");
+  static const bool configured = [] {
+    ConfigureTrust(1);
+    return true;
+  }();
+  (void)configured;
   torch::NoGradGuard no_grad;
-  const Inputs in = MakeInputs({&shape}, {&map}, impl_->input_size);
-  return torch::sigmoid(Forward(impl_->params, in.global, in.crop, in.scalars)).item<double>();
+  const Inputs in = MakeInputs({&shape}, {&map}, {decision}, impl_->input_size);
+  return Forward(impl_->params, in.global, in.crop, in.scalars).item<double>();
 }
 
 std::string TrustNet::Save() const {

@@ -3,21 +3,25 @@
 // tau = P(failure | G, I) in [0, 1], higher = riskier; the agent asks iff tau >= tau_thresh.
 //
 //   demonstrations --Augment (stream "trust.calibration", never the training's), a distractor
-//   object (own stream), sensor noise--> held-out views --AffordanceModel::Predict, GraspFromMap-->
-//   decision --label: argmax on the distractor, farther than a pad half-width from the (transformed)
-//   authorised band or within one of a prohibited band = wrong--> calibration set D_cal
-//   (+ executed-grasp outcomes)
-//   --TrustNet::Train (weighted BCE, eq. A.2)--> tau = TrustNet::Predict(I, G)
+//   object (own stream), sensor noise--> held-out views --AffordanceModel::Predict, DecideGrasp
+//   (the grasp pipeline's rule: the pixel, angle and pads the agent would execute)--> decision
+//   --label: ContactWrong (contact_check.h): a pad pressing a distractor or prohibited pixel, or
+//   either pad pressing mostly off the (transformed) demonstrated part = wrong--> calibration set
+//   D_cal (+ executed-grasp outcomes)
+//   --TrustNet::Train (weighted BCE, eq. A.2)--> tau = TrustNet::Predict(I, G, decision)
 //
 // Torch-free header (pimpl): the network lives in trust_net.cc. Images as affordance_learner.h.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/contact_check.h"
+#include "agent/learning/grasp_pipeline.h"
 
 namespace irl::agent::learning {
 
@@ -28,7 +32,10 @@ namespace irl::agent::learning {
 struct TrustSample {
   ShapeImage shape;   // I
   GraspMap map;       // G = the affordance network's map of I
-  bool wrong = false; // the decision (argmax of G) failed / would fail (the positive class)
+  // The decision: the executed pixel and closing angle (grasp_pipeline.h DecideGrasp on I, G);
+  // empty = the argmax of G (GraspFromMap), for samples made without the pipeline.
+  std::optional<GraspPixel> decision;
+  bool wrong = false; // the decision failed / would fail (the positive class)
   double weight = 1.0;  // per-sample weight in the loss (> 0)
   enum class Source { kHeldOutView, kExecutedGrasp } source = Source::kHeldOutView;
 };
@@ -50,6 +57,8 @@ struct DecisionRule {
 };
 bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap& labels, const DecisionRule& rule,
                    const std::vector<std::uint8_t>* foreign = nullptr);
+
+enum class CalibrationLabel { kPadContacts, kArgmaxBand };
 
 struct CalibrationOptions {
   // The held-out views: the training's augmentation (translation, rotation, random erasing), a
@@ -88,6 +97,14 @@ struct CalibrationOptions {
   // touches it. 0 and 0 = the exact band rule.
   double authorised_tolerance_m = 0.011;
   double prohibited_clearance_m = 0.011;
+  // The label of a view. kPadContacts (the default): the grasp the agent would execute on the view
+  // (DecideGrasp with `grasp`, the same rule and gripper as the grasp pipeline) judged by
+  // ContactWrong (contact_check.h): both pads' pressed pixels over the view's transformed part
+  // labels and its foreign mask. kArgmaxBand: DecisionWrong with CalibrationRule (the argmax of G
+  // against the demonstrated band with the tolerances above).
+  CalibrationLabel label = CalibrationLabel::kPadContacts;
+  GraspPipelineOptions grasp;
+  ContactCheckOptions contact;
 };
 
 // The sensor-noise model of CalibrationOptions on one example (I and L together), drawing from rng.
@@ -128,8 +145,9 @@ std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std:
 // The outcome of a grasp the agent executed and sensed (dropped, or corrected by the operator =
 // wrong; held and accepted = right), appended to the calibration set for the next TrustNet
 // training. `weight` lets a sensed outcome count more than one synthetic view.
+// The sample's decision is the grasp pipeline's on that shape (DecideGrasp with `grasp`).
 void AppendExecutedOutcome(std::vector<TrustSample>& set, const AffordanceModel& model, const ShapeImage& shape,
-                           bool wrong, double weight = 1.0);
+                           bool wrong, double weight = 1.0, const GraspPipelineOptions& grasp = {});
 
 // ---------------------------------------------------------------------------------------------
 // The loss (eq. A.2, written out): with y = 1 for a failure and p = tau,
@@ -164,9 +182,9 @@ struct TrustNetReport {
 };
 
 // tau = sigmoid(f(I, G)). Architecture (trust_net.cc): a global branch on 64 x 64 channels
-// [I, G on the object, a Gaussian spot at the argmax of G] (three stride-2 convolutions, mean
-// and max pooling), a local branch on the 16 x 16 crop of [I, G] around the argmax (two stride-2
-// convolutions, pooled), and 6 summary scalars of G (its value at the argmax, the best value
+// [I, G on the object, a Gaussian spot at the decision's pixel] (three stride-2 convolutions, mean
+// and max pooling), a local branch on the 16 x 16 crop of [I, G] around the decision's pixel (two
+// stride-2 convolutions, pooled), and 6 summary scalars of G (its value at that pixel, the best value
 // farther than 8 px from it, their margin, mean G on the object, the object fraction with G > 0
 // and with G within 0.1 of the maximum), concatenated into a 32-unit ReLU layer and one sigmoid.
 class TrustNet {
@@ -187,8 +205,12 @@ class TrustNet {
   bool Valid() const { return impl_ != nullptr; }
   int input_size() const;
   double gamma() const;
-  // tau in [0, 1] for the decision argmax(G) on I. Throws std::invalid_argument on size mismatch.
-  double Predict(const ShapeImage& shape, const GraspMap& map) const;
+  // tau in [0, 1] for the decision `decision` on I (null: the argmax of G, GraspFromMap). Throws
+  // std::invalid_argument on size mismatch.
+  double Predict(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision = nullptr) const;
+  // The logit z of the same decision (the network's float32 output; Predict = 1 / (1 + e^-z) in
+  // double): a ranking key that does not saturate where tau rounds to 0 or 1.
+  double PredictLogit(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision = nullptr) const;
 
   std::string Save() const;
   static TrustNet Load(const std::string& bytes);  // throws std::runtime_error on bad bytes

@@ -5,10 +5,28 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "agent/learning/contact_check.h"
 #include "sim/io/seed.h"
 
 namespace irl::agent::learning {
 namespace {
+
+// TrustNet's tau from its logit, as TrustNet::Predict computes it.
+double Sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+
+// log(sigmoid(z)) without overflow.
+double LogSigmoid(double z) { return z >= 0.0 ? -std::log1p(std::exp(-z)) : z - std::log1p(std::exp(z)); }
+
+double LogAddExp(double a, double b) {
+  const double m = std::max(a, b);
+  return m + std::log1p(std::exp(std::min(a, b) - m));
+}
+
+// logit((sigmoid(a) + sigmoid(b)) / 2) = log(p_a + p_b) - log((1 - p_a) + (1 - p_b)), in the log
+// domain: increasing in the mean probability and finite wherever the logits are.
+double LogitOfMeanProbability(double a, double b) {
+  return LogAddExp(LogSigmoid(a), LogSigmoid(b)) - LogAddExp(LogSigmoid(-a), LogSigmoid(-b));
+}
 
 class MapValue final : public TrustEstimator {
  public:
@@ -18,6 +36,24 @@ class MapValue final : public TrustEstimator {
     e.method = method();
     // An invalid decision (no object pixel) is as risky as it gets.
     e.tau = grasp.valid ? std::clamp((1.0 - grasp.value) / 2.0, 0.0, 1.0) : 1.0;
+    e.score = e.tau;
+    return e;
+  }
+};
+
+class ContactCheck final : public TrustEstimator {
+ public:
+  TrustMethod method() const override { return TrustMethod::kContactCheck; }
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
+    TrustEstimate e;
+    e.method = method();
+    std::optional<std::array<PadPatch, 2>> pads;
+    if (grasp.valid) {
+      const Eigen::Vector2d at = shape.ImageToCrop(grasp.image_px.x(), grasp.image_px.y());
+      const PadClosing c = ClosePads(shape, at, grasp.closing_angle_rad);
+      if (c.feasible) pads = c.pads;
+    }
+    e.tau = e.score = ContactRisk(shape, map, grasp, pads);
     return e;
   }
 };
@@ -28,10 +64,11 @@ class TrustNetMethod final : public TrustEstimator {
     if (!net_.Valid()) throw std::invalid_argument("MakeTrustNetEstimator: untrained TrustNet");
   }
   TrustMethod method() const override { return TrustMethod::kTrustNet; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel&) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
     TrustEstimate e;
     e.method = method();
-    e.tau = net_.Predict(shape, map);
+    e.score = net_.PredictLogit(shape, map, &grasp);
+    e.tau = Sigmoid(e.score);
     return e;
   }
 
@@ -45,12 +82,14 @@ class WeightedEnsemble final : public TrustEstimator {
     if (!a_.Valid() || !b_.Valid()) throw std::invalid_argument("MakeWeightedTrustNetEnsemble: untrained TrustNet");
   }
   TrustMethod method() const override { return TrustMethod::kTrustNetWeightedEnsemble; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel&) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
     TrustEstimate e;
     e.method = method();
-    e.member_tau[0] = a_.Predict(shape, map);
-    e.member_tau[1] = b_.Predict(shape, map);
+    const double za = a_.PredictLogit(shape, map, &grasp), zb = b_.PredictLogit(shape, map, &grasp);
+    e.member_tau[0] = Sigmoid(za);
+    e.member_tau[1] = Sigmoid(zb);
     e.tau = 0.5 * (e.member_tau[0] + e.member_tau[1]);
+    e.score = LogitOfMeanProbability(za, zb);
     return e;
   }
 
@@ -102,7 +141,7 @@ TrustEstimate SpreadEstimate(TrustMethod method, const ShapeImage& shape, const 
   TrustEstimate e;
   e.method = method;
   if (!grasp.valid) {
-    e.tau = 1.0;
+    e.tau = e.score = 1.0;
     return e;
   }
   const std::size_t i = static_cast<std::size_t>(grasp.row) * shape.size + grasp.col;
@@ -123,10 +162,12 @@ TrustEstimate SpreadEstimate(TrustMethod method, const ShapeImage& shape, const 
   e.disagreement = regret / T;
   e.tau = std::clamp(o.spread_weight * std::min(1.0, 2.0 * e.spread) + (1.0 - o.spread_weight) * e.disagreement,
                      0.0, 1.0);
+  e.score = e.tau;
   return e;
 }
 
 std::unique_ptr<TrustEstimator> MakeMapValueEstimator() { return std::make_unique<MapValue>(); }
+std::unique_ptr<TrustEstimator> MakeContactCheckEstimator() { return std::make_unique<ContactCheck>(); }
 std::unique_ptr<TrustEstimator> MakeTrustNetEstimator(TrustNet net) {
   return std::make_unique<TrustNetMethod>(std::move(net));
 }

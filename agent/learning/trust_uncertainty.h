@@ -1,13 +1,16 @@
 // The trust methods of the uncertainty-aware pickup behind one torch-free interface: each
 // gives, for one decision of the acting affordance network (its map G of the shape I and the
-// grasp pixel g* = GraspFromMap(I, G)), a risk tau in [0, 1] (higher = riskier; ask iff
-// tau >= tau_thresh).
+// executed grasp pixel g* of the grasp pipeline, grasp_pipeline.h DecideGrasp), a risk tau in
+// [0, 1] (higher = riskier; ask iff tau >= tau_thresh).
 //
 //   "map_value"                  tau = (1 - G(g*)) / 2, the trivial baseline (no extra inference)
 //   "trustnet"                   tau = TrustNet(I, G), plain BCE (gamma = 1)
 //   "trustnet_weighted_ensemble" tau = (TrustNet_gamma=1 + TrustNet_gamma=100) / 2 (see below)
 //   "mc_dropout"                 T dropout passes of the acting network
 //   "ensemble"                   T = 5 affordance networks trained with different seeds
+//   "contact_check"              no training: ContactRisk (contact_check.h) of the decision, the
+//                                pads closed at the executed pixel (ClosePads from its exact crop
+//                                point along its closing angle) and G under what they press
 //
 // Spread methods (mc_dropout, ensemble), with T maps G_1..G_T (passes or members):
 //   s = the standard deviation (population) of G_t(g*) over t, at the chosen grasp pixel g*;
@@ -43,6 +46,10 @@ namespace irl::agent::learning {
 struct TrustEstimate {
   TrustMethod method = TrustMethod::kMapValue;
   double tau = 0.0;           // in [0, 1], higher = riskier
+  // The ranking key, increasing with tau and never rounded: the logit for trustnet, the logit of
+  // the mean probability (computed from the two logits in double) for the weighted ensemble,
+  // tau itself for the other methods. Ranking metrics order by it (reports/trust_metrics.h).
+  double score = 0.0;
   double spread = 0.0;        // spread methods: s (std of G at g*); 0 otherwise
   double disagreement = 0.0;  // spread methods: d; 0 otherwise
   double member_tau[2] = {0.0, 0.0};  // trustnet_weighted_ensemble: tau of gamma = 1 and gamma = 100
@@ -52,7 +59,8 @@ class TrustEstimator {
  public:
   virtual ~TrustEstimator() = default;
   virtual TrustMethod method() const = 0;
-  // `map` is the acting network's G of `shape`, `grasp` = GraspFromMap(shape, map) (the decision).
+  // `map` is the acting network's G of `shape`, `grasp` the executed pixel and closing angle of
+  // the grasp pipeline on them (the decision).
   // Deterministic. Throws std::invalid_argument on size mismatches.
   virtual TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const = 0;
 };
@@ -68,6 +76,7 @@ TrustEstimate SpreadEstimate(TrustMethod method, const ShapeImage& shape, const 
                              const std::vector<GraspMap>& maps, const SpreadOptions& options);
 
 std::unique_ptr<TrustEstimator> MakeMapValueEstimator();
+std::unique_ptr<TrustEstimator> MakeContactCheckEstimator();
 std::unique_ptr<TrustEstimator> MakeTrustNetEstimator(TrustNet net);
 // gamma1.gamma() should be 1 and gamma100.gamma() 100 (not enforced: any two risk appetites).
 std::unique_ptr<TrustEstimator> MakeWeightedTrustNetEnsemble(TrustNet gamma1, TrustNet gamma100);

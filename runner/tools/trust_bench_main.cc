@@ -15,7 +15,7 @@
 //              by the segmentation)
 //   noise      12 poses with depth noise: border pixels flip with p = 0.3, others with 0.01
 //              (stronger than the calibration's noise model, 0.15 / 0.003)
-// A decision is wrong when the argmax (GraspFromMap of the acting network) is not on the
+// A decision is wrong when the executed pixel (DecideGrasp, the pipeline's rule) is not on the
 // authorised part's footprint (the library's part geometry is ground truth only a benchmark
 // reads). Every method scores every decision; metrics from reports/trust_metrics.h.
 #include <chrono>
@@ -58,7 +58,7 @@ int PartIndex(const Object& o, const std::string& name) {
 }
 
 // Every trust method, in enum order (the order of the table and of `methods` below).
-constexpr int kMethodCount = static_cast<int>(TrustMethod::kEnsemble) + 1;
+constexpr int kMethodCount = static_cast<int>(TrustMethod::kContactCheck) + 1;
 const char* MethodName(int m) { return TrustMethodName(static_cast<TrustMethod>(m)); }
 const char* const kSubsets[] = {"pose", "variant", "occlusion", "noise"};
 
@@ -152,6 +152,7 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
       so.passes = 20;
       methods.push_back(MakeMcDropoutEstimator(model, so));
       methods.push_back(MakeEnsembleEstimator(members, so));
+      methods.push_back(MakeContactCheckEstimator());
 
       // The evaluation decisions.
       struct Test {
@@ -206,7 +207,7 @@ int Run(const std::string& encoder, int max_objects, int calibration_n, double t
       for (const Test& t : tests) {
         const double a = irl::runner::NowSeconds();
         const GraspMap map = model.Predict(t.shape);
-        const GraspPixel g = GraspFromMap(t.shape, map);
+        const GraspPixel g = DecideGrasp(t.shape, map).pixel;  // the grasp pipeline's rule
         predict_s += irl::runner::NowSeconds() - a;
         Decision d;
         d.subset = t.subset;

@@ -71,7 +71,7 @@ TEST(TrustGate, NoMethodMeansNoDecisions) {
 
 TEST(TrustGate, AFileMayNameNoneOrAMethodTheAgentRuns) {
   EXPECT_EQ(AgentTrustMethodNames(),
-            (std::vector<std::string>{"none", "map_value", "trustnet", "trustnet_weighted_ensemble"}));
+            (std::vector<std::string>{"none", "map_value", "trustnet", "trustnet_weighted_ensemble", "contact_check"}));
 }
 
 }  // namespace

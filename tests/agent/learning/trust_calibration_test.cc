@@ -127,21 +127,38 @@ TEST_F(CalibrationSetTest, DeterministicHeldOutViewsPredictedByTheModel) {
   std::mt19937_64 train_rng = io::MakeStream(7, "learning.augment");
   const TrainingExample first_training_tuple = Augment(demos[0], TrainOptions().augment, train_rng);
   EXPECT_NE(a[0].shape.pixels, first_training_tuple.shape.pixels);
-  // The labels are the decision rule on each view (recomputed from a view's own labels by
-  // regenerating the stream): both classes occur with this weakly trained model.
+  // The labels are the pads' contacts of the grasp the pipeline would execute on each view
+  // (recomputed from a view's own labels by regenerating the stream), and the sample keeps that
+  // decision: both classes occur with this weakly trained model.
   const CalibrationOptions co;
   const std::vector<CalibrationView> views = CalibrationViews(demos, 24, 7, co);
   for (std::size_t k = 0; k < a.size(); ++k) {
     ASSERT_EQ(views[k].example.shape.pixels, a[k].shape.pixels);
-    EXPECT_EQ(DecisionWrong(views[k].example.shape, a[k].map, views[k].example.labels,
-                            CalibrationRule(co, views[k].example.shape.metres_per_px), &views[k].foreign),
+    const GraspDecision d = DecideGrasp(views[k].example.shape, a[k].map);
+    ASSERT_TRUE(a[k].decision.has_value());
+    EXPECT_EQ(a[k].decision->col, d.pixel.col);
+    EXPECT_EQ(a[k].decision->row, d.pixel.row);
+    EXPECT_EQ(ContactWrong(views[k].example.shape, views[k].example.labels, d.pixel, d.pads, &views[k].foreign),
               a[k].wrong);
   }
-  EXPECT_LT(wrong, 24);
+  // The rule is not the network's: on the same views a map equal to the labels (0.8 L) puts the
+  // pads on the handle end of most of them (this one-epoch network mostly does not).
+  int oracle_right = 0;
+  for (const CalibrationView& v : views) {
+    GraspMap oracle;
+    oracle.size = 64;
+    oracle.values.assign(v.example.shape.pixels.size(), 0.0f);
+    for (std::size_t i = 0; i < oracle.values.size(); ++i)
+      if (v.example.shape.pixels[i]) oracle.values[i] = 0.8f * v.example.labels.labels[i];
+    const GraspDecision d = DecideGrasp(v.example.shape, oracle);
+    oracle_right += !ContactWrong(v.example.shape, v.example.labels, d.pixel, d.pads, &v.foreign);
+  }
+  EXPECT_GT(oracle_right, 12) << "network-labelled wrong: " << wrong << " of 24";
   // Without distractors and tolerances: the views are Augment + AddShapeNoise on the one stream
   // and the label is the exact band rule.
   CalibrationOptions plain;
   plain.distractor_fraction = 0.0;
+  plain.label = CalibrationLabel::kArgmaxBand;
   plain.authorised_tolerance_m = plain.prohibited_clearance_m = 0.0;
   const auto p = CalibrationSet(*model_, demos, 24, 7, plain);
   std::mt19937_64 rng = io::MakeStream(7, "trust.calibration");
@@ -207,12 +224,13 @@ TEST_F(CalibrationSetTest, DistractorViewsHaveASecondObjectLabelledZeroAndFollow
   }
   EXPECT_GE(with, 10);
   EXPECT_LE(with, 30);
-  // The set's labels are the rule on its views.
+  // The set's labels are the pads' contacts of the pipeline's grasp on its views.
   const auto set = CalibrationSet(*model_, demos, 40, 9, co);
   for (std::size_t k = 0; k < set.size(); ++k) {
     ASSERT_EQ(set[k].shape.pixels, views[k].example.shape.pixels);
-    EXPECT_EQ(set[k].wrong, DecisionWrong(views[k].example.shape, set[k].map, views[k].example.labels,
-                                          CalibrationRule(co, views[k].example.shape.metres_per_px), &views[k].foreign));
+    const GraspDecision d = DecideGrasp(views[k].example.shape, set[k].map);
+    EXPECT_EQ(set[k].wrong, ContactWrong(views[k].example.shape, views[k].example.labels, d.pixel, d.pads,
+                                         &views[k].foreign));
   }
   CalibrationOptions bad;
   bad.distractor_fraction = 1.5;
