@@ -357,7 +357,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
                   {"handover_max_error_m", nullptr},
                   {"physics_warnings", total_warnings},
                   {"cells", cells}};
-  if (trust) metrics["trust"] = TrustMetricsSection(*p.trust, decisions);
+  if (trust) metrics["trust"] = TrustMetricsSection(*p.trust, decisions, p.seed);
   Scenario expect_holder;
   expect_holder.expect = p.expect;
   json checks;

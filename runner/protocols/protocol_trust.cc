@@ -1,6 +1,7 @@
 #include "runner/protocols/protocol_trust.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -10,6 +11,7 @@
 #include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/trust_net.h"
 #include "agent/learning/trust_uncertainty.h"
+#include "reports/trust_intervals.h"
 #include "reports/trust_metrics.h"
 #include "runner/episode/episode_support.h"
 #include "runner/protocols/cell_pictures.h"
@@ -18,6 +20,9 @@
 
 namespace irl::runner::protocol_detail {
 namespace {
+
+// Bootstrap replicates of every AUROC interval (reports/trust_intervals.h).
+constexpr int kBootstrapResamples = 2000;
 
 json Opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
@@ -75,18 +80,24 @@ std::optional<ProtocolPose> TouchingPose(const Footprint& object, const Protocol
 
 // What the metrics need of one decision (an entry of trust_protocol.decisions).
 struct Decision {
+  int cell = 0;
   std::string subset;
   bool wrong = true;
-  std::vector<double> tau;  // per method, protocol order
+  std::vector<double> tau;    // per method, protocol order
+  std::vector<double> score;  // the ranking key per method (TrustEstimate::score)
 };
 
 std::vector<Decision> Decisions(const ProtocolTrust& t, const json& list) {
   std::vector<Decision> out;
   for (const json& j : list) {
     Decision d;
+    d.cell = j.at("cell").get<int>();
     d.subset = j.at("subset").get<std::string>();
     d.wrong = j.at("wrong").get<bool>();
-    for (learning::TrustMethod m : t.methods) d.tau.push_back(j.at("tau").at(learning::TrustMethodName(m)).get<double>());
+    for (learning::TrustMethod m : t.methods) {
+      d.tau.push_back(j.at("tau").at(learning::TrustMethodName(m)).get<double>());
+      d.score.push_back(j.at("score").at(learning::TrustMethodName(m)).get<double>());
+    }
     out.push_back(std::move(d));
   }
   return out;
@@ -103,6 +114,7 @@ std::unique_ptr<learning::TrustEstimator> MakeEstimator(learning::TrustMethod m,
     case learning::TrustMethod::kTrustNetWeightedEnsemble: return learning::MakeWeightedTrustNetEnsemble(nets[0], nets[1]);
     case learning::TrustMethod::kMcDropout: return learning::MakeMcDropoutEstimator(model, so);
     case learning::TrustMethod::kEnsemble: return learning::MakeEnsembleEstimator(ensemble, so);
+    case learning::TrustMethod::kContactCheck: return learning::MakeContactCheckEstimator();
   }
   throw std::logic_error("MakeEstimator: unknown trust method");
 }
@@ -243,12 +255,13 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       const learning::GraspPixel& gp = p.pixel;
       const io::Grasp g = p.grasp.value_or(io::Grasp{});
       acting_predict_s += NowSeconds() - t0;
-      json taus = json::object();
+      json taus = json::object(), scores = json::object();
       for (std::size_t m = 0; m < methods.size(); ++m) {
         t0 = NowSeconds();
-        const double tau = methods[m]->Estimate(shape, map, gp).tau;
+        const learning::TrustEstimate e = methods[m]->Estimate(shape, map, gp);
         method_s[m] += NowSeconds() - t0;
-        taus[learning::TrustMethodName(t_.methods[m])] = Round9(tau);
+        taus[learning::TrustMethodName(t_.methods[m])] = e.tau;  // unrounded: no ties by rounding
+        scores[learning::TrustMethodName(t_.methods[m])] = e.score;
       }
       Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
       const bool wrong = !(a.in_authorised && !a.prohibited);
@@ -266,6 +279,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
                                {"pose", {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}}},
                                {"wrong", wrong},
                                {"tau", taus},
+                               {"score", scores},
                                {"failure_kind", a.failure_kind.empty() ? json(nullptr) : json(a.failure_kind)}});
       ++n_sub;
       wrong_sub += wrong;
@@ -293,26 +307,64 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   return out;
 }
 
-json TrustMetricsSection(const ProtocolTrust& t, const json& decisions) {
+namespace {
+
+std::vector<reports::TrustDecision> MethodDecisions(const std::vector<Decision>& list, std::size_t m,
+                                                   const std::function<bool(const Decision&)>& keep) {
+  std::vector<reports::TrustDecision> out;
+  for (const Decision& d : list)
+    if (keep(d)) out.push_back({d.tau[m], d.wrong, d.score[m]});
+  return out;
+}
+
+// The AUROC of one group of decisions with its bootstrap interval, from the stream
+// "protocol.trust.bootstrap.<method>.<group>" of the protocol seed.
+reports::AurocInterval GroupAuroc(const std::vector<reports::TrustDecision>& d, std::uint64_t seed,
+                                  const std::string& method, const std::string& group) {
+  return reports::BootstrapAuroc(d, kBootstrapResamples,
+                                 io::StreamSeed(seed, "protocol.trust.bootstrap." + method + "." + group));
+}
+
+}  // namespace
+
+json TrustMetricsSection(const ProtocolTrust& t, const json& decisions, std::uint64_t seed) {
   const std::vector<Decision> list = Decisions(t, decisions);
   reports::TrustMetricsOptions mo;
   mo.threshold = t.tau_thresh;
   mo.beta = t.beta;
   mo.bins = t.bins;
+  std::set<int> cells;
+  for (const Decision& d : list) cells.insert(d.cell);
   json out = json::object();
   for (std::size_t m = 0; m < t.methods.size(); ++m) {
-    std::vector<reports::TrustDecision> all;
-    for (const Decision& d : list) all.push_back({d.tau[m], d.wrong});
+    const std::string name = learning::TrustMethodName(t.methods[m]);
+    const std::vector<reports::TrustDecision> all = MethodDecisions(list, m, [](const Decision&) { return true; });
     json j = reports::TrustMetricsJson(reports::ComputeTrustMetrics(all, mo));
-    json by_subset = json::object();
+    j["auroc_ci"] = reports::IntervalJson(GroupAuroc(all, seed, name, "all"));
+    json by_subset = json::object(), by_subset_ci = json::object();
     for (const TrustSubset& s : t.subsets) {
-      std::vector<reports::TrustDecision> sub;
-      for (const Decision& d : list)
-        if (d.subset == s.name) sub.push_back({d.tau[m], d.wrong});
-      by_subset[s.name] = Opt(reports::Auroc(reports::FullRocCurve(sub)));
+      const auto sub = MethodDecisions(list, m, [&](const Decision& d) { return d.subset == s.name; });
+      const reports::AurocInterval a = GroupAuroc(sub, seed, name, "subset." + s.name);
+      by_subset[s.name] = Opt(a.auroc);
+      by_subset_ci[s.name] = reports::IntervalJson(a);
     }
     j["auroc_by_subset"] = by_subset;
-    out[learning::TrustMethodName(t.methods[m])] = j;
+    j["auroc_by_subset_ci"] = by_subset_ci;
+    json by_cell = json::array();
+    double sum = 0.0;
+    int defined = 0;
+    for (int c : cells) {
+      const auto cd = MethodDecisions(list, m, [&](const Decision& d) { return d.cell == c; });
+      const reports::AurocInterval a = GroupAuroc(cd, seed, name, "cell." + std::to_string(c));
+      int wrong = 0;
+      for (const auto& d : cd) wrong += d.wrong;
+      by_cell.push_back({{"cell", c}, {"n", cd.size()}, {"failures", wrong}, {"auroc", Opt(a.auroc)},
+                         {"auroc_ci", reports::IntervalJson(a)}});
+      if (a.auroc) sum += *a.auroc, ++defined;
+    }
+    j["auroc_by_cell"] = by_cell;
+    j["auroc_cell_mean"] = defined ? json(sum / defined) : json(nullptr);
+    out[name] = j;
   }
   return out;
 }
@@ -325,8 +377,7 @@ json TrustResultSection(const ProtocolTrust& t, const json& decisions) {
   mo.bins = t.bins;
   json table = json::array();
   for (std::size_t m = 0; m < t.methods.size(); ++m) {
-    std::vector<reports::TrustDecision> all;
-    for (const Decision& d : list) all.push_back({d.tau[m], d.wrong});
+    const std::vector<reports::TrustDecision> all = MethodDecisions(list, m, [](const Decision&) { return true; });
     const reports::TrustMetrics r = reports::ComputeTrustMetrics(all, mo);
     json thesis = json::array();
     for (const TrustThesisFigure& f : t.thesis) {

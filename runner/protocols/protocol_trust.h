@@ -69,8 +69,13 @@ class TrustProtocolRun {
 
 // From every cell's decisions (TrustCellResult::decisions, concatenated in cell order):
 // metrics.trust: per method the object of `irlbench metrics` (reports::TrustMetricsJson on
-// every decision, with tau_thresh / beta / bins of the file) plus "auroc_by_subset".
-json TrustMetricsSection(const ProtocolTrust& trust, const json& decisions);
+// every decision, with tau_thresh / beta / bins of the file; ranking metrics on the method's
+// unrounded score, calibration on tau) plus "auroc_ci" (pooled), "auroc_by_subset" and
+// "auroc_by_subset_ci", "auroc_by_cell" ([{cell, n, failures, auroc, auroc_ci}], one TrustNet per
+// cell: the pooled figure ranks independently trained predictors together) and
+// "auroc_cell_mean" (mean over the cells whose AUROC is defined). Intervals: 95 % stratified
+// bootstrap, 2000 replicates, seeded from `seed` (the protocol's) and the method and group.
+json TrustMetricsSection(const ProtocolTrust& trust, const json& decisions, std::uint64_t seed);
 // result.json "trust_protocol": the settings, the subsets, the table-A.2-style rows beside the
 // thesis's figures and the per-decision list.
 json TrustResultSection(const ProtocolTrust& trust, const json& decisions);

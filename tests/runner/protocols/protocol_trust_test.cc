@@ -77,17 +77,34 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   for (const std::string& m : methods) {
     SCOPED_TRACE(m);
     std::vector<reports::TrustDecision> td;
-    for (const json& d : decisions) td.push_back({d["tau"][m].get<double>(), d["wrong"].get<bool>()});
+    // Ranked on the unrounded score, calibrated on tau.
+    for (const json& d : decisions)
+      td.push_back({d["tau"][m].get<double>(), d["wrong"].get<bool>(), d["score"][m].get<double>()});
     json got = trust.at(m);
     const json by_subset = got.at("auroc_by_subset");
-    got.erase("auroc_by_subset");
-    EXPECT_EQ(got, reports::TrustMetricsJson(reports::ComputeTrustMetrics(td, mo)));
+    const json by_cell = got.at("auroc_by_cell");
+    const json ci = got.at("auroc_ci");
+    for (const char* k : {"auroc_by_subset", "auroc_by_subset_ci", "auroc_by_cell", "auroc_cell_mean", "auroc_ci"})
+      got.erase(k);
+    const reports::TrustMetrics all = reports::ComputeTrustMetrics(td, mo);
+    EXPECT_EQ(got, reports::TrustMetricsJson(all));
     for (const std::string& s : subsets) {
       std::vector<reports::TrustDecision> sub;
       for (const json& d : decisions)
-        if (d["subset"] == s) sub.push_back({d["tau"][m].get<double>(), d["wrong"].get<bool>()});
+        if (d["subset"] == s) sub.push_back({d["tau"][m].get<double>(), d["wrong"].get<bool>(), d["score"][m].get<double>()});
       const auto a = reports::Auroc(reports::FullRocCurve(sub));
       EXPECT_EQ(by_subset.at(s), a ? json(*a) : json(nullptr)) << s;
+    }
+    // One cell: its AUROC is the pooled one; an interval (when defined) holds the point.
+    ASSERT_EQ(by_cell.size(), 1u);
+    EXPECT_EQ(by_cell[0].at("n"), decisions.size());
+    EXPECT_EQ(by_cell[0].at("auroc"), all.auroc ? json(*all.auroc) : json(nullptr));
+    if (all.auroc) {
+      ASSERT_TRUE(ci.is_array());
+      EXPECT_LE(ci[0].get<double>(), *all.auroc);
+      EXPECT_GE(ci[1].get<double>(), *all.auroc);
+    } else {
+      EXPECT_TRUE(ci.is_null());
     }
   }
   // The cell counts every executed decision; the table has every method, the thesis under trustnet.
