@@ -5,8 +5,9 @@
 // Per cell (object x demonstrations x variant), from the agent's own demonstrations only:
 //   the acting affordance network (= deep-ensemble member 0, so the same model the grasping
 //   tables train), the other ensemble members (TrainEnsemble), the calibration set
-//   (CalibrationSet: held-out augmented views of the demonstrations, labelled by the demonstrated
-//   band; no executed outcome, nothing of the evaluation), TrustNet gamma = 1 and gamma = 100.
+//   (CalibrationSet: held-out augmented views of the demonstrations, labelled by the pads of the
+//   grasp the pipeline would execute on each over the demonstrated part labels, ContactWrong; no
+//   executed outcome, nothing of the evaluation), TrustNet gamma = 1 and gamma = 100.
 // Per evaluation decision (subset x pose): the testbench places the object (and, for an
 // occlusion subset, another library object touching its footprint; for a depth-noise subset the
 // rendered depth goes through ApplyDepthNoise), renders the wrist frame; the agent builds the
