@@ -16,6 +16,7 @@ add_library(irl_agent STATIC
   bt/serialization.cc
   language/lexicon.cc
   language/utterance_parser.cc
+  language/hearing_merge.cc
   memory/working_memory.cc
   memory/episodic_memory.cc
   memory/json_check.cc
@@ -34,6 +35,7 @@ add_library(irl_agent STATIC
   cognition/irl_agent.cc
   cognition/scene_model.cc
   cognition/dialogue.cc
+  cognition/speech_repair.cc
   cognition/grasp_learning.cc
   cognition/agent_leaves.cc
   cognition/agent_state.cc

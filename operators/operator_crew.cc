@@ -3,6 +3,7 @@
 #include "operators/pinch.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -49,6 +50,16 @@ double TopHeight(const sim::ObjectModel& m) {
 
 // Words outside the robot's vocabulary that STT noise substitutes.
 const char* const kNoiseWords[] = {"crew", "drive", "gift", "wench", "french", "scroll", "hammock", "river"};
+
+// The words of a phrase, lower case, without punctuation.
+std::vector<std::string> LowerWords(const std::string& text) {
+  std::string clean;
+  for (unsigned char c : text) clean += std::isalnum(c) || c == '\'' || c == '-' ? static_cast<char>(std::tolower(c)) : ' ';
+  std::istringstream in(clean);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) {
@@ -113,11 +124,12 @@ void OperatorCrew::Speak(const std::string& text, double now_s, bool remember) {
   if (remember) last_said_ = text;
 }
 
-void OperatorCrew::Say(const std::string& text, double at_s) {
+void OperatorCrew::Say(const std::string& text, double at_s, bool remember) {
   Act a;
   a.at_s = at_s;
   a.kind = Act::Kind::kSay;
   a.text = text;
+  a.remember = remember;
   acts_.push_back(a);
 }
 
@@ -276,8 +288,9 @@ void OperatorCrew::OnRobotSpeech(const io::Speech& s, double now_s, const sim::W
       }
     }
   }
+  if (s.act == "say" && s.text.rfind("OK, ", 0) == 0) step_unacknowledged_.clear();
   if (s.act == "say" && !demo_.empty()) OnDemoFeedback(s, now_s);
-  if (s.act == "ask" && s.question != "unclear_speech") {
+  if (s.act == "ask" && s.question != "unclear_speech" && s.question != "unclear_word") {
     demo_.clear();  // a new question (or the same one again) replaces a demonstration under way
     demo_stage_ = 0;
     acts_.erase(std::remove_if(acts_.begin(), acts_.end(), [](const Act& a) { return a.kind != Act::Kind::kShowTag; }),
@@ -294,6 +307,20 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
   const std::string& type = q.question;
   if (type == "unclear_speech") {
     if (!last_said_.empty()) Say(last_said_, t);
+  } else if (type == "unclear_word") {
+    const std::vector<std::string> said = LowerWords(last_said_);
+    if (q.about.rfind("confirm:", 0) == 0) {
+      const std::vector<std::string> asked = LowerWords(q.about.substr(8));
+      Say(asked == said ? "yes" : "no", t, false);
+    } else if (q.about.rfind("after:", 0) == 0) {
+      const std::string anchor = q.about.substr(6);
+      std::size_t i = 0;
+      if (!anchor.empty()) {
+        const auto it = std::find(said.begin(), said.end(), anchor);
+        i = it == said.end() ? said.size() : static_cast<std::size_t>(it - said.begin()) + 1;
+      }
+      if (i < said.size()) Say(said[i], t, false);
+    }
   } else if (type == "unknown_human") {
     if (!tag_shown_) acts_.push_back({t, Act::Kind::kShowTag});
     acts_.push_back({t, Act::Kind::kType, "name=" + op->name});
@@ -304,8 +331,14 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
   } else if (type == "unknown_procedure_step") {
     const auto it = op->teaching.find(q.about);
     if (it != op->teaching.end()) {
-      std::size_t& k = steps_told_[op->id + ":" + q.about];
-      if (k < it->second.steps.size()) Say(Fill(it->second.steps[k++]), t);
+      // Asked again before the robot took the step ("OK, ..."): the same step again.
+      const std::string key = op->id + ":" + q.about;
+      std::size_t& k = steps_told_[key];
+      if (step_unacknowledged_ == key && k > 0) --k;
+      if (k < it->second.steps.size()) {
+        Say(Fill(it->second.steps[k++]), t);
+        step_unacknowledged_ = key;
+      }
     }
   } else if (type == "unknown_object") {
     const int obj = ObjectIndexForWord(world, q.about);
@@ -445,7 +478,7 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
     const Act& a = acts_[done];
     switch (a.kind) {
       case Act::Kind::kSay:
-        Speak(a.text, now_s, true);
+        Speak(a.text, now_s, a.remember);
         break;
       case Act::Kind::kType: {
         const std::size_t eq = a.text.find('=');

@@ -4,12 +4,16 @@
 //
 //   unknown_human          -> type name and dominant hand at the keyboard
 //   unknown_goal           -> say their goal phrase for the task ("the goal is {object} in hand")
-//   unknown_procedure_step -> say their next step phrase ("pickup {object}", "putin hand")
+//   unknown_procedure_step -> say their next step phrase ("pickup {object}", "putin hand"); the
+//                             same one again if the robot asks before taking it ("OK, ...")
 //   unknown_object         -> hold the index fingertip marker above the object, say "this is the {word}"
 //   missing_affordance /   -> pinch the authorised part with the thumb and index markers and say
 //   uncertain_prediction      "take it here by the {part}"; once the robot acknowledges, the
 //                             prohibited part and "not here"; then "ok that is it"
 //   unclear_speech         -> repeat what they last said
+//   unclear_word           -> "after:<w>": say the one word that followed <w> in what they last
+//                             said (the first word if <w> is empty); "confirm:<words>": "yes" if
+//                             those are the words they last said, else "no"
 //
 // They hold their hands ready in front of them; an object released by the gripper within
 // reach of a hand is taken (removed from the cell) and the hand-over is recorded. Operators
@@ -97,6 +101,7 @@ class OperatorCrew {
     std::string text;           // kSay; kType: field=value
     Eigen::Vector3d thumb_W{0, 0, 0}, index_W{0, 0, 0};
     bool thumb_visible = true;  // kPlaceMarkers: the thumb is parked (pointing)
+    bool remember = true;       // kSay: what a request to repeat repeats (not a one-word reply)
   };
 
   // One area of a demonstration: where the fingertips go and what the person says there.
@@ -111,7 +116,7 @@ class OperatorCrew {
   void StartStep(double now_s, const sim::World& world, sim::SimState& state);
   void OnRobotSpeech(const io::Speech& s, double now_s, const sim::World& world, const sim::SimState& state);
   void Answer(const io::Speech& q, double now_s, const sim::World& world, const sim::SimState& state);
-  void Say(const std::string& text, double at_s);  // scheduled
+  void Say(const std::string& text, double at_s, bool remember = true);  // scheduled
   // Says it now (through the STT noise); `remember`: what a request to repeat repeats.
   void Speak(const std::string& text, double now_s, bool remember);
   io::Speech Noisy(const std::string& text, double now_s);
@@ -141,7 +146,8 @@ class OperatorCrew {
   std::vector<io::KeyboardEntry> out_keys_;
   std::string last_said_;        // for repeats
   std::string request_object_word_;  // the object of the current request ("screwdriver")
-  std::map<std::string, std::size_t> steps_told_;  // per operator:task, steps already told
+  std::map<std::string, std::size_t> steps_told_;  // per operator:task, steps the robot took ("OK, ...")
+  std::string step_unacknowledged_;                // operator:task whose last told step awaits "OK, ..."
   std::vector<Handover> handovers_;
   std::vector<RequestRecord> requests_;
   std::vector<io::Speech> spoken_;

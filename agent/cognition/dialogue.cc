@@ -48,6 +48,12 @@ void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::A
     case ImpasseType::kUnclearSpeech:
       text = "Sorry, I did not understand. Can you repeat?";
       break;
+    case ImpasseType::kUnclearWord:
+      if (about.rfind("confirm:", 0) == 0) text = "Did you say '" + about.substr(8) + "'?";
+      else if (about == "after:") text = "I did not get your first word. Can you say just that word?";
+      else text = "I did not get the word after '" + about.substr(6) + "'. Can you say just that word?";
+      break;
+
     case ImpasseType::kUncertainPrediction:
       text = "I am not sure where to take the " + about + ". Please show me.";
       break;
@@ -60,11 +66,12 @@ void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::A
   s.question = ImpasseName(type);
   s.about = about;
   out.speech.push_back(s);
-  if (type != ImpasseType::kUnclearSpeech) {
+  if (type != ImpasseType::kUnclearSpeech && type != ImpasseType::kUnclearWord) {
     Pending p;
     p.type = type;
     p.about = about;
     p.asked_s = now;
+    if (pending_ && pending_->type == type && pending_->about == about) p.asked = pending_->asked + 1;
     pending_ = p;
   }
   Trace({{"question", ImpasseName(type)}, {"about", about}});
@@ -104,12 +111,9 @@ void IrlAgent::Listen(const io::Heard& heard, double now, io::AgentOutput& out) 
     }
   }
   for (const io::Speech& s : heard.speech) {
-    const language::ParsedUtterance u = parser_.Parse(s);
-    Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
-    if (u.intent == language::Intent::kRepeat) {
-      Ask(ImpasseType::kUnclearSpeech, u.repeat_reason, now, out);
-      continue;
-    }
+    const std::optional<language::ParsedUtterance> understood = Understand(s, now, out);
+    if (!understood) continue;
+    const language::ParsedUtterance& u = *understood;
     if (u.intent == language::Intent::kWhy || u.intent == language::Intent::kWhat ||
         u.intent == language::Intent::kHow) {
       Say(Explain(u.intent), "explain", now, out, language::IntentName(u.intent));
@@ -280,6 +284,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       return;
     }
     case ImpasseType::kUnclearSpeech:
+    case ImpasseType::kUnclearWord:
       return;
   }
 }

@@ -30,7 +30,8 @@ std::string Waiting(ImpasseType q, const std::string& about) {
     case ImpasseType::kMissingAffordance: return "I am waiting for you to show me where to take the " + about + ".";
     case ImpasseType::kUncertainPrediction:
       return "I am not sure where to take the " + about + ": I am waiting for you to show me.";
-    case ImpasseType::kUnclearSpeech: break;
+    case ImpasseType::kUnclearSpeech:
+    case ImpasseType::kUnclearWord: break;
   }
   return "I am waiting for your answer.";
 }

@@ -17,10 +17,11 @@ enum class ImpasseType {
   kMissingAffordance,     // where this person wants this object taken -> grasp demonstration
   kUnclearSpeech,         // a word outside the vocabulary or low STT confidence -> repeat
   kUncertainPrediction,   // the trust method says the grasp is risky -> demonstration
+  kUnclearWord,           // two repeats did not help: one word, or a yes/no on what was heard
 };
 
 // "unknown_human", "unknown_goal", "unknown_object", "unknown_procedure_step",
-// "missing_affordance", "unclear_speech", "uncertain_prediction".
+// "missing_affordance", "unclear_speech", "uncertain_prediction", "unclear_word".
 const char* ImpasseName(ImpasseType type);
 std::optional<ImpasseType> ImpasseFromName(const std::string& name);
 const std::vector<std::string>& ImpasseNames();  // in enum order

@@ -16,7 +16,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr int kMaxAsksPerItem = 4;            // then the agent gives up the request
+constexpr int kMaxAsksPerItem = 4;            // asks of one item (impasse or question), then the agent gives up the request
 
 std::string Fixed3(double v) {
   char b[32];
@@ -175,6 +175,10 @@ std::optional<Impasse> IrlAgent::FindImpasse() const {
 
 void IrlAgent::Act(const io::Observation& obs, io::AgentOutput& out) {
   const double now = obs.time_s;
+  if (pending_ && request_ && pending_->asked > kMaxAsksPerItem) {  // no usable answer: stop asking
+    pending_.reset();
+    FinishRequest(false, "Sorry, I give up " + ToString(*request_) + ".", now, out);
+  }
   if (pending_ && now - pending_->asked_s > config_.answer_timeout_s) {
     const Pending p = *pending_;
     Ask(p.type, p.about, now, out);  // nobody answered: ask again

@@ -37,6 +37,7 @@
 #include "agent/cognition/skill_library.h"
 #include "agent/cognition/trust_gate.h"
 #include "agent/knowledge/human.h"
+#include "agent/language/hearing_merge.h"
 #include "agent/language/utterance_parser.h"
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/grasp_pipeline.h"
@@ -152,6 +153,7 @@ class IrlAgent : public SkillContext {
     ImpasseType type = ImpasseType::kUnclearSpeech;
     std::string about;
     double asked_s = 0.0;
+    int asked = 1;  // times this question was asked in a row (answered wrongly, or not at all)
     // Keyboard answers (unknown human).
     std::string name, dominant_hand;
     // Demonstrations under way (missing affordance).
@@ -165,6 +167,12 @@ class IrlAgent : public SkillContext {
   void Identify(const io::Observation& obs, io::AgentOutput& out);
   void Listen(const io::Heard& heard, double now, io::AgentOutput& out);
   void HandleAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
+  // Speech repair (speech_repair.cc): the utterance understood from this hearing and the
+  // failed hearings before it, or none (the agent asked to repeat, asked a targeted question,
+  // or gave up).
+  std::optional<language::ParsedUtterance> Understand(const io::Speech& s, double now, io::AgentOutput& out);
+  void AskTargeted(double now, io::AgentOutput& out);
+  void GiveUpUnderstanding(double now, io::AgentOutput& out);
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);
   void RebuildTree();
@@ -230,6 +238,16 @@ class IrlAgent : public SkillContext {
   // Interaction.
   int current_tag_ = -1;           // the person in front of the robot (-1: nobody identified)
   std::optional<Pending> pending_;
+  // The failed hearings of the utterance being repaired (speech_repair.cc).
+  struct SpeechRepair {
+    std::vector<language::Hearing> hearings;
+    language::MergedHearing merged;
+    int repeats_asked = 0;
+    int targeted_asked = 0;
+    bool awaiting_targeted = false;
+    int slot = -1;  // the position asked for; -1: a confirmation of the merged words
+  };
+  std::optional<SpeechRepair> repair_;
   std::deque<Request> queue_;
   std::optional<Request> request_;
   std::unique_ptr<bt::NodeRegistry> registry_;

@@ -76,7 +76,7 @@ std::optional<LexicalEntry> Lexicon::Find(const std::string& word) const {
   return it->second;
 }
 
-std::vector<Token> Lexicon::Tokenize(const std::string& text) const {
+std::vector<std::string> Lexicon::Words(const std::string& text) {
   std::string clean;
   for (unsigned char c : text) {
     if (std::isalnum(c) || c == '\'' || c == '-') clean += static_cast<char>(std::tolower(c));
@@ -85,6 +85,23 @@ std::vector<Token> Lexicon::Tokenize(const std::string& text) const {
   std::vector<std::string> words;
   std::istringstream in(clean);
   for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+bool Lexicon::KnowsWord(const std::string& word) const {
+  if (word.empty()) return false;
+  if (entries_.count(word)) return true;
+  for (const auto& [entry, e] : entries_) {
+    std::istringstream in(entry);
+    for (std::string w; in >> w;) {
+      if (w == word) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Token> Lexicon::Tokenize(const std::string& text) const {
+  const std::vector<std::string> words = Words(text);
   std::vector<Token> tokens;
   for (std::size_t i = 0; i < words.size();) {
     std::size_t matched = 0;

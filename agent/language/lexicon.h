@@ -44,7 +44,11 @@ class Lexicon {
   void Add(const std::string& word, PartOfSpeech pos, const std::string& lemma);
   // Multi-word entries ("pick up", "hand me", "put in") are matched longest first.
   std::optional<LexicalEntry> Find(const std::string& word) const;
-  // Lower-cases, strips punctuation, splits on spaces, and matches multi-word entries.
+  // Lower-cases, strips punctuation and splits on spaces.
+  static std::vector<std::string> Words(const std::string& text);
+  // The word is an entry or one word of a multi-word entry ("pick" of "pick up").
+  bool KnowsWord(const std::string& word) const;
+  // Words(), then matches multi-word entries.
   std::vector<Token> Tokenize(const std::string& text) const;
   std::vector<std::string> Lemmas(PartOfSpeech pos) const;  // sorted, unique
 

@@ -34,6 +34,7 @@ gtest_discover_tests(agent_bt_tests)
 
 add_executable(agent_language_memory_tests
   language/utterance_parser_test.cc
+  language/hearing_merge_test.cc
   memory/memory_test.cc
 )
 target_link_libraries(agent_language_memory_tests PRIVATE irl_agent GTest::gtest_main)

@@ -420,13 +420,14 @@ TEST(RequestTreeTick, AFailingActionIsNotAnImpasse) {
 }
 
 TEST(Impasse, NamesRoundTrip) {
-  ASSERT_EQ(ImpasseNames().size(), 7u);
+  ASSERT_EQ(ImpasseNames().size(), 8u);
   for (const std::string& n : ImpasseNames()) {
     const auto t = ImpasseFromName(n);
     ASSERT_TRUE(t.has_value()) << n;
     EXPECT_EQ(ImpasseName(*t), n);
   }
   EXPECT_STREQ(ImpasseName(ImpasseType::kMissingAffordance), "missing_affordance");
+  EXPECT_STREQ(ImpasseName(ImpasseType::kUnclearWord), "unclear_word");
   EXPECT_FALSE(ImpasseFromName("unknown").has_value());
 }
 

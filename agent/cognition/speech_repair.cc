@@ -1,0 +1,125 @@
+// IrlAgent's speech repair (thesis 6.2.1, bounded): what the agent does with a hearing it
+// cannot understand. The failed hearings of one utterance are merged word by word
+// (agent/language/hearing_merge.h); the policy, per utterance:
+//
+//   1. a hearing understood alone, or merged with the failed hearings before it, is taken;
+//   2. else the agent asks to repeat ("Sorry, I did not understand. Can you repeat?"), at
+//      most kMaxRepeats times;
+//   3. then it asks a targeted question (impasse unclear_word): the first word it did not get
+//      ("I did not get the word after 'give'. Can you say just that word?"), or, if it heard
+//      every word but not surely, a confirmation ("Did you say 'give wrench'?"), at most
+//      kMaxTargeted times;
+//   4. then it gives up politely: the request (running, or the one being said) ends unachieved.
+//
+// A person's reply to a targeted question is heard as one more hearing: the one word fills
+// its position if it is in the vocabulary (sure if heard with confidence, else doubtful);
+// "yes" to a confirmation (a closed question: its confidence is not checked) makes every
+// doubtful word sure; "no" gives up.
+#include "agent/cognition/irl_agent.h"
+
+namespace irl::agent::cognition {
+
+namespace {
+
+constexpr int kMaxRepeats = 2;   // requests to repeat one utterance
+constexpr int kMaxTargeted = 3;  // targeted questions on one utterance, then give up
+
+}  // namespace
+
+std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& s, double now, io::AgentOutput& out) {
+  const double min_conf = config_.parser.min_confidence;
+  if (repair_ && repair_->awaiting_targeted) {
+    SpeechRepair& r = *repair_;
+    r.awaiting_targeted = false;
+    const std::vector<std::string> words = language::Lexicon::Words(s.text);
+    const bool confident = s.confidence >= min_conf;
+    Trace({{"heard", s.text}, {"reply_to", r.slot >= 0 ? "unclear_word" : "confirmation"}});
+    if (r.slot >= 0) {
+      if (words.size() == 1 && parser_.lexicon().KnowsWord(words[0])) {
+        r.merged.words[static_cast<std::size_t>(r.slot)] = words[0];
+        r.merged.grades[static_cast<std::size_t>(r.slot)] =
+            confident ? language::SlotGrade::kSure : language::SlotGrade::kDoubtful;
+      }
+    } else {
+      // A closed question: a yes or a no in the vocabulary counts whatever its confidence.
+      const language::ParsedUtterance a = parser_.Parse(s.text, 1.0);
+      if (a.intent == language::Intent::kNo) {
+        GiveUpUnderstanding(now, out);
+        return std::nullopt;
+      }
+      if (a.intent == language::Intent::kYes) {
+        for (auto& g : r.merged.grades) {
+          if (g == language::SlotGrade::kDoubtful) g = language::SlotGrade::kSure;
+        }
+      }
+    }
+    if (r.merged.AllSure()) {
+      language::ParsedUtterance u = parser_.Parse(r.merged.Text(), 1.0);
+      if (u.intent != language::Intent::kRepeat) {
+        Trace({{"understood", r.merged.Text()}, {"intent", language::IntentName(u.intent)}});
+        repair_.reset();
+        return u;
+      }
+      GiveUpUnderstanding(now, out);
+      return std::nullopt;
+    }
+    AskTargeted(now, out);
+    return std::nullopt;
+  }
+  language::ParsedUtterance u = parser_.Parse(s);
+  Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
+  if (u.intent != language::Intent::kRepeat) {
+    repair_.reset();
+    return u;
+  }
+  if (!repair_) repair_.emplace();
+  SpeechRepair& r = *repair_;
+  r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
+  r.merged = language::MergeHearings(parser_.lexicon(), r.hearings, min_conf);
+  if (r.hearings.size() > 1 && r.merged.AllSure()) {
+    language::ParsedUtterance m = parser_.Parse(r.merged.Text(), 1.0);
+    if (m.intent != language::Intent::kRepeat) {
+      Trace({{"understood", r.merged.Text()}, {"intent", language::IntentName(m.intent)}});
+      repair_.reset();
+      return m;
+    }
+  }
+  if (r.repeats_asked < kMaxRepeats) {
+    ++r.repeats_asked;
+    Ask(ImpasseType::kUnclearSpeech, u.repeat_reason, now, out);
+    return std::nullopt;
+  }
+  AskTargeted(now, out);
+  return std::nullopt;
+}
+
+void IrlAgent::AskTargeted(double now, io::AgentOutput& out) {
+  SpeechRepair& r = *repair_;
+  if (r.targeted_asked >= kMaxTargeted || r.merged.grades.empty()) {
+    GiveUpUnderstanding(now, out);
+    return;
+  }
+  ++r.targeted_asked;
+  r.awaiting_targeted = true;
+  r.slot = r.merged.FirstLost();
+  const std::string about = r.slot >= 0 ? "after:" + r.merged.AnchorBefore(r.slot) : "confirm:" + r.merged.Text();
+  Ask(ImpasseType::kUnclearWord, about, now, out);
+}
+
+void IrlAgent::GiveUpUnderstanding(double now, io::AgentOutput& out) {
+  repair_.reset();
+  Trace({{"speech", "given up"}});
+  if (request_) {
+    pending_.reset();
+    FinishRequest(false, "Sorry, I cannot understand you. I stop " + ToString(*request_) + ".", now, out);
+    return;
+  }
+  if (pending_ && pending_->type == ImpasseType::kUnknownHuman) {
+    Say("Sorry, I cannot understand you.", "say", now, out);
+    return;
+  }
+  pending_.reset();
+  Say("Sorry, I cannot understand you. Please ask me again later.", "done", now, out);
+}
+
+}  // namespace irl::agent::cognition

@@ -1,0 +1,65 @@
+// Merging the hearings of one utterance (agent/language/hearing_merge.h): sure, doubtful and
+// lost positions, agreement of two low-confidence hearings, the anchor of a targeted question.
+#include "agent/language/hearing_merge.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace irl::agent::language {
+namespace {
+
+constexpr double kMin = 0.6;
+
+Hearing H(const std::string& text, double confidence) { return {Lexicon::Words(text), confidence}; }
+
+TEST(HearingMerge, AConfidentHearingOfKnownWordsIsSure) {
+  const MergedHearing m = MergeHearings(Lexicon::Workshop(), {H("give screwdriver", 0.9)}, kMin);
+  EXPECT_TRUE(m.AllSure());
+  EXPECT_EQ(m.Text(), "give screwdriver");
+}
+
+TEST(HearingMerge, AWordOutsideTheVocabularyIsLostAndAnotherHearingFillsIt) {
+  const Lexicon l = Lexicon::Workshop();
+  const MergedHearing one = MergeHearings(l, {H("give drive", 0.9)}, kMin);
+  EXPECT_FALSE(one.AllSure());
+  EXPECT_EQ(one.FirstLost(), 1);
+  EXPECT_EQ(one.AnchorBefore(1), "give");
+  const MergedHearing two = MergeHearings(l, {H("give drive", 0.9), H("river screwdriver", 0.8)}, kMin);
+  EXPECT_TRUE(two.AllSure());
+  EXPECT_EQ(two.Text(), "give screwdriver");
+}
+
+TEST(HearingMerge, TwoLowConfidenceHearingsThatAgreeAreSureOneAloneIsDoubtful) {
+  const Lexicon l = Lexicon::Workshop();
+  const MergedHearing one = MergeHearings(l, {H("pickup screwdriver", 0.5)}, kMin);
+  EXPECT_EQ(one.FirstLost(), -1);
+  EXPECT_FALSE(one.AllSure());
+  EXPECT_EQ(one.grades[0], SlotGrade::kDoubtful);
+  const MergedHearing two = MergeHearings(l, {H("pickup screwdriver", 0.5), H("pickup screwdriver", 0.55)}, kMin);
+  EXPECT_TRUE(two.AllSure());
+  // NaN confidence is doubtful, never sure.
+  const MergedHearing nan = MergeHearings(l, {H("pickup screwdriver", std::nan(""))}, kMin);
+  EXPECT_FALSE(nan.AllSure());
+}
+
+TEST(HearingMerge, OnlyHearingsAsLongAsTheLatestTakePart) {
+  const Lexicon l = Lexicon::Workshop();
+  // The first hearing lost a word: its positions do not line up with the latest one's.
+  const MergedHearing m = MergeHearings(l, {H("give", 0.9), H("crew wrench", 0.9)}, kMin);
+  EXPECT_EQ(m.FirstLost(), 0);
+  EXPECT_EQ(m.AnchorBefore(0), "");
+  EXPECT_EQ(m.Text(), "wrench");
+}
+
+TEST(HearingMerge, WordsOfMultiWordEntriesAreKnown) {
+  const Lexicon l = Lexicon::Workshop();
+  EXPECT_TRUE(l.KnowsWord("pick"));
+  EXPECT_TRUE(l.KnowsWord("other"));  // of "other end"
+  EXPECT_FALSE(l.KnowsWord("hammock"));
+  EXPECT_FALSE(l.KnowsWord(""));
+  EXPECT_EQ(Lexicon::Words("Give, the Wrench!"), (std::vector<std::string>{"give", "the", "wrench"}));
+}
+
+}  // namespace
+}  // namespace irl::agent::language
