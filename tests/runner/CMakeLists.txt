@@ -76,6 +76,11 @@ target_link_libraries(runner_interaction_episode_tests PRIVATE irl_runner GTest:
 gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
   PROPERTIES COST 35 TIMEOUT 900 LABELS "e2e")
 
+# The dialogue scenarios (scenarios/dialogue/): the short ones, in the default tier (~3 s).
+add_executable(runner_dialogue_scenarios_tests episode/dialogue_scenarios_test.cc)
+target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 10 TIMEOUT 120)
+
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
 # frame by frame and as the agent asks, the same behaviour and frames.
 add_executable(runner_camera_look_tests episode/camera_look_test.cc)

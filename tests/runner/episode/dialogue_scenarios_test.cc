@@ -1,0 +1,41 @@
+// The dialogue scenarios end to end (scenarios/dialogue/): speech the agent cannot understand
+// ends the request politely after a bounded number of questions, never at the time limit.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "runner/episode/episode.h"
+#include "runner/input/scenario.h"
+#include "tests/support/build_paths.h"
+
+namespace irl::runner {
+namespace {
+using nlohmann::json;
+
+EpisodeOutput RunDialogue(const std::string& file) {
+  const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/dialogue/" + file,
+                                   irl::test_support::AssetsDir());
+  RunOptions opt;
+  opt.assets_dir = irl::test_support::AssetsDir();
+  opt.record = false;
+  return RunEpisode(sc, opt);
+}
+
+TEST(DialogueScenarios, GarbledSpeechIsGivenUpAfterTwoRepeatsAndTheTargetedQuestions) {
+  const EpisodeOutput out = RunDialogue("garbled_speech.json");
+  const json& r = out.result;
+  EXPECT_EQ(r["episode"]["end_reason"], "script_done");
+  EXPECT_LT(r["metrics"]["sim_time_s"].get<double>(), 30.0);  // the limit is 120 s
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["unclear_speech"], 2);
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["unclear_word"], 3);
+  EXPECT_EQ(r["metrics"]["questions_asked"], 5);
+  ASSERT_EQ(r["requests"].size(), 1u);
+  EXPECT_TRUE(r["requests"][0]["finished"].get<bool>());
+  EXPECT_FALSE(r["requests"][0]["achieved"].get<bool>());
+  EXPECT_NE(r["requests"][0]["robot_said"].get<std::string>().find("cannot understand"), std::string::npos);
+  EXPECT_TRUE(out.thresholds_met);  // the scenario expects exactly this outcome
+}
+
+}  // namespace
+}  // namespace irl::runner
