@@ -1,3 +1,3 @@
-add_executable(operators_tests operators_test.cc pinch_test.cc)
+add_executable(operators_tests operators_test.cc pinch_test.cc operator_crew_test.cc)
 target_link_libraries(operators_tests PRIVATE irl_operators irl_runner_input GTest::gtest_main irl_test_paths)
 gtest_discover_tests(operators_tests DISCOVERY_TIMEOUT 60)
