@@ -172,6 +172,7 @@ class IrlAgent : public SkillContext {
   // or gave up).
   std::optional<language::ParsedUtterance> Understand(const io::Speech& s, double now, io::AgentOutput& out);
   void AskTargeted(double now, io::AgentOutput& out);
+  bool AnswersPending(const language::ParsedUtterance& u) const;  // a complete answer to pending_
   void GiveUpUnderstanding(double now, io::AgentOutput& out);
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);

@@ -3,6 +3,10 @@
 // (agent/language/hearing_merge.h); the policy, per utterance:
 //
 //   1. a hearing understood alone, or merged with the failed hearings before it, is taken;
+//      so are its sure words alone when the agent awaits an answer and they make a complete
+//      one (a goal statement to "what is the goal", a known skill to "what is the next step",
+//      the awaited object's word to "point at", an authorised / prohibited area or the end
+//      to a demonstration): "take it gift by the handle" is an authorised area;
 //   2. else the agent asks to repeat ("Sorry, I did not understand. Can you repeat?"), at
 //      most kMaxRepeats times;
 //   3. then it asks a targeted question (impasse unclear_word): the first word it did not get
@@ -16,6 +20,8 @@
 // "yes" to a confirmation (a closed question: its confidence is not checked) makes every
 // doubtful word sure; "no" gives up.
 #include "agent/cognition/irl_agent.h"
+
+#include <algorithm>
 
 namespace irl::agent::cognition {
 
@@ -76,6 +82,18 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   SpeechRepair& r = *repair_;
   r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
   r.merged = language::MergeHearings(parser_.lexicon(), r.hearings, min_conf);
+  if (pending_) {
+    std::string sure;
+    for (std::size_t i = 0; i < r.merged.words.size(); ++i) {
+      if (r.merged.grades[i] == language::SlotGrade::kSure) sure += (sure.empty() ? "" : " ") + r.merged.words[i];
+    }
+    language::ParsedUtterance m = parser_.Parse(sure, 1.0);
+    if (AnswersPending(m)) {
+      Trace({{"understood", sure}, {"intent", language::IntentName(m.intent)}, {"from", "sure words"}});
+      repair_.reset();
+      return m;
+    }
+  }
   if (r.hearings.size() > 1 && r.merged.AllSure()) {
     language::ParsedUtterance m = parser_.Parse(r.merged.Text(), 1.0);
     if (m.intent != language::Intent::kRepeat) {
@@ -91,6 +109,27 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   }
   AskTargeted(now, out);
   return std::nullopt;
+}
+
+bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
+  if (!pending_) return false;
+  using language::Intent;
+  switch (pending_->type) {
+    case ImpasseType::kUnknownGoal:
+      return u.intent == Intent::kGoalStatement;
+    case ImpasseType::kUnknownProcedureStep:
+      return u.intent == Intent::kCommand && procedural_.Find(u.verb) && u.verb != pending_->about;
+    case ImpasseType::kUnknownObject:
+      return std::find(u.objects.begin(), u.objects.end(), pending_->about) != u.objects.end();
+    case ImpasseType::kMissingAffordance:
+    case ImpasseType::kUncertainPrediction:
+      return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes;
+    case ImpasseType::kUnknownHuman:
+    case ImpasseType::kUnclearSpeech:
+    case ImpasseType::kUnclearWord:
+      return false;
+  }
+  return false;
 }
 
 void IrlAgent::AskTargeted(double now, io::AgentOutput& out) {
