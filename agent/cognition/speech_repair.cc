@@ -18,7 +18,8 @@
 // A person's reply to a targeted question is heard as one more hearing: the one word fills
 // its position if it is in the vocabulary (sure if heard with confidence, else doubtful);
 // "yes" to a confirmation (a closed question: its confidence is not checked) makes every
-// doubtful word sure; "no" gives up.
+// doubtful word sure; "no" drops the hearings and asks to repeat once more (the next failure
+// asks a targeted question again, within the same bound).
 #include "agent/cognition/irl_agent.h"
 
 #include <algorithm>
@@ -49,8 +50,10 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     } else {
       // A closed question: a yes or a no in the vocabulary counts whatever its confidence.
       const language::ParsedUtterance a = parser_.Parse(s.text, 1.0);
-      if (a.intent == language::Intent::kNo) {
-        GiveUpUnderstanding(now, out);
+      if (a.intent == language::Intent::kNo) {  // misheard: start the hearings again
+        r.hearings.clear();
+        r.merged = {};
+        Ask(ImpasseType::kUnclearSpeech, "not what was said", now, out);
         return std::nullopt;
       }
       if (a.intent == language::Intent::kYes) {
@@ -117,8 +120,12 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
   switch (pending_->type) {
     case ImpasseType::kUnknownGoal:
       return u.intent == Intent::kGoalStatement;
-    case ImpasseType::kUnknownProcedureStep:
-      return u.intent == Intent::kCommand && procedural_.Find(u.verb) && u.verb != pending_->about;
+    case ImpasseType::kUnknownProcedureStep: {
+      // A known skill with as many arguments as it has parameters ("pickup screwdriver").
+      const memory::SkillRecord* s = procedural_.Find(u.verb);
+      const std::size_t args = u.objects.size() + (u.location.empty() ? 0 : 1);
+      return u.intent == Intent::kCommand && s && u.verb != pending_->about && args == s->params.size();
+    }
     case ImpasseType::kUnknownObject:
       return std::find(u.objects.begin(), u.objects.end(), pending_->about) != u.objects.end();
     case ImpasseType::kMissingAffordance:
