@@ -185,7 +185,7 @@ void DecisionLog::AddMetrics(const json& questions, json* metrics) const {
   // tau as result.json prints it, so that `irlbench metrics` on a CSV of `decisions` agrees.
   std::vector<reports::TrustDecision> labelled;
   for (const Entry& e : entries_) {
-    if (e.wrong) labelled.push_back({Round9(e.decision.tau), *e.wrong});
+    if (e.wrong) labelled.push_back({Round9(e.decision.tau), *e.wrong, std::nullopt});
   }
   reports::TrustMetricsOptions mo;
   mo.threshold = entries_.empty() ? 0.5 : entries_.back().decision.threshold;
