@@ -81,7 +81,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     repair_.reset();
     return u;
   }
-  if (!repair_) repair_.emplace();
+  if (!repair_) repair_.emplace(SpeechRepair{});
   SpeechRepair& r = *repair_;
   r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
   r.merged = language::MergeHearings(parser_.lexicon(), r.hearings, min_conf);
