@@ -2,6 +2,7 @@
 add_library(irl_agent STATIC
   agent.cc
   motion/trajectory.cc
+  motion/arm_tracking.cc
   motion/grasp_executor.cc
   motion/motor_controller.cc
   motion/push_executor.cc

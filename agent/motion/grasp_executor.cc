@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "agent/motion/arm_tracking.h"
+
 namespace irl::agent {
 namespace {
 
@@ -111,13 +113,7 @@ bool GraspExecutor::Plan(const io::JointVector& q_start) {
 }
 
 bool GraspExecutor::Settled(const io::Observation& obs) const {
-  for (int i = 0; i < io::kArmDof; ++i) {
-    if (std::abs(obs.joints.position[i] - q_cmd_[i]) >= options_.settle_position_tol_rad ||
-        std::abs(obs.joints.velocity[i]) >= options_.settle_velocity_tol_rad_s) {
-      return false;
-    }
-  }
-  return true;
+  return ArmSettled(obs, q_cmd_, options_.settle_position_tol_rad, options_.settle_velocity_tol_rad_s);
 }
 
 void GraspExecutor::Enter(Stage stage, double time_s) {
@@ -138,17 +134,9 @@ void GraspExecutor::Fail(const std::string& reason, const io::Observation& obs) 
 
 bool GraspExecutor::FollowLine(const CartesianLine& line, double t_s, const io::Observation& obs,
                                const char* what) {
-  const geometry::IkResult ik = geometry::SolveIk(model_, line.Sample(t_s), geometry::Frame::kTcp, q_cmd_, options_.ik);
-  if (!ik.converged) {
-    Fail(std::string(what) + ": IK did not converge on the line", obs);
-    return false;
-  }
-  if (geometry::MaxJointDistance(ik.q, q_cmd_) > options_.max_ik_step_rad) {
-    Fail(std::string(what) + ": IK jumped to another branch on the line", obs);
-    return false;
-  }
-  q_cmd_ = ik.q;
-  return true;
+  const auto error = StepAlongLine(model_, line, t_s, options_.ik, options_.max_ik_step_rad, &q_cmd_);
+  if (error) Fail(std::string(what) + ": " + *error, obs);
+  return !error;
 }
 
 io::ArmCommand GraspExecutor::HoldCommand() const {

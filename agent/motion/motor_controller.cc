@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "agent/geometry/kinematics.h"
+#include "agent/motion/arm_tracking.h"
 
 namespace irl::agent {
 
@@ -62,13 +63,7 @@ void MotorController::Gripper(double closing, const io::Observation& obs) {
 }
 
 bool MotorController::Settled(const io::Observation& obs) const {
-  for (int i = 0; i < io::kArmDof; ++i) {
-    if (std::abs(obs.joints.position[i] - command_.position[i]) >= options_.settle_position_tol_rad ||
-        std::abs(obs.joints.velocity[i]) >= options_.settle_velocity_tol_rad_s) {
-      return false;
-    }
-  }
-  return true;
+  return ArmSettled(obs, command_.position, options_.settle_position_tol_rad, options_.settle_velocity_tol_rad_s);
 }
 
 io::ArmCommand MotorController::Tick(const io::Observation& obs) {

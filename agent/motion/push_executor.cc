@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "agent/motion/arm_tracking.h"
 #include "agent/motion/grasp_executor.h"
 
 namespace irl::agent {
@@ -103,27 +104,13 @@ bool PushExecutor::Plan(const io::JointVector& q_start) {
 }
 
 bool PushExecutor::Settled(const io::Observation& obs) const {
-  for (int i = 0; i < io::kArmDof; ++i) {
-    if (std::abs(obs.joints.position[i] - q_cmd_[i]) >= options_.settle_position_tol_rad ||
-        std::abs(obs.joints.velocity[i]) >= options_.settle_velocity_tol_rad_s) {
-      return false;
-    }
-  }
-  return true;
+  return ArmSettled(obs, q_cmd_, options_.settle_position_tol_rad, options_.settle_velocity_tol_rad_s);
 }
 
 bool PushExecutor::FollowLine(const CartesianLine& line, double t_s, const char* what) {
-  const geometry::IkResult ik = geometry::SolveIk(model_, line.Sample(t_s), geometry::Frame::kTcp, q_cmd_, options_.ik);
-  if (!ik.converged) {
-    Fail(std::string(what) + ": IK did not converge on the line");
-    return false;
-  }
-  if (geometry::MaxJointDistance(ik.q, q_cmd_) > options_.max_ik_step_rad) {
-    Fail(std::string(what) + ": IK jumped to another branch on the line");
-    return false;
-  }
-  q_cmd_ = ik.q;
-  return true;
+  const auto error = StepAlongLine(model_, line, t_s, options_.ik, options_.max_ik_step_rad, &q_cmd_);
+  if (error) Fail(std::string(what) + ": " + *error);
+  return !error;
 }
 
 void PushExecutor::Enter(Stage stage, double time_s) {
