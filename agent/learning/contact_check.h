@@ -32,7 +32,7 @@
 namespace irl::agent::learning {
 
 struct ContactCheckOptions {
-  double contact_depth_m = 0.002;        // as GripperGraspOptions::contact_depth_m
+  double contact_depth_m = GripperGraspOptions{}.contact_depth_m;  // the grasp rule's, m
   double min_authorised_fraction = 0.5;  // per pad, of its pressed pixels
 };
 
