@@ -10,8 +10,10 @@
 
 #include "agent/cognition/object_frame.h"
 #include "agent/learning/example_codec.h"
+#include "agent/learning/gripper_grasp.h"
 #include "agent/learning/part_region.h"
 #include "agent/learning/trust_net.h"
+#include "agent/perception/fingertip_detector.h"
 #include "sim/io/seed.h"
 
 namespace irl::agent::cognition {
@@ -24,6 +26,13 @@ std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string&
   if (!m || !o || m->method != memory::AffordanceMethod::kCnn) return std::nullopt;
   learning::GraspPipelineOptions po = learning::PipelineOnTable(config_.body.table_z_B);
   po.centre_px = o->proto.centroid_px;
+  // The gripper rule's chord rules: the demonstrated pinches span the part they hold.
+  for (const memory::AffordanceDemo& d : m->demos) {
+    if (d.authorised) {
+      po.gripper.pinch_widths_m.push_back(
+          learning::PinchWidth(d.thumb_B, d.index_B, perception::FingertipDetectorOptions{}.marker_radius_m));
+    }
+  }
   return learning::RunGraspPipeline(Network(human_key, object), clean_frame_, clean_X_BC_, po);
 }
 

@@ -140,6 +140,10 @@ double Mean(const std::vector<float>& v) {
 
 }  // namespace
 
+double PinchWidth(const Eigen::Vector3d& thumb, const Eigen::Vector3d& index, double marker_radius_m) {
+  return std::max(0.0, (thumb - index).norm() - 2.0 * marker_radius_m);
+}
+
 PadClosing ClosePads(const ShapeImage& shape, const Eigen::Vector2d& centre_crop, double closing_angle_rad,
                      const GripperGeometry& gripper) {
   if (!(shape.metres_per_px > 0)) throw std::invalid_argument("ClosePads: shape.metres_per_px must be > 0");
@@ -153,6 +157,10 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
     throw std::invalid_argument("GripperAwareGrasp: peaks and angles must be >= 1");
   if (!(shape.metres_per_px > 0)) throw std::invalid_argument("GripperAwareGrasp: shape.metres_per_px must be > 0");
   if (!(options.contact_depth_m > 0)) throw std::invalid_argument("GripperAwareGrasp: contact_depth_m must be > 0");
+  std::vector<double> widths;  // the positive ones (a pinch narrower than its markers says nothing)
+  for (double w : options.pinch_widths_m)
+    if (w > 0) widths.push_back(w);
+  const double widest = widths.empty() ? 0.0 : *std::max_element(widths.begin(), widths.end());
   const PadPx p = InPixels(options.gripper, shape.metres_per_px);
   const double depth = options.contact_depth_m / shape.metres_per_px;
   const int n = shape.size;
@@ -177,10 +185,19 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
       const double score = std::min(Mean(press.minus), Mean(press.plus));
       const double low = std::min(*std::min_element(press.minus.begin(), press.minus.end()),
                                   *std::min_element(press.plus.begin(), press.plus.end()));
-      const bool accepted = low >= options.min_pad_value;
-      const double rank = score + options.flush_weight * press.flush;
-      const bool better = !best.pixel.valid || (accepted && !best.accepted) ||
-                          (accepted == best.accepted && rank > best.rank);
+      const double chord_m = (c.contact_plus - c.contact_minus) * shape.metres_per_px;
+      const bool short_chord = widths.empty() || chord_m <= options.chord_factor * widest;
+      const bool accepted = short_chord && low >= options.min_pad_value;
+      double mismatch = 0.0;
+      if (!widths.empty()) {
+        mismatch = std::numeric_limits<double>::infinity();
+        for (double w : widths) mismatch = std::min(mismatch, std::abs(chord_m - w) / w);
+      }
+      const double rank = score + options.flush_weight * press.flush - options.width_weight * mismatch;
+      // Tiers: accepted, then short, then the rest; the rank within a tier.
+      const int tier = accepted ? 2 : short_chord ? 1 : 0;
+      const int best_tier = best.accepted ? 2 : best.short_chord ? 1 : 0;
+      const bool better = !best.pixel.valid || tier > best_tier || (tier == best_tier && rank > best.rank);
       if (!better) continue;
       best.pixel.valid = true;
       best.pixel.col = std::clamp(static_cast<int>(std::lround(l.centre.x())), 0, n - 1);
@@ -191,6 +208,8 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
       best.pixel.axis_angle_rad = NormaliseHalfTurn(angle + M_PI / 2.0);
       best.pads = c.pads;
       best.accepted = accepted;
+      best.short_chord = short_chord;
+      best.chord_m = chord_m;
       best.score = score;
       best.flush = press.flush;
       best.rank = rank;

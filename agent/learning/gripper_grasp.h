@@ -16,10 +16,18 @@
 //             of the closed-on piece under the pads (1: the pad lies along the piece's side, small:
 //             it touches a corner and would turn the object);
 //             rank = score + flush_weight * flush;
-//             accepted when no pixel a pad presses has G < min_pad_value (prohibited, or
-//             unlabelled and risky);
-//   chosen = the accepted candidate of highest rank, or, when none is accepted, the feasible one
-//            of highest rank; ties go to the earlier candidate (peak rank, then angle index).
+//             with the widths w of the demonstrated pinches (PinchWidth; the agent's own data)
+//             known: short when the chord (between the two contacts) is at most
+//             chord_factor x max w: a pinch spans the part it holds, so a much longer chord
+//             closes on more than that part (along a screw, one pad on the head's end face, the
+//             other on the thread's tip); and rank -= width_weight x min over w of |chord - w| / w
+//             (the part the person held is about as wide as their pinch: across a screw's head,
+//             not its thread, where the map cannot tell them apart);
+//             accepted when short and no pixel a pad presses has G < min_pad_value (prohibited,
+//             or unlabelled and risky);
+//   chosen = the accepted candidate of highest rank; when none is accepted, the short feasible
+//            one of highest rank, then any feasible one; ties go to the earlier candidate (peak
+//            rank, then angle index).
 //
 // Crop pixels (col, row) as in affordance_learner.h; the closing angle is atan2(drow, dcol) in
 // the image, as GraspPixel::closing_angle_rad. Metres are turned into crop pixels with
@@ -28,6 +36,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -79,18 +88,31 @@ struct GripperGraspOptions {
   double contact_depth_m = 0.002;   // how far inward of a pad's inner face its pressed pixels reach
   double min_pad_value = 0.0;       // a pressed pixel with G below this rejects the candidate
   double flush_weight = 0.1;        // weight of the pads' flushness in the rank
+  // The widths of the authorised demonstrated pinches (PinchWidth, m); those <= 0 are ignored;
+  // none: no chord rules.
+  std::vector<double> pinch_widths_m;
+  double chord_factor = 1.5;  // the longest chord accepted, over the widest pinch
+  double width_weight = 0.5;  // weight of the chord's relative mismatch with the nearest pinch width
 };
+
+// The width of the part a demonstrated pinch holds: the distance between its two fingertip
+// marker centres (any frame, m) minus the two markers' radii (prior knowledge of the props).
+double PinchWidth(const Eigen::Vector3d& thumb, const Eigen::Vector3d& index, double marker_radius_m);
+
+
 
 struct GripperGrasp {
   // Centre of the chord (col, row rounded into the crop; image_px exact), closing angle and
   // its axis; value = the score. valid = false: no feasible candidate (or no object pixel).
   GraspPixel pixel;
   std::array<PadPatch, 2> pads;  // of the chosen candidate
-  bool accepted = false;         // no pressed pixel below min_pad_value
+  bool accepted = false;         // short, and no pressed pixel below min_pad_value
+  bool short_chord = true;       // the chord is within chord_factor x the widest pinch (or no pinch)
+  double chord_m = 0.0;          // between the two contacts, m
   double score = 0.0;            // min over the pads of the mean G they press
   double min_pressed = 0.0;      // the lowest G a pad presses
   double flush = 0.0;            // min over the pads of their flushness, in (0, 1]
-  double rank = 0.0;             // score + flush_weight * flush
+  double rank = 0.0;             // score + flush_weight * flush - width_weight * width mismatch
   int candidates = 0;            // positions x angles tried
   int feasible = 0;              // of which the gripper closes on
 };

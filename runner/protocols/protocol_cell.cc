@@ -80,6 +80,10 @@ std::vector<learning::TrainingExample> Demonstrate(Cell& cell, const Protocol& p
       ++stats->shown;
       if (f.thumb.visible && f.index.visible) {
         ++stats->detected;
+        if (authorised) {
+          stats->authorised_widths_m.push_back(learning::PinchWidth(
+              f.thumb.p_B, f.index.p_B, agent::perception::FingertipDetectorOptions{}.marker_radius_m));
+        }
         gestures.push_back(learning::GestureFromBase(f.thumb.p_B, f.index.p_B, authorised, frame.intrinsics, X_BC));
       } else {
         notes->push_back("demonstration " + std::to_string(i + 1) + " on " + area.model + ": the agent did not see " +
@@ -187,16 +191,19 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
   if (t.n > 0) r->seed_rates.push_back(static_cast<double>(t.ok) / t.n);
 }
 
-learning::GraspPipelineOptions PipelineOpts(const Cell& cell) {
+learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const std::vector<double>& pinch_widths_m) {
   learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
   po.rule = cell.protocol().grasp_rule;
+  po.gripper.pinch_widths_m = pinch_widths_m;
   return po;
 }
 
-learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
+learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model,
+                                  const std::vector<double>& pinch_widths_m,
+                                  const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g, learning::PipelineGrasp* run) {
-  learning::GraspPipelineOptions po = PipelineOpts(cell);
+  learning::GraspPipelineOptions po = PipelineOpts(cell, pinch_widths_m);
   po.centre_px = centre;
   const learning::PipelineGrasp p = learning::RunGraspPipeline(model, frame, X_BC, po);
   if (p.grasp) *g = *p.grasp;

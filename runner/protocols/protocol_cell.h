@@ -166,6 +166,9 @@ learning::ShapeOptions ShapeOpts(const Cell& c);
 struct DemoStats {
   int shown = 0;     // gestures the person made
   int detected = 0;  // gestures whose two markers the agent found
+  // The agent's width of each detected authorised pinch (learning::PinchWidth, m), for the chord
+  // rules of its gripper-aware grasps (GripperGraspOptions::pinch_widths_m).
+  std::vector<double> authorised_widths_m;
 };
 
 // Demonstrations of `area` on object `object` of the cell at the protocol's first `n`
@@ -243,13 +246,16 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
 CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const agent::geometry::RobotModel& robot,
                        std::uint64_t agent_seed, const ClutterGroup& g);
 
-// The agent's grasp pipeline of a cell: the table height and the protocol's grasp rule.
-learning::GraspPipelineOptions PipelineOpts(const Cell& cell);
+// The agent's grasp pipeline of a cell: the table height, the protocol's grasp rule and the
+// widths of the demonstrated authorised pinches (DemoStats; empty: no chord rules).
+learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const std::vector<double>& pinch_widths_m = {});
 
 // The agent's grasp on a frame (the one grasp pipeline with PipelineOpts): the shape around
 // `centre` (none: all object pixels), the map, the protocol's rule; g is set when the pixel is valid.
 // run (may be null): the pipeline's intermediates, for the report's pictures.
-learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model, const io::RgbdFrame& frame,
+learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model,
+                                  const std::vector<double>& pinch_widths_m,
+                                  const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g, learning::PipelineGrasp* run = nullptr);
 

@@ -2,9 +2,11 @@
 // pixel: a pad of the thesis's argmax + PCA grasp lands on a prohibited neighbour where the
 // gripper-aware grasp's pads press the authorised part only; the tool is centred on the chord;
 // an object wider than the stroke has no grasp; a map with nothing but risky pixels gives a
-// feasible but not accepted grasp; the same inputs give the same grasp.
+// feasible but not accepted grasp; the same inputs give the same grasp; on a screw, the
+// demonstrated pinch's width keeps the pads off its end faces and picks its head over its thread.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "agent/learning/affordance_learner.h"
@@ -192,6 +194,95 @@ TEST(GripperGrasp, DeterministicWithTiesToTheFirstCandidate) {
   EXPECT_TRUE(a.accepted);
   for (const PadPatch& pad : a.pads)
     for (int l : PressedLabels(ex, pad, 1.5)) EXPECT_EQ(l, 1);
+}
+
+// A screw lying on the table, axis along the crop's columns: head 2-3 x 5 px (about 9 x 17.5 mm,
+// G 0.8), thread 12 x 3 px (about 42 x 10.5 mm, G -0.8). The map is off at the object's
+// boundary, as a network's is: the head's two long sides only 0.3, the thread's tip 0.9. Closing
+// along the axis presses the head's end face and the tip: the best rank without a chord limit.
+// The person's pinch spans the head (22 mm): with the chord limit of that pinch, the pads close
+// across the head.
+TEST(GripperGrasp, ChordLimitKeepsThePadsOffTheEndFaces) {
+  PlacedShape screw;
+  screw.primitives.push_back(Rect({0, 0}, {1, 2.5}, true, 1));
+  screw.primitives.push_back(Rect({6.5, 0}, {5.5, 1.5}, true, -1));
+  screw.position = {24, 32};
+  const TrainingExample ex = Rasterize(screw, 64, kMetresPerPx);
+  GraspMap map = MapFromLabels(ex);
+  int tip = 0, top = 64, bottom = -1;
+  for (int row = 0; row < 64; ++row)
+    for (int col = 0; col < 64; ++col)
+      if (ex.shape.at(col, row)) {
+        tip = std::max(tip, col);
+        top = std::min(top, row);
+        bottom = std::max(bottom, row);
+      }
+  for (int row = 0; row < 64; ++row)
+    for (int col = 0; col < 64; ++col) {
+      float& v = map.values[static_cast<std::size_t>(row) * 64 + col];
+      if (ex.shape.at(col, row) && col == tip) v = 0.9f;
+      if (ex.shape.at(col, row) && (row == top || row == bottom)) v = 0.3f;
+    }
+
+  const GripperGrasp free = GripperAwareGrasp(ex.shape, map);
+  ASSERT_TRUE(free.pixel.valid);
+  EXPECT_TRUE(free.accepted);
+  EXPECT_GT(std::abs(std::cos(free.pixel.closing_angle_rad)), std::cos(M_PI / 4));  // along the axis
+  EXPECT_GT(free.chord_m, 0.04);  // head face to thread tip
+
+  GripperGraspOptions o;
+  o.pinch_widths_m = {0.022};
+  o.width_weight = 0.0;  // the chord limit alone
+  const GripperGrasp held = GripperAwareGrasp(ex.shape, map, o);
+  ASSERT_TRUE(held.pixel.valid);
+  EXPECT_TRUE(held.accepted);
+  EXPECT_TRUE(held.short_chord);
+  EXPECT_LE(held.chord_m, o.chord_factor * 0.022);
+  EXPECT_LT(std::abs(std::cos(held.pixel.closing_angle_rad)), std::cos(M_PI / 4));  // across it
+  for (const PadPatch& pad : held.pads)
+    for (int l : PressedLabels(ex, pad, 0.5)) EXPECT_EQ(l, 1);
+
+  // A limit no candidate meets: the best chord still closes, not accepted.
+  o.pinch_widths_m = {0.003};
+  const GripperGrasp none = GripperAwareGrasp(ex.shape, map, o);
+  ASSERT_TRUE(none.pixel.valid);
+  EXPECT_FALSE(none.accepted);
+  EXPECT_FALSE(none.short_chord);
+}
+
+// Where the map cannot tell a screw's head from its thread (G flat over the screw), the chord
+// that matches the person's pinch width (the head, 17.5 mm) wins over the thread's (10.5 mm).
+TEST(GripperGrasp, PinchWidthPicksThePartThePersonHeld) {
+  PlacedShape screw;
+  screw.primitives.push_back(Rect({0, 0}, {1, 2.5}, true, 1));
+  screw.primitives.push_back(Rect({6.5, 0}, {5.5, 1.5}, true, -1));
+  screw.position = {24, 32};
+  const TrainingExample ex = Rasterize(screw, 64, kMetresPerPx);
+  GraspMap flat = MapFromLabels(ex);
+  for (std::size_t i = 0; i < flat.values.size(); ++i) flat.values[i] = ex.shape.pixels[i] ? 0.1f : 0.0f;
+  GripperGraspOptions o;
+  o.pinch_widths_m = {PinchWidth({0, 0, 0}, {0.0175 + 0.014, 0, 0}, 0.007)};
+  const GripperGrasp g = GripperAwareGrasp(ex.shape, flat, o);
+  ASSERT_TRUE(g.pixel.valid);
+  EXPECT_NEAR(g.chord_m, 0.0175, 0.004);
+  for (const PadPatch& pad : g.pads)
+    for (int l : PressedLabels(ex, pad, 0.5)) EXPECT_EQ(l, 1);
+  o.pinch_widths_m = {0.0105};  // a pinch of the thread: the pads close on the thread
+  const GripperGrasp t = GripperAwareGrasp(ex.shape, flat, o);
+  for (const PadPatch& pad : t.pads)
+    for (int l : PressedLabels(ex, pad, 0.5)) EXPECT_EQ(l, -1);
+}
+
+TEST(GripperGrasp, PinchWidth) {
+  EXPECT_NEAR(PinchWidth({0, 0, 0}, {0.036, 0, 0}, 0.007), 0.022, 1e-12);
+  EXPECT_EQ(PinchWidth({0, 0, 0}, {0.01, 0, 0}, 0.007), 0.0);
+  const TrainingExample ex = HeadOnHandle();
+  GripperGraspOptions o;
+  o.pinch_widths_m = {0.0};  // ignored: as if no pinch were known
+  const GripperGrasp a = GripperAwareGrasp(ex.shape, MapFromLabels(ex), o);
+  const GripperGrasp b = GripperAwareGrasp(ex.shape, MapFromLabels(ex));
+  EXPECT_EQ(a.rank, b.rank);
+  EXPECT_EQ(a.pixel.image_px, b.pixel.image_px);
 }
 
 TEST(GripperGrasp, RejectsBadInput) {
