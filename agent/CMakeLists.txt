@@ -38,6 +38,7 @@ add_library(irl_agent STATIC
   cognition/scene_model.cc
   cognition/dialogue.cc
   cognition/speech_repair.cc
+  cognition/word_learning.cc
   cognition/grasp_learning.cc
   cognition/agent_leaves.cc
   cognition/agent_state.cc

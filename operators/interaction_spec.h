@@ -35,10 +35,19 @@ inline const std::vector<std::string>& PriorSkills() {
 struct TaskTeaching {
   std::string goal;                // "the goal is {object} in hand"
   std::vector<std::string> steps;  // "pickup {object}", "putin hand": a task word, then its arguments
+  // Or: another word for a task of the same person's teaching ("deliver" -> "give"): its goal
+  // and steps are that task's, and asked "Is deliver the same as give?" they say yes.
+  std::string same_as;
 };
 
 // The task word of a taught step: its first word ("pickup {object}" -> "pickup").
 inline std::string StepTask(const std::string& step) { return step.substr(0, step.find(' ')); }
+
+struct OperatorSpec;
+
+// The teaching of `task` by `op` with a same_as followed ("deliver" -> give's teaching), or
+// nullptr if they teach no such task.
+const TaskTeaching* ResolvedTeaching(const OperatorSpec& op, const std::string& task);
 
 struct OperatorSpec {
   std::string id;            // "h1"
@@ -89,6 +98,14 @@ struct KnownHuman {
   std::string name;
   std::string dominant_hand;
 };
+
+inline const TaskTeaching* ResolvedTeaching(const OperatorSpec& op, const std::string& task) {
+  const auto it = op.teaching.find(task);
+  if (it == op.teaching.end()) return nullptr;
+  if (it->second.same_as.empty()) return &it->second;
+  const auto target = op.teaching.find(it->second.same_as);
+  return target == op.teaching.end() || !target->second.same_as.empty() ? nullptr : &target->second;
+}
 
 struct InteractionSpec {
   std::vector<OperatorSpec> operators;

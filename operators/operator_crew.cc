@@ -197,7 +197,13 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
         while (words >> w) {
           if (ObjectIndexForWord(world, w) >= 0) request_object_word_ = w;
         }
-        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label, s.task});
+        const OperatorSpec* op = Find(current_);
+        const TaskTeaching* tt = op ? ResolvedTeaching(*op, s.task) : nullptr;
+        const bool hands_over = tt && tt->goal.size() >= 8 && tt->goal.compare(tt->goal.size() - 8, 8, " in hand") == 0;
+        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label, s.task, hands_over});
+        request_text_ = s.text;
+        request_task_ = s.task;
+        request_objects_ = s.objects;
       }
       break;
     }
@@ -326,21 +332,32 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     acts_.push_back({t, Act::Kind::kType, "name=" + op->name});
     acts_.push_back({t + 0.5, Act::Kind::kType, "dominant_hand=" + op->dominant_hand});
   } else if (type == "unknown_goal") {
-    const auto it = op->teaching.find(q.about);
-    if (it != op->teaching.end()) Say(Fill(it->second.goal), t);
+    if (const TaskTeaching* tt = ResolvedTeaching(*op, q.about)) Say(Fill(tt->goal), t);
   } else if (type == "unknown_procedure_step") {
-    const auto it = op->teaching.find(q.about);
-    if (it != op->teaching.end()) {
+    if (const TaskTeaching* tt = ResolvedTeaching(*op, q.about)) {
       // Asked again before the robot took the step ("OK, ..."): the same step again.
       const std::string key = op->id + ":" + q.about;
       std::size_t& k = steps_told_[key];
       if (step_unacknowledged_ == key && k > 0) --k;
-      if (k < it->second.steps.size()) {
-        Say(Fill(it->second.steps[k++]), t);
+      if (k < tt->steps.size()) {
+        Say(Fill(tt->steps[k++]), t);
         step_unacknowledged_ = key;
       }
     }
-  } else if (type == "unknown_object") {
+  } else if (type == "synonym") {
+    const std::size_t eq = q.about.find('=');
+    const auto it = op->teaching.find(q.about.substr(0, eq));
+    const bool same = eq != std::string::npos && it != op->teaching.end() && it->second.same_as == q.about.substr(eq + 1);
+    Say(same ? "yes" : "no", t);
+  } else if (type == "unknown_word" && q.about == request_task_ && !request_task_.empty()) {
+    const TaskTeaching* tt = ResolvedTeaching(*op, q.about);
+    Say(tt ? "a task, " + Fill(tt->goal) : "a task", t);
+  } else if ((type == "unknown_word" || type == "unknown_object") &&
+             std::find(request_objects_.begin(), request_objects_.end(), q.about) == request_objects_.end() &&
+             ObjectIndexForWord(world, q.about) < 0) {
+    // Not a word of what they meant: the robot misheard them.
+    Say("no, I said " + request_text_, t, false);
+  } else if (type == "unknown_object" || type == "unknown_word") {
     const int obj = ObjectIndexForWord(world, q.about);
     if (obj < 0) return;
     const Eigen::Vector3d c = sim::BodyPose(world, state, world.objects()[obj].body).translation();
@@ -349,7 +366,7 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     const double above = std::max(kPointAboveM, TopHeight(world.spec().objects[obj].model) + kPointClearanceM);
     point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + above) + Jitter(0.004);
     point.thumb_visible = false;
-    point.phrase = "this is the " + q.about;
+    point.phrase = (type == "unknown_word" ? "an object, this is the " : "this is the ") + q.about;
     demo_ = {point};
     demo_final_phrase_.clear();
     demo_stage_ = 0;

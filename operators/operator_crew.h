@@ -10,6 +10,12 @@
 //   missing_affordance /   -> pinch the authorised part with the thumb and index markers and say
 //   uncertain_prediction      "take it here by the {part}"; once the robot acknowledges, the
 //                             prohibited part and "not here"; then "ok that is it"
+//   unknown_word           -> the task word of their request: "a task, the goal is ..." (their
+//                             goal phrase); one of its object words: point at it and say "an
+//                             object, this is the {word}"; a word they did not say: "no, I said
+//                             <their request>" (also to unknown_object about such a word)
+//   synonym                -> "<word>=<task>": "yes" if they teach <word> as the same as <task>,
+//                             else "no"
 //   unclear_speech         -> repeat what they last said
 //   unclear_word           -> "after:<w>": say the one word that followed <w> in what they last
 //                             said (the first word if <w> is empty); "confirm:<words>": "yes" if
@@ -59,6 +65,7 @@ struct RequestRecord {
   double finished_s = 0.0;
   std::string label;            // the script step's case label ("" if none)
   std::string task;             // the task word the person means (ScriptStep::task)
+  bool hands_over = false;      // they taught it with a goal "... in hand" (give, deliver, ...)
 };
 
 // The wrist camera's depth noise the script has switched on (ScriptStep::kSensor).
@@ -146,6 +153,9 @@ class OperatorCrew {
   std::vector<io::KeyboardEntry> out_keys_;
   std::string last_said_;        // for repeats
   std::string request_object_word_;  // the object of the current request ("screwdriver")
+  std::string request_text_;         // the current request as said, its task and object words
+  std::string request_task_;         // (ScriptStep::task, objects: what the person means)
+  std::vector<std::string> request_objects_;
   std::map<std::string, std::size_t> steps_told_;  // per operator:task, steps the robot took ("OK, ...")
   std::string step_unacknowledged_;                // operator:task whose last told step awaits "OK, ..."
   std::vector<Handover> handovers_;

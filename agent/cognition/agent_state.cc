@@ -100,6 +100,7 @@ void IrlAgent::LoadState(const json& state) {
   procedural_ = std::move(proc);
   perceptual_ = std::move(perc);
   part_words_ = std::move(parts);
+  RefreshVocabulary();  // the words people taught are the semantic memory's
   networks_.clear();
   estimators_.clear();
 }

@@ -15,12 +15,6 @@
 namespace irl::agent::cognition {
 using nlohmann::json;
 
-namespace {
-
-constexpr double kPointingRadiusM = 0.06;     // the pointed-at object is within this (xy) of the index tip
-
-}  // namespace
-
 void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::AgentOutput& out) {
   std::string text;
   const std::string task_obj =
@@ -48,6 +42,14 @@ void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::A
     case ImpasseType::kUnclearSpeech:
       text = "Sorry, I did not understand. Can you repeat?";
       break;
+    case ImpasseType::kUnknownWord:
+      text = "I do not know '" + about + "'. Is it a task or an object?";
+      break;
+    case ImpasseType::kSynonym: {
+      const std::size_t eq = about.find('=');
+      text = "Is " + about.substr(0, eq) + " the same as " + about.substr(eq + 1) + "?";
+      break;
+    }
     case ImpasseType::kUnclearWord:
       if (about.rfind("confirm:", 0) == 0) text = "Did you say '" + about.substr(8) + "'?";
       else if (about == "after:") text = "I did not get your first word. Can you say just that word?";
@@ -123,18 +125,7 @@ void IrlAgent::Listen(const io::Heard& heard, double now, io::AgentOutput& out) 
       HandleAnswer(u, now, out);
       continue;
     }
-    if (u.intent == language::Intent::kCommand && !u.verb.empty()) {
-      Request r;
-      r.task = u.verb;
-      r.args = u.objects;
-      if (r.args.empty() && !u.location.empty()) r.args.push_back(u.location);
-      r.human_key = CurrentHumanKey();
-      queue_.push_back(r);
-      last_request_text_ = u.text;
-      Trace({{"request", ToString(r)}});
-    } else {
-      Ask(ImpasseType::kUnclearSpeech, "not a request", now, out);
-    }
+    HearRequest(u, now, out);
   }
 }
 
@@ -161,6 +152,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       const int loc = semantic_.AddConcept(memory::ConceptKind::kLocation, u.location, {u.location}, "prior");
       semantic_.Relate(task, "goal_of", loc);
       if (!procedural_.Find(p.about)) procedural_.Add({p.about, {"?obj"}, false, {}, nullptr, Learned(now)});
+      RefreshVocabulary();
       learned_.push_back({{"kind", "goal"}, {"task", p.about}, {"goal", knowledge::ToString(general)}, {"time_s", now}});
       Trace({{"memory", "semantic"}, {"write", "goal of " + p.about + " = " + knowledge::ToString(general)}});
       Say("I see: the goal of " + p.about + " is " + knowledge::ToString(knowledge::Bind(general, bind)) + ".",
@@ -194,36 +186,13 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
     case ImpasseType::kUnknownObject: {
       const bool names_it = std::find(u.objects.begin(), u.objects.end(), p.about) != u.objects.end();
       if (!names_it) return reask();
-      const SceneObject* best = nullptr;
-      double best_d = kPointingRadiusM;
-      if (percepts_.index_B) {
-        for (const SceneObject& o : scene_) {
-          const double d = (o.proto.centroid_B.head<2>() - percepts_.index_B->head<2>()).norm();
-          if (d < best_d) {
-            best_d = d;
-            best = &o;
-          }
-        }
-      }
+      const SceneObject* best = PointedObject();
       if (!best) {
         Say("I cannot see where you are pointing.", "say", now, out);
         return reask();
       }
-      const knowledge::ObjectAppearance a = AppearanceOf(best->proto);
-      perceptual_.LearnAppearance(p.about, a);
-      semantic_.AddConcept(memory::ConceptKind::kObject, p.about, {p.about}, Learned(now));
-      const int e = EntityFor(memory::EntityKind::kPhysicalObject, p.about);
-      working_.SetLocation(e, best->proto.centroid_B);
-      learned_.push_back({{"kind", "object"}, {"object", p.about},
-                          {"appearance", {{"mean_rgb", {a.mean_rgb[0], a.mean_rgb[1], a.mean_rgb[2]}},
-                                          {"height_m", a.height_m}, {"length_m", a.length_m}, {"width_m", a.width_m}}},
-                          {"time_s", now}});
-      Trace({{"memory", "perceptual"}, {"write", "appearance of " + p.about}});
-      scene_fresh_ = false;  // recognise again with the new model
-      for (SceneObject& o : scene_) {
-        if (&o == best) o.word = p.about;
-      }
-      Say("Thank you, I will remember the " + p.about + ".", "say", now, out);
+      const std::string word = p.about;
+      LearnObject(word, *best, now, out);
       pending_.reset();
       RebuildTree();
       return;
@@ -283,6 +252,9 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       Say(authorised ? "I see, here." : "I see, not there.", "say", now, out);
       return;
     }
+    case ImpasseType::kUnknownWord:
+    case ImpasseType::kSynonym:
+      return HandleWordAnswer(u, now, out);
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord:
       return;

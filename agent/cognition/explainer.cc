@@ -30,6 +30,13 @@ std::string Waiting(ImpasseType q, const std::string& about) {
     case ImpasseType::kMissingAffordance: return "I am waiting for you to show me where to take the " + about + ".";
     case ImpasseType::kUncertainPrediction:
       return "I am not sure where to take the " + about + ": I am waiting for you to show me.";
+    case ImpasseType::kUnknownWord:
+      return "I am waiting for you to tell me whether " + about + " is a task or an object.";
+    case ImpasseType::kSynonym: {
+      const std::size_t eq = about.find('=');
+      return "I am waiting for you to tell me whether " + about.substr(0, eq) + " is the same as " +
+             (eq == std::string::npos ? std::string("what I know") : about.substr(eq + 1)) + ".";
+    }
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord: break;
   }

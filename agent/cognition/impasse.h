@@ -18,10 +18,14 @@ enum class ImpasseType {
   kUnclearSpeech,         // a word outside the vocabulary or low STT confidence -> repeat
   kUncertainPrediction,   // the trust method says the grasp is risky -> demonstration
   kUnclearWord,           // two repeats did not help: one word, or a yes/no on what was heard
+  kUnknownWord,           // a content word of a request outside the vocabulary -> "a task, the goal is ..."
+                          //                                                     or "an object" and pointing
+  kSynonym,               // a new task word taught with a known task's goal  -> yes / no
 };
 
 // "unknown_human", "unknown_goal", "unknown_object", "unknown_procedure_step",
-// "missing_affordance", "unclear_speech", "uncertain_prediction", "unclear_word".
+// "missing_affordance", "unclear_speech", "uncertain_prediction", "unclear_word", "unknown_word",
+// "synonym".
 const char* ImpasseName(ImpasseType type);
 std::optional<ImpasseType> ImpasseFromName(const std::string& name);
 const std::vector<std::string>& ImpasseNames();  // in enum order

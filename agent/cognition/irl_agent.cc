@@ -29,7 +29,8 @@ std::string Fixed3(double v) {
 IrlAgent::IrlAgent(const IrlAgentConfig& config)
     : config_(config),
       model_(std::make_unique<geometry::RobotModel>(config.body.urdf_path)),
-      parser_(language::Lexicon::Workshop(), config.parser),
+      prior_lexicon_(language::Lexicon::Load(VocabularyFile(config))),
+      parser_(prior_lexicon_, config.parser),
       gate_(config.trust) {
   if (const std::string bad = ValidateTrustConfig(config_.trust); !bad.empty()) {
     throw std::invalid_argument("IrlAgentConfig::trust: " + bad);
@@ -179,9 +180,17 @@ void IrlAgent::Act(const io::Observation& obs, io::AgentOutput& out) {
     pending_.reset();
     FinishRequest(false, "Sorry, I give up " + ToString(*request_) + ".", now, out);
   }
+  if (pending_ && held_ && pending_->asked > kMaxAsksPerItem) {  // a held request: drop it
+    const std::string text = *held_;
+    pending_.reset();
+    held_.reset();
+    Say("Sorry, I give up \"" + text + "\".", "done", now, out);
+  }
   if (pending_ && now - pending_->asked_s > config_.answer_timeout_s) {
     const Pending p = *pending_;
     Ask(p.type, p.about, now, out);  // nobody answered: ask again
+    pending_->goal = p.goal;
+    pending_->goal_object = p.goal_object;
   }
   if (!request_ && !pending_ && !queue_.empty()) {
     const Request r = queue_.front();

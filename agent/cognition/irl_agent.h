@@ -13,7 +13,8 @@
 // tick), scene_model.cc (sensing, the scene model, where to look), dialogue.cc (questions,
 // identification, listening, answers, explanations), grasp_learning.cc (grasps from the
 // learned preferences, training from demonstrations), agent_leaves.cc (the skill leaves'
-// conditions and actions), agent_state.cc (state save/load, reports).
+// conditions and actions), agent_state.cc (state save/load, reports), word_learning.cc (the
+// vocabulary: prior words and the words people teach).
 #pragma once
 
 #include <cstdint>
@@ -57,6 +58,9 @@ struct IrlAgentConfig {
   AgentConfig body;                                   // URDF, table, workspace, seed
   Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();  // scene camera (optical frame) in B
   language::ParserOptions parser;
+  // The prior vocabulary (agent/language/lexicon.h): assets/agent/vocabulary.json. Empty: the
+  // file agent/vocabulary.json of the assets folder that holds the URDF's folder.
+  std::string vocabulary_file;
   std::vector<knowledge::Human> known_humans;         // prior knowledge: the database of people
   double answer_timeout_s = 20.0;                     // a question unanswered this long is asked again
   // How a person's grasp preference is learned from their demonstrations: "cnn" (the
@@ -72,6 +76,9 @@ struct IrlAgentConfig {
   // default) trusts every grasp, as the agent of chapter 6 did.
   TrustConfig trust;
 };
+
+// The prior vocabulary file of a configuration (IrlAgentConfig::vocabulary_file or its default).
+std::string VocabularyFile(const IrlAgentConfig& config);
 
 // What the agent perceived this tick (from its own detectors).
 struct Percepts {
@@ -159,6 +166,9 @@ class IrlAgent : public SkillContext {
     // Demonstrations under way (missing affordance).
     std::vector<memory::AffordanceDemo> demos;
     std::string part_word;  // "by the head": the part named with the authorised demonstration
+    // A new task word's goal awaiting the answer to "is it the same as ...?" (synonym).
+    std::optional<knowledge::Goal> goal;
+    std::string goal_object;  // the object word it was stated with
   };
 
   void Sense(const io::Observation& obs);
@@ -174,6 +184,21 @@ class IrlAgent : public SkillContext {
   void AskTargeted(double now, io::AgentOutput& out);
   bool AnswersPending(const language::ParsedUtterance& u) const;  // a complete answer to pending_
   void GiveUpUnderstanding(double now, io::AgentOutput& out);
+  // Word learning (word_learning.cc): the vocabulary is the prior one plus the words of the
+  // semantic memory; a request with words outside it is held while the agent asks about them.
+  void RefreshVocabulary();
+  language::UtteranceParser ListeningParser() const;  // parser_, plus the word of a pending pointing
+  void HearRequest(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
+  void HandleWordAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
+  void RehearHeld(double now, io::AgentOutput& out);
+  // "no, I said give screwdriver" to a question about a word: the words after the denial.
+  std::optional<std::string> Denial(const std::string& text) const;
+  void LearnTask(const std::string& word, const std::optional<knowledge::Goal>& goal, const std::string& object,
+                 double now, io::AgentOutput& out);
+  // The scene object the index fingertip points at (within kPointingRadiusM), or none.
+  const SceneObject* PointedObject() const;
+  void LearnObject(const std::string& word, const SceneObject& o, double now, io::AgentOutput& out);
+  void CancelRequest(double now);  // a misheard request: dropped without a word to the person
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);
   void RebuildTree();
@@ -216,7 +241,8 @@ class IrlAgent : public SkillContext {
   std::unique_ptr<geometry::RobotModel> model_;
   std::unique_ptr<MotorController> motor_;
   io::JointVector q_observation_{};
-  language::UtteranceParser parser_;
+  language::Lexicon prior_lexicon_;  // assets/agent/vocabulary.json
+  language::UtteranceParser parser_;  // prior_lexicon_ + the words of semantic_
   memory::SemanticMemory semantic_;
   memory::ProceduralMemory procedural_;
   memory::PerceptualMemory perceptual_;
@@ -249,6 +275,9 @@ class IrlAgent : public SkillContext {
     int slot = -1;  // the position asked for; -1: a confirmation of the merged words
   };
   std::optional<SpeechRepair> repair_;
+  // A request heard with words outside the vocabulary, held while the agent asks about them.
+  std::optional<std::string> held_;
+  int word_denials_ = 0;  // "no, I said ..." in a row: the words asked about were misheard
   std::deque<Request> queue_;
   std::optional<Request> request_;
   std::unique_ptr<bt::NodeRegistry> registry_;

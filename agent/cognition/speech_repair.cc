@@ -30,11 +30,43 @@ namespace {
 
 constexpr int kMaxRepeats = 2;   // requests to repeat one utterance
 constexpr int kMaxTargeted = 3;  // targeted questions on one utterance, then give up
+constexpr int kMaxWordDenials = 3;  // "no, I said ..." in a row to questions about words, then give up
 
 }  // namespace
 
 std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& s, double now, io::AgentOutput& out) {
   const double min_conf = config_.parser.min_confidence;
+  const language::UtteranceParser listening = ListeningParser();  // + the word of a pending pointing
+  // Merged hearings of a request may hold new words heard alike twice (hearing_merge.h).
+  const auto parse_merged = [&](const std::string& text) {
+    language::ParsedUtterance m = listening.Parse(text, 1.0);
+    if (m.intent != language::Intent::kRepeat || pending_) return m;
+    language::ParsedUtterance o = listening.ParseOpen(text, 1.0);
+    const bool request = o.intent == language::Intent::kCommand ||
+                         (o.intent == language::Intent::kInformation && o.kind.empty());
+    return request ? o : m;
+  };
+  // "no, I said give screwdriver" to a question about a word (word_learning.cc).
+  const bool word_question = pending_ && (pending_->type == ImpasseType::kUnknownWord ||
+                                          pending_->type == ImpasseType::kUnknownObject);
+  if (word_question && !(repair_ && repair_->awaiting_targeted)) {
+    if (const std::optional<std::string> rest = Denial(s.text)) {
+      Trace({{"heard", s.text}, {"denies", pending_->about}});
+      const bool cancel = pending_->type == ImpasseType::kUnknownObject;
+      pending_.reset();
+      held_.reset();
+      repair_.reset();
+      if (cancel) CancelRequest(now);
+      if (++word_denials_ > kMaxWordDenials) {
+        word_denials_ = 0;
+        GiveUpUnderstanding(now, out);
+        return std::nullopt;
+      }
+      io::Speech again = s;
+      again.text = *rest;
+      return Understand(again, now, out);
+    }
+  }
   if (repair_ && repair_->awaiting_targeted) {
     SpeechRepair& r = *repair_;
     r.awaiting_targeted = false;
@@ -42,14 +74,14 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     const bool confident = s.confidence >= min_conf;
     Trace({{"heard", s.text}, {"reply_to", r.slot >= 0 ? "unclear_word" : "confirmation"}});
     if (r.slot >= 0) {
-      if (words.size() == 1 && parser_.lexicon().KnowsWord(words[0])) {
+      if (words.size() == 1 && listening.lexicon().KnowsWord(words[0])) {
         r.merged.words[static_cast<std::size_t>(r.slot)] = words[0];
         r.merged.grades[static_cast<std::size_t>(r.slot)] =
             confident ? language::SlotGrade::kSure : language::SlotGrade::kDoubtful;
       }
     } else {
       // A closed question: a yes or a no in the vocabulary counts whatever its confidence.
-      const language::ParsedUtterance a = parser_.Parse(s.text, 1.0);
+      const language::ParsedUtterance a = listening.Parse(s.text, 1.0);
       if (a.intent == language::Intent::kNo) {  // misheard: start the hearings again
         r.hearings.clear();
         r.merged = {};
@@ -63,7 +95,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
       }
     }
     if (r.merged.AllSure()) {
-      language::ParsedUtterance u = parser_.Parse(r.merged.Text(), 1.0);
+      language::ParsedUtterance u = parse_merged(r.merged.Text());
       if (u.intent != language::Intent::kRepeat) {
         Trace({{"understood", r.merged.Text()}, {"intent", language::IntentName(u.intent)}});
         repair_.reset();
@@ -75,22 +107,36 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     AskTargeted(now, out);
     return std::nullopt;
   }
-  language::ParsedUtterance u = parser_.Parse(s);
+  // An answer that teaches a word may hold new words ("a task, the goal is screwdriver in hand").
+  const bool open = pending_ && (pending_->type == ImpasseType::kUnknownWord || pending_->type == ImpasseType::kUnknownGoal);
+  language::ParsedUtterance u = open ? listening.ParseOpen(s.text, s.confidence) : listening.Parse(s);
   Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
   if (u.intent != language::Intent::kRepeat) {
     repair_.reset();
     return u;
   }
+  // A confident request with words outside the vocabulary: new words, or misheard ones (the
+  // questions about them tell, word_learning.cc).
+  if (!pending_ && s.confidence >= min_conf && !u.unknown_words.empty()) {
+    language::ParsedUtterance o = listening.ParseOpen(s.text, s.confidence);
+    const bool request = o.intent == language::Intent::kCommand ||
+                         (o.intent == language::Intent::kInformation && o.kind.empty());
+    if (request) {
+      Trace({{"understood", s.text}, {"intent", language::IntentName(o.intent)}, {"new_words", o.unknown_words}});
+      repair_.reset();
+      return o;
+    }
+  }
   if (!repair_) repair_.emplace(SpeechRepair{});
   SpeechRepair& r = *repair_;
   r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
-  r.merged = language::MergeHearings(parser_.lexicon(), r.hearings, min_conf);
+  r.merged = language::MergeHearings(listening.lexicon(), r.hearings, min_conf);
   if (pending_) {
     std::string sure;
     for (std::size_t i = 0; i < r.merged.words.size(); ++i) {
       if (r.merged.grades[i] == language::SlotGrade::kSure) sure += (sure.empty() ? "" : " ") + r.merged.words[i];
     }
-    language::ParsedUtterance m = parser_.Parse(sure, 1.0);
+    language::ParsedUtterance m = listening.Parse(sure, 1.0);
     if (AnswersPending(m)) {
       Trace({{"understood", sure}, {"intent", language::IntentName(m.intent)}, {"from", "sure words"}});
       repair_.reset();
@@ -98,7 +144,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     }
   }
   if (r.hearings.size() > 1 && r.merged.AllSure()) {
-    language::ParsedUtterance m = parser_.Parse(r.merged.Text(), 1.0);
+    language::ParsedUtterance m = parse_merged(r.merged.Text());
     if (m.intent != language::Intent::kRepeat) {
       Trace({{"understood", r.merged.Text()}, {"intent", language::IntentName(m.intent)}});
       repair_.reset();
@@ -131,6 +177,10 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
     case ImpasseType::kMissingAffordance:
     case ImpasseType::kUncertainPrediction:
       return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes;
+    case ImpasseType::kUnknownWord:
+      return !u.kind.empty();
+    case ImpasseType::kSynonym:
+      return u.intent == Intent::kYes || u.intent == Intent::kNo;
     case ImpasseType::kUnknownHuman:
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord:
@@ -165,6 +215,7 @@ void IrlAgent::GiveUpUnderstanding(double now, io::AgentOutput& out) {
     return;
   }
   pending_.reset();
+  held_.reset();
   Say("Sorry, I cannot understand you. Please ask me again later.", "done", now, out);
 }
 

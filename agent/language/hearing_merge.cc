@@ -44,9 +44,10 @@ MergedHearing MergeHearings(const Lexicon& lexicon, const std::vector<Hearing>& 
     std::map<std::string, int> votes;  // in-vocabulary word -> hearings that heard it here
     std::string confident, doubtful;
     for (const Hearing& h : hearings) {
-      if (h.words.size() != n || !lexicon.KnowsWord(h.words[i])) continue;
+      if (h.words.size() != n) continue;
       const std::string& w = h.words[i];
       ++votes[w];
+      if (!lexicon.KnowsWord(w)) continue;  // a word outside the vocabulary is sure only heard twice
       if (h.confidence >= min_confidence) confident = w;  // the latest confident hearing wins
       else doubtful = w;
     }

@@ -5,7 +5,8 @@
 // part: a dropped word shifts the positions) and each position is graded:
 //
 //   sure      an in-vocabulary word heard in a hearing with confidence >= the threshold, or
-//             the same in-vocabulary word heard in two hearings (two recognitions agree);
+//             the same word heard in two hearings (two recognitions agree; a word outside the
+//             vocabulary heard twice is a new word, whose kind the agent then asks about);
 //   doubtful  an in-vocabulary word heard once, below the confidence threshold;
 //   lost      no hearing has an in-vocabulary word there.
 //

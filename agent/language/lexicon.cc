@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <set>
 #include <sstream>
+
+#include "sim/io/json_path.h"
 
 namespace irl::agent::language {
 
@@ -16,52 +19,83 @@ const char* PartOfSpeechName(PartOfSpeech pos) {
     case PartOfSpeech::kNo: return "no";
     case PartOfSpeech::kQuestion: return "question";
     case PartOfSpeech::kGoalMarker: return "goal";
+    case PartOfSpeech::kKind: return "kind";
     case PartOfSpeech::kFunction: return "function";
   }
   return "function";
 }
 
-Lexicon Lexicon::Workshop() {
+std::optional<PartOfSpeech> PartOfSpeechFromName(const std::string& name) {
+  for (PartOfSpeech p : {PartOfSpeech::kVerb, PartOfSpeech::kNoun, PartOfSpeech::kPreposition, PartOfSpeech::kYes,
+                         PartOfSpeech::kNo, PartOfSpeech::kQuestion, PartOfSpeech::kGoalMarker, PartOfSpeech::kKind,
+                         PartOfSpeech::kFunction}) {
+    if (name == PartOfSpeechName(p)) return p;
+  }
+  return std::nullopt;
+}
+
+Lexicon Lexicon::FromJson(const nlohmann::json& doc, const std::string& file) {
+  const auto fail = [&](const std::string& path, const std::string& what) {
+    throw io::JsonInputError(file, path, what);
+  };
+  const auto string_at = [&](const nlohmann::json& o, const std::string& key, const std::string& path) {
+    if (!o.contains(key)) fail(io::JsonPathKey(path, key), "missing");
+    if (!o[key].is_string()) fail(io::JsonPathKey(path, key), "expected a string");
+    return o[key].get<std::string>();
+  };
+  const auto keys = [&](const nlohmann::json& o, std::initializer_list<const char*> allowed, const std::string& path) {
+    if (!o.is_object()) fail(path, "expected an object");
+    for (const auto& [k, v] : o.items()) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || k == a;
+      if (!ok) fail(io::JsonPathKey(path, k), "unknown key");
+    }
+  };
+  keys(doc, {"format", "version", "description", "entries"}, "");
+  if (string_at(doc, "format", "") != "irlbench-vocabulary") fail("format", "expected \"irlbench-vocabulary\"");
+  if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<long long>() != 1) {
+    fail("version", "expected 1");
+  }
+  if (!doc.contains("entries") || !doc["entries"].is_array()) fail("entries", "expected an array");
   Lexicon l;
-  using P = PartOfSpeech;
-  // Tasks and actions (table 6.2 prior skills, the "give" task, paraphrases).
-  for (const char* w : {"give", "hand me", "hand over", "pass", "pass me", "bring", "bring me", "fetch"})
-    l.Add(w, P::kVerb, "give");
-  for (const char* w : {"pickup", "pick up", "pick", "grasp", "grab", "take", "lift"}) l.Add(w, P::kVerb, "pickup");
-  for (const char* w : {"putin", "put in", "put", "place", "drop", "release"}) l.Add(w, P::kVerb, "putin");
-  for (const char* w : {"point", "look", "show"}) l.Add(w, P::kVerb, "look");
-  l.Add("stop", P::kVerb, "stop");
-  // Objects of the library (nouns; an object word is known to the vocabulary even before the
-  // agent has learned what the object looks like: that is an "unknown object" impasse, not a
-  // request to repeat).
-  for (const char* w : {"screwdriver", "screwdrivers", "screw driver"}) l.Add(w, P::kNoun, "screwdriver");
-  for (const char* w : {"wrench", "wrenches", "socket wrench", "ratchet", "spanner"}) l.Add(w, P::kNoun, "wrench");
-  for (const char* w : {"pliers", "plier", "pincers"}) l.Add(w, P::kNoun, "pliers");
-  for (const char* w : {"bulb", "bulbs", "light bulb", "lightbulb", "lamp"}) l.Add(w, P::kNoun, "bulb");
-  for (const char* w : {"cup", "cups", "mug"}) l.Add(w, P::kNoun, "cup");
-  for (const char* w : {"screw", "screws", "bolt"}) l.Add(w, P::kNoun, "screw");
-  for (const char* w : {"hammer", "box", "tool", "object", "thing"}) l.Add(w, P::kNoun, w);
-  // Locations and parts.
-  for (const char* w : {"hand", "hands", "palm"}) l.Add(w, P::kNoun, "hand");
-  for (const char* w : {"table", "workspace", "bench"}) l.Add(w, P::kNoun, "table");
-  for (const char* w : {"handle", "head", "shaft", "foot", "glass", "body", "thread", "handles", "tip", "end", "other end"})
-    l.Add(w, P::kNoun, w);
-  l.Add("left", P::kNoun, "left");
-  l.Add("right", P::kNoun, "right");
-  // Relations.
-  for (const char* w : {"in", "into", "inside"}) l.Add(w, P::kPreposition, "in");
-  for (const char* w : {"on", "onto"}) l.Add(w, P::kPreposition, "on");
-  l.Add("by", P::kPreposition, "by");
-  // Answers and questions.
-  for (const char* w : {"yes", "yeah", "yep", "correct", "ok", "okay", "sure"}) l.Add(w, P::kYes, "yes");
-  for (const char* w : {"no", "nope", "wrong", "not"}) l.Add(w, P::kNo, "no");
-  for (const char* w : {"why", "what", "how"}) l.Add(w, P::kQuestion, w);
-  l.Add("goal", P::kGoalMarker, "goal");
-  for (const char* w : {"the", "a", "an", "me", "my", "to", "is", "it", "please", "can", "you", "could",
-                        "would", "i", "want", "need", "this", "that", "here", "now", "then", "of",
-                        "are", "doing", "do", "and", "up", "over", "should", "be", "its", "your", "with"})
-    l.Add(w, P::kFunction, w);
+  const nlohmann::json& entries = doc["entries"];
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const std::string path = io::JsonPathIndex("entries", i);
+    const nlohmann::json& e = entries[i];
+    keys(e, {"pos", "lemma", "words"}, path);
+    const std::string pos_name = string_at(e, "pos", path);
+    const std::optional<PartOfSpeech> pos = PartOfSpeechFromName(pos_name);
+    if (!pos) fail(io::JsonPathKey(path, "pos"), "unknown part of speech \"" + pos_name + "\"");
+    const std::string lemma = string_at(e, "lemma", path);
+    if (lemma.empty() && *pos != PartOfSpeech::kFunction) fail(io::JsonPathKey(path, "lemma"), "empty");
+    const std::string wpath = io::JsonPathKey(path, "words");
+    if (!e.contains("words") || !e["words"].is_array() || e["words"].empty()) fail(wpath, "expected a non-empty array");
+    for (std::size_t k = 0; k < e["words"].size(); ++k) {
+      const nlohmann::json& w = e["words"][k];
+      if (!w.is_string()) fail(io::JsonPathIndex(wpath, k), "expected a string");
+      const std::string word = w.get<std::string>();
+      std::string joined;
+      for (const std::string& part : Words(word)) joined += (joined.empty() ? "" : " ") + part;
+      if (joined.empty() || joined != word) {
+        fail(io::JsonPathIndex(wpath, k), "expected lower-case words separated by single spaces, found \"" + word + "\"");
+      }
+      if (l.Find(word)) fail(io::JsonPathIndex(wpath, k), "\"" + word + "\" is listed twice");
+      l.Add(word, *pos, lemma.empty() ? word : lemma);
+    }
+  }
   return l;
+}
+
+Lexicon Lexicon::Load(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw io::JsonInputError(file, "", "cannot be read");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::JsonInputError(file, "", std::string("not JSON: ") + e.what());
+  }
+  return FromJson(doc, file);
 }
 
 void Lexicon::Add(const std::string& word, PartOfSpeech pos, const std::string& lemma) {

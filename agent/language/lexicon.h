@@ -1,14 +1,27 @@
 // The domain vocabulary (thesis 6.2.1): the "predefined base of written words" against which
-// recognised speech is checked. A word outside it, or a low STT confidence, makes the agent
-// ask the operator to repeat. Each word has a part of speech (thesis 3.1: verbs -> tasks and
+// recognised speech is checked. Each word has a part of speech (thesis 3.1: verbs -> tasks and
 // actions, nouns -> objects and locations, prepositions -> relations) and a canonical lemma,
-// so that paraphrases ("hand me", "pick up", "put it in") map to the same symbols.
+// so that paraphrases ("pick up", "put it in") map to the same symbols.
+//
+// The prior vocabulary is data: assets/agent/vocabulary.json (format below, read by
+// Lexicon::FromJson), holding only function words, answers, question words and the prior
+// knowledge of thesis table 6.2 (the skills pickup and putin, the locations they take, object
+// parts and hand sides). The words people teach (task words from the goal they are taught with,
+// object words from pointing, synonyms) live in the semantic memory and are added on top of it
+// by the agent (agent/cognition/vocabulary.cc):
+//
+//   {"format": "irlbench-vocabulary", "version": 1, "description": "...",
+//    "entries": [{"pos": "verb", "lemma": "pickup", "words": ["pickup", "pick up", ...]}, ...]}
+//
+// pos is a PartOfSpeechName; a function entry's lemma may be "" (each word is its own lemma).
 #pragma once
 
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace irl::agent::language {
 
@@ -20,10 +33,12 @@ enum class PartOfSpeech {
   kNo,
   kQuestion,     // why, what, how
   kGoalMarker,   // "goal": introduces a goal statement
+  kKind,         // "task", "object": the answer to "is it a task or an object?"
   kFunction,     // words that carry no symbol here: the, a, me, please, is, ...
 };
 
 const char* PartOfSpeechName(PartOfSpeech pos);
+std::optional<PartOfSpeech> PartOfSpeechFromName(const std::string& name);
 
 struct LexicalEntry {
   PartOfSpeech pos = PartOfSpeech::kFunction;
@@ -38,8 +53,11 @@ struct Token {
 
 class Lexicon {
  public:
-  // The workshop domain of the thesis: tasks, the tool library, body parts, relations.
-  static Lexicon Workshop();
+  // The vocabulary document (format above). Throws io::JsonInputError (sim/io/json_path.h:
+  // the key path, what is wrong; `file` as given) on a malformed one.
+  static Lexicon FromJson(const nlohmann::json& doc, const std::string& file = "");
+  // Reads and parses the file; io::JsonInputError naming it if it cannot be read or is malformed.
+  static Lexicon Load(const std::string& file);
 
   void Add(const std::string& word, PartOfSpeech pos, const std::string& lemma);
   // Multi-word entries ("pick up", "hand me", "put in") are matched longest first.

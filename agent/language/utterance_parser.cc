@@ -38,6 +38,14 @@ ParsedUtterance UtteranceParser::Parse(const io::Speech& speech) const {
 }
 
 ParsedUtterance UtteranceParser::Parse(const std::string& text, double confidence) const {
+  return ParseTokens(text, confidence, false);
+}
+
+ParsedUtterance UtteranceParser::ParseOpen(const std::string& text, double confidence) const {
+  return ParseTokens(text, confidence, true);
+}
+
+ParsedUtterance UtteranceParser::ParseTokens(const std::string& text, double confidence, bool open) const {
   ParsedUtterance p;
   p.text = text;
   p.confidence = confidence;
@@ -51,7 +59,7 @@ ParsedUtterance UtteranceParser::Parse(const std::string& text, double confidenc
   for (const Token& t : tokens) {
     if (!t.entry) p.unknown_words.push_back(t.surface);
   }
-  if (!p.unknown_words.empty()) {
+  if (!p.unknown_words.empty() && !open) {
     p.repeat_reason = "word(s) outside the domain vocabulary:";
     for (const auto& w : p.unknown_words) p.repeat_reason += " '" + w + "'";
     return p;
@@ -59,6 +67,10 @@ ParsedUtterance UtteranceParser::Parse(const std::string& text, double confidenc
   bool goal = false, yes = false, no = false, after_by = false;
   std::string question;
   for (const Token& t : tokens) {
+    if (!t.entry) {  // open: an unknown word is an object word where it stands
+      p.objects.push_back(t.surface);
+      continue;
+    }
     const LexicalEntry& e = *t.entry;
     switch (e.pos) {
       case PartOfSpeech::kVerb:
@@ -81,6 +93,9 @@ ParsedUtterance UtteranceParser::Parse(const std::string& text, double confidenc
         if (question.empty()) question = e.lemma;
         break;
       case PartOfSpeech::kGoalMarker: goal = true; break;
+      case PartOfSpeech::kKind:
+        if (p.kind.empty()) p.kind = e.lemma;
+        break;
       case PartOfSpeech::kFunction: break;
     }
   }
@@ -97,7 +112,7 @@ ParsedUtterance UtteranceParser::Parse(const std::string& text, double confidenc
     p.intent = Intent::kCommand;
   } else if (yes != no) {
     p.intent = yes ? Intent::kYes : Intent::kNo;
-  } else if (!p.objects.empty() || !p.part.empty() || !p.side.empty() || !p.location.empty()) {
+  } else if (!p.objects.empty() || !p.part.empty() || !p.side.empty() || !p.location.empty() || !p.kind.empty()) {
     p.intent = Intent::kInformation;
   } else {
     p.intent = Intent::kRepeat;

@@ -7,7 +7,14 @@
 //   "pickup screwdriver", "pick up the screwdriver"              -> command pickup(screwdriver)
 //   "putin hand", "put it in my hand"                            -> command putin(hand)
 //   "yes" / "no" / "why" / "what" / "how"                        -> answers and questions
+//   "a task, the goal is screwdriver in hand", "an object, this is the driver"
+//                                                                -> a kind ("task" / "object")
 //   a word outside the domain vocabulary, or a confidence below the threshold -> repeat
+//
+// ParseOpen reads a confident hearing whose words the vocabulary does not all know, for the
+// words people teach: each unknown word is taken as a content word in its place (an object
+// argument after a known verb, the object of a goal statement, or, with no known verb, a word
+// whose kind the agent must ask: agent/cognition/word_learning.cc).
 #pragma once
 
 #include <string>
@@ -40,6 +47,7 @@ struct ParsedUtterance {
   std::string location;              // hand, table
   std::string side;                  // left, right (a hand side or a dominant hand)
   std::string part;                  // an object part: "by the handle" -> handle
+  std::string kind;                  // "task" or "object": the kind words of the answer
   std::vector<std::string> unknown_words;
   std::string repeat_reason;         // why kRepeat was chosen
   std::string text;                  // the utterance as heard
@@ -55,9 +63,14 @@ class UtteranceParser {
   explicit UtteranceParser(Lexicon lexicon, ParserOptions options = {});
   ParsedUtterance Parse(const io::Speech& speech) const;
   ParsedUtterance Parse(const std::string& text, double confidence = 1.0) const;
+  // As Parse, but a word outside the vocabulary is kept as an object word where it stands
+  // (listed in unknown_words too) instead of making the hearing a repeat. Low confidence still
+  // asks to repeat.
+  ParsedUtterance ParseOpen(const std::string& text, double confidence = 1.0) const;
   const Lexicon& lexicon() const { return lexicon_; }
 
  private:
+  ParsedUtterance ParseTokens(const std::string& text, double confidence, bool open) const;
   Lexicon lexicon_;
   ParserOptions options_;
 };

@@ -56,9 +56,9 @@ struct RequestGrades {
   std::optional<double> max_handover_error_m;
 };
 
-// Requests: achieved when the robot finished them and, for "give" (the task the person meant,
-// operators::ScriptStep::task), handed the object to the requester's dominant hand within
-// tolerance.
+// Requests: achieved when the robot finished them and, for "give" or a task the person taught
+// with a goal "... in hand" (the task they meant, operators::ScriptStep::task, and their
+// teaching), handed the object to the requester's dominant hand within tolerance.
 RequestGrades GradeRequests(const operators::OperatorCrew& crew) {
   RequestGrades out;
   out.all_ok = !crew.requests().empty();
@@ -71,7 +71,7 @@ RequestGrades GradeRequests(const operators::OperatorCrew& crew) {
                              {"delivered", h.hand == h.intended_hand && h.error_m <= kHandoverToleranceM}});
   }
   for (const operators::RequestRecord& r : crew.requests()) {
-    const bool give = r.task == "give";
+    const bool give = r.task == "give" || r.hands_over;
     json rj = {{"operator", r.operator_id}, {"text", r.text}, {"said_s", Round9(r.said_s)},
                {"finished", r.finished}, {"finished_s", r.finished ? json(Round9(r.finished_s)) : json(nullptr)},
                {"robot_said", r.robot_outcome}};
@@ -116,6 +116,7 @@ class InteractionKind : public EpisodeKind {
               "the interaction reader let the affordance method `" + spec_.agent_affordance + "` through");
     config.affordance_method = *affordance;
     config.encoder_file = options_.assets_dir + "/learning/encoder.pt";
+    config.vocabulary_file = options_.assets_dir + "/agent/vocabulary.json";
     config.trust = sc_.agent_trust;
     for (const operators::KnownHuman& h : spec_.known_humans) {
       agent::knowledge::Human k;

@@ -23,16 +23,33 @@ OracleCount OracleMinimumQuestions(const operators::InteractionSpec& spec, const
     }
     if (s.kind != operators::ScriptStep::Kind::kSay || s.asks_explanation || s.task.empty()) continue;
     if (!k.task_steps.count(s.task)) {
-      add("unknown_goal");
-      const auto t = op.teaching.find(s.task);
-      const std::size_t steps = t == op.teaching.end() ? 0 : t->second.steps.size();
-      add("unknown_procedure_step", static_cast<int>(steps));
-      k.task_steps[s.task] = steps;
-      if (t != op.teaching.end()) {
-        for (const std::string& st : t->second.steps) {
-          if (operators::StepTask(st) == "pickup") k.tasks_with_pickup.insert(s.task);
+      // A task word outside the vocabulary: asked what it is, taught with its goal.
+      add("unknown_word");
+      const operators::TaskTeaching* t = operators::ResolvedTeaching(op, s.task);
+      const auto own = op.teaching.find(s.task);
+      const std::string same_as = own == op.teaching.end() ? "" : own->second.same_as;
+      std::string known_with_goal;  // a known task taught with the same goal phrase
+      if (t) {
+        for (const auto& [task, goal] : k.task_goals) {
+          if (goal == t->goal && known_with_goal.empty()) known_with_goal = task;
         }
       }
+      if (!known_with_goal.empty()) add("synonym");
+      if (!known_with_goal.empty() && same_as == known_with_goal) {
+        k.task_steps[s.task] = k.task_steps[known_with_goal];
+        if (k.tasks_with_pickup.count(known_with_goal)) k.tasks_with_pickup.insert(s.task);
+      } else {
+        const std::size_t steps = t ? t->steps.size() : 0;
+        add("unknown_procedure_step", static_cast<int>(steps));
+        k.task_steps[s.task] = steps;
+        if (t) {
+          for (const std::string& st : t->steps) {
+            if (operators::StepTask(st) == "pickup") k.tasks_with_pickup.insert(s.task);
+          }
+        }
+      }
+      if (t) k.task_goals[s.task] = t->goal;
+      else add("unknown_goal");  // "a task" alone: its goal is asked next
     }
     for (const std::string& obj : s.objects) {
       if (!k.objects.count(obj)) {

@@ -3,8 +3,11 @@
 // according to the testbench (runner/input/script_knowledge.h), never from the run nor from the
 // agent's memories or parser. One question per unknown item, in script order:
 //   a person who arrives and is not in the database             1 (name and hand, one form)
-//   a requested task that is not known                          1 (its goal)
-//                                                                + 1 per step of its procedure
+//   a requested task word that is not known                     1 (unknown_word: what it is; the
+//                                                                  answer gives its goal)
+//     taught with the goal phrase of a known task               + 1 (synonym: "the same as ...?")
+//     unless it is that task (teaching same_as)                 + 1 per step of its procedure
+//     not taught by the person who asks                         + 1 (unknown_goal: "a task" alone)
 //   an object word not known                                    1 (pointing)
 //   a (person, object) pair whose grasp must be shown          1 (one demonstration session)
 // A task needs a grasp of its object if it is pickup or its procedure has a pickup step.

@@ -73,14 +73,27 @@ operators::OperatorSpec ReadOperator(const JsonReader& r, const std::vector<sim:
     }
   }
   if (const auto teach = r.Find("teaching")) {
-    if (!teach->json().is_object()) teach->Fail("expected an object: task word -> {goal, steps}");
+    if (!teach->json().is_object()) teach->Fail("expected an object: task word -> {goal, steps} or {same_as}");
     for (const std::string& task : teach->Keys()) {
       const JsonReader t = teach->At(task);
-      t.ExpectObject({"goal", "steps"});
+      t.ExpectObject({"goal", "steps", "same_as"});
       operators::TaskTeaching tt;
-      tt.goal = t.At("goal").NonEmptyString();
-      for (const JsonReader& s : t.At("steps").Elements(1, 10)) tt.steps.push_back(s.NonEmptyString());
+      if (const auto same = t.Find("same_as")) {
+        if (t.Has("goal") || t.Has("steps")) same->Fail("a task taught as the same as another has no goal or steps of its own");
+        tt.same_as = same->Identifier();
+        if (tt.same_as == task) same->Fail("a task cannot be the same as itself");
+      } else {
+        tt.goal = t.At("goal").NonEmptyString();
+        for (const JsonReader& s : t.At("steps").Elements(1, 10)) tt.steps.push_back(s.NonEmptyString());
+      }
       op.teaching[task] = tt;
+    }
+    for (const auto& [task, tt] : op.teaching) {
+      if (tt.same_as.empty()) continue;
+      const auto target = op.teaching.find(tt.same_as);
+      if (target == op.teaching.end() || !target->second.same_as.empty()) {
+        teach->At(task).At("same_as").Fail("`" + tt.same_as + "` is not a task this operator teaches with a goal and steps");
+      }
     }
   }
   if (const auto sp = r.Find("speech")) {

@@ -19,6 +19,7 @@ ScriptKnowledge Union(ScriptKnowledge a, const ScriptKnowledge& b) {
   a.humans.insert(b.humans.begin(), b.humans.end());
   for (const auto& [task, steps] : b.task_steps) a.task_steps[task] = std::max(a.task_steps[task], steps);
   a.tasks_with_pickup.insert(b.tasks_with_pickup.begin(), b.tasks_with_pickup.end());
+  a.task_goals.insert(b.task_goals.begin(), b.task_goals.end());
   a.objects.insert(b.objects.begin(), b.objects.end());
   a.grasps.insert(b.grasps.begin(), b.grasps.end());
   return a;
@@ -36,7 +37,9 @@ std::string TaughtFileFor(const std::string& agent_state_file) {
 std::string ScriptKnowledgeText(const ScriptKnowledge& k) {
   Json tasks = Json::array();
   for (const auto& [task, steps] : k.task_steps) {
-    tasks.push_back({{"task", task}, {"steps", steps}, {"picks_up", k.tasks_with_pickup.count(task) > 0}});
+    Json t = {{"task", task}, {"steps", steps}, {"picks_up", k.tasks_with_pickup.count(task) > 0}};
+    if (const auto g = k.task_goals.find(task); g != k.task_goals.end()) t["goal"] = g->second;
+    tasks.push_back(t);
   }
   Json grasps = Json::array();
   for (const auto& [tag, object] : k.grasps) grasps.push_back({{"tag", tag}, {"object", object}});
@@ -61,11 +64,12 @@ ScriptKnowledge ParseScriptKnowledge(const std::string& text, const std::string&
     if (!k.humans.insert(tag(h)).second) h.Fail("tag listed twice");
   }
   for (const JsonReader& t : r.At("tasks").Elements(0, kMaxEntries)) {
-    t.ExpectObject({"task", "steps", "picks_up"});
+    t.ExpectObject({"task", "steps", "picks_up", "goal"});
     const std::string task = t.At("task").NonEmptyString();
     if (k.task_steps.count(task)) t.At("task").Fail("task `" + task + "` is listed twice");
     k.task_steps[task] = static_cast<std::size_t>(t.At("steps").Integer(0, 10));
     if (t.At("picks_up").Bool()) k.tasks_with_pickup.insert(task);
+    if (const auto g = t.Find("goal")) k.task_goals[task] = g->NonEmptyString();
   }
   for (const JsonReader& o : r.At("objects").Elements(0, kMaxEntries)) {
     if (!k.objects.insert(o.NonEmptyString()).second) o.Fail("object word listed twice");

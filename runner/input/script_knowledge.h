@@ -9,7 +9,9 @@
 //
 //   {"format": "irlbench-script-knowledge", "version": 1,
 //    "humans": [1, 2],                                          characterised people (tags)
-//    "tasks": [{"task": "give", "steps": 2, "picks_up": true}], known tasks (prior skills too)
+//    "tasks": [{"task": "give", "steps": 2, "picks_up": true,  known tasks (prior skills too);
+//               "goal": "the goal is {object} in hand"}],      the goal phrase it was taught with
+//                                                               (absent for the prior skills)
 //    "objects": ["screwdriver", "wrench"],                      object words shown to the robot
 //    "grasps": [{"tag": 1, "object": "wrench"}]}               (person, object) grasps shown
 #pragma once
@@ -28,6 +30,7 @@ struct ScriptKnowledge {
   std::set<int> humans;                                  // characterised people, by tag
   std::map<std::string, std::size_t> task_steps;         // known task word -> steps taught (prior: 0)
   std::set<std::string> tasks_with_pickup;               // known tasks that pick their object up
+  std::map<std::string, std::string> task_goals;         // known task word -> the goal phrase taught
   std::set<std::string> objects;                         // object words with a known appearance
   std::set<std::pair<int, std::string>> grasps;          // (person tag, object word)
 };

@@ -46,7 +46,7 @@ add_executable(agent_language_memory_tests
   language/hearing_merge_test.cc
   memory/memory_test.cc
 )
-target_link_libraries(agent_language_memory_tests PRIVATE irl_agent GTest::gtest_main)
+target_link_libraries(agent_language_memory_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_language_memory_tests)
 
 # Perception on rendered frames: the test links the simulator to make its input.

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "tests/agent/language/test_lexicon.h"
+
 namespace irl::agent::language {
 namespace {
 
@@ -14,13 +16,13 @@ constexpr double kMin = 0.6;
 Hearing H(const std::string& text, double confidence) { return {Lexicon::Words(text), confidence}; }
 
 TEST(HearingMerge, AConfidentHearingOfKnownWordsIsSure) {
-  const MergedHearing m = MergeHearings(Lexicon::Workshop(), {H("give screwdriver", 0.9)}, kMin);
+  const MergedHearing m = MergeHearings(TaughtLexicon(), {H("give screwdriver", 0.9)}, kMin);
   EXPECT_TRUE(m.AllSure());
   EXPECT_EQ(m.Text(), "give screwdriver");
 }
 
 TEST(HearingMerge, AWordOutsideTheVocabularyIsLostAndAnotherHearingFillsIt) {
-  const Lexicon l = Lexicon::Workshop();
+  const Lexicon l = TaughtLexicon();
   const MergedHearing one = MergeHearings(l, {H("give drive", 0.9)}, kMin);
   EXPECT_FALSE(one.AllSure());
   EXPECT_EQ(one.FirstLost(), 1);
@@ -31,7 +33,7 @@ TEST(HearingMerge, AWordOutsideTheVocabularyIsLostAndAnotherHearingFillsIt) {
 }
 
 TEST(HearingMerge, TwoLowConfidenceHearingsThatAgreeAreSureOneAloneIsDoubtful) {
-  const Lexicon l = Lexicon::Workshop();
+  const Lexicon l = TaughtLexicon();
   const MergedHearing one = MergeHearings(l, {H("pickup screwdriver", 0.5)}, kMin);
   EXPECT_EQ(one.FirstLost(), -1);
   EXPECT_FALSE(one.AllSure());
@@ -43,8 +45,20 @@ TEST(HearingMerge, TwoLowConfidenceHearingsThatAgreeAreSureOneAloneIsDoubtful) {
   EXPECT_FALSE(nan.AllSure());
 }
 
+TEST(HearingMerge, AWordOutsideTheVocabularyHeardTwiceIsSure) {
+  const Lexicon l = TaughtLexicon();
+  // A new word (deliver) heard alike in two hearings is a word, not noise; heard once it is lost.
+  const MergedHearing once = MergeHearings(l, {H("deliver wrench", 0.5)}, kMin);
+  EXPECT_EQ(once.FirstLost(), 0);
+  const MergedHearing twice = MergeHearings(l, {H("deliver wrench", 0.5), H("deliver wrench", 0.4)}, kMin);
+  EXPECT_TRUE(twice.AllSure());
+  EXPECT_EQ(twice.Text(), "deliver wrench");
+  // Two different noise words at one position agree on nothing.
+  EXPECT_EQ(MergeHearings(l, {H("crew wrench", 0.9), H("gift wrench", 0.9)}, kMin).FirstLost(), 0);
+}
+
 TEST(HearingMerge, OnlyHearingsAsLongAsTheLatestTakePart) {
-  const Lexicon l = Lexicon::Workshop();
+  const Lexicon l = TaughtLexicon();
   // The first hearing lost a word: its positions do not line up with the latest one's.
   const MergedHearing m = MergeHearings(l, {H("give", 0.9), H("crew wrench", 0.9)}, kMin);
   EXPECT_EQ(m.FirstLost(), 0);
@@ -53,7 +67,7 @@ TEST(HearingMerge, OnlyHearingsAsLongAsTheLatestTakePart) {
 }
 
 TEST(HearingMerge, WordsOfMultiWordEntriesAreKnown) {
-  const Lexicon l = Lexicon::Workshop();
+  const Lexicon l = TaughtLexicon();
   EXPECT_TRUE(l.KnowsWord("pick"));
   EXPECT_TRUE(l.KnowsWord("other"));  // of "other end"
   EXPECT_FALSE(l.KnowsWord("hammock"));

@@ -58,7 +58,7 @@ TEST(InteractionEpisode, ThesisGiveScenarioAsksExactlyWhatIsMissingAndReusesItFr
   // only the wrench and H1's grasp of it; H2 is introduced (before the request) and then
   // teaches only their own grasp of the wrench.
   ASSERT_EQ(r["requests"].size(), 3u);
-  EXPECT_EQ(QuestionsDuring(r, 0), (std::map<std::string, int>{{"missing_affordance", 1}, {"unknown_goal", 1},
+  EXPECT_EQ(QuestionsDuring(r, 0), (std::map<std::string, int>{{"missing_affordance", 1}, {"unknown_word", 1},
                                                                {"unknown_object", 1}, {"unknown_procedure_step", 2}}));
   const auto second = QuestionsDuring(r, 1);
   EXPECT_EQ(second, (std::map<std::string, int>{{"missing_affordance", 1}, {"unknown_object", 1}}));

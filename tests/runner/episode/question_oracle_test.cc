@@ -21,7 +21,7 @@ operators::OperatorSpec Op(const std::string& id, int tag, bool teaches_give) {
   op.tag_id = tag;
   op.name = id == "h1" ? "Alice" : "Bob";
   op.dominant_hand = id == "h1" ? "right" : "left";
-  if (teaches_give) op.teaching["give"] = {"the goal is {object} in hand", {"pickup {object}", "putin hand"}};
+  if (teaches_give) op.teaching["give"] = {"the goal is {object} in hand", {"pickup {object}", "putin hand"}, ""};
   return op;
 }
 
@@ -78,7 +78,7 @@ TEST(QuestionOracle, WhatTheScriptTaughtIsTheNextInitialKnowledge) {
 TEST(QuestionOracle, ThesisTable64IsNine) {
   const OracleCount c = OracleMinimumQuestions(Table64(), AliceKnown());
   EXPECT_EQ(c.total, 9);
-  EXPECT_EQ(c.by_type, (std::map<std::string, int>{{"unknown_goal", 1},
+  EXPECT_EQ(c.by_type, (std::map<std::string, int>{{"unknown_word", 1},
                                                    {"unknown_procedure_step", 2},
                                                    {"unknown_object", 2},
                                                    {"missing_affordance", 3},
@@ -112,11 +112,11 @@ TEST(QuestionOracle, AReusedTaskAsksNeitherGoalNorSteps) {
 TEST(QuestionOracle, ATaskWithoutPickupNeedsNoGrasp) {
   operators::InteractionSpec spec;
   operators::OperatorSpec op = Op("h1", 1, false);
-  op.teaching["look"] = {"the goal is {object} in hand", {"putin hand"}};
+  op.teaching["look"] = {"the goal is {object} in hand", {"putin hand"}, ""};
   spec.operators = {op};
   spec.script = {Arrive("h1"), Say("h1", "look", {"wrench"}), Say("h1", "putin", {})};
   const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
-  EXPECT_EQ(c.by_type, (std::map<std::string, int>{{"unknown_goal", 1}, {"unknown_procedure_step", 1},
+  EXPECT_EQ(c.by_type, (std::map<std::string, int>{{"unknown_word", 1}, {"unknown_procedure_step", 1},
                                                    {"unknown_object", 1}}));
   EXPECT_EQ(c.total, 3);
   // The prior pickup on its own needs the object and the grasp.
@@ -131,7 +131,7 @@ TEST(QuestionOracle, RepeatedRequestsCountOnce) {
                  Leave("h1"),  Arrive("h1"),                       Say("h1", "give", {"screwdriver"}),
                  Why("h1")};
   const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
-  EXPECT_EQ(c.total, 5);  // goal, 2 steps, the screwdriver, Alice's grasp of it
+  EXPECT_EQ(c.total, 5);  // the word give (and its goal), 2 steps, the screwdriver, Alice's grasp of it
   EXPECT_EQ(c.by_type.at("unknown_object"), 1);
   EXPECT_EQ(c.by_type.at("missing_affordance"), 1);
   // A person arriving twice is asked once.
@@ -139,15 +139,43 @@ TEST(QuestionOracle, RepeatedRequestsCountOnce) {
   EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).total, 1);
 }
 
-TEST(QuestionOracle, AnUntaughtTaskCountsOnlyItsGoal) {
+TEST(QuestionOracle, AnUntaughtTaskCountsItsWordAndItsGoal) {
   operators::InteractionSpec spec = Table64();
   spec.script = {Arrive("h2"), Say("h2", "give", {"wrench"})};  // Bob does not teach give
   const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(c.by_type.at("unknown_word"), 1);
   EXPECT_EQ(c.by_type.at("unknown_goal"), 1);
   const auto n = [&](const char* type) { return c.by_type.count(type) ? c.by_type.at(type) : 0; };
   EXPECT_EQ(n("unknown_procedure_step"), 0);
   EXPECT_EQ(n("missing_affordance"), 0) << "a procedure without a pickup step needs no grasp";
-  EXPECT_EQ(c.total, 3);  // Bob, the goal, the wrench
+  EXPECT_EQ(c.total, 4);  // Bob, the word, the goal, the wrench
+}
+
+TEST(QuestionOracle, ASynonymCostsItsWordAndOneQuestionNoSteps) {
+  operators::InteractionSpec spec = Table64();
+  spec.operators[0].teaching["deliver"].same_as = "give";
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), Say("h1", "deliver", {"wrench"})};
+  const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(c.by_type, (std::map<std::string, int>{{"unknown_word", 2},
+                                                   {"synonym", 1},
+                                                   {"unknown_procedure_step", 2},
+                                                   {"unknown_object", 2},
+                                                   {"missing_affordance", 2}}));
+  EXPECT_EQ(c.taught.task_steps.at("deliver"), 2u);
+  EXPECT_TRUE(c.taught.tasks_with_pickup.count("deliver"));
+  EXPECT_EQ(c.taught.task_goals.at("deliver"), "the goal is {object} in hand");
+  // Asked before give is known, deliver is a new task taught with give's goal and steps.
+  spec.script = {Arrive("h1"), Say("h1", "deliver", {"wrench"})};
+  const OracleCount first = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(first.by_type.count("synonym"), 0u);
+  EXPECT_EQ(first.by_type.at("unknown_procedure_step"), 2);
+  // Taught with give's goal but meant as another task: the question, then its own steps.
+  spec.operators[0].teaching["deliver"] = {"the goal is {object} in hand", {"pickup {object}", "putin hand"}, ""};
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), Say("h1", "deliver", {"screwdriver"})};
+  const OracleCount other = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(other.by_type.at("synonym"), 1);
+  EXPECT_EQ(other.by_type.at("unknown_procedure_step"), 4);
+  EXPECT_EQ(other.total, 9);  // 2 words, 1 synonym, 4 steps, the screwdriver's word and grasp
 }
 
 }  // namespace
