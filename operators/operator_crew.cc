@@ -356,7 +356,7 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
              std::find(request_objects_.begin(), request_objects_.end(), q.about) == request_objects_.end() &&
              ObjectIndexForWord(world, q.about) < 0) {
     // Not a word of what they meant: the robot misheard them.
-    Say("no, I said " + request_text_, t, false);
+    Say("no, I said " + request_text_, t);  // a request to repeat repeats the denial
   } else if (type == "unknown_object" || type == "unknown_word") {
     const int obj = ObjectIndexForWord(world, q.about);
     if (obj < 0) return;

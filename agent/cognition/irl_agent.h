@@ -141,6 +141,8 @@ class IrlAgent : public SkillContext {
   const memory::WorkingMemory& working() const { return working_; }
   const memory::EpisodicMemory& episodic() const { return episodic_; }
   const std::vector<SceneObject>& scene() const { return scene_; }
+  // The words it understands now: the prior vocabulary and the words people taught it.
+  const language::Lexicon& vocabulary() const { return parser_.lexicon(); }
 
   // For the pictures of the replay page only (runner/episode/decision_picture.h): what the grasp
   // pipeline saw and chose at the last act-or-ask decision (io::GraspDecision::index), and the

@@ -37,9 +37,12 @@ constexpr int kMaxWordDenials = 3;  // "no, I said ..." in a row to questions ab
 std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& s, double now, io::AgentOutput& out) {
   const double min_conf = config_.parser.min_confidence;
   const language::UtteranceParser listening = ListeningParser();  // + the word of a pending pointing
-  // Merged hearings of a request may hold new words heard alike twice (hearing_merge.h).
+  // An answer that teaches a word may hold new words ("a task, the goal is screwdriver in hand").
+  const bool open = pending_ && (pending_->type == ImpasseType::kUnknownWord || pending_->type == ImpasseType::kUnknownGoal);
+  // Merged hearings of a request may hold new words heard alike twice (hearing_merge.h), and
+  // those of an answer that teaches a word new words confirmed by the person.
   const auto parse_merged = [&](const std::string& text) {
-    language::ParsedUtterance m = listening.Parse(text, 1.0);
+    language::ParsedUtterance m = open ? listening.ParseOpen(text, 1.0) : listening.Parse(text, 1.0);
     if (m.intent != language::Intent::kRepeat || pending_) return m;
     language::ParsedUtterance o = listening.ParseOpen(text, 1.0);
     const bool request = o.intent == language::Intent::kCommand ||
@@ -74,7 +77,8 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     const bool confident = s.confidence >= min_conf;
     Trace({{"heard", s.text}, {"reply_to", r.slot >= 0 ? "unclear_word" : "confirmation"}});
     if (r.slot >= 0) {
-      if (words.size() == 1 && listening.lexicon().KnowsWord(words[0])) {
+      // The one word: in the vocabulary, or any word in an answer that teaches words.
+      if (words.size() == 1 && (listening.lexicon().KnowsWord(words[0]) || open)) {
         r.merged.words[static_cast<std::size_t>(r.slot)] = words[0];
         r.merged.grades[static_cast<std::size_t>(r.slot)] =
             confident ? language::SlotGrade::kSure : language::SlotGrade::kDoubtful;
@@ -107,8 +111,6 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     AskTargeted(now, out);
     return std::nullopt;
   }
-  // An answer that teaches a word may hold new words ("a task, the goal is screwdriver in hand").
-  const bool open = pending_ && (pending_->type == ImpasseType::kUnknownWord || pending_->type == ImpasseType::kUnknownGoal);
   language::ParsedUtterance u = open ? listening.ParseOpen(s.text, s.confidence) : listening.Parse(s);
   Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
   if (u.intent != language::Intent::kRepeat) {
@@ -136,7 +138,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     for (std::size_t i = 0; i < r.merged.words.size(); ++i) {
       if (r.merged.grades[i] == language::SlotGrade::kSure) sure += (sure.empty() ? "" : " ") + r.merged.words[i];
     }
-    language::ParsedUtterance m = listening.Parse(sure, 1.0);
+    language::ParsedUtterance m = open ? listening.ParseOpen(sure, 1.0) : listening.Parse(sure, 1.0);
     if (AnswersPending(m)) {
       Trace({{"understood", sure}, {"intent", language::IntentName(m.intent)}, {"from", "sure words"}});
       repair_.reset();
@@ -177,8 +179,8 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
     case ImpasseType::kMissingAffordance:
     case ImpasseType::kUncertainPrediction:
       return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes;
-    case ImpasseType::kUnknownWord:
-      return !u.kind.empty();
+    case ImpasseType::kUnknownWord:  // "a task, the goal is ...", the goal alone, "an object, ..."
+      return (!u.kind.empty() && u.intent != Intent::kRepeat) || u.intent == Intent::kGoalStatement;
     case ImpasseType::kSynonym:
       return u.intent == Intent::kYes || u.intent == Intent::kNo;
     case ImpasseType::kUnknownHuman:

@@ -7,7 +7,7 @@
 //     in it, the unknown words are that task's objects (the request runs and its tree asks
 //     to point at each: "unknown_object"); with none, the agent asks about the first unknown
 //     word: "I do not know 'deliver'. Is it a task or an object?" ("unknown_word");
-//   - "a task, the goal is screwdriver in hand": the word is a task whose goal is the stated
+//   - "a task, the goal is screwdriver in hand" (or the goal alone): the word is a task whose goal is the stated
 //     one, the stated object generalised to the task's argument (In(?obj, hand)); if a known
 //     task has that very goal, the agent asks "Is deliver the same as give?" ("synonym"):
 //     yes, the word grounds to that task; no, it is a new task with that goal;
@@ -210,7 +210,7 @@ void IrlAgent::HandleWordAnswer(const language::ParsedUtterance& u, double now, 
   }
   // kUnknownWord
   const std::string word = p.about;
-  if (u.kind == "task") {
+  if (u.kind == "task" || (u.kind.empty() && u.intent == language::Intent::kGoalStatement)) {
     std::optional<knowledge::Goal> general;
     std::string object;
     if (u.intent == language::Intent::kGoalStatement) {

@@ -81,6 +81,13 @@ add_executable(runner_dialogue_scenarios_tests episode/dialogue_scenarios_test.c
 target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 10 TIMEOUT 120)
 
+# The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json):
+# two full interactions with grasp training (~1-2 min each on 2 shared cores).
+add_executable(runner_word_learning_tests episode/word_learning_scenarios_test.cc)
+target_link_libraries(runner_word_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+gtest_discover_tests(runner_word_learning_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES COST 30 TIMEOUT 900 LABELS "e2e")
+
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
 # frame by frame and as the agent asks, the same behaviour and frames.
 add_executable(runner_camera_look_tests episode/camera_look_test.cc)

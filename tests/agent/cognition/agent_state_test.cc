@@ -146,6 +146,42 @@ TEST_F(AgentState, LearnedStateRoundTrips) {
   EXPECT_TRUE(trees.contains("give"));
 }
 
+TEST_F(AgentState, TheWordsPeopleTaughtAreSavedAndUnderstoodAfterLoading) {
+  // A fresh agent knows only its prior vocabulary (assets/agent/vocabulary.json).
+  EXPECT_FALSE(agent_->vocabulary().Find("give"));
+  EXPECT_FALSE(agent_->vocabulary().Find("deliver"));
+  EXPECT_TRUE(agent_->vocabulary().Find("pickup"));
+  // Taught: give and the screwdriver (LearnedState), and deliver as another word for give.
+  json s = learned_;
+  memory::SemanticMemory sem = memory::SemanticMemory::FromJson(s["semantic"]);
+  sem.AddConcept(memory::ConceptKind::kTask, "give", {"deliver"}, "human_1 at 26.860 s");
+  s["semantic"] = sem.ToJson();
+  agent_->LoadState(s);
+  ASSERT_TRUE(agent_->vocabulary().Find("deliver"));
+  EXPECT_EQ(agent_->vocabulary().Find("deliver")->lemma, "give");
+  EXPECT_EQ(agent_->vocabulary().Find("deliver")->pos, language::PartOfSpeech::kVerb);
+  EXPECT_EQ(agent_->vocabulary().Find("screwdriver")->pos, language::PartOfSpeech::kNoun);
+  EXPECT_FALSE(agent_->vocabulary().Find("alice")) << "a person's name is not a word of a request";
+  // Saved and loaded by another agent: the same words.
+  IrlAgent other(Config());
+  other.LoadState(agent_->SaveState());
+  EXPECT_EQ(other.vocabulary().Find("deliver")->lemma, "give");
+  // Loading the fresh state forgets them.
+  other.LoadState(IrlAgent(Config()).SaveState());
+  EXPECT_FALSE(other.vocabulary().Find("deliver"));
+}
+
+TEST_F(AgentState, AMissingVocabularyFileIsAnErrorNamingIt) {
+  IrlAgentConfig c = Config();
+  c.vocabulary_file = "/nonexistent/vocabulary.json";
+  try {
+    IrlAgent bad(c);
+    ADD_FAILURE() << "built without its vocabulary";
+  } catch (const io::JsonInputError& e) {
+    EXPECT_EQ(e.file(), "/nonexistent/vocabulary.json");
+  }
+}
+
 TEST_F(AgentState, TheScenarioPeopleStayKnown) {
   // A state saved by an agent that knew nobody: the configuration's people are added.
   IrlAgent nobody([] {
