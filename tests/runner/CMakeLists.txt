@@ -82,11 +82,12 @@ target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::
 gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 10 TIMEOUT 120)
 
 # The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json):
-# two full interactions with grasp training (~1-2 min each on 2 shared cores).
+# two full interactions with grasp training (~35-130 s each on 2 shared cores), hence the full
+# tier; task_synonym also runs in the CI suite (ci/suite.json).
 add_executable(runner_word_learning_tests episode/word_learning_scenarios_test.cc)
 target_link_libraries(runner_word_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_word_learning_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES COST 30 TIMEOUT 900 LABELS "e2e")
+  PROPERTIES COST 30 TIMEOUT 900 LABELS "full")
 
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered
 # frame by frame and as the agent asks, the same behaviour and frames.

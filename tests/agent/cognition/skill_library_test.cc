@@ -420,7 +420,7 @@ TEST(RequestTreeTick, AFailingActionIsNotAnImpasse) {
 }
 
 TEST(Impasse, NamesRoundTrip) {
-  ASSERT_EQ(ImpasseNames().size(), 8u);
+  ASSERT_EQ(ImpasseNames().size(), 10u);
   for (const std::string& n : ImpasseNames()) {
     const auto t = ImpasseFromName(n);
     ASSERT_TRUE(t.has_value()) << n;
@@ -428,6 +428,8 @@ TEST(Impasse, NamesRoundTrip) {
   }
   EXPECT_STREQ(ImpasseName(ImpasseType::kMissingAffordance), "missing_affordance");
   EXPECT_STREQ(ImpasseName(ImpasseType::kUnclearWord), "unclear_word");
+  EXPECT_STREQ(ImpasseName(ImpasseType::kUnknownWord), "unknown_word");
+  EXPECT_STREQ(ImpasseName(ImpasseType::kSynonym), "synonym");
   EXPECT_FALSE(ImpasseFromName("unknown").has_value());
 }
 
