@@ -134,6 +134,7 @@ void IrlAgent::StartRequest(const Request& r, double now, io::AgentOutput& out) 
 void IrlAgent::FinishRequest(bool achieved, const std::string& text, double now, io::AgentOutput& out) {
   const std::string about = request_ ? ToString(*request_) : "";
   Say(text, "done", now, out, about);
+  word_denials_ = 0;
   Trace({{"request_finished", about}, {"achieved", achieved}});
   if (tree_) {
     tree_->Halt();

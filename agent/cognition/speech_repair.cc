@@ -15,6 +15,11 @@
 //      kMaxTargeted times;
 //   4. then it gives up politely: the request (running, or the one being said) ends unachieved.
 //
+// Before all of it: a confident request with words outside the vocabulary is taken as it is
+// (its new words are asked about, word_learning.cc), an answer to a question about a word is
+// parsed open (it may teach new words), and "no, I said ..." to such a question drops what
+// was misheard and hears the rest as the request (at most kMaxWordDenials in a row).
+//
 // A person's reply to a targeted question is heard as one more hearing: the one word fills
 // its position if it is in the vocabulary (sure if heard with confidence, else doubtful);
 // "yes" to a confirmation (a closed question: its confidence is not checked) makes every
