@@ -37,3 +37,8 @@ add_executable(agent_learning_kernels_tests cpu_kernels_test.cc)
 target_link_libraries(agent_learning_kernels_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
 add_dependencies(agent_learning_kernels_tests learning_kernels_probe)
 gtest_discover_tests(agent_learning_kernels_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# The bin-picking Q-learner (agent/learning/bin_q_learner.h) on synthetic heightmaps.
+add_executable(agent_learning_bin_tests bin_q_learner_test.cc)
+target_link_libraries(agent_learning_bin_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
+gtest_discover_tests(agent_learning_bin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

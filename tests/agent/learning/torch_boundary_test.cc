@@ -1,7 +1,8 @@
 // Where libtorch may be included (agent/learning/CMakeLists.txt): only files of agent/learning
 // include it, directly or through a project header, so every public header stays torch-free;
-// and every .cc file that includes it is compiled through torch_unit.cc, the one translation
-// unit that parses torch's headers.
+// and every .cc file that includes it is compiled through torch_unit.cc, the translation unit
+// that parses torch's headers for the affordance and trust networks, or is the bin Q-learner's
+// own unit (bin_q_learner.cc).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,7 +70,8 @@ TEST(TorchBoundary, OnlyFilesOfAgentLearningIncludeTorchAndTheyAreInTheTorchUnit
   const std::vector<std::string>& unit = files.at("agent/learning/torch_unit.cc").project;
   for (const std::string& path : torch) {
     EXPECT_TRUE(InLearning(path)) << path << " includes torch (directly or through a header)";
-    if (path.size() > 3 && path.compare(path.size() - 3, 3, ".cc") == 0 && path != "agent/learning/torch_unit.cc") {
+    if (path.size() > 3 && path.compare(path.size() - 3, 3, ".cc") == 0 && path != "agent/learning/torch_unit.cc" &&
+        path != "agent/learning/bin_q_learner.cc") {
       EXPECT_NE(std::find(unit.begin(), unit.end(), path), unit.end()) << path << " is not in torch_unit.cc";
     }
   }
