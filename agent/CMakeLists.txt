@@ -6,6 +6,7 @@ add_library(irl_agent STATIC
   motion/grasp_executor.cc
   motion/motor_controller.cc
   motion/push_executor.cc
+  motion/bin_clearer.cc
   bt/node.cc
   bt/control_node.cc
   bt/sequence.cc
