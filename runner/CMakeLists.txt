@@ -59,6 +59,9 @@ add_library(irl_runner STATIC
   protocols/protocol_runner.cc
   protocols/protocol_files.cc
   protocols/protocol_clutter.cc
+  protocols/bin_heap_run.cc
+  protocols/bin_picking_cell.cc
+  protocols/protocol_bin.cc
 )
 target_link_libraries(irl_runner PUBLIC irl_runner_input irl_assets_location irl_sim irl_agent irl_operators irl_reports CLI11::CLI11
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -71,14 +71,26 @@ int PrintProtocol(const irl::runner::ProtocolOutput& po, const std::string& out)
     for (const auto& r : t["rows"]) {
       std::string label;  // object, area, demonstrations, variant
       for (const char* k : {"object", "area", "demos", "variant"}) {
+        if (!r["labels"].contains(k)) continue;
         const auto& v = r["labels"][k];
         label += (label.empty() ? "" : " ") + (v.is_string() ? v.get<std::string>() : v.dump());
       }
+      if (label.empty()) label = r["labels"].dump();  // a bin-picking cell: reward and seed
       std::cout << "  " << label << ": " << r["ours"].get<std::string>() << " | "
                 << (r["thesis"].is_string() ? r["thesis"].get<std::string>() : std::string("-")) << "\n";
     }
   }
   if (po.result.contains("trust_protocol")) PrintTrustTable(po.result, po.timing);
+  if (m.contains("bin_picking")) {
+    for (auto it = m["bin_picking"].begin(); it != m["bin_picking"].end(); ++it) {
+      std::cout << "bin picking, " << it.key() << " reward (test, mean over seeds; thesis completion "
+                << it.value()["thesis_completion"].get<std::string>() << "):";
+      for (const char* k : {"completion_rate", "grasp_success_rate", "push_then_grasp_rate", "parts_pushed_out",
+                            "moves_per_completion"})
+        std::cout << " " << k << " " << it.value()[k]["mean"].dump();
+      std::cout << "\n";
+    }
+  }
   for (const auto& t : po.result["thresholds"]) {
     std::cout << "  [" << (t["passed"].get<bool>() ? "ok" : "FAIL") << "] " << t["message"].get<std::string>() << "\n";
   }

@@ -129,6 +129,22 @@ struct ProtocolTrust {
   std::vector<TrustThesisFigure> thesis;
 };
 
+// The bin-picking protocol (thesis 4.2; runner/protocols/bin_picking_cell.h): one cell per push
+// reward x training seed, each a learner trained for train_moves moves over heaps of `parts`
+// parts, then tested greedily on test_heaps fresh heaps (the same for every cell).
+struct BinPickingSection {
+  std::vector<std::string> rewards{"dispersion", "image_change"};  // "dispersion" | "image_change"
+  int seeds = 3;
+  int parts = 10;
+  std::vector<std::string> part_cycle{"screw", "bolt", "screw", "nut", "screw"};  // library models
+  int train_moves = 2000;
+  int moves_per_heap = 30;
+  int test_heaps = 30;
+  int test_moves_per_heap = 30;
+  std::optional<int> replay_batch, epsilon_decay_moves;  // BinQOptions' defaults when absent
+  std::optional<double> learning_rate;
+};
+
 struct Protocol {
   std::string file;
   std::string source_text;
@@ -149,6 +165,7 @@ struct Protocol {
   std::vector<ClutterGroup> clutter;
   double settle_s = 0.3;             // simulated time an object settles after being placed
   std::optional<ProtocolTrust> trust;  // the trust-methods protocol (runner/protocols/protocol_trust.h)
+  std::optional<BinPickingSection> bin_picking;  // a bin-picking protocol: no objects, demonstrations or poses
   // Thresholds on the overall metrics (exit 1 if not met). With a trust section, a metric may
   // also be a path into metrics.trust: "trust.<method>.<key>" (a scalar key of `irlbench
   // metrics`), "trust.<method>.at_threshold.<key>" or "trust.<method>.auroc_by_subset.<subset>".

@@ -332,6 +332,44 @@ std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<P
   return out;
 }
 
+BinPickingSection ReadBinPicking(const JsonReader& b, const std::string& assets_dir) {
+  b.ExpectObject({"rewards", "seeds", "parts", "part_cycle", "train_moves", "moves_per_heap", "test_heaps",
+                  "test_moves_per_heap", "replay_batch", "epsilon_decay_moves", "learning_rate"});
+  BinPickingSection s;
+  if (const auto v = b.Find("rewards")) {
+    s.rewards.clear();
+    const std::vector<std::string> names = {"dispersion", "image_change"};
+    for (const JsonReader& e : v->Elements(1, 2)) {
+      const std::string name = e.String();
+      if (std::find(names.begin(), names.end(), name) == names.end())
+        e.Fail("found `" + name + "`;" + DidYouMean(name, names) + " expected one of " + JoinQuoted(names));
+      if (std::find(s.rewards.begin(), s.rewards.end(), name) != s.rewards.end()) e.Fail("`" + name + "` listed twice");
+      s.rewards.push_back(name);
+    }
+  }
+  if (const auto v = b.Find("seeds")) s.seeds = static_cast<int>(v->Integer(1, 20));
+  if (const auto v = b.Find("parts")) s.parts = static_cast<int>(v->Integer(1, 30));
+  if (const auto v = b.Find("part_cycle")) {
+    const ObjectLibrary library((fs::path(assets_dir) / "objects").string());
+    s.part_cycle.clear();
+    for (const JsonReader& e : v->Elements(1, 30)) {
+      const std::string m = e.NonEmptyString();
+      const std::vector<std::string> models = library.ModelNames();
+      if (std::find(models.begin(), models.end(), m) == models.end())
+        e.Fail("unknown object model `" + m + "`;" + DidYouMean(m, models) + " the library has " + JoinQuoted(models));
+      s.part_cycle.push_back(m);
+    }
+  }
+  if (const auto v = b.Find("train_moves")) s.train_moves = static_cast<int>(v->Integer(0, 100000));
+  if (const auto v = b.Find("moves_per_heap")) s.moves_per_heap = static_cast<int>(v->Integer(1, 1000));
+  if (const auto v = b.Find("test_heaps")) s.test_heaps = static_cast<int>(v->Integer(0, 1000));
+  if (const auto v = b.Find("test_moves_per_heap")) s.test_moves_per_heap = static_cast<int>(v->Integer(1, 1000));
+  if (const auto v = b.Find("replay_batch")) s.replay_batch = static_cast<int>(v->Integer(0, 64));
+  if (const auto v = b.Find("epsilon_decay_moves")) s.epsilon_decay_moves = static_cast<int>(v->Integer(0, 100000));
+  if (const auto v = b.Find("learning_rate")) s.learning_rate = v->Number({1e-7, 1.0});
+  return s;
+}
+
 }  // namespace
 
 std::vector<ProtocolPose> DefaultEvaluationPoses() {
@@ -348,7 +386,7 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
   r.ExpectVersionedRoot("a protocol", kProtocolSchemaVersion);
   r.ExpectObject({"schema_version", "kind", "name", "description", "seed", "thesis", "training", "grasp_rule",
                   "demos", "demonstration_poses", "evaluation_poses", "variants", "objects", "clutter", "settle_s", "trust",
-                  "expect"});
+                  "bin_picking", "expect"});
   Protocol p;
   p.file = file;
   p.source_text = text;
@@ -365,6 +403,15 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
     t->ExpectObject({"table", "citation"});
     p.table = t->At("table").NonEmptyString();
     if (const auto c = t->Find("citation")) p.citation = c->String();
+  }
+  if (const auto b = r.Find("bin_picking")) {
+    for (const char* key : {"training", "grasp_rule", "demos", "demonstration_poses", "evaluation_poses", "variants",
+                            "objects", "clutter", "settle_s", "trust"}) {
+      if (const auto k = r.Find(key)) k->Fail("not a key of a bin-picking protocol (it has \"bin_picking\")");
+    }
+    p.bin_picking = ReadBinPicking(*b, assets_dir);
+    if (const auto x = r.Find("expect")) p.expect = ReadProtocolExpect(*x, p.trust);
+    return p;
   }
   if (const auto t = r.Find("training")) {
     if (const auto v = t->Find("tuples"))

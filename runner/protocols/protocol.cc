@@ -24,6 +24,7 @@
 #include "runner/input/json_reader.h"
 #include "runner/input/object_library.h"
 #include "runner/protocols/cell_pictures.h"
+#include "runner/protocols/protocol_bin.h"
 #include "runner/protocols/protocol_cell.h"
 #include "runner/protocols/protocol_trust.h"
 #include "sim/ground_truth.h"
@@ -219,6 +220,7 @@ std::optional<ThesisFigure> FigureOf(const ProtocolObject& obj, int demos, const
 }  // namespace
 
 std::vector<ProtocolCellSpec> ProtocolCells(const Protocol& p) {
+  if (p.bin_picking) return BinProtocolCells(p);
   std::vector<ProtocolCellSpec> cells;
   for (const ProtocolObject& obj : p.objects) {
     const ProtocolArea& eval = obj.evaluate && !p.trust ? *obj.evaluate : obj.train;
@@ -254,6 +256,7 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
                             " cell(s)");
   }
   const ProtocolCellSpec& spec = specs[k];
+  if (spec.kind == ProtocolCellSpec::Kind::kBin) return RunBinProtocolCell(p, opt, k, spec);
   const double t_cell = NowSeconds();
   const agent::geometry::RobotModel robot(opt.assets_dir + "/robot/ur10e.urdf");
   const std::uint64_t agent_seed = io::StreamSeed(p.seed, "agent");
@@ -267,6 +270,8 @@ ProtocolCellOutput RunProtocolCell(const Protocol& p, const ProtocolRunOptions& 
     case ProtocolCellSpec::Kind::kClutter:
       r = RunClutterCell(p, opt, robot, agent_seed, *spec.clutter);
       break;
+    case ProtocolCellSpec::Kind::kBin:
+      break;  // run above
     case ProtocolCellSpec::Kind::kTrust: {
       const TrustProtocolRun run(p, opt, robot, agent_seed);
       TrustCellResult t = run.RunCell(*spec.object, *spec.variant, spec.demos, static_cast<int>(k), spec.labels);
@@ -316,6 +321,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
   json pictures = json::array();
   json decisions = json::array();
   std::vector<json> trust_timings;
+  std::vector<json> parts;
   int total_n = 0, total_ok = 0, total_prohibited = 0, total_warnings = 0, total_caught = 0;
   bool errored = false;
   for (std::size_t k = 0; k < specs.size(); ++k) {
@@ -323,6 +329,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
     errored = errored || !o.error.is_null();
     const json part = o.error.is_null() ? o.part : ErrorPart(k, specs[k], o.error);
     cells.push_back(part["cell"]);
+    parts.push_back(part);
     pictures.push_back(o.error.is_null() ? o.pictures : json::array());
     rows.push_back(part["row"]);
     for (const json& s : part["notes"]) notes.push_back(s);
@@ -338,6 +345,10 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
     if (o.error.is_null()) {
       timing_cells.push_back({{"labels", specs[k].labels}, {"training_s", o.timing["training_s"]},
                               {"wall_s", o.timing["wall_s"]}});
+      if (o.timing.contains("wall_s_per_move")) {  // a bin-picking cell
+        timing_cells.back()["moves"] = o.timing["moves"];
+        timing_cells.back()["wall_s_per_move"] = o.timing["wall_s_per_move"];
+      }
       if (o.timing.contains("trust")) trust_timings.push_back(o.timing["trust"]);
     } else {
       timing_cells.push_back({{"labels", specs[k].labels}, {"training_s", 0.0}, {"wall_s", 0.0}, {"error", true}});
@@ -358,6 +369,7 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
                   {"physics_warnings", total_warnings},
                   {"cells", cells}};
   if (trust) metrics["trust"] = TrustMetricsSection(*p.trust, decisions, p.seed);
+  if (p.bin_picking) AddBinMetrics(p, parts, &metrics);
   Scenario expect_holder;
   expect_holder.expect = p.expect;
   json checks;
@@ -393,6 +405,15 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
                                          ? std::min<int>(opt.max_evaluations, static_cast<int>(p.evaluation_poses.size()))
                                          : static_cast<int>(p.evaluation_poses.size())},
                 {"notes", notes}};
+  if (p.bin_picking) {
+    const BinPickingSection& b = *p.bin_picking;
+    out.result["bin_picking"] = {{"rewards", b.rewards}, {"seeds", b.seeds}, {"parts", b.parts},
+                                 {"part_cycle", b.part_cycle}, {"train_moves", b.train_moves},
+                                 {"moves_per_heap", b.moves_per_heap},
+                                 {"test_heaps", opt.max_evaluations > 0 ? std::min(opt.max_evaluations, b.test_heaps)
+                                                                        : b.test_heaps},
+                                 {"test_moves_per_heap", b.test_moves_per_heap}};
+  }
   if (trust) {
     out.result["trust_protocol"] = TrustResultSection(*p.trust, decisions);
     out.result["trust_protocol"]["table_name"] = p.table;

@@ -49,14 +49,17 @@ struct ProtocolOutput {
 ProtocolOutput RunProtocol(const Protocol& protocol, const ProtocolRunOptions& options);
 
 // One cell of a protocol, in the order of metrics.cells: a trust protocol's objects x variants x
-// demos; otherwise the objects x variants x demos, then the clutter groups.
+// demos; a bin-picking protocol's rewards x seeds; otherwise the objects x variants x demos,
+// then the clutter groups.
 struct ProtocolCellSpec {
-  enum class Kind { kTable, kTrust, kClutter };
+  enum class Kind { kTable, kTrust, kClutter, kBin };
   Kind kind = Kind::kTable;
   const ProtocolObject* object = nullptr;    // kTable, kTrust
   const ProtocolVariant* variant = nullptr;  // kTable, kTrust
   int demos = 0;
   const ClutterGroup* clutter = nullptr;     // kClutter
+  std::string bin_reward;                    // kBin: "dispersion" | "image_change"
+  int bin_seed = 0;                          // kBin: the training seed's index
   nlohmann::json labels;                     // its metrics.cells entry's "labels"
   std::optional<ThesisFigure> thesis;        // the figure its table row shows
 };

@@ -155,3 +155,13 @@ add_executable(runner_scale_out_tests protocols/scale_out_test.cc)
 target_link_libraries(runner_scale_out_tests PRIVATE irl_runner GTest::gtest_main nlohmann_json::nlohmann_json irl_test_paths)
 add_dependencies(runner_scale_out_tests irlbench)
 gtest_discover_tests(runner_scale_out_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Bin picking (runner/protocols/bin_heap_run.h, bin_picking_cell.h): the clearing loop on a 3-part
+# heap and its determinism (a few moves, default tier); the short CI protocol (about 50 moves
+# twice, label `full`).
+add_executable(runner_bin_picking_tests protocols/bin_picking_test.cc)
+target_link_libraries(runner_bin_picking_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+add_test(NAME runner_bin_picking_tests COMMAND runner_bin_picking_tests --gtest_filter=-BinPickingFull.*)
+set_tests_properties(runner_bin_picking_tests PROPERTIES TIMEOUT 300)
+add_test(NAME runner_bin_picking_full_tests COMMAND runner_bin_picking_tests --gtest_filter=BinPickingFull.*)
+set_tests_properties(runner_bin_picking_full_tests PROPERTIES TIMEOUT 3600 LABELS "full")

@@ -1,0 +1,159 @@
+#include "runner/protocols/bin_heap_run.h"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "agent/agent.h"
+#include "agent/geometry/robot_model.h"
+#include "runner/input/object_library.h"
+#include "sim/ground_truth.h"
+#include "sim/heap.h"
+#include "sim/renderer.h"
+#include "sim/state_edit.h"
+#include "sim/world.h"
+
+namespace irl::runner {
+namespace {
+
+// The agent's calibration of the bin from the cell's layout (B = W shifted to the base), as a
+// robot integrator would measure it.
+agent::BinLayout CalibratedBinLayout(const sim::World& world, const sim::SimState& state) {
+  const Eigen::Isometry3d X_BW = sim::BaseInWorld(world, state).inverse();
+  const sim::BinSpec& b = world.spec().bin;
+  agent::BinLayout bin;
+  const Eigen::Vector3d c = X_BW * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
+  bin.centre_B = c.head<2>();
+  bin.floor_z_B = c.z();
+  bin.inner_half_size_m = b.inner_half_size_m;
+  bin.wall_height_m = b.wall_height_m;
+  bin.drop_zone_B = (X_BW * Eigen::Vector3d(sim::kWorkspaceCentreX + b.drop_zone_centre_x_K,
+                                            sim::kWorkspaceCentreY + b.drop_zone_centre_y_K, sim::kTableTopZ))
+                        .head<2>();
+  return bin;
+}
+
+const char* PrimitiveName(agent::learning::BinPrimitive p) {
+  return p == agent::learning::BinPrimitive::kPush ? "push" : "grasp";
+}
+
+}  // namespace
+
+nlohmann::json BinHeapResult::ToJson() const {
+  return {{"parts", parts},
+          {"moves", moves},
+          {"completed", completed},
+          {"agent_saw_empty", agent_saw_empty},
+          {"grasps", grasps},
+          {"grasp_successes", grasp_successes},
+          {"parts_picked", parts_picked},
+          {"pushes", pushes},
+          {"pushes_followed", pushes_followed},
+          {"pushes_then_grasp_success", pushes_then_grasp_success},
+          {"pushed_out", pushed_out},
+          {"settle_ticks", settle_ticks},
+          {"ticks", ticks},
+          {"physics_warnings", physics_warnings},
+          {"move_log", move_log}};
+}
+
+BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& learner) {
+  const ObjectLibrary library(o.assets_dir + "/objects");
+  std::vector<sim::ObjectModel> parts;
+  for (const std::string& m : o.models) parts.push_back(library.Load(m));
+  agent::AgentConfig config;
+  config.urdf_path = o.assets_dir + "/robot/ur10e.urdf";
+  const agent::geometry::RobotModel robot(config.urdf_path);
+  const io::JointVector q_observe = agent::ObservationPose(robot, config);
+  sim::WorldSpec spec;
+  spec.robot_mjcf_path = o.assets_dir + "/robot/ur10e_2f85.xml";
+  spec.cell = sim::CellKind::kBin;
+  spec.objects = sim::HeapDrop(parts, o.heap_seed);
+  spec.initial_joints = q_observe;
+  spec.seed = o.heap_seed;
+  const std::unique_ptr<const sim::World> world = sim::World::Create(spec);
+  sim::SimState state(*world);
+  BinHeapResult r;
+  r.parts = static_cast<int>(parts.size());
+  r.settle_ticks = sim::SettleObjects(*world, state).ticks;
+  sim::RefreshKinematics(*world, state);
+  sim::Renderer renderer(*world);
+  agent::BinClearer clearer(robot, q_observe, CalibratedBinLayout(*world, state), learner, o.clearer);
+
+  const auto in_bin = [&] {
+    std::vector<bool> in(parts.size());
+    for (std::size_t i = 0; i < parts.size(); ++i) in[i] = sim::ObjectInBin(*world, state, static_cast<int>(i));
+    return in;
+  };
+  const auto observe = [&](bool wrist) {
+    io::Observation obs;
+    obs.time_s = state.data()->time;
+    obs.tick = state.tick;
+    obs.joints = sim::ReadJoints(*world, state);
+    if (wrist) obs.wrist = renderer.Render(state, world->wrist_camera(), "wrist");
+    return obs;
+  };
+  std::vector<bool> before = in_bin();
+  std::vector<int> removed_by_move;
+  const auto grade = [&](int k) {  // move k just ended: who left the bin during it
+    const std::vector<bool> now = in_bin();
+    int removed = 0;
+    for (std::size_t i = 0; i < now.size(); ++i) removed += before[i] && !now[i];
+    before = now;
+    const agent::BinMove& m = clearer.moves()[k];
+    const bool grasp = m.action.primitive == agent::learning::BinPrimitive::kGrasp;
+    if (grasp) {
+      ++r.grasps;
+      r.grasp_successes += removed > 0;
+      r.parts_picked += removed;
+    } else {
+      ++r.pushes;
+      r.pushed_out += removed;
+    }
+    removed_by_move.push_back(removed);
+  };
+
+  clearer.Start(observe(false));
+  int started = 0;
+  std::int64_t move_start_tick = 0;
+  while (!clearer.Done()) {
+    const io::ArmCommand cmd = clearer.Tick(observe(clearer.WantsWrist()));
+    if (clearer.moves_started() != started || clearer.Done()) {
+      if (started > 0) grade(started - 1);
+      started = clearer.moves_started();
+      move_start_tick = r.ticks;
+    }
+    if (clearer.Done()) break;
+    sim::ApplyCommand(*world, state, cmd);
+    sim::StepTick(*world, state);
+    if (++r.ticks - move_start_tick > o.max_ticks_per_move)
+      throw std::runtime_error("bin heap (seed " + std::to_string(o.heap_seed) + "): move " + std::to_string(started) +
+                               " did not finish within " + std::to_string(o.max_ticks_per_move) + " ticks (phase " +
+                               clearer.Phase() + ")");
+  }
+  r.moves = static_cast<int>(clearer.moves().size());
+  r.agent_saw_empty = clearer.SawEmpty();
+  const std::vector<bool> end = in_bin();
+  r.completed = std::none_of(end.begin(), end.end(), [](bool b) { return b; });
+  r.physics_warnings = state.physics_warnings;
+  for (int k = 0; k < r.moves; ++k) {
+    const agent::BinMove& m = clearer.moves()[k];
+    const bool push = m.action.primitive == agent::learning::BinPrimitive::kPush;
+    if (push && k + 1 < r.moves) {
+      ++r.pushes_followed;
+      const agent::BinMove& next = clearer.moves()[k + 1];
+      r.pushes_then_grasp_success += next.action.primitive == agent::learning::BinPrimitive::kGrasp && removed_by_move[k + 1] > 0;
+    }
+    r.move_log.push_back({{"primitive", PrimitiveName(m.action.primitive)},
+                       {"rotation", m.action.rotation},
+                       {"cell", {m.action.row, m.action.col}},
+                       {"explored", m.action.explored},
+                       {"q", m.action.q},
+                       {"agent_outcome", m.outcome},
+                       {"reward", m.reward},
+                       {"parts_out_of_bin", removed_by_move[k]}});
+  }
+  return r;
+}
+
+}  // namespace irl::runner

@@ -1,0 +1,140 @@
+#include "runner/protocols/bin_picking_cell.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "runner/protocols/bin_heap_run.h"
+#include "sim/io/seed.h"
+
+namespace irl::runner {
+namespace {
+
+std::string Fnv1a64Hex(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::vector<std::string> HeapModels(const BinPickingCellOptions& o) {
+  std::vector<std::string> m;
+  for (int i = 0; i < o.parts; ++i) m.push_back(o.part_cycle[i % o.part_cycle.size()]);
+  return m;
+}
+
+// Rates as fractions, null when nothing was counted.
+nlohmann::json Rate(int num, int den) { return den > 0 ? nlohmann::json(static_cast<double>(num) / den) : nlohmann::json(); }
+
+struct Totals {
+  int heaps = 0, completed = 0, moves = 0, moves_completed = 0, grasps = 0, grasp_successes = 0, pushes_followed = 0,
+      pushes_then_grasp = 0, pushes = 0, pushed_out = 0, parts_picked = 0, physics_warnings = 0;
+  void Add(const BinHeapResult& r) {
+    ++heaps;
+    completed += r.completed;
+    moves += r.moves;
+    moves_completed += r.completed ? r.moves : 0;
+    grasps += r.grasps;
+    grasp_successes += r.grasp_successes;
+    pushes += r.pushes;
+    pushes_followed += r.pushes_followed;
+    pushes_then_grasp += r.pushes_then_grasp_success;
+    pushed_out += r.pushed_out;
+    parts_picked += r.parts_picked;
+    physics_warnings += r.physics_warnings;
+  }
+  nlohmann::json ToJson() const {
+    return {{"heaps", heaps},
+            {"completed", completed},
+            {"completion_rate", Rate(completed, heaps)},
+            {"moves", moves},
+            {"grasps", grasps},
+            {"grasp_success_rate", Rate(grasp_successes, grasps)},
+            {"pushes", pushes},
+            {"push_then_grasp_rate", Rate(pushes_then_grasp, pushes_followed)},
+            {"parts_picked", parts_picked},
+            {"parts_pushed_out", pushed_out},
+            {"moves_per_completion", completed > 0 ? nlohmann::json(static_cast<double>(moves_completed) / completed)
+                                                   : nlohmann::json()},
+            {"physics_warnings", physics_warnings}};
+  }
+};
+
+}  // namespace
+
+const char* BinPushRewardName(agent::BinPushReward reward) {
+  return reward == agent::BinPushReward::kDispersion ? "dispersion" : "image_change";
+}
+
+nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
+  if (o.parts < 1 || o.part_cycle.empty() || o.train_moves < 0 || o.moves_per_heap < 1 || o.test_heaps < 0 ||
+      o.test_moves_per_heap < 1)
+    throw std::invalid_argument("RunBinPickingCell: parts, moves_per_heap, test_moves_per_heap >= 1 and a part cycle are required");
+  agent::learning::BinQOptions lo = o.learner;
+  lo.seed = io::StreamSeed(o.seed, "bin.learner");
+  if (lo.use_pretrained && lo.encoder_file.empty()) lo.encoder_file = o.assets_dir + "/learning/encoder.pt";
+  agent::learning::BinQLearner learner(lo);
+  BinHeapOptions heap;
+  heap.assets_dir = o.assets_dir;
+  heap.models = HeapModels(o);
+  heap.clearer = o.clearer;
+  heap.clearer.reward = o.reward;
+
+  // Training: heaps until train_moves moves; the last heap stops at the budget.
+  Totals train;
+  nlohmann::json curve = nlohmann::json::array();
+  for (int h = 0; learner.moves() < o.train_moves; ++h) {
+    heap.heap_seed = io::StreamSeed(o.seed, "bin.train.heap." + std::to_string(h));
+    heap.clearer.max_moves = std::min(o.moves_per_heap, o.train_moves - learner.moves());
+    heap.clearer.learn = true;
+    heap.clearer.explore = true;
+    const BinHeapResult r = RunBinHeap(heap, learner);
+    train.Add(r);
+    curve.push_back({{"heap", h}, {"moves_so_far", learner.moves()}, {"moves", r.moves}, {"completed", r.completed},
+                     {"parts_picked", r.parts_picked}, {"epsilon", learner.Epsilon()}});
+    if (o.progress)
+      o.progress("train heap " + std::to_string(h) + ": " + std::to_string(r.moves) + " moves, " +
+                 std::to_string(r.parts_picked) + "/" + std::to_string(r.parts) + " picked" +
+                 (r.completed ? ", cleared" : "") + " (" + std::to_string(learner.moves()) + " moves so far)");
+    if (r.moves == 0) throw std::runtime_error("RunBinPickingCell: a training heap made no move");
+  }
+  const std::string model = learner.SaveBytes();
+  if (!o.model_out.empty()) {
+    std::ofstream out(o.model_out, std::ios::binary);
+    out << model;
+    if (!out) throw std::runtime_error("RunBinPickingCell: cannot write '" + o.model_out + "'");
+  }
+
+  // Test: greedy, no learning, fresh heaps.
+  Totals test;
+  nlohmann::json heaps = nlohmann::json::array();
+  for (int h = 0; h < o.test_heaps; ++h) {
+    heap.heap_seed = io::StreamSeed(o.test_seed, "bin.test.heap." + std::to_string(h));
+    heap.clearer.max_moves = o.test_moves_per_heap;
+    heap.clearer.learn = false;
+    heap.clearer.explore = false;
+    const BinHeapResult r = RunBinHeap(heap, learner);
+    test.Add(r);
+    nlohmann::json j = r.ToJson();
+    j.erase("move_log");
+    heaps.push_back(j);
+    if (o.progress)
+      o.progress("test heap " + std::to_string(h) + ": " + std::to_string(r.moves) + " moves, " +
+                 std::to_string(r.parts_picked) + "/" + std::to_string(r.parts) + " picked" + (r.completed ? ", cleared" : ""));
+  }
+  return {{"reward", BinPushRewardName(o.reward)},
+          {"seed", o.seed},
+          {"parts", o.parts},
+          {"train", train.ToJson()},
+          {"learning_curve", curve},
+          {"test", test.ToJson()},
+          {"test_heaps", heaps},
+          {"model_hash", Fnv1a64Hex(model)}};
+}
+
+}  // namespace irl::runner
