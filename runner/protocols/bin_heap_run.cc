@@ -7,6 +7,7 @@
 #include "agent/agent.h"
 #include "agent/geometry/robot_model.h"
 #include "runner/input/object_library.h"
+#include "runner/wall_clock.h"
 #include "sim/ground_truth.h"
 #include "sim/heap.h"
 #include "sim/renderer.h"
@@ -90,15 +91,30 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
     obs.time_s = state.data()->time;
     obs.tick = state.tick;
     obs.joints = sim::ReadJoints(*world, state);
-    if (wrist) obs.wrist = renderer.Render(state, world->wrist_camera(), "wrist");
+    if (wrist) {
+      const double t0 = NowSeconds();
+      obs.wrist = renderer.Render(state, world->wrist_camera(), "wrist");
+      r.render_s += NowSeconds() - t0;
+    }
     return obs;
   };
   std::vector<bool> before = in_bin();
   std::vector<int> removed_by_move;
+  std::vector<nlohmann::json> left_at;  // per move: where the parts that left the bin lie (K, m)
   const auto grade = [&](int k) {  // move k just ended: who left the bin during it
     const std::vector<bool> now = in_bin();
     int removed = 0;
-    for (std::size_t i = 0; i < now.size(); ++i) removed += before[i] && !now[i];
+    nlohmann::json at = nlohmann::json::array();
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      if (!before[i] || now[i]) continue;
+      ++removed;
+      const sim::FreePose q = sim::ObjectPose(*world, state, static_cast<int>(i));
+      at.push_back({{"object", world->objects()[i].id},
+                    {"x_K", q[0] - sim::kWorkspaceCentreX},
+                    {"y_K", q[1] - sim::kWorkspaceCentreY},
+                    {"z_above_table", q[2] - sim::kTableTopZ}});
+    }
+    left_at.push_back(at);
     before = now;
     const agent::BinMove& m = clearer.moves()[k];
     const bool grasp = m.action.primitive == agent::learning::BinPrimitive::kGrasp;
@@ -117,15 +133,20 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
   int started = 0;
   std::int64_t move_start_tick = 0;
   while (!clearer.Done()) {
-    const io::ArmCommand cmd = clearer.Tick(observe(clearer.WantsWrist()));
+    const io::Observation obs = observe(clearer.WantsWrist());
+    const double t_agent = NowSeconds();
+    const io::ArmCommand cmd = clearer.Tick(obs);
+    r.agent_s += NowSeconds() - t_agent;
     if (clearer.moves_started() != started || clearer.Done()) {
       if (started > 0) grade(started - 1);
       started = clearer.moves_started();
       move_start_tick = r.ticks;
     }
     if (clearer.Done()) break;
+    const double t_physics = NowSeconds();
     sim::ApplyCommand(*world, state, cmd);
     sim::StepTick(*world, state);
+    r.physics_s += NowSeconds() - t_physics;
     if (++r.ticks - move_start_tick > o.max_ticks_per_move)
       throw std::runtime_error("bin heap (seed " + std::to_string(o.heap_seed) + "): move " + std::to_string(started) +
                                " did not finish within " + std::to_string(o.max_ticks_per_move) + " ticks (phase " +
@@ -151,7 +172,8 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
                        {"q", m.action.q},
                        {"agent_outcome", m.outcome},
                        {"reward", m.reward},
-                       {"parts_out_of_bin", removed_by_move[k]}});
+                       {"parts_out_of_bin", removed_by_move[k]},
+                       {"parts_left_at", left_at[k]}});
   }
   return r;
 }

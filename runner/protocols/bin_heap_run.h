@@ -43,6 +43,9 @@ struct BinHeapResult {
   int physics_warnings = 0;
   nlohmann::json move_log = nlohmann::json::array();  // per move: the action and its graded outcome
   nlohmann::json ToJson() const;
+  // Wall-clock seconds (timing.json only, never in ToJson): the agent's ticks (perception,
+  // choosing, learning, motion planning), the physics steps, the wrist renders.
+  double agent_s = 0.0, physics_s = 0.0, render_s = 0.0;
 };
 
 // Throws std::runtime_error if a move exceeds max_ticks_per_move or the world cannot be built.

@@ -31,6 +31,15 @@ std::vector<std::string> HeapModels(const BinPickingCellOptions& o) {
 // Rates as fractions, null when nothing was counted.
 nlohmann::json Rate(int num, int den) { return den > 0 ? nlohmann::json(static_cast<double>(num) / den) : nlohmann::json(); }
 
+// The pushes of a heap that took parts out of the bin, with where those parts lie.
+void AddPushedOut(const char* phase, int heap, const BinHeapResult& r, nlohmann::json* events) {
+  for (std::size_t k = 0; k < r.move_log.size(); ++k) {
+    const nlohmann::json& m = r.move_log[k];
+    if (m["primitive"] == "push" && m["parts_out_of_bin"].get<int>() > 0)
+      events->push_back({{"phase", phase}, {"heap", heap}, {"move", k}, {"parts", m["parts_left_at"]}});
+  }
+}
+
 struct Totals {
   int heaps = 0, completed = 0, moves = 0, moves_completed = 0, grasps = 0, grasp_successes = 0, pushes_followed = 0,
       pushes_then_grasp = 0, pushes = 0, pushed_out = 0, parts_picked = 0, physics_warnings = 0;
@@ -71,7 +80,7 @@ const char* BinPushRewardName(agent::BinPushReward reward) {
   return reward == agent::BinPushReward::kDispersion ? "dispersion" : "image_change";
 }
 
-nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
+nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTiming* timing) {
   if (o.parts < 1 || o.part_cycle.empty() || o.train_moves < 0 || o.moves_per_heap < 1 || o.test_heaps < 0 ||
       o.test_moves_per_heap < 1)
     throw std::invalid_argument("RunBinPickingCell: parts, moves_per_heap, test_moves_per_heap >= 1 and a part cycle are required");
@@ -79,6 +88,13 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
   lo.seed = io::StreamSeed(o.seed, "bin.learner");
   if (lo.use_pretrained && lo.encoder_file.empty()) lo.encoder_file = o.assets_dir + "/learning/encoder.pt";
   agent::learning::BinQLearner learner(lo);
+  BinPickingTiming clock;
+  const auto time = [&](const BinHeapResult& r) {
+    clock.agent_s += r.agent_s;
+    clock.physics_s += r.physics_s;
+    clock.render_s += r.render_s;
+    clock.ticks += r.ticks;
+  };
   BinHeapOptions heap;
   heap.assets_dir = o.assets_dir;
   heap.models = HeapModels(o);
@@ -87,6 +103,7 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
 
   // Training: heaps until train_moves moves; the last heap stops at the budget.
   Totals train;
+  nlohmann::json pushed_out_events = nlohmann::json::array();
   nlohmann::json curve = nlohmann::json::array();
   for (int h = 0; learner.moves() < o.train_moves; ++h) {
     heap.heap_seed = io::StreamSeed(o.seed, "bin.train.heap." + std::to_string(h));
@@ -94,9 +111,11 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
     heap.clearer.learn = true;
     heap.clearer.explore = true;
     const BinHeapResult r = RunBinHeap(heap, learner);
+    time(r);
     train.Add(r);
     curve.push_back({{"heap", h}, {"moves_so_far", learner.moves()}, {"moves", r.moves}, {"completed", r.completed},
-                     {"parts_picked", r.parts_picked}, {"epsilon", learner.Epsilon()}});
+                     {"parts_picked", r.parts_picked}, {"pushed_out", r.pushed_out}, {"epsilon", learner.Epsilon()}});
+    AddPushedOut("train", h, r, &pushed_out_events);
     if (o.progress)
       o.progress("train heap " + std::to_string(h) + ": " + std::to_string(r.moves) + " moves, " +
                  std::to_string(r.parts_picked) + "/" + std::to_string(r.parts) + " picked" +
@@ -119,7 +138,9 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
     heap.clearer.learn = false;
     heap.clearer.explore = false;
     const BinHeapResult r = RunBinHeap(heap, learner);
+    time(r);
     test.Add(r);
+    AddPushedOut("test", h, r, &pushed_out_events);
     nlohmann::json j = r.ToJson();
     j.erase("move_log");
     heaps.push_back(j);
@@ -127,6 +148,7 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
       o.progress("test heap " + std::to_string(h) + ": " + std::to_string(r.moves) + " moves, " +
                  std::to_string(r.parts_picked) + "/" + std::to_string(r.parts) + " picked" + (r.completed ? ", cleared" : ""));
   }
+  if (timing) *timing = clock;
   return {{"reward", BinPushRewardName(o.reward)},
           {"seed", o.seed},
           {"parts", o.parts},
@@ -134,6 +156,7 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o) {
           {"learning_curve", curve},
           {"test", test.ToJson()},
           {"test_heaps", heaps},
+          {"pushed_out_events", pushed_out_events},
           {"model_hash", Fnv1a64Hex(model)}};
 }
 

@@ -43,8 +43,14 @@ struct BinPickingCellOptions {
   std::string model_out;  // when not empty, the trained learner's bytes are written there
 };
 
-// Throws std::runtime_error on a simulator failure (bin_heap_run.h).
-nlohmann::json RunBinPickingCell(const BinPickingCellOptions& options);
+// Wall-clock seconds of a cell's heaps (timing.json only).
+struct BinPickingTiming {
+  double agent_s = 0.0, physics_s = 0.0, render_s = 0.0;
+  std::int64_t ticks = 0;
+};
+
+// Throws std::runtime_error on a simulator failure (bin_heap_run.h). `timing` may be null.
+nlohmann::json RunBinPickingCell(const BinPickingCellOptions& options, BinPickingTiming* timing = nullptr);
 
 // The name of a push reward in protocol files and results: "dispersion" or "image_change".
 const char* BinPushRewardName(agent::BinPushReward reward);

@@ -348,6 +348,8 @@ ProtocolOutput AssembleProtocol(const Protocol& p, const ProtocolRunOptions& opt
       if (o.timing.contains("wall_s_per_move")) {  // a bin-picking cell
         timing_cells.back()["moves"] = o.timing["moves"];
         timing_cells.back()["wall_s_per_move"] = o.timing["wall_s_per_move"];
+        for (const char* key : {"agent_s", "physics_s", "render_s", "ticks"})
+          if (o.timing.contains(key)) timing_cells.back()[key] = o.timing[key];
       }
       if (o.timing.contains("trust")) trust_timings.push_back(o.timing["trust"]);
     } else {

@@ -78,7 +78,8 @@ ProtocolCellOutput RunBinProtocolCell(const Protocol& p, const ProtocolRunOption
   if (b.epsilon_decay_moves) o.learner.epsilon_decay_moves = *b.epsilon_decay_moves;
   if (b.learning_rate) o.learner.learning_rate = *b.learning_rate;
   if (opt.progress) o.progress = [&](const std::string& s) { opt.progress("cell " + std::to_string(k) + ": " + s); };
-  const json r = RunBinPickingCell(o);
+  BinPickingTiming clock;
+  const json r = RunBinPickingCell(o, &clock);
   const double wall_s = NowS() - t0;
   const json& test = r["test"];
   const int heaps = test["heaps"].get<int>(), completed = test["completed"].get<int>();
@@ -100,7 +101,8 @@ ProtocolCellOutput RunBinProtocolCell(const Protocol& p, const ProtocolRunOption
               {"totals", {{"n", 0}, {"ok", 0}, {"prohibited", 0}, {"warnings", cell["physics_warnings"]}, {"caught", 0}}}};
   const int moves = r["train"]["moves"].get<int>() + test["moves"].get<int>();
   out.timing = {{"labels", spec.labels}, {"training_s", 0.0}, {"wall_s", wall_s}, {"moves", moves},
-                {"wall_s_per_move", moves > 0 ? wall_s / moves : 0.0}};
+                {"wall_s_per_move", moves > 0 ? wall_s / moves : 0.0}, {"agent_s", clock.agent_s},
+                {"physics_s", clock.physics_s}, {"render_s", clock.render_s}, {"ticks", clock.ticks}};
   if (opt.progress)
     opt.progress("cell " + std::to_string(k) + ": " + spec.labels.dump() + " " + row["ours"].get<std::string>() + ", " +
                  std::to_string(moves) + " moves, wall " + std::to_string(wall_s) + " s");
