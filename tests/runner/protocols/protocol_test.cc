@@ -39,6 +39,8 @@ struct BadCase {
 
 const BadCase kBad[] = {
     {"bad_kind.json", "kind", "expected \"protocol\""},
+    {"bad_bin_picking_reward.json", "bin_picking.rewards[0]", "expected one of `dispersion`, `image_change`"},
+    {"bad_bin_picking_with_objects.json", "objects", "not a key of a bin-picking protocol"},
     {"bad_schema_version.json", "schema_version", "unsupported schema_version 2"},
     {"bad_unknown_key.json", "evaluation_pose", "evaluation_poses"},
     {"bad_unknown_model.json", "objects[0].model", "socket_wrench"},
@@ -183,6 +185,21 @@ TEST(ProtocolReader, ShippedProtocolsRead) {
   EXPECT_EQ(t42.objects.size(), 7u);
   EXPECT_EQ(t42.demos, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(t42.evaluation_poses.size(), 36u);
+}
+
+TEST(ProtocolReader, BinPickingProtocolsHaveARewardBySeedCell) {
+  const fs::path dir = fs::path(irl::test_support::SourceDir()) / "scenarios" / "protocols";
+  const Protocol full = ReadProtocol((dir / "bin_picking.json").string(), kAssets);
+  ASSERT_TRUE(full.bin_picking);
+  EXPECT_EQ(full.bin_picking->train_moves, 2000);
+  EXPECT_EQ(full.bin_picking->test_heaps, 30);
+  const std::vector<ProtocolCellSpec> cells = ProtocolCells(full);
+  ASSERT_EQ(cells.size(), 6u);
+  EXPECT_EQ(cells[4].labels, (nlohmann::json{{"reward", "image_change"}, {"seed", 1}}));
+  const Protocol ci = ReadProtocol((dir / "bin_picking_ci.json").string(), kAssets);
+  ASSERT_TRUE(ci.bin_picking);
+  EXPECT_EQ(ci.bin_picking->parts, 3);
+  EXPECT_EQ(ProtocolCells(ci).size(), 1u);
 }
 
 fs::path Scratch(const std::string& name) {
