@@ -42,8 +42,12 @@ TEST(BinHeapRun, MovesAreGradedFromGroundTruthAndTheSameSeedGivesTheSameHeapAndL
     ASSERT_EQ(r.move_log.size(), static_cast<std::size_t>(r.moves));
     for (const auto& m : r.move_log) {
       // A grasp the agent sensed empty took nothing out; a push never carries a part out.
-      if (m["agent_outcome"] == "grasp_empty" || m["agent_outcome"] == "grasp_failed") EXPECT_EQ(m["parts_out_of_bin"], 0);
-      if (m["agent_outcome"] == "grasp_held") EXPECT_EQ(m["reward"], 1.0);
+      if (m["agent_outcome"] == "grasp_empty" || m["agent_outcome"] == "grasp_failed") {
+        EXPECT_EQ(m["parts_out_of_bin"], 0);
+      }
+      if (m["agent_outcome"] == "grasp_held") {
+        EXPECT_EQ(m["reward"], 1.0);
+      }
     }
     if (run == 0) {
       first_json = r.ToJson().dump();
