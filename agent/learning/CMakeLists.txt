@@ -8,6 +8,7 @@ add_library(irl_learning STATIC
   grasp_pipeline.cc
   grasp_rule.cc
   contact_check.cc
+  gripper_frame.cc
   gripper_grasp.cc
   cpu_kernels.cc
   example_codec.cc

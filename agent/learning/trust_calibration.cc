@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -44,6 +45,21 @@ std::vector<int> ChebyshevDistance(const std::vector<std::uint8_t>& pixels, int 
 void KeepLargestComponent(TrainingExample& view, std::vector<std::uint8_t>& foreign) {
   for (int i : OutsideLargestComponent(view.shape.pixels, view.shape.size))
     view.shape.pixels[i] = 0, view.labels.labels[i] = 0, foreign[i] = 0;
+}
+
+// A demonstration's heights carried through the views' random edits: the example with its labels
+// replaced by the height code (millimetres, 1..127 on object pixels with a height, 0 elsewhere), so
+// that Augment, AddDistractor and AddShapeNoise, whose draws depend on the shape only, move, erase
+// and flip the heights exactly as they do the shape and its labels when they draw from a copy of
+// the same stream.
+constexpr double kHeightCodeM = 0.001;
+TrainingExample HeightCoded(const TrainingExample& demo, const SensedHeights& h) {
+  TrainingExample out = demo;
+  for (std::size_t i = 0; i < out.labels.labels.size(); ++i)
+    out.labels.labels[i] = demo.shape.pixels[i] && h.height_m[i] > 0.0f
+                               ? static_cast<std::int8_t>(std::clamp<long>(std::lround(h.height_m[i] / kHeightCodeM), 1, 127))
+                               : 0;
+  return out;
 }
 
 }  // namespace
@@ -180,9 +196,18 @@ bool AddDistractor(TrainingExample& view, std::vector<std::uint8_t>& foreign, co
 }
 
 std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>& demos, int n, std::uint64_t seed,
-                                              const CalibrationOptions& options) {
+                                              const CalibrationOptions& options,
+                                              const std::vector<SensedHeights>* demo_heights) {
   if (demos.empty()) throw std::invalid_argument("CalibrationViews: no demonstration");
   if (n < 0) throw std::invalid_argument("CalibrationViews: n < 0");
+  if (demo_heights) {
+    if (demo_heights->size() != demos.size())
+      throw std::invalid_argument("CalibrationViews: one height profile per demonstration expected");
+    for (std::size_t i = 0; i < demos.size(); ++i)
+      if ((*demo_heights)[i].height_m.size() != demos[i].shape.pixels.size() ||
+          (*demo_heights)[i].missing.size() != demos[i].shape.pixels.size())
+        throw std::invalid_argument("CalibrationViews: height profile and demonstration sizes differ");
+  }
   const CalibrationOptions& o = options;
   if (!(o.distractor_fraction >= 0.0 && o.distractor_fraction <= 1.0) || o.distractor_max_gap_px < 0 ||
       !(o.distractor_scale_min > 0.0 && o.distractor_scale_max >= o.distractor_scale_min) ||
@@ -190,17 +215,49 @@ std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>
     throw std::invalid_argument("CalibrationViews: bad distractor or tolerance options");
   std::mt19937_64 rng = io::MakeStream(seed, "trust.calibration");
   std::mt19937_64 drng = io::MakeStream(seed, "trust.calibration.distractor");  // its own stream
+  std::mt19937_64 hrng = io::MakeStream(seed, "trust.calibration.height");      // distractor heights
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::vector<CalibrationView> out;
   out.reserve(n);
   for (int k = 0; k < n; ++k) {
     CalibrationView v;
-    v.example = Augment(demos[k % demos.size()], o.augment, rng);
+    const std::size_t demo = k % demos.size();
+    std::optional<TrainingExample> coded;  // the heights, edited as the view (HeightCoded)
+    std::mt19937_64 copy = rng;
+    v.example = Augment(demos[demo], o.augment, rng);
+    if (demo_heights) coded = Augment(HeightCoded(demos[demo], (*demo_heights)[demo]), o.augment, copy);
     v.foreign.assign(v.example.shape.pixels.size(), 0);
-    if (u01(drng) < o.distractor_fraction) v.distractor = AddDistractor(v.example, v.foreign, o, drng);
+    if (u01(drng) < o.distractor_fraction) {
+      copy = drng;
+      v.distractor = AddDistractor(v.example, v.foreign, o, drng);
+      if (coded) {
+        std::vector<std::uint8_t> foreign(v.foreign.size(), 0);
+        AddDistractor(*coded, foreign, o, copy);
+      }
+    }
+    const std::vector<std::uint8_t> before_noise = v.example.shape.pixels;
     if (o.border_flip > 0.0 || o.speckle > 0.0) {
+      copy = rng;
       v.example = AddShapeNoise(v.example, o.border_flip, o.speckle, rng);
+      if (coded) *coded = AddShapeNoise(*coded, o.border_flip, o.speckle, copy);
       for (std::size_t i = 0; i < v.foreign.size(); ++i) v.foreign[i] &= v.example.shape.pixels[i];
+    }
+    if (coded) {
+      if (coded->shape.pixels != v.example.shape.pixels)
+        throw std::logic_error("CalibrationViews: the height profile diverged from its view");
+      SensedHeights h;
+      h.height_m.assign(v.example.shape.pixels.size(), 0.0f);
+      h.missing.assign(v.example.shape.pixels.size(), 0.0f);
+      // A distractor is one of the agent's synthetic shapes: its height is drawn (one draw per view).
+      const double distractor_m = o.distractor_height_min_m +
+                                  (o.distractor_height_max_m - o.distractor_height_min_m) * u01(hrng);
+      for (std::size_t i = 0; i < h.height_m.size(); ++i) {
+        if (v.foreign[i]) h.height_m[i] = static_cast<float>(distractor_m);
+        else if (v.example.shape.pixels[i]) h.height_m[i] = static_cast<float>(coded->labels.labels[i] * kHeightCodeM);
+        // A pixel the sensor model turned off is a missing return (a ragged depth edge).
+        if (before_noise[i] && !v.example.shape.pixels[i]) h.missing[i] = 1.0f;
+      }
+      v.sensed = std::move(h);
     }
     out.push_back(std::move(v));
   }
@@ -213,7 +270,8 @@ DecisionRule CalibrationRule(const CalibrationOptions& o, double metres_per_px) 
 }
 
 std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std::vector<TrainingExample>& demos,
-                                        int n, std::uint64_t seed, const CalibrationOptions& options) {
+                                        int n, std::uint64_t seed, const CalibrationOptions& options,
+                                        const std::vector<SensedHeights>* demo_heights) {
   if (!model.Valid()) throw std::invalid_argument("CalibrationSet: untrained affordance model");
   if (demos.empty()) throw std::invalid_argument("CalibrationSet: no demonstration");
   if (n < 0) throw std::invalid_argument("CalibrationSet: n < 0");
@@ -221,7 +279,7 @@ std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std:
     if (d.shape.size != model.input_size() || d.labels.size != d.shape.size ||
         d.labels.labels.size() != d.shape.pixels.size())
       throw std::invalid_argument("CalibrationSet: demonstration size differs from the model's input");
-  std::vector<CalibrationView> views = CalibrationViews(demos, n, seed, options);
+  std::vector<CalibrationView> views = CalibrationViews(demos, n, seed, options, demo_heights);
   std::vector<TrustSample> out;
   out.reserve(n);
   for (CalibrationView& v : views) {
@@ -234,19 +292,22 @@ std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std:
                   : DecisionWrong(v.example.shape, s.map, v.example.labels,
                                   CalibrationRule(options, v.example.shape.metres_per_px), &v.foreign);
     s.shape = std::move(v.example.shape);
+    s.sensed = std::move(v.sensed);
     s.source = TrustSample::Source::kHeldOutView;
     out.push_back(std::move(s));
   }
   return out;
 }
 void AppendExecutedOutcome(std::vector<TrustSample>& set, const AffordanceModel& model, const ShapeImage& shape,
-                           bool wrong, double weight, const GraspPipelineOptions& grasp) {
+                           bool wrong, double weight, const GraspPipelineOptions& grasp,
+                           const SensedHeights* sensed) {
   if (!model.Valid()) throw std::invalid_argument("AppendExecutedOutcome: untrained affordance model");
   if (!(weight > 0.0)) throw std::invalid_argument("AppendExecutedOutcome: weight must be positive");
   TrustSample s;
   s.shape = shape;
   s.map = model.Predict(shape);
   s.decision = DecideGrasp(shape, s.map, grasp).pixel;
+  if (sensed) s.sensed = *sensed;
   s.wrong = wrong;
   s.weight = weight;
   s.source = TrustSample::Source::kExecutedGrasp;

@@ -18,21 +18,30 @@
 namespace irl::agent::learning {
 namespace {
 
-constexpr int kCrop = 16;     // local branch: crop side, pixels, centred on the argmax
-constexpr int kScalars = 6;   // summary scalars of G
+constexpr int kMinInput = 16;  // smallest shape side accepted, pixels
+constexpr int kFrame = 40;     // gripper branch: frame side, cells (GripperFrameOptions::size)
+constexpr int kFrameCoarse = 5;  // its side after three stride-2 convolutions
+constexpr int kFrameKept = 2;    // channels kept in place after the 1 x 1 reduction
+constexpr int kMapScalars = 6;   // summary scalars of G
+constexpr int kScalars = kMapScalars + kGripperFrameScalars;
 constexpr double kSpotSigma = 2.0;  // px, the argmax marker channel
-constexpr char kMagic[] = "IRLTRUSTNET\n";  // + u32 version, input size, gamma (millionths), length + archive
-constexpr std::uint32_t kVersion = 1;
+// + u32 version, input size, gamma (millionths), flags (bit 0: trained with heights), length + archive
+constexpr char kMagic[] = "IRLTRUSTNET\n";
+constexpr std::uint32_t kVersion = 2;
 
 struct TrustLayer {
   const char* name;
-  int in, out;  // channels (conv 3x3) or features (fc)
+  int in, out;  // channels (conv) or features (fc)
   bool conv;
+  int kernel;   // conv: side (3 or 1)
 };
-// g* = global branch, l* = local branch, f* = classifier.
-constexpr TrustLayer kLayers[] = {{"g1", 3, 8, true},  {"g2", 8, 16, true},  {"g3", 16, 16, true},
-                             {"l1", 2, 8, true},  {"l2", 8, 16, true},
-                             {"f1", 32 + 32 + kScalars, 32, false}, {"f2", 32, 1, false}};
+// g* = global branch, l* = gripper-frame branch (l4: the 1 x 1 reduction), f* = classifier.
+constexpr TrustLayer kLayers[] = {
+    {"g1", 3, 8, true, 3},  {"g2", 8, 16, true, 3}, {"g3", 16, 16, true, 3},
+    {"l1", kGripperFrameChannels, 8, true, 3}, {"l2", 8, 16, true, 3}, {"l3", 16, 16, true, 3},
+    {"l4", 16, kFrameKept, true, 1},
+    {"f1", 32 + 32 + kFrameKept * kFrameCoarse * kFrameCoarse + kScalars, 32, false, 0}, {"f2", 32, 1, false, 0}};
+constexpr int kL4 = 6, kF1 = 7, kF2 = 8;
 constexpr int kLayerCount = sizeof(kLayers) / sizeof(kLayers[0]);
 
 struct TrustParams {
@@ -49,8 +58,8 @@ TrustParams InitTrustParams(at::Generator& gen) {
   TrustParams p;
   torch::NoGradGuard no_grad;
   for (const TrustLayer& l : kLayers) {
-    const int fan_in = l.conv ? l.in * 9 : l.in;
-    auto w = l.conv ? torch::empty({l.out, l.in, 3, 3}) : torch::empty({l.out, l.in});
+    const int fan_in = l.conv ? l.in * l.kernel * l.kernel : l.in;
+    auto w = l.conv ? torch::empty({l.out, l.in, l.kernel, l.kernel}) : torch::empty({l.out, l.in});
     const double bound = std::sqrt(6.0 / fan_in);  // He-uniform for ReLU
     w.uniform_(-bound, bound, gen);
     p.w.push_back(w);
@@ -63,16 +72,17 @@ torch::Tensor Pool(const torch::Tensor& a) {  // [B,C,h,w] -> [B,2C]: mean and m
   return torch::cat({a.mean({2, 3}), a.amax({2, 3})}, 1);
 }
 
-// Logit of tau for inputs: global [B,3,n,n], crop [B,2,16,16], scalars [B,6].
-torch::Tensor Forward(const TrustParams& p, const torch::Tensor& global, const torch::Tensor& crop,
+// Logit of tau for inputs: global [B,3,n,n], frame [B,4,40,40], scalars [B,kScalars].
+torch::Tensor Forward(const TrustParams& p, const torch::Tensor& global, const torch::Tensor& frame,
                       const torch::Tensor& scalars) {
   torch::Tensor g = global;
   for (int i = 0; i < 3; ++i) g = torch::relu(torch::conv2d(g, p.w[i], p.b[i], 2, 1));
-  torch::Tensor l = crop;
-  for (int i = 3; i < 5; ++i) l = torch::relu(torch::conv2d(l, p.w[i], p.b[i], 2, 1));
-  torch::Tensor h = torch::cat({Pool(g), Pool(l), scalars}, 1);
-  h = torch::relu(torch::linear(h, p.w[5], p.b[5]));
-  return torch::linear(h, p.w[6], p.b[6]).squeeze(1);
+  torch::Tensor l = frame;
+  for (int i = 3; i < 6; ++i) l = torch::relu(torch::conv2d(l, p.w[i], p.b[i], 2, 1));
+  const torch::Tensor kept = torch::relu(torch::conv2d(l, p.w[kL4], p.b[kL4])).flatten(1);
+  torch::Tensor h = torch::cat({Pool(g), Pool(l), kept, scalars}, 1);
+  h = torch::relu(torch::linear(h, p.w[kF1], p.b[kF1]));
+  return torch::linear(h, p.w[kF2], p.b[kF2]).squeeze(1);
 }
 
 // Eq. A.2 on log-probabilities (mean over the batch).
@@ -87,8 +97,8 @@ torch::Tensor LossFromLogits(const torch::Tensor& z, const torch::Tensor& y, con
 }
 
 // The inputs of one decision, written into preallocated buffers.
-void Features(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision, float* global, float* crop,
-              float* scalars) {
+void Features(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision, const SensedHeights* sensed,
+              float* global, float* frame, float* scalars) {
   const int n = shape.size;
   const std::size_t px = static_cast<std::size_t>(n) * n;
   const GraspPixel g = decision ? *decision : GraspFromMap(shape, map);
@@ -111,15 +121,11 @@ void Features(const ShapeImage& shape, const GraspMap& map, const GraspPixel* de
       near_max += g.valid && v >= g.value - 0.1f;
       if (d2 > 64.0) second = std::max(second, static_cast<double>(v));
     }
-  for (int r = 0; r < kCrop; ++r)
-    for (int c = 0; c < kCrop; ++c) {
-      const int R = gr - kCrop / 2 + r, C = gc - kCrop / 2 + c;
-      const bool in = R >= 0 && R < n && C >= 0 && C < n;
-      const std::size_t i = in ? static_cast<std::size_t>(R) * n + C : 0;
-      const bool obj = in && shape.pixels[i] != 0;
-      crop[r * kCrop + c] = obj ? 1.0f : 0.0f;
-      crop[kCrop * kCrop + r * kCrop + c] = obj ? map.values[i] : 0.0f;
-    }
+  GripperFrameOptions fo;
+  fo.size = kFrame;
+  const GripperFrame f = MakeGripperFrame(shape, map, g, sensed, fo);
+  std::copy(f.channels.begin(), f.channels.end(), frame);
+  std::copy(f.scalars.begin(), f.scalars.end(), scalars + kMapScalars);
   const double value = g.valid ? g.value : -1.0;
   scalars[0] = static_cast<float>(value);
   scalars[1] = static_cast<float>(second);
@@ -130,16 +136,19 @@ void Features(const ShapeImage& shape, const GraspMap& map, const GraspPixel* de
 }
 
 struct Inputs {
-  torch::Tensor global, crop, scalars;
+  torch::Tensor global, frame, scalars;
 };
 
 Inputs MakeInputs(const std::vector<const ShapeImage*>& shapes, const std::vector<const GraspMap*>& maps,
-                  const std::vector<const GraspPixel*>& decisions, int n) {
+                  const std::vector<const GraspPixel*>& decisions, const std::vector<const SensedHeights*>& sensed,
+                  int n) {
   const auto N = static_cast<long>(shapes.size());
-  Inputs in{torch::empty({N, 3, n, n}), torch::empty({N, 2, kCrop, kCrop}), torch::empty({N, kScalars})};
+  constexpr long kFramePlanes = static_cast<long>(kGripperFrameChannels) * kFrame * kFrame;
+  Inputs in{torch::empty({N, 3, n, n}), torch::empty({N, kGripperFrameChannels, kFrame, kFrame}),
+            torch::empty({N, kScalars})};
   for (long k = 0; k < N; ++k)
-    Features(*shapes[k], *maps[k], decisions[k], in.global.data_ptr<float>() + k * 3 * n * n,
-             in.crop.data_ptr<float>() + k * 2 * kCrop * kCrop, in.scalars.data_ptr<float>() + k * kScalars);
+    Features(*shapes[k], *maps[k], decisions[k], sensed[k], in.global.data_ptr<float>() + k * 3 * n * n,
+             in.frame.data_ptr<float>() + k * kFramePlanes, in.scalars.data_ptr<float>() + k * kScalars);
   return in;
 }
 
@@ -191,6 +200,7 @@ struct TrustNet::Impl {
   TrustParams params;
   int input_size = 64;
   double gamma = 1.0;
+  bool with_heights = false;  // some training sample had sensed heights
 };
 
 TrustNet::TrustNet() = default;
@@ -203,24 +213,29 @@ TrustNet::TrustNet(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 int TrustNet::input_size() const { return impl_ ? impl_->input_size : 0; }
 double TrustNet::gamma() const { return impl_ ? impl_->gamma : 0.0; }
+bool TrustNet::trained_with_heights() const { return impl_ && impl_->with_heights; }
 
 TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNetOptions& o, TrustNetReport* report) {
   if (samples.empty()) throw std::invalid_argument("TrustNet::Train: empty calibration set");
   if (o.epochs <= 0 || o.batch_size <= 0 || !(o.learning_rate > 0.0) || !(o.gamma > 0.0) || !(o.weight_decay >= 0.0))
     throw std::invalid_argument("TrustNet::Train: epochs, batch_size, learning_rate and gamma must be positive");
   const int n = samples.front().shape.size;
-  if (n < kCrop) throw std::invalid_argument("TrustNet::Train: shape smaller than the crop");
+  if (n < kMinInput) throw std::invalid_argument("TrustNet::Train: shape smaller than 16 pixels");
   std::vector<const ShapeImage*> shapes;
   std::vector<const GraspMap*> maps;
   std::vector<const GraspPixel*> decisions;
+  std::vector<const SensedHeights*> sensed;
   std::vector<float> y, s;
   TrustNetReport r;
+  bool with_heights = false;
   for (const TrustSample& t : samples) {
     CheckSizes(t.shape, t.map, n, "TrustNet::Train");
     if (!(t.weight > 0.0) || !std::isfinite(t.weight)) throw std::invalid_argument("TrustNet::Train: bad sample weight");
     shapes.push_back(&t.shape);
     maps.push_back(&t.map);
     decisions.push_back(t.decision ? &*t.decision : nullptr);
+    sensed.push_back(t.sensed ? &*t.sensed : nullptr);
+    with_heights = with_heights || t.sensed.has_value();
     y.push_back(t.wrong ? 1.0f : 0.0f);
     s.push_back(static_cast<float>(t.weight));
     r.failures += t.wrong;
@@ -234,9 +249,10 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   auto impl = std::make_shared<Impl>();
   impl->input_size = n;
   impl->gamma = o.gamma;
+  impl->with_heights = with_heights;
   impl->params = InitTrustParams(gen);
   TrustParams& p = impl->params;
-  const Inputs in = MakeInputs(shapes, maps, decisions, n);
+  const Inputs in = MakeInputs(shapes, maps, decisions, sensed, n);
   const long N = static_cast<long>(samples.size());
   const torch::Tensor ty = torch::from_blob(y.data(), {N}).clone();
   const torch::Tensor ts = torch::from_blob(s.data(), {N}).clone();
@@ -244,7 +260,7 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   torch::optim::Adam optimiser(trainable, torch::optim::AdamOptions(o.learning_rate));
   const MinibatchLosses losses =
       TrainMinibatches(N, o.batch_size, o.epochs, rng, optimiser, [&](const torch::Tensor& idx) {
-        const torch::Tensor z = Forward(p, in.global.index_select(0, idx), in.crop.index_select(0, idx),
+        const torch::Tensor z = Forward(p, in.global.index_select(0, idx), in.frame.index_select(0, idx),
                                         in.scalars.index_select(0, idx));
         const torch::Tensor data =
             LossFromLogits(z, ty.index_select(0, idx), ts.index_select(0, idx), o.gamma, 1.0);
@@ -269,7 +285,8 @@ TrustNet TrustNet::Train(const std::vector<TrustSample>& samples, const TrustNet
   return TrustNet(impl);
 }
 
-double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision) const {
+double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision,
+                         const SensedHeights* sensed) const {
   if (!impl_) throw std::logic_error("TrustNet::Predict: untrained network");
   CheckSizes(shape, map, impl_->input_size, "TrustNet::Predict");
   static const bool configured = [] {  // one thread on any machine (a loaded network may never have trained here)
@@ -277,10 +294,11 @@ double TrustNet::Predict(const ShapeImage& shape, const GraspMap& map, const Gra
     return true;
   }();
   (void)configured;
-  return 1.0 / (1.0 + std::exp(-PredictLogit(shape, map, decision)));
+  return 1.0 / (1.0 + std::exp(-PredictLogit(shape, map, decision, sensed)));
 }
 
-double TrustNet::PredictLogit(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision) const {
+double TrustNet::PredictLogit(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision,
+                              const SensedHeights* sensed) const {
   if (!impl_) throw std::logic_error("TrustNet::PredictLogit: untrained network");
   CheckSizes(shape, map, impl_->input_size, "TrustNet::PredictLogit");
   static const bool configured = [] {
@@ -289,8 +307,9 @@ double TrustNet::PredictLogit(const ShapeImage& shape, const GraspMap& map, cons
   }();
   (void)configured;
   torch::NoGradGuard no_grad;
-  const Inputs in = MakeInputs({&shape}, {&map}, {decision}, impl_->input_size);
-  return Forward(impl_->params, in.global, in.crop, in.scalars).item<double>();
+  const Inputs in = MakeInputs({&shape}, {&map}, {decision}, {impl_->with_heights ? sensed : nullptr},
+                               impl_->input_size);
+  return Forward(impl_->params, in.global, in.frame, in.scalars).item<double>();
 }
 
 std::string TrustNet::Save() const {
@@ -303,13 +322,14 @@ std::string TrustNet::Save() const {
   put32(kVersion);
   put32(static_cast<std::uint32_t>(impl_->input_size));
   put32(static_cast<std::uint32_t>(std::llround(impl_->gamma * 1e6)));
+  put32(impl_->with_heights ? 1u : 0u);
   put32(static_cast<std::uint32_t>(archive.size()));
   return out + archive;
 }
 
 TrustNet TrustNet::Load(const std::string& bytes) {
   const std::size_t magic = sizeof(kMagic) - 1;
-  constexpr std::size_t kHeader = 16;
+  constexpr std::size_t kHeader = 20;
   if (bytes.size() < magic + kHeader || bytes.compare(0, magic, kMagic) != 0)
     throw std::runtime_error("TrustNet::Load: not a TrustNet (bad magic or truncated header)");
   auto get32 = [&](std::size_t at) {
@@ -318,13 +338,14 @@ TrustNet TrustNet::Load(const std::string& bytes) {
     return v;
   };
   const std::uint32_t version = get32(magic), size = get32(magic + 4), gamma = get32(magic + 8),
-                      length = get32(magic + 12);
+                      flags = get32(magic + 12), length = get32(magic + 16);
   if (version != kVersion)
     throw std::runtime_error("TrustNet::Load: unsupported version " + std::to_string(version) + " (expected " +
                              std::to_string(kVersion) + ")");
-  if (size < static_cast<std::uint32_t>(kCrop) || size > 1024)
+  if (size < static_cast<std::uint32_t>(kMinInput) || size > 1024)
     throw std::runtime_error("TrustNet::Load: bad input size " + std::to_string(size));
   if (gamma == 0) throw std::runtime_error("TrustNet::Load: bad gamma");
+  if (flags > 1) throw std::runtime_error("TrustNet::Load: unknown flags " + std::to_string(flags));
   if (bytes.size() != magic + kHeader + length)
     throw std::runtime_error("TrustNet::Load: truncated or padded (" + std::to_string(bytes.size()) +
                              " bytes, header says " + std::to_string(magic + kHeader + length) + ")");
@@ -333,6 +354,7 @@ TrustNet TrustNet::Load(const std::string& bytes) {
   auto impl = std::make_shared<Impl>();
   impl->input_size = static_cast<int>(size);
   impl->gamma = gamma * 1e-6;
+  impl->with_heights = flags & 1u;
   impl->params = InitTrustParams(gen);
   try {
     torch::serialize::InputArchive archive;

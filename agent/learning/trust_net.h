@@ -22,6 +22,7 @@
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/contact_check.h"
 #include "agent/learning/grasp_pipeline.h"
+#include "agent/learning/gripper_frame.h"
 
 namespace irl::agent::learning {
 
@@ -35,6 +36,9 @@ struct TrustSample {
   // The decision: the executed pixel and closing angle (grasp_pipeline.h DecideGrasp on I, G);
   // empty = the argmax of G (GraspFromMap), for samples made without the pipeline.
   std::optional<GraspPixel> decision;
+  // The depth sensed around the decision (gripper_frame.h), when the sample has one: the held-out
+  // views of demonstrations whose heights were given, executed grasps. Empty: heights unknown.
+  std::optional<SensedHeights> sensed;
   bool wrong = false; // the decision failed / would fail (the positive class)
   double weight = 1.0;  // per-sample weight in the loss (> 0)
   enum class Source { kHeldOutView, kExecutedGrasp } source = Source::kHeldOutView;
@@ -88,6 +92,9 @@ struct CalibrationOptions {
   // object). Drawn from its own stream, so the views without a distractor are unchanged.
   double distractor_fraction = 0.3;
   double distractor_scale_min = 0.6, distractor_scale_max = 1.4;
+  // With the demonstrations' heights (CalibrationViews' demo_heights), a distractor's height above
+  // the table: uniform in [min, max], m, from the stream "trust.calibration.height".
+  double distractor_height_min_m = 0.01, distractor_height_max_m = 0.08;
   int distractor_max_gap_px = 1;
   bool distractor_recentre = true;
   bool largest_component = true;
@@ -122,14 +129,21 @@ struct CalibrationView {
   TrainingExample example;
   std::vector<std::uint8_t> foreign;  // 1 = a distractor pixel (label 0), same layout as I
   bool distractor = false;
+  // With the demonstrations' heights: the view's, moved, erased and flipped with I; distractor
+  // pixels get the distractor's drawn height; pixels the sensor model turned off are missing returns.
+  std::optional<SensedHeights> sensed;
 };
 
 // The n views of CalibrationSet, before prediction: Augment (stream io::MakeStream(seed,
 // "trust.calibration")), AddDistractor (stream "trust.calibration.distractor": one draw per view
 // whether it gets one, then the distractor's draws), AddShapeNoise (the first stream).
-// Deterministic. Throws std::invalid_argument on no demonstration, n < 0 or bad options.
+// demo_heights (may be null): one height profile per demonstration (SenseHeights on the frame it
+// was cut from), carried into every view's `sensed`; the views themselves are the same with or
+// without it. Deterministic. Throws std::invalid_argument on no demonstration, n < 0, bad options
+// or height profiles that do not match the demonstrations.
 std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>& demos, int n, std::uint64_t seed,
-                                              const CalibrationOptions& options = {});
+                                              const CalibrationOptions& options = {},
+                                              const std::vector<SensedHeights>* demo_heights = nullptr);
 
 // The rule of CalibrationSet for a view of pitch metres_per_px (m per crop pixel).
 DecisionRule CalibrationRule(const CalibrationOptions& options, double metres_per_px);
@@ -139,15 +153,19 @@ DecisionRule CalibrationRule(const CalibrationOptions& options, double metres_pe
 // against the view's transformed label map. The affordance training uses the stream
 // "learning.augment", so with the training's seed the views are still new ones. Deterministic.
 // Throws std::invalid_argument on an untrained model, no demonstration, n < 0 or mismatched sizes.
+// With demo_heights, every sample carries its view's heights (TrustSample::sensed).
 std::vector<TrustSample> CalibrationSet(const AffordanceModel& model, const std::vector<TrainingExample>& demos,
-                                        int n, std::uint64_t seed, const CalibrationOptions& options = {});
+                                        int n, std::uint64_t seed, const CalibrationOptions& options = {},
+                                        const std::vector<SensedHeights>* demo_heights = nullptr);
 
 // The outcome of a grasp the agent executed and sensed (dropped, or corrected by the operator =
 // wrong; held and accepted = right), appended to the calibration set for the next TrustNet
 // training. `weight` lets a sensed outcome count more than one synthetic view.
-// The sample's decision is the grasp pipeline's on that shape (DecideGrasp with `grasp`).
+// The sample's decision is the grasp pipeline's on that shape (DecideGrasp with `grasp`); `sensed`
+// (may be null) the depth sensed around it.
 void AppendExecutedOutcome(std::vector<TrustSample>& set, const AffordanceModel& model, const ShapeImage& shape,
-                           bool wrong, double weight = 1.0, const GraspPipelineOptions& grasp = {});
+                           bool wrong, double weight = 1.0, const GraspPipelineOptions& grasp = {},
+                           const SensedHeights* sensed = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // The loss (eq. A.2, written out): with y = 1 for a failure and p = tau,
@@ -181,12 +199,18 @@ struct TrustNetReport {
   int steps = 0, parameters = 0, samples = 0, failures = 0;
 };
 
-// tau = sigmoid(f(I, G)). Architecture (trust_net.cc): a global branch on 64 x 64 channels
-// [I, G on the object, a Gaussian spot at the decision's pixel] (three stride-2 convolutions, mean
-// and max pooling), a local branch on the 16 x 16 crop of [I, G] around the decision's pixel (two
-// stride-2 convolutions, pooled), and 6 summary scalars of G (its value at that pixel, the best value
-// farther than 8 px from it, their margin, mean G on the object, the object fraction with G > 0
-// and with G within 0.1 of the maximum), concatenated into a 32-unit ReLU layer and one sigmoid.
+// tau = sigmoid(f(I, G, decision, sensed)). Architecture (trust_net.cc): a global branch on 64 x 64
+// channels [I, G on the object, a Gaussian spot at the decision's pixel] (three stride-2
+// convolutions, mean and max pooling); a gripper branch on the decision's gripper frame
+// (gripper_frame.h: 40 x 40 cells of 3 mm rotated to the closing angle and centred on the grasp,
+// channels shape, map, height, pad patches; three stride-2 convolutions, mean and max pooled, and
+// its 5 x 5 x 16 output reduced by a 1 x 1 convolution to 2 channels and kept in place, so that
+// where something lies relative to the pads survives); 6 summary scalars of G (its value at the
+// pixel, the best value farther than 8 px from it, their margin, mean G on the object, the object
+// fraction with G > 0 and with G within 0.1 of the maximum) and the frame's 4 scalars (heights
+// known, z against the local top, missing returns, width against the opening); all concatenated
+// into a 32-unit ReLU layer and one sigmoid. Without sensed heights the height channel and its
+// scalars are 0 (a network trained without heights is used without them).
 class TrustNet {
  public:
   TrustNet();  // untrained (Valid() false)
@@ -205,12 +229,17 @@ class TrustNet {
   bool Valid() const { return impl_ != nullptr; }
   int input_size() const;
   double gamma() const;
-  // tau in [0, 1] for the decision `decision` on I (null: the argmax of G, GraspFromMap). Throws
-  // std::invalid_argument on size mismatch.
-  double Predict(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision = nullptr) const;
+  // tau in [0, 1] for the decision `decision` on I (null: the argmax of G, GraspFromMap), with the
+  // depth sensed around it (null: unknown; ignored when the network was trained without heights,
+  // trained_with_heights() false). Throws std::invalid_argument on size mismatch.
+  double Predict(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision = nullptr,
+                 const SensedHeights* sensed = nullptr) const;
   // The logit z of the same decision (the network's float32 output; Predict = 1 / (1 + e^-z) in
   // double): a ranking key that does not saturate where tau rounds to 0 or 1.
-  double PredictLogit(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision = nullptr) const;
+  double PredictLogit(const ShapeImage& shape, const GraspMap& map, const GraspPixel* decision = nullptr,
+                      const SensedHeights* sensed = nullptr) const;
+  // Whether any training sample had sensed heights (else they are never fed to the network).
+  bool trained_with_heights() const;
 
   std::string Save() const;
   static TrustNet Load(const std::string& bytes);  // throws std::runtime_error on bad bytes

@@ -31,7 +31,8 @@ double LogitOfMeanProbability(double a, double b) {
 class MapValue final : public TrustEstimator {
  public:
   TrustMethod method() const override { return TrustMethod::kMapValue; }
-  TrustEstimate Estimate(const ShapeImage&, const GraspMap&, const GraspPixel& grasp) const override {
+  TrustEstimate Estimate(const ShapeImage&, const GraspMap&, const GraspPixel& grasp,
+                         const SensedHeights*) const override {
     TrustEstimate e;
     e.method = method();
     // An invalid decision (no object pixel) is as risky as it gets.
@@ -44,7 +45,8 @@ class MapValue final : public TrustEstimator {
 class ContactCheck final : public TrustEstimator {
  public:
   TrustMethod method() const override { return TrustMethod::kContactCheck; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp,
+                         const SensedHeights*) const override {
     TrustEstimate e;
     e.method = method();
     std::optional<std::array<PadPatch, 2>> pads;
@@ -64,10 +66,11 @@ class TrustNetMethod final : public TrustEstimator {
     if (!net_.Valid()) throw std::invalid_argument("MakeTrustNetEstimator: untrained TrustNet");
   }
   TrustMethod method() const override { return TrustMethod::kTrustNet; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp,
+                         const SensedHeights* sensed) const override {
     TrustEstimate e;
     e.method = method();
-    e.score = net_.PredictLogit(shape, map, &grasp);
+    e.score = net_.PredictLogit(shape, map, &grasp, sensed);
     e.tau = Sigmoid(e.score);
     return e;
   }
@@ -82,10 +85,11 @@ class WeightedEnsemble final : public TrustEstimator {
     if (!a_.Valid() || !b_.Valid()) throw std::invalid_argument("MakeWeightedTrustNetEnsemble: untrained TrustNet");
   }
   TrustMethod method() const override { return TrustMethod::kTrustNetWeightedEnsemble; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp,
+                         const SensedHeights* sensed) const override {
     TrustEstimate e;
     e.method = method();
-    const double za = a_.PredictLogit(shape, map, &grasp), zb = b_.PredictLogit(shape, map, &grasp);
+    const double za = a_.PredictLogit(shape, map, &grasp, sensed), zb = b_.PredictLogit(shape, map, &grasp, sensed);
     e.member_tau[0] = Sigmoid(za);
     e.member_tau[1] = Sigmoid(zb);
     e.tau = 0.5 * (e.member_tau[0] + e.member_tau[1]);
@@ -104,7 +108,8 @@ class McDropout final : public TrustEstimator {
     if (o.passes < 2) throw std::invalid_argument("MakeMcDropoutEstimator: passes must be >= 2");
   }
   TrustMethod method() const override { return TrustMethod::kMcDropout; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap&, const GraspPixel& grasp) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap&, const GraspPixel& grasp,
+                         const SensedHeights*) const override {
     return SpreadEstimate(method(), shape, grasp, model_.PredictMcDropoutPasses(shape, options_.passes, options_.seed),
                           options_);
   }
@@ -122,7 +127,8 @@ class Ensemble final : public TrustEstimator {
       if (!x.Valid()) throw std::invalid_argument("MakeEnsembleEstimator: untrained member");
   }
   TrustMethod method() const override { return TrustMethod::kEnsemble; }
-  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const override {
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp,
+                         const SensedHeights*) const override {
     std::vector<GraspMap> maps = {map};
     for (std::size_t k = 1; k < members_.size(); ++k) maps.push_back(members_[k].Predict(shape));
     return SpreadEstimate(method(), shape, grasp, maps, options_);

@@ -4,7 +4,7 @@
 // [0, 1] (higher = riskier; ask iff tau >= tau_thresh).
 //
 //   "map_value"                  tau = (1 - G(g*)) / 2, the trivial baseline (no extra inference)
-//   "trustnet"                   tau = TrustNet(I, G), plain BCE (gamma = 1)
+//   "trustnet"                   tau = TrustNet(I, G, g*, sensed depth), plain BCE (gamma = 1)
 //   "trustnet_weighted_ensemble" tau = (TrustNet_gamma=1 + TrustNet_gamma=100) / 2 (see below)
 //   "mc_dropout"                 T dropout passes of the acting network
 //   "ensemble"                   T = 5 affordance networks trained with different seeds
@@ -60,9 +60,14 @@ class TrustEstimator {
   virtual ~TrustEstimator() = default;
   virtual TrustMethod method() const = 0;
   // `map` is the acting network's G of `shape`, `grasp` the executed pixel and closing angle of
-  // the grasp pipeline on them (the decision).
+  // the grasp pipeline on them (the decision), `sensed` the depth around it (gripper_frame.h; may
+  // be null: unknown; only TrustNets trained with heights use it).
   // Deterministic. Throws std::invalid_argument on size mismatches.
-  virtual TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const = 0;
+  virtual TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp,
+                                 const SensedHeights* sensed) const = 0;
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp) const {
+    return Estimate(shape, map, grasp, nullptr);
+  }
 };
 
 struct SpreadOptions {

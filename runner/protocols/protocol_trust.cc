@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "agent/learning/gripper_frame.h"
 #include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/trust_net.h"
 #include "agent/learning/trust_uncertainty.h"
@@ -146,6 +147,22 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   const std::vector<learning::TrainingExample> examples =
       Demonstrate(cell, p_, 0, obj.train, demos, var.prohibited_areas, &out.notes, &ds);
   CellPictures pictures(examples.empty() ? nullptr : &examples.front());
+  // The agent's height profile of each demonstration: the same clean view (the object at its
+  // demonstration pose, the markers away) sensed on the demonstration's crop.
+  std::vector<learning::SensedHeights> demo_heights;
+  for (std::size_t i = 0; i < examples.size(); ++i) {
+    for (std::size_t o = 0; o < ids.size(); ++o) cell.Park(static_cast<int>(o));
+    cell.Place(0, p_.demonstration_poses[i]);
+    cell.Settle();
+    Eigen::Isometry3d X_BC;
+    const io::RgbdFrame frame = cell.Render(&X_BC);
+    if (learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell)).pixels != examples[i].shape.pixels)
+      out.notes.push_back("demonstration " + std::to_string(i + 1) +
+                          ": the re-rendered view differs from the demonstrated shape; its heights are sensed on "
+                          "the demonstration's crop anyway");
+    demo_heights.push_back(learning::SenseHeights(frame, X_BC, examples[i].shape, cell.config().table_z_B));
+  }
+  for (std::size_t o = 0; o < ids.size(); ++o) cell.Park(static_cast<int>(o));
   const std::string key = AreaKey(obj.train) + "." + std::to_string(demos) + "." +
                           (var.prohibited_areas ? "p" : "np") + (var.weighted_loss ? "w" : "u");
   // The acting network's seed is the grasping tables' one: member 0 of the ensemble is that model.
@@ -171,8 +188,11 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   const bool need_g100 = uses(learning::TrustMethod::kTrustNetWeightedEnsemble);
   if (need_g1) {
     t0 = NowSeconds();
+    learning::CalibrationOptions co;
+    co.grasp = PipelineOpts(cell);  // the rule the agent executes
     cal = learning::CalibrationSet(model, examples, t_.calibration_views,
-                                   io::StreamSeed(p_.seed, "protocol.trust.calibration." + key));
+                                   io::StreamSeed(p_.seed, "protocol.trust.calibration." + key), co,
+                                   &demo_heights);
     cell_timing["calibration_set_s"] = NowSeconds() - t0;
     for (const auto& s : cal) cal_failures += s.wrong;
     if (cal_failures == 0 || cal_failures == static_cast<int>(cal.size())) {
@@ -255,11 +275,19 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       const learning::GraspPixel& gp = p.pixel;
       const io::Grasp g = p.grasp.value_or(io::Grasp{});
       acting_predict_s += NowSeconds() - t0;
+      // The depth around the decision and the executed z (for the TrustNets trained with heights;
+      // its time counts as theirs).
+      t0 = NowSeconds();
+      learning::SensedHeights sensed = learning::SenseHeights(frame, X_BC, shape, cell.config().table_z_B);
+      if (p.grasp) sensed.grasp_z_above_table_m = p.grasp->z - cell.config().table_z_B;
+      const double sense_s = NowSeconds() - t0;
       json taus = json::object(), scores = json::object();
       for (std::size_t m = 0; m < methods.size(); ++m) {
+        const bool net = t_.methods[m] == learning::TrustMethod::kTrustNet ||
+                         t_.methods[m] == learning::TrustMethod::kTrustNetWeightedEnsemble;
         t0 = NowSeconds();
-        const learning::TrustEstimate e = methods[m]->Estimate(shape, map, gp);
-        method_s[m] += NowSeconds() - t0;
+        const learning::TrustEstimate e = methods[m]->Estimate(shape, map, gp, &sensed);
+        method_s[m] += NowSeconds() - t0 + (net ? sense_s : 0.0);
         taus[learning::TrustMethodName(t_.methods[m])] = e.tau;  // unrounded: no ties by rounding
         scores[learning::TrustMethodName(t_.methods[m])] = e.score;
       }

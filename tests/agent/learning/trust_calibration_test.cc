@@ -302,5 +302,52 @@ TEST_F(CalibrationSetTest, ExecutedOutcomesAreAppendedAndBadInputThrows) {
   EXPECT_TRUE(CalibrationSet(*model_, {HammerDemo(0)}, 0, 1).empty());
 }
 
+TEST(CalibrationViews, CarryTheDemonstrationsHeightsThroughTheirEdits) {
+  // The hammer demonstration 20 mm tall on its handle half (+col side) and 40 mm on the rest.
+  const std::vector<TrainingExample> demos = {HammerDemo(0.0)};
+  const int n = demos[0].shape.size;
+  SensedHeights h;
+  h.height_m.assign(demos[0].shape.pixels.size(), 0.0f);
+  h.missing.assign(demos[0].shape.pixels.size(), 0.0f);
+  for (int i = 0; i < n * n; ++i)
+    if (demos[0].shape.pixels[i]) h.height_m[i] = demos[0].labels.labels[i] == 1 ? 0.02f : 0.04f;
+  const std::vector<SensedHeights> heights = {h};
+  CalibrationOptions co;
+  co.distractor_fraction = 0.5;
+  const std::vector<CalibrationView> with = CalibrationViews(demos, 40, 9, co, &heights);
+  const std::vector<CalibrationView> without = CalibrationViews(demos, 40, 9, co);
+  ASSERT_EQ(with.size(), without.size());
+  int flipped = 0, distractors = 0;
+  for (std::size_t k = 0; k < with.size(); ++k) {
+    const CalibrationView& v = with[k];
+    EXPECT_EQ(v.example.shape.pixels, without[k].example.shape.pixels);  // the views do not change
+    EXPECT_EQ(v.foreign, without[k].foreign);
+    EXPECT_FALSE(without[k].sensed.has_value());
+    ASSERT_TRUE(v.sensed.has_value());
+    distractors += v.distractor;
+    for (int i = 0; i < n * n; ++i) {
+      const float z = v.sensed->height_m[i];
+      if (!v.example.shape.pixels[i]) {
+        EXPECT_EQ(z, 0.0f);
+        flipped += v.sensed->missing[i] > 0.0f;
+        continue;
+      }
+      if (v.foreign[i]) {
+        EXPECT_GE(z, 0.01f - 1e-6f);
+        EXPECT_LE(z, 0.08f + 1e-6f);
+      } else if (v.example.labels.labels[i] == 1) {
+        EXPECT_NEAR(z, 0.02f, 1e-6f) << k << " " << i;  // the handle's height follows its label
+      } else if (v.example.labels.labels[i] == -1) {
+        EXPECT_NEAR(z, 0.04f, 1e-6f) << k << " " << i;
+      }
+    }
+  }
+  EXPECT_GT(flipped, 0);  // the sensor model's ragged edges are missing returns
+  EXPECT_GT(distractors, 5);
+  std::vector<SensedHeights> wrong_size = {h};
+  wrong_size[0].height_m.pop_back();
+  EXPECT_THROW(CalibrationViews(demos, 4, 9, co, &wrong_size), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace irl::agent::learning

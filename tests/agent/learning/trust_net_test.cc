@@ -165,5 +165,46 @@ TEST(TrustNet, BadTrainingInputThrows) {
   EXPECT_THROW(net.Predict(small, m), std::invalid_argument);
 }
 
+// The same bars, a failure iff the object is tall (a height the shape and the map cannot show):
+// the network sees it only through the sensed heights of its gripper frame.
+std::vector<TrustSample> TallFails(int n, std::uint64_t seed) {
+  std::vector<TrustSample> out = Crafted(n, seed);
+  std::mt19937_64 rng(seed + 1000);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (TrustSample& t : out) {
+    const bool tall = u(rng) < 0.5;
+    SensedHeights h;
+    h.height_m.assign(t.shape.pixels.size(), 0.0f);
+    h.missing.assign(t.shape.pixels.size(), 0.0f);
+    for (std::size_t i = 0; i < h.height_m.size(); ++i)
+      if (t.shape.pixels[i]) h.height_m[i] = tall ? 0.08f : 0.02f;
+    t.sensed = std::move(h);
+    t.wrong = tall;
+  }
+  return out;
+}
+
+TEST(TrustNet, SeesHeightsOnlyWhenTrainedWithThem) {
+  const auto train = TallFails(128, 21), test = TallFails(64, 22);
+  const TrustNet net = TrustNet::Train(train, Quick(2));
+  EXPECT_TRUE(net.trained_with_heights());
+  std::vector<reports::TrustDecision> d;
+  for (const auto& t : test) d.push_back({net.Predict(t.shape, t.map, nullptr, &*t.sensed), t.wrong});
+  const auto auroc = reports::Auroc(reports::FullRocCurve(d));
+  ASSERT_TRUE(auroc.has_value());
+  EXPECT_GT(*auroc, 0.95);
+  const TrustNet loaded = TrustNet::Load(net.Save());
+  EXPECT_TRUE(loaded.trained_with_heights());
+  EXPECT_EQ(loaded.PredictLogit(test[0].shape, test[0].map, nullptr, &*test[0].sensed),
+            net.PredictLogit(test[0].shape, test[0].map, nullptr, &*test[0].sensed));
+  // Trained without heights, a network ignores them.
+  const auto flat = Crafted(64, 23);
+  const TrustNet plain = TrustNet::Train(flat, Quick(3));
+  EXPECT_FALSE(plain.trained_with_heights());
+  EXPECT_FALSE(TrustNet::Load(plain.Save()).trained_with_heights());
+  EXPECT_EQ(plain.PredictLogit(test[0].shape, test[0].map, nullptr, &*test[0].sensed),
+            plain.PredictLogit(test[0].shape, test[0].map));
+}
+
 }  // namespace
 }  // namespace irl::agent::learning
