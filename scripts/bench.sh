@@ -103,6 +103,9 @@ rm -f "$learning_out"
 # (gamma 1 + 100), MC dropout (T = 20), deep ensemble (T = 5) on the library footprints (one
 # demonstration per object and part; 36 unseen poses + variants, occlusion, depth noise), a table
 # like thesis A.2 with reports/trust_metrics, extra inference per decision and TrustNet training
-# time (targets <= 10 ms, <= 10 s). About 15-20 min on 2 shared cores; --objects N for fewer.
+# time (targets: TrustNet extra inference <= 5 ms per decision, including its gripper frame and the
+# sensed heights; the spread methods <= 10 ms; TrustNet training <= 10 s). About 15-20 min on 2
+# shared cores; --objects N for fewer. The trust protocol's timing.json "trust" reports the same
+# figures on executed decisions (extra_inference_ms_per_decision, trustnet_training_s_max).
 # (all objects: about 20 min on this machine; IRL_BENCH_FULL=1 runs them, the default runs 3).
 ./build/trust_bench $([ "${IRL_BENCH_FULL:-0}" = 1 ] || echo --objects 3)
