@@ -8,7 +8,8 @@
 //   --label: ContactWrong (contact_check.h): a pad pressing a distractor or prohibited pixel, or
 //   either pad pressing mostly off the (transformed) demonstrated part = wrong--> calibration set
 //   D_cal (+ executed-grasp outcomes)
-//   --TrustNet::Train (weighted BCE, eq. A.2)--> tau = TrustNet::Predict(I, G, decision)
+//   --TrustNet::Train (weighted BCE, eq. A.2)--> tau = TrustNet::Predict(I, G, decision, sensed
+//   heights), the decision seen in the gripper's frame (gripper_frame.h)
 //
 // Torch-free header (pimpl): the network lives in trust_net.cc. Images as affordance_learner.h.
 #pragma once

@@ -7,11 +7,14 @@
 //   tables train), the other ensemble members (TrainEnsemble), the calibration set
 //   (CalibrationSet: held-out augmented views of the demonstrations, labelled by the pads of the
 //   grasp the pipeline would execute on each over the demonstrated part labels, ContactWrong; no
-//   executed outcome, nothing of the evaluation), TrustNet gamma = 1 and gamma = 100.
+//   executed outcome, nothing of the evaluation; each view carries the heights of its
+//   demonstration, sensed on the clean demonstration view re-rendered at its pose), TrustNet
+//   gamma = 1 and gamma = 100.
 // Per evaluation decision (subset x pose): the testbench places the object (and, for an
 // occlusion subset, another library object touching its footprint; for a depth-noise subset the
 // rendered depth goes through ApplyDepthNoise), renders the wrist frame; the agent builds the
-// shape, predicts the map and the grasp; EVERY method gives tau on that one decision; then the
+// shape, predicts the map and the grasp, senses the heights on the shape's crop (SenseHeights, with
+// the executed z); EVERY method gives tau on that one decision; then the
 // grasp is executed (RunGraspTrial) and ground truth labels it: wrong = !in_authorised_area ||
 // prohibited_contact (GraspTrialResult::wrong; no object pixel = wrong, nothing executed).
 //
