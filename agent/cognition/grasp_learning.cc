@@ -19,6 +19,23 @@
 namespace irl::agent::cognition {
 using nlohmann::json;
 
+namespace {
+
+// The widths of a preference's authorised demonstrated pinches: the gripper rule's chord rules
+// (learning::GripperGraspOptions::pinch_widths_m).
+std::vector<double> PinchWidths(const memory::AffordanceModel& m) {
+  std::vector<double> widths;
+  for (const memory::AffordanceDemo& d : m.demos) {
+    if (d.authorised) {
+      widths.push_back(
+          learning::PinchWidth(d.thumb_B, d.index_B, perception::FingertipDetectorOptions{}.marker_radius_m));
+    }
+  }
+  return widths;
+}
+
+}  // namespace
+
 std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string& human_key,
                                                               const std::string& object) const {
   const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
@@ -26,13 +43,7 @@ std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string&
   if (!m || !o || m->method != memory::AffordanceMethod::kCnn) return std::nullopt;
   learning::GraspPipelineOptions po = learning::PipelineOnTable(config_.body.table_z_B);
   po.centre_px = o->proto.centroid_px;
-  // The gripper rule's chord rules: the demonstrated pinches span the part they hold.
-  for (const memory::AffordanceDemo& d : m->demos) {
-    if (d.authorised) {
-      po.gripper.pinch_widths_m.push_back(
-          learning::PinchWidth(d.thumb_B, d.index_B, perception::FingertipDetectorOptions{}.marker_radius_m));
-    }
-  }
+  po.gripper.pinch_widths_m = PinchWidths(*m);
   return learning::RunGraspPipeline(Network(human_key, object), clean_frame_, clean_X_BC_, po);
 }
 
@@ -141,10 +152,12 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
   std::vector<learning::TrainingExample> examples;
   for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
   const std::string key = human_key + "." + object + "." + std::to_string(m.examples.size());
+  learning::CalibrationOptions co;
+  co.grasp.gripper.pinch_widths_m = PinchWidths(m);  // the rule the agent executes
   std::vector<learning::TrustSample> cal = learning::CalibrationSet(
-      net, examples, tc.calibration_views, io::StreamSeed(config_.body.seed, "agent.trust.calibration." + key));
+      net, examples, tc.calibration_views, io::StreamSeed(config_.body.seed, "agent.trust.calibration." + key), co);
   for (const std::string& b : m.failed_grasps) {
-    learning::AppendExecutedOutcome(cal, net, learning::DecodeExample(b).shape, true, tc.failed_grasp_weight);
+    learning::AppendExecutedOutcome(cal, net, learning::DecodeExample(b).shape, true, tc.failed_grasp_weight, co.grasp);
   }
   int failures = 0;
   for (const learning::TrustSample& t : cal) failures += t.wrong ? 1 : 0;

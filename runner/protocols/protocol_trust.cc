@@ -189,7 +189,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   if (need_g1) {
     t0 = NowSeconds();
     learning::CalibrationOptions co;
-    co.grasp = PipelineOpts(cell);  // the rule the agent executes
+    co.grasp = PipelineOpts(cell, ds.authorised_widths_m);  // the rule the agent executes
     cal = learning::CalibrationSet(model, examples, t_.calibration_views,
                                    io::StreamSeed(p_.seed, "protocol.trust.calibration." + key), co,
                                    &demo_heights);
@@ -269,7 +269,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       // The agent's decision (the one grasp pipeline), keeping I and G for the trust methods.
       t0 = NowSeconds();
       const learning::PipelineGrasp p =
-          learning::RunGraspPipeline(model, frame, X_BC, PipelineOpts(cell));
+          learning::RunGraspPipeline(model, frame, X_BC, PipelineOpts(cell, ds.authorised_widths_m));
       const learning::ShapeImage& shape = p.shape;
       const learning::GraspMap& map = p.map;
       const learning::GraspPixel& gp = p.pixel;
