@@ -90,6 +90,10 @@ struct ScriptStep {
   bool asks_explanation = false;
   std::string task;
   std::vector<std::string> objects;
+  // kSay, a scripted mistake: asked to point at an object of this request, the person points
+  // the first time at the object with this word while naming the one asked about (speech and
+  // gesture disagree); "" = no mistake.
+  std::string points_at;
 };
 
 // A person the agent knows before the episode (table 6.2: "H1 is known and right-handed").

@@ -204,6 +204,7 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
         request_text_ = s.text;
         request_task_ = s.task;
         request_objects_ = s.objects;
+        request_points_at_ = s.points_at;
       }
       break;
     }
@@ -349,6 +350,11 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     const auto it = op->teaching.find(q.about.substr(0, eq));
     const bool same = eq != std::string::npos && it != op->teaching.end() && it->second.same_as == q.about.substr(eq + 1);
     Say(same ? "yes" : "no", t);
+  } else if (type == "contradiction") {
+    const std::string said = q.about.substr(0, q.about.find('='));
+    const int obj = ObjectIndexForWord(world, said);
+    if (obj < 0) return;
+    PointAt(world, state, obj, "this is the " + said, t);
   } else if (type == "unknown_word" && q.about == request_task_ && !request_task_.empty()) {
     const TaskTeaching* tt = ResolvedTeaching(*op, q.about);
     Say(tt ? "a task, " + Fill(tt->goal) : "a task", t);
@@ -358,19 +364,14 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     // Not a word of what they meant: the robot misheard them.
     Say("no, I said " + request_text_, t);  // a request to repeat repeats the denial
   } else if (type == "unknown_object" || type == "unknown_word") {
-    const int obj = ObjectIndexForWord(world, q.about);
+    int obj = ObjectIndexForWord(world, q.about);
     if (obj < 0) return;
-    const Eigen::Vector3d c = sim::BodyPose(world, state, world.objects()[obj].body).translation();
-    DemoStage point;
-    // Above the object's top, or a tall object (a bulb) would hide the fingertip inside it.
-    const double above = std::max(kPointAboveM, TopHeight(world.spec().objects[obj].model) + kPointClearanceM);
-    point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + above) + Jitter(0.004);
-    point.thumb_visible = false;
-    point.phrase = (type == "unknown_word" ? "an object, this is the " : "this is the ") + q.about;
-    demo_ = {point};
-    demo_final_phrase_.clear();
-    demo_stage_ = 0;
-    StartDemoStage(t);
+    if (!request_points_at_.empty()) {  // the scripted mistake: the wrong object, the right word
+      const int wrong = ObjectIndexForWord(world, request_points_at_);
+      request_points_at_.clear();
+      if (wrong >= 0) obj = wrong;
+    }
+    PointAt(world, state, obj, (type == "unknown_word" ? "an object, this is the " : "this is the ") + q.about, t);
   } else if (type == "missing_affordance" || type == "uncertain_prediction") {
     const int obj = ObjectIndexForWord(world, q.about);
     if (obj < 0) return;
@@ -389,6 +390,21 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     demo_stage_ = 0;
     StartDemoStage(t);
   }
+}
+
+void OperatorCrew::PointAt(const sim::World& world, const sim::SimState& state, int obj, const std::string& phrase,
+                           double at_s) {
+  const Eigen::Vector3d c = sim::BodyPose(world, state, world.objects()[obj].body).translation();
+  DemoStage point;
+  // Above the object's top, or a tall object (a bulb) would hide the fingertip inside it.
+  const double above = std::max(kPointAboveM, TopHeight(world.spec().objects[obj].model) + kPointClearanceM);
+  point.index_W = Eigen::Vector3d(c.x(), c.y(), sim::kTableTopZ + above) + Jitter(0.004);
+  point.thumb_visible = false;
+  point.phrase = phrase;
+  demo_ = {point};
+  demo_final_phrase_.clear();
+  demo_stage_ = 0;
+  StartDemoStage(at_s);
 }
 
 // A demonstration is reactive, as with a person: the fingers stay where they are until the

@@ -14,6 +14,8 @@
 //                             goal phrase); one of its object words: point at it and say "an
 //                             object, this is the {word}"; a word they did not say: "no, I said
 //                             <their request>" (also to unknown_object about such a word)
+//   contradiction          -> "<said>=<seen>": point at the object they mean by <said> and say
+//                             "this is the <said>"
 //   synonym                -> "<word>=<task>": "yes" if they teach <word> as the same as <task>,
 //                             else "no"
 //   unclear_speech         -> repeat what they last said
@@ -24,7 +26,8 @@
 // They hold their hands ready in front of them; an object released by the gripper within
 // reach of a hand is taken (removed from the cell) and the hand-over is recorded. Operators
 // may read ground truth (a person knows what they mean and where the object is); the
-// agent never does. Oracle operators: they never make mistakes. Randomness (speech noise,
+// agent never does. Oracle operators: they make no mistakes but the scripted ones (a say
+// step's points_at: the first pointing of that request is at the wrong object). Randomness (speech noise,
 // marker jitter) comes from seeded streams.
 #pragma once
 
@@ -118,6 +121,8 @@ class OperatorCrew {
     std::string phrase;
   };
   void StartDemoStage(double at_s);
+  // Index fingertip above object `obj` (thumb parked), then `phrase`, from `at_s`.
+  void PointAt(const sim::World& world, const sim::SimState& state, int obj, const std::string& phrase, double at_s);
   void OnDemoFeedback(const io::Speech& s, double now_s);
   void Advance(double now_s);  // the active step completed
   void StartStep(double now_s, const sim::World& world, sim::SimState& state);
@@ -156,6 +161,7 @@ class OperatorCrew {
   std::string request_text_;         // the current request as said, its task and object words
   std::string request_task_;         // (ScriptStep::task, objects: what the person means)
   std::vector<std::string> request_objects_;
+  std::string request_points_at_;    // ScriptStep::points_at, until the mistake is made
   std::map<std::string, std::size_t> steps_told_;  // per operator:task, steps the robot took ("OK, ...")
   std::string step_unacknowledged_;                // operator:task whose last told step awaits "OK, ..."
   std::vector<Handover> handovers_;

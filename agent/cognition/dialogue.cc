@@ -50,6 +50,12 @@ void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::A
       text = "Is " + about.substr(0, eq) + " the same as " + about.substr(eq + 1) + "?";
       break;
     }
+    case ImpasseType::kContradiction: {
+      const std::size_t eq = about.find('=');
+      text = "You said the " + about.substr(0, eq) + ", but you point at the " + about.substr(eq + 1) +
+             ". Which one do you mean?";
+      break;
+    }
     case ImpasseType::kUnclearWord:
       if (about.rfind("confirm:", 0) == 0) text = "Did you say '" + about.substr(8) + "'?";
       else if (about == "after:") text = "I did not get your first word. Can you say just that word?";
@@ -192,6 +198,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         return reask();
       }
       const std::string word = p.about;
+      if (AskIfContradicted(word, *best, ImpasseType::kUnknownObject, now, out)) return;
       LearnObject(word, *best, now, out);
       pending_.reset();
       RebuildTree();
@@ -255,6 +262,8 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
     case ImpasseType::kUnknownWord:
     case ImpasseType::kSynonym:
       return HandleWordAnswer(u, now, out);
+    case ImpasseType::kContradiction:
+      return HandleContradiction(u, now, out);
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord:
       return;

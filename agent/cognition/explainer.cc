@@ -37,6 +37,10 @@ std::string Waiting(ImpasseType q, const std::string& about) {
       return "I am waiting for you to tell me whether " + about.substr(0, eq) + " is the same as " +
              (eq == std::string::npos ? std::string("what I know") : about.substr(eq + 1)) + ".";
     }
+    case ImpasseType::kContradiction: {
+      const std::size_t eq = about.find('=');
+      return "I am waiting for you to point at the " + about.substr(0, eq) + " you mean.";
+    }
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord: break;
   }

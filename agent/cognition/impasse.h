@@ -21,11 +21,13 @@ enum class ImpasseType {
   kUnknownWord,           // a content word of a request outside the vocabulary -> "a task, the goal is ..."
                           //                                                     or "an object" and pointing
   kSynonym,               // a new task word taught with a known task's goal  -> yes / no
+  kContradiction,         // "this is the wrench" pointing at an object recognised as another
+                          // word ("wrench=screwdriver": said=recognised) -> point at the one meant
 };
 
 // "unknown_human", "unknown_goal", "unknown_object", "unknown_procedure_step",
 // "missing_affordance", "unclear_speech", "uncertain_prediction", "unclear_word", "unknown_word",
-// "synonym".
+// "synonym", "contradiction".
 const char* ImpasseName(ImpasseType type);
 std::optional<ImpasseType> ImpasseFromName(const std::string& name);
 const std::vector<std::string>& ImpasseNames();  // in enum order

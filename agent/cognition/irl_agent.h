@@ -171,6 +171,8 @@ class IrlAgent : public SkillContext {
     // A new task word's goal awaiting the answer to "is it the same as ...?" (synonym).
     std::optional<knowledge::Goal> goal;
     std::string goal_object;  // the object word it was stated with
+    // The question a contradiction interrupted (unknown_object or unknown_word).
+    ImpasseType origin = ImpasseType::kUnknownObject;
   };
 
   void Sense(const io::Observation& obs);
@@ -200,6 +202,12 @@ class IrlAgent : public SkillContext {
   // The scene object the index fingertip points at (within kPointingRadiusM), or none.
   const SceneObject* PointedObject() const;
   void LearnObject(const std::string& word, const SceneObject& o, double now, io::AgentOutput& out);
+  // Speech against gesture (docs/dialogue.md): `word` said while pointing at `o`, which the
+  // agent recognises as another word. Asks which is meant ("contradiction") and returns true;
+  // false if nothing contradicts the word.
+  bool AskIfContradicted(const std::string& word, const SceneObject& o, ImpasseType origin, double now,
+                         io::AgentOutput& out);
+  void HandleContradiction(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
   void CancelRequest(double now);  // a misheard request: dropped without a word to the person
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);

@@ -88,7 +88,7 @@ void IrlAgent::Sense(const io::Observation& obs) {
 }
 
 bool IrlAgent::ExpectsFingers() const {
-  return pending_ && (pending_->type == ImpasseType::kUnknownObject ||
+  return pending_ && (pending_->type == ImpasseType::kUnknownObject || pending_->type == ImpasseType::kContradiction ||
                       pending_->type == ImpasseType::kMissingAffordance ||
                       pending_->type == ImpasseType::kUncertainPrediction);
 }

@@ -188,6 +188,12 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
       return (!u.kind.empty() && u.intent != Intent::kRepeat) || u.intent == Intent::kGoalStatement;
     case ImpasseType::kSynonym:
       return u.intent == Intent::kYes || u.intent == Intent::kNo;
+    case ImpasseType::kContradiction: {  // "this is the wrench" (or the recognised word)
+      const std::size_t eq = pending_->about.find('=');
+      const std::string said = pending_->about.substr(0, eq), seen = pending_->about.substr(eq + 1);
+      return std::find(u.objects.begin(), u.objects.end(), said) != u.objects.end() ||
+             std::find(u.objects.begin(), u.objects.end(), seen) != u.objects.end();
+    }
     case ImpasseType::kUnknownHuman:
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord:

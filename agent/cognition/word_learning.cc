@@ -16,12 +16,19 @@
 //   - "no, I said give screwdriver" to a question about a word (unknown_word, unknown_object):
 //     the word was misheard; the request asked about is dropped and the words after the
 //     denial are heard as the request. At most three in a row (speech_repair.cc), then it gives up.
+//   - "this is the wrench" pointing at an object the agent recognises as the screwdriver
+//     (its appearance within the recognition threshold of the screwdriver's model, and nearer
+//     to it than to any model of "wrench"): speech and gesture disagree, nothing is learned;
+//     the agent asks "You said the wrench, but you point at the screwdriver. Which one do you
+//     mean?" ("contradiction"). "this is the wrench" pointing at an object not recognised as
+//     another word teaches the wrench; naming the screwdriver asks the first question again.
 //
 // Every word learned is a word of a semantic-memory concept, so it is saved with the agent
 // state and understood again after loading it.
 #include "agent/cognition/irl_agent.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "agent/cognition/object_frame.h"
@@ -55,12 +62,16 @@ void IrlAgent::RefreshVocabulary() {
 }
 
 language::UtteranceParser IrlAgent::ListeningParser() const {
-  if (!pending_ || pending_->type != ImpasseType::kUnknownObject || parser_.lexicon().Find(pending_->about)) {
+  if (!pending_ || (pending_->type != ImpasseType::kUnknownObject && pending_->type != ImpasseType::kContradiction)) {
     return parser_;
   }
+  const std::string word = pending_->type == ImpasseType::kContradiction
+                               ? pending_->about.substr(0, pending_->about.find('='))
+                               : pending_->about;
+  if (parser_.lexicon().Find(word)) return parser_;
   // "this is the wrench" names the object asked about, a word the agent is learning.
   language::Lexicon l = parser_.lexicon();
-  l.Add(pending_->about, language::PartOfSpeech::kNoun, pending_->about);
+  l.Add(word, language::PartOfSpeech::kNoun, word);
   return language::UtteranceParser(std::move(l), config_.parser);
 }
 
@@ -165,6 +176,58 @@ void IrlAgent::LearnObject(const std::string& word, const SceneObject& o, double
   RefreshVocabulary();
 }
 
+bool IrlAgent::AskIfContradicted(const std::string& word, const SceneObject& o, ImpasseType origin, double now,
+                                  io::AgentOutput& out) {
+  // The agent's confidence in what it sees: the pointed object was recognised as o.word (its
+  // appearance distance o.distance is below the recognition threshold); the word said
+  // contradicts it unless the word's own model, if any, is at least as near.
+  if (o.word.empty() || o.word == word) return false;
+  if (const knowledge::ObjectAppearance* a = perceptual_.Appearance(word);
+      a && knowledge::AppearanceDistance(AppearanceOf(o.proto), *a) <= o.distance) {
+    return false;
+  }
+  Trace({{"contradiction", {{"said", word}, {"recognised", o.word}, {"distance", std::round(o.distance * 1e6) / 1e6}}}});
+  Ask(ImpasseType::kContradiction, word + "=" + o.word, now, out);
+  pending_->origin = origin;
+  return true;
+}
+
+void IrlAgent::HandleContradiction(const language::ParsedUtterance& u, double now, io::AgentOutput& out) {
+  const Pending p = *pending_;
+  const std::size_t eq = p.about.find('=');
+  const std::string said = p.about.substr(0, eq), seen = p.about.substr(eq + 1);
+  const auto names = [&](const std::string& w) { return std::find(u.objects.begin(), u.objects.end(), w) != u.objects.end(); };
+  const auto reask = [&]() {
+    Ask(ImpasseType::kContradiction, p.about, now, out);
+    pending_->origin = p.origin;
+  };
+  const auto resume = [&]() {
+    pending_.reset();
+    if (p.origin == ImpasseType::kUnknownWord) {
+      word_denials_ = 0;
+      RehearHeld(now, out);
+    } else {
+      RebuildTree();
+    }
+  };
+  if (names(said)) {
+    const SceneObject* o = PointedObject();
+    if (!o) {
+      Say("I cannot see where you are pointing.", "say", now, out);
+      return reask();
+    }
+    if (AskIfContradicted(said, *o, p.origin, now, out)) return;
+    LearnObject(said, *o, now, out);
+    return resume();
+  }
+  if (names(seen)) {  // they meant the object the agent sees: the word said is still unknown
+    Say("I see, that is the " + seen + ".", "say", now, out);
+    Ask(p.origin, said, now, out);
+    return;
+  }
+  reask();
+}
+
 void IrlAgent::CancelRequest(double now) {
   if (!request_) return;
   Trace({{"request_cancelled", ToString(*request_)}, {"time_s", now}});
@@ -235,6 +298,7 @@ void IrlAgent::HandleWordAnswer(const language::ParsedUtterance& u, double now, 
       Say("I cannot see where you are pointing.", "say", now, out);
       return reask();
     }
+    if (AskIfContradicted(word, *o, ImpasseType::kUnknownWord, now, out)) return;
     LearnObject(word, *o, now, out);
   } else {
     return reask();

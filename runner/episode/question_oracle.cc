@@ -51,9 +51,13 @@ OracleCount OracleMinimumQuestions(const operators::InteractionSpec& spec, const
       if (t) k.task_goals[s.task] = t->goal;
       else add("unknown_goal");  // "a task" alone: its goal is asked next
     }
+    bool mistake_due = !s.points_at.empty();
     for (const std::string& obj : s.objects) {
       if (!k.objects.count(obj)) {
         add("unknown_object");
+        // Pointed at an object the robot already knows under another word: it asks which.
+        if (mistake_due && k.objects.count(s.points_at)) add("contradiction");
+        mistake_due = false;
         k.objects.insert(obj);
       }
       if (k.tasks_with_pickup.count(s.task) && !k.grasps.count({op.tag_id, obj})) {

@@ -9,6 +9,8 @@
 //     unless it is that task (teaching same_as)                 + 1 per step of its procedure
 //     not taught by the person who asks                         + 1 (unknown_goal: "a task" alone)
 //   an object word not known                                    1 (pointing)
+//     the first of a request whose person points at another     + 1 (contradiction: "which one
+//     object (points_at) already known by its word                   do you mean?")
 //   a (person, object) pair whose grasp must be shown          1 (one demonstration session)
 // A task needs a grasp of its object if it is pickup or its procedure has a pickup step.
 // What a request means (task word, object words) is data of its script step

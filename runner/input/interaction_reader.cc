@@ -298,7 +298,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const JsonReader& s = steps[i];
     s.ExpectObject({"operator", "arrive", "say", "request", "leave", "return", "place", "pose", "sensor", "case",
-                    "delay_s", "concurrent"});
+                    "points_at", "delay_s", "concurrent"});
     operators::ScriptStep st;
     const JsonReader who = s.At("operator");
     st.operator_id = who.String();
@@ -358,6 +358,19 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
       }
     }
     if (st.kind == operators::ScriptStep::Kind::kSay) ReadMeaning(s, task_words, object_words, &st);
+    if (const auto pa = s.Find("points_at")) {
+      if (st.kind != operators::ScriptStep::Kind::kSay || st.asks_explanation) {
+        pa->Fail("only a `say` step that is a request has `points_at` (a pointing mistake)");
+      }
+      st.points_at = pa->NonEmptyString();
+      if (std::find(object_words.begin(), object_words.end(), st.points_at) == object_words.end()) {
+        pa->Fail("no object is called `" + st.points_at + "`;" + DidYouMean(st.points_at, object_words) +
+                 " words: " + JoinQuoted(object_words));
+      }
+      if (std::find(st.objects.begin(), st.objects.end(), st.points_at) != st.objects.end()) {
+        pa->Fail("`" + st.points_at + "` is an object of this request: pointing at it is no mistake");
+      }
+    }
     spec.script.push_back(st);
   }
   return spec;

@@ -81,9 +81,9 @@ add_executable(runner_dialogue_scenarios_tests episode/dialogue_scenarios_test.c
 target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 10 TIMEOUT 120)
 
-# The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json):
-# two full interactions with grasp training (~35-130 s each on 2 shared cores), hence the full
-# tier; task_synonym also runs in the CI suite (ci/suite.json).
+# The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json,
+# contradiction.json): full interactions with grasp training (~15-130 s each on 2 shared cores),
+# hence the full tier; task_synonym and contradiction also run in the CI suite (ci/suite.json).
 add_executable(runner_word_learning_tests episode/word_learning_scenarios_test.cc)
 target_link_libraries(runner_word_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_word_learning_tests DISCOVERY_TIMEOUT 60

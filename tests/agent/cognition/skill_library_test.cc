@@ -420,7 +420,7 @@ TEST(RequestTreeTick, AFailingActionIsNotAnImpasse) {
 }
 
 TEST(Impasse, NamesRoundTrip) {
-  ASSERT_EQ(ImpasseNames().size(), 10u);
+  ASSERT_EQ(ImpasseNames().size(), 11u);
   for (const std::string& n : ImpasseNames()) {
     const auto t = ImpasseFromName(n);
     ASSERT_TRUE(t.has_value()) << n;
@@ -430,6 +430,7 @@ TEST(Impasse, NamesRoundTrip) {
   EXPECT_STREQ(ImpasseName(ImpasseType::kUnclearWord), "unclear_word");
   EXPECT_STREQ(ImpasseName(ImpasseType::kUnknownWord), "unknown_word");
   EXPECT_STREQ(ImpasseName(ImpasseType::kSynonym), "synonym");
+  EXPECT_STREQ(ImpasseName(ImpasseType::kContradiction), "contradiction");
   EXPECT_FALSE(ImpasseFromName("unknown").has_value());
 }
 

@@ -178,5 +178,26 @@ TEST(QuestionOracle, ASynonymCostsItsWordAndOneQuestionNoSteps) {
   EXPECT_EQ(other.total, 9);  // 2 words, 1 synonym, 4 steps, the screwdriver's word and grasp
 }
 
+TEST(QuestionOracle, PointingAtAKnownObjectForANewWordIsOneContradiction) {
+  operators::InteractionSpec spec = Table64();
+  ScriptStep wrong = Say("h1", "give", {"wrench"});
+  wrong.points_at = "screwdriver";
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), wrong};
+  const OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(c.by_type.at("contradiction"), 1);
+  EXPECT_EQ(c.by_type.at("unknown_object"), 2);
+  EXPECT_EQ(c.total, 8);  // give, 2 steps, 2 object words, 2 grasps, the contradiction
+  // Before the screwdriver is known the robot cannot see a contradiction: none is counted.
+  ScriptStep first = Say("h1", "give", {"wrench"});
+  first.points_at = "screwdriver";
+  spec.script = {Arrive("h1"), first, Say("h1", "give", {"screwdriver"})};
+  EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).by_type.count("contradiction"), 0u);
+  // The object of the request already known: nobody is asked to point, no contradiction.
+  ScriptStep known = Say("h1", "give", {"wrench"});
+  known.points_at = "screwdriver";
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), Say("h1", "give", {"wrench"}), known};
+  EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).by_type.count("contradiction"), 0u);
+}
+
 }  // namespace
 }  // namespace irl::runner

@@ -2,6 +2,8 @@
 // outside the prior vocabulary is asked about once and learned from the goal it is taught with;
 // a second word taught with a known task's goal is asked about and learned as a synonym. Each
 // asks exactly the oracle minimum, counted from the script (never from the agent's parser).
+// A word said while pointing at an object recognised as another word is a contradiction: the
+// robot asks which is meant and learns the word from the object meant only.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -76,6 +78,27 @@ TEST(WordLearningScenarios, AWordTaughtWithAKnownGoalIsAskedAboutAndLearnedAsASy
   ASSERT_EQ(r["requests"].size(), 2u);
   EXPECT_TRUE(r["requests"][1]["achieved"].get<bool>());
   EXPECT_EQ(r["handovers"].size(), 2u);
+}
+
+TEST(WordLearningScenarios, SpeechAgainstPointingIsAskedAboutAndNothingWrongIsLearned) {
+  const EpisodeOutput out = RunDialogue("contradiction.json");
+  const json& r = out.result;
+  ExpectOracleMinimum(r);
+  EXPECT_TRUE(out.thresholds_met) << r["thresholds"].dump(1);
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["contradiction"], 1);
+  bool asked = false;
+  for (const json& q : r["questions"]) {
+    asked = asked || q["text"] == "You said the wrench, but you point at the screwdriver. Which one do you mean?";
+  }
+  EXPECT_TRUE(asked) << r["questions"].dump(1);
+  // Each object word learned once, the wrench from the object meant: the wrench request
+  // handed over the wrench (ground truth id), not the screwdriver the first pointing showed.
+  int objects_learned = 0;
+  for (const json& l : r["knowledge"]["learned_this_episode"]) objects_learned += l["kind"] == "object";
+  EXPECT_EQ(objects_learned, 2);
+  ASSERT_EQ(r["handovers"].size(), 2u);
+  EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
+  EXPECT_EQ(r["handovers"][1]["object"], "wrench_1");
 }
 
 }  // namespace
