@@ -203,9 +203,34 @@ TEST(InteractionReader, ASayStepsMeaningIsData) {
   EXPECT_TRUE(p.interaction->script[1].objects.empty());
 }
 
+// A scripted pointing mistake (ScriptStep::points_at): only on a request, at another object of
+// the scene than the request's.
+TEST(InteractionReader, APointingMistakeIsAnObjectWordOfTheSceneOnARequest) {
+  Json j = ParseJsonText(kGood, "good_interaction.json");
+  j["script"][1]["points_at"] = "cup";
+  EXPECT_EQ(ParseScenario(j.dump(), "mistake.json", kData).interaction->script[1].points_at, "cup");
+  const auto fails_at = [&](const Json& bad, const std::string& key, const std::string& word) {
+    try {
+      ParseScenario(bad.dump(), "mistake.json", kData);
+      ADD_FAILURE() << bad["script"].dump() << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+  };
+  j["script"][1]["points_at"] = "wrench";
+  fails_at(j, "script[1].points_at", "no object is called `wrench`");
+  j["script"][1]["points_at"] = "screwdriver";
+  fails_at(j, "script[1].points_at", "no mistake");
+  Json why = ParseJsonText(kGood, "good_interaction.json");
+  why["script"][3]["points_at"] = "cup";
+  fails_at(why, "script[3].points_at", "request");
+}
+
 TEST(InteractionReader, TheThesisScenariosParse) {
-  for (const char* name : {"give_h1_h2.json", "give_h1_h2_shuffled.json", "give_three_operators.json"}) {
-    const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/thesis/" + name;
+  for (const char* name : {"thesis/give_h1_h2.json", "thesis/give_h1_h2_shuffled.json", "thesis/give_three_operators.json",
+                           "dialogue/contradiction.json"}) {
+    const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/" + name;
     EXPECT_NO_THROW(ReadScenario(path, std::string(irl::test_support::SourceDir()) + "/assets")) << path;
   }
 }
