@@ -19,6 +19,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const irl::runner::Protocol p = irl::runner::ParseProtocol(text, "fuzz.json", irl::test_support::AssetsDir());
+    if (p.bin_picking) {  // a bin-picking protocol: its cells are push rewards x seeds, no objects
+      const irl::runner::BinPickingSection& b = *p.bin_picking;
+      if (!p.objects.empty() || !p.clutter.empty()) irl::fuzz::Bug("accepted a bin-picking protocol with objects");
+      if (b.rewards.empty() || b.seeds < 1 || b.parts < 1 || b.part_cycle.empty())
+        irl::fuzz::Bug("accepted a bin-picking protocol without cells or parts");
+      for (const std::string& r : b.rewards)
+        if (r != "dispersion" && r != "image_change") irl::fuzz::Bug("accepted an unknown push reward");
+      if (b.train_moves < 0 || b.moves_per_heap < 1 || b.test_heaps < 0 || b.test_moves_per_heap < 1)
+        irl::fuzz::Bug("accepted a bin-picking move count out of range");
+      return 0;
+    }
     if (p.objects.empty() && p.clutter.empty()) irl::fuzz::Bug("accepted a protocol without cells");
     if (p.demos.empty() || p.variants.empty() || p.evaluation_poses.empty()) {
       irl::fuzz::Bug("accepted a protocol with no demos, variants or evaluation poses");
