@@ -46,9 +46,18 @@ if [ "$mode" = sanitize ]; then
   # tests/CMakeLists.txt); tests labelled full stay out.
   # The bad interaction fixtures go through the library under the sanitizers; through the
   # binary (two processes per fixture) only in the normal build: the binary adds no reader.
+  # Of the affordance-model training cases, the sanitizers run the ones that exercise distinct
+  # code (one training from a demonstration, online augmentation, the encoder's pretraining and
+  # the model bytes); the others repeat that training loop with other data or seeds to check
+  # learned results and determinism (libtorch itself is not instrumented), more than half of
+  # that executable's sanitized time, and run in the normal build only.
   asan_run() {
     local names=("${ASAN_TESTS[@]/irlbench}")
-    export GTEST_FILTER='-ErrorClasses/BadInteraction.Binary*'
+    local repeats='AffordanceModel.SameSeedSameWeightsDifferentSeedDifferentWeights'
+    repeats+=':AffordanceModel.LearnsTheHeadWhenThatIsWhatWasDemonstrated'
+    repeats+=':AffordanceModel.TuplesAndStepsGrowWithTheDemonstrations'
+    repeats+=':AffordanceModel.FrozenEncoder*'
+    export GTEST_FILTER="-ErrorClasses/BadInteraction.Binary*:$repeats"
     local re
     re="^($(printf '%s\n' "${names[@]}" | grep . | paste -sd'|'))\$"
     IRL_TEST_PREFIX="asan: " irl_ctest build-asan/ctest.log build-asan -j"$(nproc)" -LE '^full$' -R "$re" "$@"

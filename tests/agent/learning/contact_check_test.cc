@@ -9,20 +9,14 @@
 
 #include "agent/learning/grasp_pipeline.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "tests/agent/learning/synthetic_fixtures.h"
 
 namespace irl::agent::learning {
 namespace {
 
-constexpr double kMetresPerPx = 0.0035;
-
-Primitive Rect(Eigen::Vector2d centre, Eigen::Vector2d half, std::int8_t label) {
-  Primitive p;
-  p.centre = centre;
-  p.half = half;
-  p.solid = true;
-  p.label = label;
-  return p;
-}
+using fixtures::Constant;
+using fixtures::kMetresPerPx;
+using fixtures::Rect;
 
 // A horizontal bar 40 x 7 px (140 x 24.5 mm) centred at crop (32, 32), labelled `label`.
 TrainingExample Bar(std::int8_t label) {
@@ -30,15 +24,6 @@ TrainingExample Bar(std::int8_t label) {
   s.primitives.push_back(Rect({0, 0}, {20, 3.5}, label));
   s.position = {32, 32};
   return Rasterize(s, 64, kMetresPerPx);
-}
-
-GraspMap Constant(const ShapeImage& shape, float v) {
-  GraspMap m;
-  m.size = shape.size;
-  m.values.assign(shape.pixels.size(), 0.0f);
-  for (std::size_t i = 0; i < m.values.size(); ++i)
-    if (shape.pixels[i]) m.values[i] = v;
-  return m;
 }
 
 // The pads closing across the bar (along +row) at its centre.

@@ -8,32 +8,20 @@
 
 #include "agent/geometry/camera_geometry.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "tests/agent/learning/synthetic_fixtures.h"
 
 namespace irl::agent::learning {
 namespace {
 
-constexpr double kMetresPerPx = 0.0035;
+using fixtures::Constant;
+using fixtures::kMetresPerPx;
 
 // A bar 2 half_x x 2 half_y px centred at crop (32, 32).
 ShapeImage Bar(double half_x, double half_y) {
   PlacedShape s;
-  Primitive p;
-  p.centre = {0, 0};
-  p.half = {half_x, half_y};
-  p.solid = true;
-  p.label = 1;
-  s.primitives.push_back(p);
+  s.primitives.push_back(fixtures::Rect({0, 0}, {half_x, half_y}, 1));
   s.position = {32, 32};
   return Rasterize(s, 64, kMetresPerPx).shape;
-}
-
-GraspMap Constant(const ShapeImage& shape, float v) {
-  GraspMap m;
-  m.size = shape.size;
-  m.values.assign(shape.pixels.size(), 0.0f);
-  for (std::size_t i = 0; i < m.values.size(); ++i)
-    if (shape.pixels[i]) m.values[i] = v;
-  return m;
 }
 
 GraspPixel Decision(const ShapeImage& shape, double angle) {

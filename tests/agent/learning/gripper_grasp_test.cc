@@ -12,20 +12,14 @@
 #include "agent/learning/affordance_learner.h"
 #include "agent/learning/gripper_grasp.h"
 #include "agent/learning/synthetic_shapes.h"
+#include "tests/agent/learning/synthetic_fixtures.h"
 
 namespace irl::agent::learning {
 namespace {
 
-constexpr double kMetresPerPx = 0.0035;
-
-Primitive Rect(Eigen::Vector2d centre, Eigen::Vector2d half, bool solid, std::int8_t label) {
-  Primitive p;
-  p.centre = centre;
-  p.half = half;
-  p.solid = solid;
-  p.label = label;
-  return p;
-}
+using fixtures::kMetresPerPx;
+using fixtures::Rect;
+using fixtures::ScrewOnTable;
 
 // G = 0.8 x the label on object pixels, 0 on the table.
 GraspMap MapFromLabels(const TrainingExample& ex) {
@@ -41,8 +35,8 @@ GraspMap MapFromLabels(const TrainingExample& ex) {
 // head is authorised (+1), the handle prohibited (-1); the head's centre at crop (40, 32).
 TrainingExample HeadOnHandle() {
   PlacedShape t;
-  t.primitives.push_back(Rect({0, 0}, {2.5, 7}, true, 1));
-  t.primitives.push_back(Rect({-17.5, 0}, {15, 2}, true, -1));
+  t.primitives.push_back(Rect({0, 0}, {2.5, 7}, 1));
+  t.primitives.push_back(Rect({-17.5, 0}, {15, 2}, -1));
   t.position = {40, 32};
   return Rasterize(t, 64, kMetresPerPx);
 }
@@ -101,7 +95,7 @@ TEST(GripperGrasp, PadsStayOffTheProhibitedNeighbourWhereArgmaxPcaDoesNot) {
 TEST(GripperGrasp, CentresTheToolOnTheChord) {
   // A bar 41 x 7 px (rows 29-35) and the map's peak near its lower edge (row 34).
   PlacedShape bar;
-  bar.primitives.push_back(Rect({0, 0}, {20, 3}, true, 1));
+  bar.primitives.push_back(Rect({0, 0}, {20, 3}, 1));
   bar.position = {32, 32};
   const TrainingExample ex = Rasterize(bar, 64, kMetresPerPx);
   GraspMap map = MapFromLabels(ex);
@@ -163,7 +157,7 @@ TEST(GripperGrasp, NoGraspOnAnObjectWiderThanTheStroke) {
 
 TEST(GripperGrasp, OnlyRiskyPixelsGiveAFeasibleButRejectedGrasp) {
   PlacedShape bar;
-  bar.primitives.push_back(Rect({0, 0}, {8, 3}, true, 1));
+  bar.primitives.push_back(Rect({0, 0}, {8, 3}, 1));
   bar.position = {32, 32};
   const TrainingExample ex = Rasterize(bar, 64, kMetresPerPx);
   GraspMap map = MapFromLabels(ex);
@@ -203,11 +197,7 @@ TEST(GripperGrasp, DeterministicWithTiesToTheFirstCandidate) {
 // The person's pinch spans the head (22 mm): with the chord limit of that pinch, the pads close
 // across the head.
 TEST(GripperGrasp, ChordLimitKeepsThePadsOffTheEndFaces) {
-  PlacedShape screw;
-  screw.primitives.push_back(Rect({0, 0}, {1, 2.5}, true, 1));
-  screw.primitives.push_back(Rect({6.5, 0}, {5.5, 1.5}, true, -1));
-  screw.position = {24, 32};
-  const TrainingExample ex = Rasterize(screw, 64, kMetresPerPx);
+  const TrainingExample ex = ScrewOnTable();
   GraspMap map = MapFromLabels(ex);
   int tip = 0, top = 64, bottom = -1;
   for (int row = 0; row < 64; ++row)
@@ -253,11 +243,7 @@ TEST(GripperGrasp, ChordLimitKeepsThePadsOffTheEndFaces) {
 // Where the map cannot tell a screw's head from its thread (G flat over the screw), the chord
 // that matches the person's pinch width (the head, 17.5 mm) wins over the thread's (10.5 mm).
 TEST(GripperGrasp, PinchWidthPicksThePartThePersonHeld) {
-  PlacedShape screw;
-  screw.primitives.push_back(Rect({0, 0}, {1, 2.5}, true, 1));
-  screw.primitives.push_back(Rect({6.5, 0}, {5.5, 1.5}, true, -1));
-  screw.position = {24, 32};
-  const TrainingExample ex = Rasterize(screw, 64, kMetresPerPx);
+  const TrainingExample ex = ScrewOnTable();
   GraspMap flat = MapFromLabels(ex);
   for (std::size_t i = 0; i < flat.values.size(); ++i) flat.values[i] = ex.shape.pixels[i] ? 0.1f : 0.0f;
   GripperGraspOptions o;
