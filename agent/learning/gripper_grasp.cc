@@ -74,13 +74,51 @@ PadClosing Close(const ShapeImage& shape, const Line& l, const PadPx& p) {
 // touches along the whole piece, small = on a corner).
 struct Press {
   std::vector<float> minus, plus;
-  double flush = 0.0;  // min over the two pads
+  double flush = 0.0;      // min over the two pads
+  double antipodal = 0.0;  // min over the two pads of cos(contact normal, pad motion), in [-1, 1]
 };
 
-void Pressed(const ShapeImage& shape, const GraspMap& map, const Line& l, const PadPx& p, const PadClosing& c,
-             double depth, Press* out) {
+// I smoothed by the binomial kernel [1 4 6 4 1] / 16 in each direction (about 1 px standard
+// deviation), then its central-difference gradient per pixel: on the object's boundary the
+// gradient points inward, along the inward surface normal of the outline (crop px).
+std::vector<Eigen::Vector2d> InwardNormals(const ShapeImage& shape) {
+  const int n = shape.size;
+  constexpr double k[5] = {1.0 / 16, 4.0 / 16, 6.0 / 16, 4.0 / 16, 1.0 / 16};
+  const auto clampi = [n](int i) { return std::clamp(i, 0, n - 1); };
+  std::vector<double> tmp(static_cast<std::size_t>(n) * n, 0.0), blur(tmp.size(), 0.0);
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      double s = 0.0;
+      for (int j = -2; j <= 2; ++j) s += k[j + 2] * shape.at(clampi(col + j), row);
+      tmp[static_cast<std::size_t>(row) * n + col] = s;
+    }
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      double s = 0.0;
+      for (int j = -2; j <= 2; ++j) s += k[j + 2] * tmp[static_cast<std::size_t>(clampi(row + j)) * n + col];
+      blur[static_cast<std::size_t>(row) * n + col] = s;
+    }
+  std::vector<Eigen::Vector2d> g(blur.size(), Eigen::Vector2d::Zero());
+  const auto at = [&](int col, int row) { return blur[static_cast<std::size_t>(clampi(row)) * n + clampi(col)]; };
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col)
+      g[static_cast<std::size_t>(row) * n + col] =
+          0.5 * Eigen::Vector2d(at(col + 1, row) - at(col - 1, row), at(col, row + 1) - at(col, row - 1));
+  return g;
+}
+
+// cos of the angle between the mean inward normal of a pad's pressed pixels and the pad's motion
+// (1: the pad meets the surface square on; 0 or less: it slides along it).
+double Alignment(const Eigen::Vector2d& normal_sum, const Eigen::Vector2d& motion) {
+  const double norm = normal_sum.norm();
+  return norm > 1e-12 ? normal_sum.dot(motion) / norm : 0.0;
+}
+
+void Pressed(const ShapeImage& shape, const GraspMap& map, const std::vector<Eigen::Vector2d>& normals,
+             const Line& l, const PadPx& p, const PadClosing& c, double depth, Press* out) {
   out->minus.clear();
   out->plus.clear();
+  Eigen::Vector2d normal_minus = Eigen::Vector2d::Zero(), normal_plus = Eigen::Vector2d::Zero();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double lo_b[3] = {kInf, kInf, kInf}, hi_b[3] = {-kInf, -kInf, -kInf};  // minus pad, plus pad, piece
   const auto extend = [&](int i, double b) {
@@ -97,17 +135,21 @@ void Pressed(const ShapeImage& shape, const GraspMap& map, const Line& l, const 
       const double a = q.dot(l.d), lo = a - l.extent, hi = a + l.extent;
       if (hi > p.open || lo < -p.open) continue;  // outside the closed-on piece
       extend(2, b);
+      const Eigen::Vector2d& normal = normals[static_cast<std::size_t>(row) * n + col];
       if (lo < c.contact_minus + depth) {
         out->minus.push_back(map.at(col, row));
+        normal_minus += normal;
         extend(0, b);
       }
       if (hi > c.contact_plus - depth) {
         out->plus.push_back(map.at(col, row));
+        normal_plus += normal;
         extend(1, b);
       }
     }
   const double piece = hi_b[2] - lo_b[2] + 2.0 * l.extent;
   out->flush = (std::min(hi_b[0] - lo_b[0], hi_b[1] - lo_b[1]) + 2.0 * l.extent) / piece;
+  out->antipodal = std::min(Alignment(normal_minus, l.d), Alignment(normal_plus, -l.d));
 }
 
 // Object pixels in decreasing G (row-major first on ties), each farther than `separation` (px)
@@ -164,6 +206,7 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
   const PadPx p = InPixels(options.gripper, shape.metres_per_px);
   const double depth = options.contact_depth_m / shape.metres_per_px;
   const int n = shape.size;
+  const std::vector<Eigen::Vector2d> normals = InwardNormals(shape);
   GripperGrasp best;
   Press press;
   for (int peak : Peaks(shape, map, options.peaks, options.peak_separation_m / shape.metres_per_px)) {
@@ -181,7 +224,7 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
       }
       if (!c.feasible || std::abs(0.5 * (c.contact_minus + c.contact_plus)) >= 1e-9) continue;
       ++best.feasible;
-      Pressed(shape, map, l, p, c, depth, &press);
+      Pressed(shape, map, normals, l, p, c, depth, &press);
       const double score = std::min(Mean(press.minus), Mean(press.plus));
       const double low = std::min(*std::min_element(press.minus.begin(), press.minus.end()),
                                   *std::min_element(press.plus.begin(), press.plus.end()));
@@ -193,7 +236,8 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
         mismatch = std::numeric_limits<double>::infinity();
         for (double w : widths) mismatch = std::min(mismatch, std::abs(chord_m - w) / w);
       }
-      const double rank = score + options.flush_weight * press.flush - options.width_weight * mismatch;
+      const double rank = score + options.flush_weight * press.flush + options.antipodal_weight * press.antipodal -
+                          options.width_weight * mismatch;
       // Tiers: accepted, then short, then the rest; the rank within a tier.
       const int tier = accepted ? 2 : short_chord ? 1 : 0;
       const int best_tier = best.accepted ? 2 : best.short_chord ? 1 : 0;
@@ -212,6 +256,7 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
       best.chord_m = chord_m;
       best.score = score;
       best.flush = press.flush;
+      best.antipodal = press.antipodal;
       best.rank = rank;
       best.min_pressed = low;
     }

@@ -15,7 +15,11 @@
 //             flush = min over the two pads of the across-extent of its pressed pixels over that
 //             of the closed-on piece under the pads (1: the pad lies along the piece's side, small:
 //             it touches a corner and would turn the object);
-//             rank = score + flush_weight * flush;
+//             antipodal = min over the two pads of the cosine between the pad's motion and the
+//             mean inward normal of the outline under it (the gradient of I smoothed over about
+//             1 px): 1 when both pads meet the sides square on; an oblique closing across a
+//             screw's head meets the head's corners and the thread's side, lower;
+//             rank = score + flush_weight * flush + antipodal_weight * antipodal;
 //             with the widths w of the demonstrated pinches (PinchWidth; the agent's own data)
 //             known: short when the chord (between the two contacts) is at most
 //             chord_factor x max w: a pinch spans the part it holds, so a much longer chord
@@ -88,6 +92,7 @@ struct GripperGraspOptions {
   double contact_depth_m = 0.002;   // how far inward of a pad's inner face its pressed pixels reach
   double min_pad_value = 0.0;       // a pressed pixel with G below this rejects the candidate
   double flush_weight = 0.1;        // weight of the pads' flushness in the rank
+  double antipodal_weight = 0.5;    // weight of the contacts' antipodal alignment in the rank
   // The widths of the authorised demonstrated pinches (PinchWidth, m); those <= 0 are ignored;
   // none: no chord rules.
   std::vector<double> pinch_widths_m;
@@ -112,7 +117,8 @@ struct GripperGrasp {
   double score = 0.0;            // min over the pads of the mean G they press
   double min_pressed = 0.0;      // the lowest G a pad presses
   double flush = 0.0;            // min over the pads of their flushness, in (0, 1]
-  double rank = 0.0;             // score + flush_weight * flush - width_weight * width mismatch
+  double antipodal = 0.0;        // min over the pads of cos(inward normal, pad motion), in [-1, 1]
+  double rank = 0.0;             // score + flush, antipodal and width terms (see above)
   int candidates = 0;            // positions x angles tried
   int feasible = 0;              // of which the gripper closes on
 };

@@ -3,7 +3,8 @@
 // gripper-aware grasp's pads press the authorised part only; the tool is centred on the chord;
 // an object wider than the stroke has no grasp; a map with nothing but risky pixels gives a
 // feasible but not accepted grasp; the same inputs give the same grasp; on a screw, the
-// demonstrated pinch's width keeps the pads off its end faces and picks its head over its thread.
+// demonstrated pinch's width keeps the pads off its end faces and picks its head over its thread;
+// the antipodal term closes square on the sides.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -283,6 +284,41 @@ TEST(GripperGrasp, RejectsBadInput) {
   ShapeImage empty = ex.shape;
   std::fill(empty.pixels.begin(), empty.pixels.end(), 0);
   EXPECT_FALSE(GripperAwareGrasp(empty, MapFromLabels(ex)).pixel.valid);
+}
+
+// The contacts' antipodal alignment: on a disc every closing through the centre meets the outline
+// square on; on a screw lying at 45 deg under a map that cannot tell head from thread, the term
+// picks the closing across the axis over the oblique ones that catch the head's corners.
+TEST(GripperGrasp, AntipodalTermClosesSquareOnTheSides) {
+  PlacedShape disc;
+  Primitive d;
+  d.kind = Primitive::Kind::kDisc;
+  d.half = {6, 6};
+  d.label = 1;
+  disc.primitives.push_back(d);
+  disc.position = {32, 32};
+  const TrainingExample round = Rasterize(disc, 64, kMetresPerPx);
+  GripperGraspOptions o;
+  o.angles = 8;
+  o.antipodal_weight = 1.0;
+  const GripperGrasp g = GripperAwareGrasp(round.shape, fixtures::Constant(round.shape, 0.5f), o);
+  ASSERT_TRUE(g.pixel.valid);
+  EXPECT_GT(g.antipodal, 0.9);
+
+  PlacedShape screw;
+  screw.primitives.push_back(Rect({0, 0}, {1.5, 2.5}, 1));
+  screw.primitives.push_back(Rect({7, 0}, {5.5, 1.5}, -1));
+  screw.position = {28, 28};
+  screw.yaw_rad = M_PI / 4;
+  const TrainingExample ex = Rasterize(screw, 64, kMetresPerPx);
+  const GraspMap flat = fixtures::Constant(ex.shape, 0.1f);
+  const GripperGrasp square = GripperAwareGrasp(ex.shape, flat, o);
+  ASSERT_TRUE(square.pixel.valid);
+  const double off_axis = std::abs(std::cos(square.pixel.closing_angle_rad - screw.yaw_rad));
+  EXPECT_LT(off_axis, std::cos(M_PI / 2 - M_PI / 8 - 1e-6));  // within 22.5 deg of across the axis
+  EXPECT_GT(square.antipodal, 0.8);
+  o.antipodal_weight = 0.0;
+  EXPECT_LE(GripperAwareGrasp(ex.shape, flat, o).antipodal, square.antipodal);
 }
 
 }  // namespace
