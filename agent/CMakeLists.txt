@@ -41,6 +41,7 @@ add_library(irl_agent STATIC
   cognition/speech_repair.cc
   cognition/word_learning.cc
   cognition/grasp_learning.cc
+  cognition/preference_reuse.cc
   cognition/agent_leaves.cc
   cognition/agent_state.cc
   perception/proto_object_detector.cc

@@ -33,6 +33,8 @@ std::vector<MetricDefinition> BuildTable() {
       {"questions_oracle_min_by_type.*", D::kExact, K::kCount, {}, "fewest questions of one type"},
       {"requests", D::kExact, K::kCount, {}, "operator requests in the script"},
       {"requests_achieved", D::kHigherBetter, K::kCount, {}, "operator requests the agent achieved"},
+      {"trainings", D::kLowerBetter, K::kCount, {}, "grasp lessons the agent trained an affordance network on"},
+      {"trainings_saved", D::kHigherBetter, K::kCount, {}, "grasp lessons that reused a known person's network"},
       // --- act-or-ask decisions of an interaction episode (runner/episode/decision_log.h) ---------
       {"trust_decisions", D::kExact, K::kCount, {}, "act-or-ask decisions taken"},
       {"trust_asked", D::kExact, K::kCount, {}, "decisions that asked"},

@@ -71,6 +71,9 @@ target_compile_definitions(irl_test_paths PRIVATE
   IRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   IRLBENCH_BIN="$<TARGET_FILE:irlbench>"
   KERNELS_PROBE_BIN="$<TARGET_FILE:learning_kernels_probe>")
+# One dialogue scenario run end to end (tests/support/run_dialogue.h), for the scenario tests.
+add_library(irl_test_dialogue STATIC support/run_dialogue.cc)
+target_link_libraries(irl_test_dialogue PUBLIC irl_runner irl_test_paths)
 
 add_subdirectory(agent)
 add_subdirectory(runner)

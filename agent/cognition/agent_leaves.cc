@@ -98,7 +98,9 @@ bt::Status IrlAgent::Grasp(const std::string& human, const std::string& object, 
       learning::TrainingExample e;
       e.shape = decision_->shape;
       updated.failed_grasps.push_back(learning::EncodeExample(e));
-      perceptual_.SetAffordance(decision_->human, object, updated);
+      // A shared model's dataset is its owner's (the preference is one).
+      const std::string* owner = perceptual_.SharedFrom(decision_->human, object);
+      perceptual_.SetAffordance(owner ? *owner : decision_->human, object, updated);
       Trace({{"memory", "perceptual"}, {"write", "failed grasp of " + object + " kept for calibration"}});
     }
   }

@@ -127,6 +127,13 @@ json IrlAgent::KnowledgeReport() const {
                      {"part_word", it == part_words_.end() ? "" : it->second},
                      {"demonstrations", m.demos.size()}});
   }
+  for (const auto& [key, owner] : perceptual_.shares()) {  // reused preferences: the owner's model
+    const memory::AffordanceModel* m = perceptual_.Affordance(key.first, key.second);
+    const auto it = part_words_.find(key);
+    prefs.push_back({{"human", key.first}, {"object", key.second}, {"method", memory::AffordanceMethodName(m->method)},
+                     {"part_word", it == part_words_.end() ? "" : it->second},
+                     {"demonstrations", m->demos.size()}, {"uses", owner}});
+  }
   return {{"learned_this_episode", learned_},
           {"known", {{"humans", humans}, {"objects", objects}, {"tasks", tasks}, {"grasp_preferences", prefs}}},
           {"memory_sizes", {{"semantic_concepts", semantic_.concepts().size()},

@@ -214,13 +214,37 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         const std::string human = CurrentHumanKey();
         json train_report = nullptr;
         const bool refine = p.type == ImpasseType::kUncertainPrediction;
+        // A first lesson: another person's network that agrees with it is reused (no training).
+        json compared = json::array();
+        if (!refine) {
+          if (const auto owner = MatchingPreference(human, p.about, p.demos, *o, &compared)) {
+            ReusePreference(human, *owner, p, compared, now, out);
+            pending_.reset();
+            RebuildTree();
+            return;
+          }
+        }
         const memory::AffordanceModel m = LearnGrasp(human, p.about, p.demos, *o, refine, now, &train_report);
+        // The cached networks of everyone using this model: the person, and who shares it.
         networks_.erase({human, p.about});
         estimators_.erase({human, p.about});
-        if (m.method == memory::AffordanceMethod::kCnn) {
-          Trace({{"learning", refine ? "affordance network, refined" : "affordance network"}, {"human", human},
-                 {"object", p.about}, {"report", train_report}});
+        for (const auto& [key, owner] : perceptual_.shares()) {
+          if (key.second != p.about || owner != human) continue;
+          networks_.erase(key);
+          estimators_.erase(key);
         }
+        if (m.method == memory::AffordanceMethod::kCnn) {
+          json trace = {{"learning", refine ? "affordance network, refined" : "affordance network"}, {"human", human},
+                        {"object", p.about}, {"report", train_report}};
+          if (!compared.empty()) trace["compared"] = compared;
+          Trace(trace);
+        }
+        io::LessonReport lesson;
+        lesson.human = human;
+        lesson.object = p.about;
+        lesson.trained = m.method == memory::AffordanceMethod::kCnn;
+        lesson.time_s = now;
+        out.lessons.push_back(lesson);
         perceptual_.SetAffordance(human, p.about, m);
         shown_this_request_.insert(p.about);  // the next grasp of it in this request follows the lesson
         if (!p.part_word.empty()) part_words_[{human, p.about}] = p.part_word;
@@ -229,6 +253,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         learned_.push_back({{"kind", "affordance"}, {"human", human}, {"object", p.about},
                             {"method", memory::AffordanceMethodName(m.method)}, {"part_word", p.part_word}, {"asked", ImpasseName(p.type)},
                             {"demonstrations", p.demos.size()}, {"training", train_report}, {"time_s", now}});
+        if (!compared.empty()) learned_.back()["compared"] = compared;
         Trace({{"memory", "perceptual"}, {"write", "affordance (" + human + ", " + p.about + ")"}});
         if (added) Trace({{"memory", "procedural"}, {"write", "pickup: branch " + human}});
         Say("Thank you, I will take the " + p.about + " like this.", "say", now, out);

@@ -235,6 +235,15 @@ class IrlAgent : public SkillContext {
   memory::AffordanceModel LearnGrasp(const std::string& human_key, const std::string& object,
                                      const std::vector<memory::AffordanceDemo>& demos, const SceneObject& o,
                                      bool refine, double now, nlohmann::json* report) const;
+  // Preference reuse (preference_reuse.cc): the other person whose network of the object agrees
+  // best with these demonstrations (agent/learning/preference_agreement.h), none if no network
+  // agrees or the method has no network; *report lists every comparison.
+  std::optional<std::string> MatchingPreference(const std::string& human_key, const std::string& object,
+                                                const std::vector<memory::AffordanceDemo>& demos,
+                                                const SceneObject& o, nlohmann::json* report) const;
+  // Closes the grasp lesson p by giving human_key owner_key's model of the object (no training).
+  void ReusePreference(const std::string& human_key, const std::string& owner_key, const Pending& p,
+                       const nlohmann::json& comparison, double now, io::AgentOutput& out);
   // The trust networks of a model, trained on its calibration set (held-out views of the
   // dataset + sensed failed grasps); empty for a method that needs none.
   std::vector<std::string> Recalibrate(const std::string& human_key, const std::string& object,

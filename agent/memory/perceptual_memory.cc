@@ -93,13 +93,34 @@ const knowledge::ObjectAppearance* PerceptualMemory::Appearance(const std::strin
 
 void PerceptualMemory::SetAffordance(const std::string& human_key, const std::string& object,
                                      AffordanceModel model) {
+  shares_.erase({human_key, object});
   affordances_[{human_key, object}] = std::move(model);
+}
+
+void PerceptualMemory::ShareAffordance(const std::string& human_key, const std::string& object,
+                                       const std::string& owner_key) {
+  if (owner_key == human_key || !affordances_.count({owner_key, object})) {
+    throw std::logic_error("PerceptualMemory::ShareAffordance: " + owner_key + " has no own model of " + object +
+                           " to share with " + human_key);
+  }
+  affordances_.erase({human_key, object});
+  shares_[{human_key, object}] = owner_key;
 }
 
 const AffordanceModel* PerceptualMemory::Affordance(const std::string& human_key,
                                                     const std::string& object) const {
-  const auto it = affordances_.find({human_key, object});
+  auto it = affordances_.find({human_key, object});
+  if (it == affordances_.end()) {
+    const std::string* owner = SharedFrom(human_key, object);
+    if (!owner) return nullptr;
+    it = affordances_.find({*owner, object});
+  }
   return it == affordances_.end() ? nullptr : &it->second;
+}
+
+const std::string* PerceptualMemory::SharedFrom(const std::string& human_key, const std::string& object) const {
+  const auto it = shares_.find({human_key, object});
+  return it == shares_.end() ? nullptr : &it->second;
 }
 
 namespace {
@@ -153,11 +174,18 @@ json PerceptualMemory::ToJson() const {
     put("trust_nets_base64", m.trust_nets);
     affordances.push_back(a);
   }
-  return {{"objects", objects}, {"affordances", affordances}};
+  json out = {{"objects", objects}, {"affordances", affordances}};
+  // Only when a person uses another's model (a state without reuse keeps its earlier form).
+  if (!shares_.empty()) {
+    json shared = json::array();
+    for (const auto& [key, owner] : shares_) shared.push_back({{"human", key.first}, {"object", key.second}, {"uses", owner}});
+    out["shared_affordances"] = shared;
+  }
+  return out;
 }
 
 PerceptualMemory PerceptualMemory::FromJson(const json& j) {
-  jc::Keys(j, {"objects", "affordances"}, "");
+  jc::Keys(j, {"objects", "affordances", "shared_affordances"}, "");
   PerceptualMemory m;
   const json& objects = jc::Object(jc::Member(j, "objects", ""), "objects");
   for (auto it = objects.begin(); it != objects.end(); ++it) {
@@ -225,6 +253,22 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     if (!model.GraspPoint_O()) jc::Fail(jc::Child(p, "demos"), "expected at least one authorised demonstration");
     if (m.affordances_.count({human, object})) jc::Fail(p, "duplicate (human, object) pair");
     m.affordances_[{human, object}] = model;
+  }
+  if (j.contains("shared_affordances")) {
+    const json& shared = jc::Array(jc::Member(j, "shared_affordances", ""), "shared_affordances");
+    for (std::size_t i = 0; i < shared.size(); ++i) {
+      const std::string p = jc::Item("shared_affordances", i);
+      jc::Keys(shared[i], {"human", "object", "uses"}, p);
+      const std::string human = jc::String(shared[i], "human", p);
+      const std::string object = jc::String(shared[i], "object", p);
+      const std::string owner = jc::String(shared[i], "uses", p);
+      if (m.affordances_.count({human, object})) jc::Fail(p, "the person has an own model of the object");
+      if (m.shares_.count({human, object})) jc::Fail(p, "duplicate (human, object) pair");
+      if (owner == human || !m.affordances_.count({owner, object})) {
+        jc::Fail(jc::Child(p, "uses"), "no model of " + object + " of " + owner + " in affordances");
+      }
+      m.shares_[{human, object}] = owner;
+    }
   }
   return m;
 }

@@ -71,11 +71,23 @@ class PerceptualMemory {
   const knowledge::ObjectAppearance* Appearance(const std::string& object) const;
   const std::map<std::string, knowledge::ObjectAppearance>& appearances() const { return appearances_; }
 
+  // A person's own model (it replaces their use of another's, below).
   void SetAffordance(const std::string& human_key, const std::string& object, AffordanceModel model);
+  // Preference reuse (thesis 7.3.4: "it can just point to this preference without relearning"):
+  // human_key uses owner_key's own model of the object from now on, and follows it when the owner's
+  // model is refined; human_key's own model of it, if any, is dropped. Throws std::logic_error when
+  // owner_key has no own model of the object or is human_key.
+  void ShareAffordance(const std::string& human_key, const std::string& object, const std::string& owner_key);
+  // The person's model: their own, else the one of the person they share with; null if neither.
   const AffordanceModel* Affordance(const std::string& human_key, const std::string& object) const;
+  // Whose own model human_key uses for the object when it is another's; null otherwise.
+  const std::string* SharedFrom(const std::string& human_key, const std::string& object) const;
+  // Own models only (each trained network once).
   const std::map<std::pair<std::string, std::string>, AffordanceModel>& affordances() const {
     return affordances_;
   }
+  // (human, object) -> the owner whose model they use.
+  const std::map<std::pair<std::string, std::string>, std::string>& shares() const { return shares_; }
 
   nlohmann::json ToJson() const;
   // Throws io::JsonInputError (sim/io/json_path.h: key path, what is wrong) on a malformed document.
@@ -84,6 +96,7 @@ class PerceptualMemory {
  private:
   std::map<std::string, knowledge::ObjectAppearance> appearances_;
   std::map<std::pair<std::string, std::string>, AffordanceModel> affordances_;
+  std::map<std::pair<std::string, std::string>, std::string> shares_;
 };
 
 }  // namespace irl::agent::memory

@@ -166,6 +166,23 @@ std::string InteractionSection(const Json& result) {
     }
     s += h.Html() + "\n";
   }
+  // Grasp lessons: a network trained, or a known person's reused (preference reuse).
+  const Json& lessons = At(result, "lessons");
+  if (lessons.is_array() && !lessons.empty()) {
+    const Json& metrics = At(result, "metrics");
+    Table g("lessons", {"time (s)", "person", "preference of", "object", "network"});
+    for (const Json& e : lessons) {
+      const bool reused = At(e, "reused_from").is_string();
+      g.Add(Row()
+                .Td(Text(At(e, "time_s")))
+                .Td(Str(At(e, "operator")))
+                .TdCode(Str(At(e, "human")))
+                .Td(Str(At(e, "object")))
+                .Td(reused ? "reused from " + Str(At(e, "reused_from")) : IsTrue(At(e, "trained")) ? "trained" : "none (no network)"));
+    }
+    s += "<h3>Grasp lessons: " + Escape(Text(At(metrics, "trainings"))) + " trained, " +
+         Escape(Text(At(metrics, "trainings_saved"))) + " reused</h3>\n" + g.Html() + "\n";
+  }
   const Json& learned = At(At(result, "knowledge"), "learned_this_episode");
   if (learned.is_array()) {
     Table l("learned", {"time (s)", "kind", "what"});

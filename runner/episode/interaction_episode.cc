@@ -187,6 +187,14 @@ class InteractionKind : public EpisodeKind {
       ++questions_by_type_[r.question];
     }
     for (const std::string& entry : t.out.trace) t.timeline["agent"].push_back(json::parse(entry));
+    // The agent's account of its grasp lessons: a network trained, or a known one reused.
+    for (const io::LessonReport& l : t.out.lessons) {
+      trainings_ += l.trained ? 1 : 0;
+      trainings_saved_ += l.reused_from.empty() ? 0 : 1;
+      lessons_.push_back({{"time_s", Round9(t.now_s)}, {"operator", crew_->current()}, {"human", l.human},
+                          {"object", l.object}, {"trained", l.trained},
+                          {"reused_from", l.reused_from.empty() ? json(nullptr) : json(l.reused_from)}});
+    }
     // A grasp is watched from the last tick the arm is commanded to hold the observation pose
     // before it (the commands the simulator applies, never the agent's account of itself):
     // every such tick starts the watch again, and a grasp leaves the pose on its first step.
@@ -249,6 +257,8 @@ class InteractionKind : public EpisodeKind {
         {"questions_oracle_min_by_type", oracle_by_type},
         {"requests", crew_->requests().size()},
         {"requests_achieved", std::count_if(requests.begin(), requests.end(), [](const json& r) { return r["achieved"].get<bool>(); })},
+        {"trainings", trainings_},
+        {"trainings_saved", trainings_saved_},
     };
     if (decisions_) decisions_->AddMetrics(questions_, &metrics);
     return metrics;
@@ -265,6 +275,7 @@ class InteractionKind : public EpisodeKind {
         {"handovers", requests_.handovers},
         {"requests", requests_.requests},
         {"questions", questions_},
+        {"lessons", lessons_},
         {"knowledge", agent.KnowledgeReport()},
         {"skills", agent.SkillTrees()},
         {"agent_state", {{"initial", options_.agent_state.is_null() ? json("prior knowledge of the scenario")
@@ -366,6 +377,9 @@ class InteractionKind : public EpisodeKind {
   std::string watch_human_;               // whose preference applies to the watched grasp
   json questions_ = json::array();
   std::map<std::string, int> questions_by_type_;
+  json lessons_ = json::array();  // the grasp lessons the agent closed (io::LessonReport)
+  int trainings_ = 0;             // lessons it trained an affordance network on
+  int trainings_saved_ = 0;       // lessons it reused a known person's network for
   std::vector<reports::GraspOutcome> outcomes_;
   json grasps_ = json::array();
   RequestGrades requests_;

@@ -339,6 +339,9 @@ const std::vector<std::string>& ExpectMetricNames() {
       "trust_missed_alarms_last_block",
       "trust_questions_first_block",
       "trust_questions_last_block",
+      // Interaction scenarios: grasp lessons trained or reused (docs/dialogue.md, preference reuse).
+      "trainings",
+      "trainings_saved",
   };
   return kNames;
 }

@@ -131,6 +131,17 @@ struct GraspDecision {
   Grasp grasp;             // the grasp in B it would execute (m, rad)
 };
 
+// The agent's own account of a grasp lesson it closed (the person's "yes" after their
+// demonstration): it trained an affordance network on it (a new one, or refined), or it reuses
+// the network of a known person whose preference the demonstration agrees with.
+struct LessonReport {
+  std::string human;        // whose preference ("human_3")
+  std::string object;       // the object's word
+  bool trained = false;     // an affordance network was trained on the lesson
+  std::string reused_from;  // the person whose network it reuses ("human_1"); empty if none
+  double time_s = 0.0;
+};
+
 // The cameras the agent will read on the next tick (DESIGN.md §1: world.Sense(out.look)). A
 // camera it does not ask for is not rendered: that tick's observation has no frame of it
 // (an invalid RgbdFrame), exactly as on a tick between two frames of the camera's rate.
@@ -145,6 +156,7 @@ struct AgentOutput {
   std::vector<Speech> speech;
   std::vector<GraspReport> grasp_reports;  // grasps finished this tick
   std::vector<GraspDecision> decisions;    // act-or-ask decisions made this tick
+  std::vector<LessonReport> lessons;       // grasp lessons closed this tick
   std::string phase;                       // human-readable phase, for the recording
   // The agent's trace for the recording timeline: one JSON object per entry (behaviour-tree
   // status changes, memory writes, learning events). Not read by operators or metrics.

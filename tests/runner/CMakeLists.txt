@@ -78,15 +78,22 @@ gtest_discover_tests(runner_interaction_episode_tests DISCOVERY_TIMEOUT 60
 
 # The dialogue scenarios (scenarios/dialogue/): the short ones, in the default tier (~3 s).
 add_executable(runner_dialogue_scenarios_tests episode/dialogue_scenarios_test.cc)
-target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_dialogue)
 gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 10 TIMEOUT 120)
 
 # The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json,
 # contradiction.json): full interactions with grasp training (~15-130 s each on 2 shared cores),
 # hence the full tier; task_synonym and contradiction also run in the CI suite (ci/suite.json).
 add_executable(runner_word_learning_tests episode/word_learning_scenarios_test.cc)
-target_link_libraries(runner_word_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+target_link_libraries(runner_word_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_dialogue)
 gtest_discover_tests(runner_word_learning_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES COST 30 TIMEOUT 900 LABELS "full")
+
+# Preference reuse (scenarios/dialogue/four_people_two_preferences.json): four people, two grasp
+# preferences, two trainings; a full interaction with grasp training, hence the full tier.
+add_executable(runner_preference_reuse_tests episode/preference_reuse_scenarios_test.cc)
+target_link_libraries(runner_preference_reuse_tests PRIVATE irl_runner GTest::gtest_main irl_test_dialogue)
+gtest_discover_tests(runner_preference_reuse_tests DISCOVERY_TIMEOUT 60
   PROPERTIES COST 30 TIMEOUT 900 LABELS "full")
 
 # The agent's look (io::AgentOutput::look): the first 20 s of the thesis scenario rendered

@@ -2,6 +2,7 @@
 # agent/geometry/camera_geometry.h (irl_geometry, linked through irl_learning).
 add_executable(agent_learning_tests
   shape_label_test.cc
+  preference_agreement_test.cc
   grasp_from_map_test.cc
   gripper_grasp_test.cc
   minibatch_loop_test.cc

@@ -167,5 +167,67 @@ TEST(PerceptualMemoryJson, ObjectWordsAreEscapedInThePointer) {
   ExpectError(j, "objects.a/b~c.length_m", "expected a number");
 }
 
+// Preference reuse: a person who uses another's model (ShareAffordance) gets that model, follows
+// its refinement, gets their own again with SetAffordance, and the state keeps who uses whose.
+TEST(PerceptualMemory, ASharedPreferenceIsTheOwnersModel) {
+  PerceptualMemory m = Example();
+  m.ShareAffordance("human_3", "screwdriver", "human_1");
+  EXPECT_EQ(m.Affordance("human_3", "screwdriver"), m.Affordance("human_1", "screwdriver"));
+  ASSERT_NE(m.SharedFrom("human_3", "screwdriver"), nullptr);
+  EXPECT_EQ(*m.SharedFrom("human_3", "screwdriver"), "human_1");
+  EXPECT_EQ(m.SharedFrom("human_1", "screwdriver"), nullptr) << "an own model is shared from nobody";
+  EXPECT_EQ(m.Affordance("human_3", "wrench"), nullptr) << "shared for that object only";
+  EXPECT_EQ(m.affordances().size(), 3u) << "no copy: one model";
+  AffordanceModel refined = *m.Affordance("human_1", "screwdriver");
+  refined.demos.push_back(Demo(true, -0.03, 0.0));
+  m.SetAffordance("human_1", "screwdriver", refined);
+  EXPECT_EQ(m.Affordance("human_3", "screwdriver")->demos.size(), 3u) << "the sharer follows the owner's model";
+  AffordanceModel own;
+  own.demos = {Demo(true, 0.05, 0.0)};
+  m.SetAffordance("human_3", "screwdriver", own);
+  EXPECT_EQ(m.SharedFrom("human_3", "screwdriver"), nullptr);
+  EXPECT_EQ(m.Affordance("human_3", "screwdriver")->demos.size(), 1u);
+  // Sharing replaces an own model.
+  m.ShareAffordance("human_3", "screwdriver", "human_1");
+  EXPECT_EQ(m.affordances().count({"human_3", "screwdriver"}), 0u);
+  EXPECT_THROW(m.ShareAffordance("human_4", "screwdriver", "human_2"), std::logic_error) << "human_2 has no model of it";
+  EXPECT_THROW(m.ShareAffordance("human_1", "screwdriver", "human_1"), std::logic_error);
+}
+
+TEST(PerceptualMemory, SharedPreferencesSurviveTheJsonRoundTrip) {
+  EXPECT_FALSE(Example().ToJson().contains("shared_affordances")) << "a state without reuse keeps its form";
+  PerceptualMemory m = Example();
+  m.ShareAffordance("human_3", "wrench", "human_2");
+  const json j = m.ToJson();
+  ASSERT_TRUE(j.contains("shared_affordances"));
+  EXPECT_EQ(j["shared_affordances"], json::parse(R"([{"human": "human_3", "object": "wrench", "uses": "human_2"}])"));
+  const PerceptualMemory back = PerceptualMemory::FromJson(j);
+  EXPECT_EQ(back.ToJson().dump(), j.dump());
+  ASSERT_NE(back.SharedFrom("human_3", "wrench"), nullptr);
+  EXPECT_EQ(*back.SharedFrom("human_3", "wrench"), "human_2");
+  EXPECT_EQ(back.Affordance("human_3", "wrench"), back.Affordance("human_2", "wrench"));
+}
+
+TEST(PerceptualMemoryJson, SharedPreferencesNeedTheOwnersModel) {
+  PerceptualMemory m = Example();
+  m.ShareAffordance("human_3", "wrench", "human_2");
+  const json good = m.ToJson();
+  json j = good;
+  j["shared_affordances"][0]["uses"] = "human_4";
+  ExpectError(j, "shared_affordances[0].uses", "no model of wrench of human_4");
+  j = good;
+  j["shared_affordances"][0]["human"] = "human_1";
+  ExpectError(j, "shared_affordances[0]", "own model");
+  j = good;
+  j["shared_affordances"].push_back(j["shared_affordances"][0]);
+  ExpectError(j, "shared_affordances[1]", "duplicate");
+  j = good;
+  j["shared_affordances"][0].erase("uses");
+  ExpectError(j, "shared_affordances[0]", "missing key \"uses\"");
+  j = good;
+  j["shared_affordances"][0]["colour"] = 1;
+  ExpectError(j, "shared_affordances[0].colour", "unknown key");
+}
+
 }  // namespace
 }  // namespace irl::agent::memory

@@ -133,7 +133,9 @@ TEST(ScenarioTest, ExpectMetricNamesAreTheDocumentedOnes) {
       "physics_warnings", "sim_time_s", "ticks",
       // Interaction scenarios with a trust method (runner/episode/decision_log.h, README "Active learning").
       "trust_decisions", "trust_asked", "trust_missed_alarms", "trust_false_alarms", "trust_npv",
-      "trust_missed_alarms_last_block", "trust_questions_first_block", "trust_questions_last_block"};
+      "trust_missed_alarms_last_block", "trust_questions_first_block", "trust_questions_last_block",
+      // Interaction scenarios: grasp lessons (docs/dialogue.md, preference reuse).
+      "trainings", "trainings_saved"};
   EXPECT_EQ(ExpectMetricNames(), expected);
 }
 

@@ -1,0 +1,16 @@
+#include "tests/support/run_dialogue.h"
+
+#include "runner/input/scenario.h"
+#include "tests/support/build_paths.h"
+
+namespace irl::test_support {
+
+runner::EpisodeOutput RunDialogue(const std::string& file) {
+  const runner::Scenario sc = runner::ReadScenario(SourceDir() + "/scenarios/dialogue/" + file, AssetsDir());
+  runner::RunOptions opt;
+  opt.assets_dir = AssetsDir();
+  opt.record = false;
+  return runner::RunEpisode(sc, opt);
+}
+
+}  // namespace irl::test_support
