@@ -62,6 +62,25 @@ TEST(EpisodeReport, PassedEpisodeWithoutReplayHasNoFailureBoxNorLink) {
   EXPECT_TRUE(Has(h, "class=\"badge passed\""));
 }
 
+TEST(EpisodeReport, GraspLessonsShowWhatWasTrainedAndWhatReused) {
+  json r = Fixture("episode_failed_fixture.json");
+  r["requests"] = json::array();
+  r["metrics"]["trainings"] = 1;
+  r["metrics"]["trainings_saved"] = 1;
+  r["lessons"] = json::parse(R"([
+    {"time_s": 10.72, "operator": "h1", "human": "human_1", "object": "wrench", "trained": true, "reused_from": null},
+    {"time_s": 59.94, "operator": "h3", "human": "human_3", "object": "wrench", "trained": false, "reused_from": "human_1"}])");
+  const std::string h = EpisodeReportHtml(r, "");
+  ExpectSelfContained(h);
+  EXPECT_TRUE(Has(h, "<h3>Grasp lessons: 1 trained, 1 reused</h3>"));
+  EXPECT_TRUE(Has(h, "table id=\"lessons\""));
+  EXPECT_EQ(Count(h, "<td>trained</td>"), 1);
+  EXPECT_EQ(Count(h, "<td>reused from human_1</td>"), 1);
+  EXPECT_TRUE(Has(h, "<code>trainings_saved</code>")) << "in the metrics table too";
+  r.erase("lessons");
+  EXPECT_FALSE(Has(EpisodeReportHtml(r, ""), "table id=\"lessons\"")) << "nothing without lessons";
+}
+
 TEST(EpisodeReport, TrustAndCellsInsideMetricsAreFoundToo) {
   json r = Fixture("episode_failed_fixture.json");
   r["metrics"]["trust"] = r["trust"];
