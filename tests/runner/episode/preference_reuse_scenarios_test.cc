@@ -1,7 +1,8 @@
 // Preference reuse end to end (scenarios/dialogue/four_people_two_preferences.json,
 // docs/dialogue.md "Preference reuse"): four people, two grasp preferences of the wrench. The two
 // later people demonstrate as the two earlier ones did; the robot reuses their networks instead
-// of training new ones, asks exactly the oracle minimum, and a saved state keeps who uses whose.
+// of training new ones, asks exactly the oracle minimum, and a saved state keeps who uses whose
+// (four_people_reload_state.json, started from it, asks and trains nothing).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -37,6 +38,18 @@ TEST(PreferenceReuseScenarios, FourPeopleSharingTwoPreferencesNeedTwoTrainings) 
   EXPECT_EQ(shared, json::parse(R"([{"human": "human_3", "object": "wrench", "uses": "human_1"},
                                     {"human": "human_4", "object": "wrench", "uses": "human_2"}])"));
   EXPECT_EQ(out.agent_state["perceptual"]["affordances"].size(), 2u) << "two networks kept, not four";
+
+  // A fresh episode from that state: Chloe and Dan are served by the networks they point to.
+  const EpisodeOutput again = RunDialogue("four_people_reload_state.json", out.agent_state, out.taught);
+  const json& m2 = again.result["metrics"];
+  EXPECT_TRUE(again.thresholds_met) << again.result["thresholds"].dump(1);
+  EXPECT_EQ(m2["questions_asked"], 0) << again.result["questions"].dump(1);
+  EXPECT_EQ(m2["questions_oracle_min"], 0);
+  EXPECT_EQ(m2["trainings"], 0);
+  ASSERT_EQ(again.result["grasps"].size(), 2u);
+  EXPECT_EQ(again.result["grasps"][0]["parts_touched"], json::array({"head"}));    // Chloe, as Alice
+  EXPECT_EQ(again.result["grasps"][1]["parts_touched"], json::array({"handle"}));  // Dan, as Bob
+  EXPECT_EQ(again.agent_state["perceptual"]["shared_affordances"], shared);
 }
 
 }  // namespace
