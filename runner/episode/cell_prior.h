@@ -7,6 +7,7 @@
 #include <string>
 
 #include "agent/agent.h"
+#include "agent/motion/bin_layout.h"
 #include "sim/world.h"
 
 namespace irl::runner {
@@ -14,5 +15,9 @@ namespace irl::runner {
 // urdf_path is assets_dir + "/robot/ur10e.urdf" when assets_dir is not empty.
 agent::AgentConfig CalibratedCellConfig(const sim::World& world, const sim::SimState& state, std::uint64_t seed,
                                         const std::string& assets_dir = "");
+
+// The agent's calibration of the bin cell's bin and drop zone (B = W shifted to the base), as
+// a robot integrator would measure it.
+agent::BinLayout CalibratedBinLayout(const sim::World& world, const sim::SimState& state);
 
 }  // namespace irl::runner

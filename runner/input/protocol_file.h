@@ -143,6 +143,10 @@ struct BinPickingSection {
   int test_moves_per_heap = 30;
   std::optional<int> replay_batch, epsilon_decay_moves;  // BinQOptions' defaults when absent
   std::optional<double> learning_rate;
+  // A learner to start every cell from (BinQLearner bytes; the key "model", a path in the assets
+  // folder, e.g. "agent/bin_q_small.pt"), instead of fresh weights on the pretrained encoder.
+  // Empty: fresh. model_file is the resolved path.
+  std::string model, model_file;
 };
 
 struct Protocol {

@@ -310,12 +310,27 @@ Bound ReadTrustBound(const std::string& metric, const JsonReader& b) {
 }
 
 // "expect": the headline metrics through ReadExpect (scenario.cc), trust paths here; in file order.
-std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<ProtocolTrust>& trust) {
+// A bin-picking protocol's flat metric "bin.<reward>.<metric>" (runner/protocols/protocol_bin.h).
+void CheckBinMetricPath(const std::string& key, const JsonReader& b, const BinPickingSection* bin) {
+  const std::vector<std::string> metrics = {"completion_rate", "grasp_success_rate", "push_then_grasp_rate",
+                                            "parts_pushed_out", "moves_per_completion"};
+  if (!bin) b.Fail("`bin.` metrics exist only in a bin-picking protocol");
+  const std::size_t dot = key.find('.', 4);
+  const std::string reward = dot == std::string::npos ? "" : key.substr(4, dot - 4);
+  const std::string metric = dot == std::string::npos ? "" : key.substr(dot + 1);
+  if (std::find(bin->rewards.begin(), bin->rewards.end(), reward) == bin->rewards.end())
+    b.Fail("expected bin.<reward>.<metric> with a reward of bin_picking.rewards (" + JoinQuoted(bin->rewards) + ")");
+  if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end())
+    b.Fail("unknown bin metric `" + metric + "`;" + DidYouMean(metric, metrics) + " expected one of " + JoinQuoted(metrics));
+}
+
+std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<ProtocolTrust>& trust,
+                                      const BinPickingSection* bin = nullptr) {
   if (!r.json().is_object()) r.Fail("expected an object of metric bounds, found " + DescribeJson(r.json()));
   Json others = Json::object();
   std::vector<std::string> order;
   for (const std::string& key : r.Keys()) {
-    if (key.rfind("trust.", 0) != 0) others[key] = r.json()[key];
+    if (key.rfind("trust.", 0) != 0 && key.rfind("bin.", 0) != 0) others[key] = r.json()[key];
   }
   const std::vector<Bound> plain = ReadExpect(JsonReader(others, r.file(), r.path()));
   std::vector<Bound> out;
@@ -324,6 +339,10 @@ std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<P
     if (key.rfind("trust.", 0) == 0) {
       const JsonReader b = r.At(key);
       CheckTrustMetricPath(key, b, trust);
+      out.push_back(ReadTrustBound(key, b));
+    } else if (key.rfind("bin.", 0) == 0) {
+      const JsonReader b = r.At(key);
+      CheckBinMetricPath(key, b, bin);
       out.push_back(ReadTrustBound(key, b));
     } else if (next_plain < plain.size()) {
       out.push_back(plain[next_plain++]);
@@ -334,7 +353,7 @@ std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<P
 
 BinPickingSection ReadBinPicking(const JsonReader& b, const std::string& assets_dir) {
   b.ExpectObject({"rewards", "seeds", "parts", "part_cycle", "train_moves", "moves_per_heap", "test_heaps",
-                  "test_moves_per_heap", "replay_batch", "epsilon_decay_moves", "learning_rate"});
+                  "test_moves_per_heap", "replay_batch", "epsilon_decay_moves", "learning_rate", "model"});
   BinPickingSection s;
   if (const auto v = b.Find("rewards")) {
     s.rewards.clear();
@@ -367,6 +386,12 @@ BinPickingSection ReadBinPicking(const JsonReader& b, const std::string& assets_
   if (const auto v = b.Find("replay_batch")) s.replay_batch = static_cast<int>(v->Integer(0, 64));
   if (const auto v = b.Find("epsilon_decay_moves")) s.epsilon_decay_moves = static_cast<int>(v->Integer(0, 100000));
   if (const auto v = b.Find("learning_rate")) s.learning_rate = v->Number({1e-7, 1.0});
+  if (const auto v = b.Find("model")) {
+    s.model = v->NonEmptyString();
+    s.model_file = (fs::path(assets_dir) / s.model).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(s.model_file, ec)) v->Fail("no file `" + s.model_file + "` (a path in the assets folder)");
+  }
   return s;
 }
 
@@ -410,7 +435,7 @@ Protocol ParseProtocol(const std::string& text, const std::string& file, const s
       if (const auto k = r.Find(key)) k->Fail("not a key of a bin-picking protocol (it has \"bin_picking\")");
     }
     p.bin_picking = ReadBinPicking(*b, assets_dir);
-    if (const auto x = r.Find("expect")) p.expect = ReadProtocolExpect(*x, p.trust);
+    if (const auto x = r.Find("expect")) p.expect = ReadProtocolExpect(*x, p.trust, &*p.bin_picking);
     return p;
   }
   if (const auto t = r.Find("training")) {

@@ -6,6 +6,7 @@
 
 #include "agent/agent.h"
 #include "agent/geometry/robot_model.h"
+#include "runner/episode/cell_prior.h"
 #include "runner/input/object_library.h"
 #include "runner/wall_clock.h"
 #include "sim/ground_truth.h"
@@ -16,23 +17,6 @@
 
 namespace irl::runner {
 namespace {
-
-// The agent's calibration of the bin from the cell's layout (B = W shifted to the base), as a
-// robot integrator would measure it.
-agent::BinLayout CalibratedBinLayout(const sim::World& world, const sim::SimState& state) {
-  const Eigen::Isometry3d X_BW = sim::BaseInWorld(world, state).inverse();
-  const sim::BinSpec& b = world.spec().bin;
-  agent::BinLayout bin;
-  const Eigen::Vector3d c = X_BW * Eigen::Vector3d(sim::kWorkspaceCentreX, sim::kWorkspaceCentreY, sim::kTableTopZ);
-  bin.centre_B = c.head<2>();
-  bin.floor_z_B = c.z();
-  bin.inner_half_size_m = b.inner_half_size_m;
-  bin.wall_height_m = b.wall_height_m;
-  bin.drop_zone_B = (X_BW * Eigen::Vector3d(sim::kWorkspaceCentreX + b.drop_zone_centre_x_K,
-                                            sim::kWorkspaceCentreY + b.drop_zone_centre_y_K, sim::kTableTopZ))
-                        .head<2>();
-  return bin;
-}
 
 const char* PrimitiveName(agent::learning::BinPrimitive p) {
   return p == agent::learning::BinPrimitive::kPush ? "push" : "grasp";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "runner/protocols/bin_heap_run.h"
@@ -87,7 +88,17 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
   agent::learning::BinQOptions lo = o.learner;
   lo.seed = io::StreamSeed(o.seed, "bin.learner");
   if (lo.use_pretrained && lo.encoder_file.empty()) lo.encoder_file = o.assets_dir + "/learning/encoder.pt";
+  if (!o.model_in.empty()) lo.use_pretrained = false;  // the saved networks replace the initial weights
   agent::learning::BinQLearner learner(lo);
+  std::string start_hash;
+  if (!o.model_in.empty()) {
+    std::ifstream in(o.model_in, std::ios::binary);
+    if (!in) throw std::runtime_error("RunBinPickingCell: cannot read '" + o.model_in + "'");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    learner.LoadBytes(bytes.str(), o.model_in);
+    start_hash = Fnv1a64Hex(bytes.str());
+  }
   BinPickingTiming clock;
   const auto time = [&](const BinHeapResult& r) {
     clock.agent_s += r.agent_s;
@@ -105,9 +116,10 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
   Totals train;
   nlohmann::json pushed_out_events = nlohmann::json::array();
   nlohmann::json curve = nlohmann::json::array();
-  for (int h = 0; learner.moves() < o.train_moves; ++h) {
+  const int moves_before = learner.moves();  // a loaded learner's moves
+  for (int h = 0; learner.moves() - moves_before < o.train_moves; ++h) {
     heap.heap_seed = io::StreamSeed(o.seed, "bin.train.heap." + std::to_string(h));
-    heap.clearer.max_moves = std::min(o.moves_per_heap, o.train_moves - learner.moves());
+    heap.clearer.max_moves = std::min(o.moves_per_heap, o.train_moves - (learner.moves() - moves_before));
     heap.clearer.learn = true;
     heap.clearer.explore = true;
     const BinHeapResult r = RunBinHeap(heap, learner);
@@ -149,7 +161,7 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
                  std::to_string(r.parts_picked) + "/" + std::to_string(r.parts) + " picked" + (r.completed ? ", cleared" : ""));
   }
   if (timing) *timing = clock;
-  return {{"reward", BinPushRewardName(o.reward)},
+  nlohmann::json result = {{"reward", BinPushRewardName(o.reward)},
           {"seed", o.seed},
           {"parts", o.parts},
           {"train", train.ToJson()},
@@ -158,6 +170,8 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
           {"test_heaps", heaps},
           {"pushed_out_events", pushed_out_events},
           {"model_hash", Fnv1a64Hex(model)}};
+  if (!start_hash.empty()) result["start_model_hash"] = start_hash;
+  return result;
 }
 
 }  // namespace irl::runner

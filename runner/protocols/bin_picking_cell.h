@@ -3,6 +3,9 @@
 // agent sees it empty or moves_per_heap moves), then tested greedily, without learning, on
 // test_heaps fresh heaps, every heap graded from ground truth (bin_heap_run.h).
 //
+// With model_in the learner starts from a saved one (its networks and counters, so epsilon goes
+// on from its move count) instead of fresh weights.
+//
 // Heaps: parts cycle through `part_cycle` (screw, bolt, screw, nut, screw, ... by default);
 // training heap h drops from io::StreamSeed(seed, "bin.train.heap.<h>"), test heap h from
 // io::StreamSeed(test_seed, "bin.test.heap.<h>") (the same test heaps for every cell of a
@@ -41,6 +44,7 @@ struct BinPickingCellOptions {
   agent::BinClearerOptions clearer;      // reward, max_moves, learn, explore are set by the cell
   std::function<void(const std::string&)> progress;  // one line per heap; may be empty
   std::string model_out;  // when not empty, the trained learner's bytes are written there
+  std::string model_in;   // when not empty, the learner starts from these bytes (SaveBytes)
 };
 
 // Wall-clock seconds of a cell's heaps (timing.json only).

@@ -77,6 +77,7 @@ ProtocolCellOutput RunBinProtocolCell(const Protocol& p, const ProtocolRunOption
   if (b.replay_batch) o.learner.replay_batch = *b.replay_batch;
   if (b.epsilon_decay_moves) o.learner.epsilon_decay_moves = *b.epsilon_decay_moves;
   if (b.learning_rate) o.learner.learning_rate = *b.learning_rate;
+  o.model_in = b.model_file;
   if (opt.progress) o.progress = [&](const std::string& s) { opt.progress("cell " + std::to_string(k) + ": " + s); };
   BinPickingTiming clock;
   const json r = RunBinPickingCell(o, &clock);

@@ -17,6 +17,10 @@ target_link_libraries(irlbench_episode_ratio PRIVATE irl_runner)
 add_executable(irl_pretrain_encoder pretrain_main.cc)
 target_link_libraries(irl_pretrain_encoder PRIVATE irl_learning)
 
+# The small bin-picking model shipped with the agent (scripts/train_bin_model.sh).
+add_executable(irl_train_bin_model train_bin_model_main.cc)
+target_link_libraries(irl_train_bin_model PRIVATE irl_runner)
+
 # Affordance-learning timings and the pretrained-encoder ablation.
 # The library's parts as footprints, shared by the two learning benches.
 add_library(irl_tool_footprints STATIC library_footprints.cc)
@@ -30,5 +34,5 @@ target_link_libraries(learning_bench PRIVATE irl_tool_footprints irl_learning ir
 add_executable(trust_bench trust_bench_main.cc)
 target_link_libraries(trust_bench PRIVATE irl_tool_footprints irl_learning irl_reports irl_assets_location nlohmann_json::nlohmann_json)
 
-set_target_properties(irlbench_bench irlbench_trial_bench irlbench_episode_ratio irl_pretrain_encoder
+set_target_properties(irlbench_bench irlbench_trial_bench irlbench_episode_ratio irl_pretrain_encoder irl_train_bin_model
                       learning_bench trust_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

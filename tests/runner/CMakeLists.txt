@@ -81,6 +81,13 @@ add_executable(runner_dialogue_scenarios_tests episode/dialogue_scenarios_test.c
 target_link_libraries(runner_dialogue_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 10 TIMEOUT 120)
 
+# The bin scenario (scenarios/bin/clear_bin_request.json): a person asks the robot to clear a
+# 3-part heap; its bin skill with the shipped model (~1-3 min on 2 shared cores), hence the full tier.
+add_executable(runner_bin_scenarios_tests episode/bin_scenarios_test.cc)
+target_link_libraries(runner_bin_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+add_test(NAME runner_bin_scenarios_tests COMMAND runner_bin_scenarios_tests)
+set_tests_properties(runner_bin_scenarios_tests PROPERTIES TIMEOUT 1200 LABELS "full")
+
 # The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json,
 # contradiction.json): full interactions with grasp training (~15-130 s each on 2 shared cores),
 # hence the full tier; task_synonym and contradiction also run in the CI suite (ci/suite.json).
@@ -173,3 +180,8 @@ add_test(NAME runner_bin_picking_tests COMMAND runner_bin_picking_tests --gtest_
 set_tests_properties(runner_bin_picking_tests PROPERTIES TIMEOUT 300)
 add_test(NAME runner_bin_picking_full_tests COMMAND runner_bin_picking_tests --gtest_filter=BinPickingFull.*)
 set_tests_properties(runner_bin_picking_full_tests PROPERTIES TIMEOUT 3600 LABELS "full")
+# The shipped small bin-picking model (assets/agent/bin_q_small.pt) regenerates bit for bit from
+# its training tool (scripts/train_bin_model.sh --check: 100 training moves, a few minutes).
+add_test(NAME bin_model_regenerates COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/train_bin_model.sh --check
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(bin_model_regenerates PROPERTIES TIMEOUT 1800 LABELS "full" ENVIRONMENT "IRL_BUILD=${CMAKE_BINARY_DIR}")

@@ -1,11 +1,15 @@
 // The bin-clearing loop (runner/protocols/bin_heap_run.h with agent/motion/bin_clearer.h and the
 // Q-learner of agent/learning/bin_q_learner.h) on a 3-part heap in the bin cell: the moves are
 // executed, graded from ground truth and consistent with the agent's own account, and the same
-// seeds give the same result and the same learner, byte for byte. BinPickingFull (label `full`):
+// seeds give the same result and the same learner, byte for byte; the shipped small model clears a
+// fresh 3-part heap. BinPickingFull (label `full`):
 // the short CI protocol, about 50 training moves on 3-part heaps then 3 test heaps, run twice.
 #include "runner/protocols/bin_picking_cell.h"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "runner/protocols/bin_heap_run.h"
 #include "tests/support/build_paths.h"
@@ -57,6 +61,33 @@ TEST(BinHeapRun, MovesAreGradedFromGroundTruthAndTheSameSeedGivesTheSameHeapAndL
       EXPECT_EQ(learner.SaveBytes(), first_learner);
     }
   }
+}
+
+// The small model shipped with the agent (assets/agent/bin_q_small.pt, scripts/train_bin_model.sh)
+// clears a 3-part heap it was not trained on (heap seed 3; its training heaps come from the
+// streams of cell seed 1), greedily and without learning, as the binpick skill runs it.
+TEST(BinHeapRun, TheShippedModelClearsAFreshThreePartHeap) {
+  agent::learning::BinQOptions lo;
+  lo.use_pretrained = false;
+  agent::learning::BinQLearner learner(lo);
+  const std::string file = irl::test_support::AssetsDir() + "/agent/bin_q_small.pt";
+  std::ifstream in(file, std::ios::binary);
+  ASSERT_TRUE(in) << file;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  learner.LoadBytes(bytes.str(), file);
+  BinHeapOptions o;
+  o.assets_dir = irl::test_support::AssetsDir();
+  o.models = {"screw", "bolt", "nut"};
+  o.heap_seed = 3;
+  o.clearer.max_moves = 10;
+  o.clearer.learn = false;
+  o.clearer.explore = false;
+  const BinHeapResult r = RunBinHeap(o, learner);
+  EXPECT_TRUE(r.completed) << r.ToJson().dump();
+  EXPECT_TRUE(r.agent_saw_empty);
+  EXPECT_EQ(r.parts_picked, 3);
+  EXPECT_EQ(learner.moves(), 100);  // loaded, not learning: the shipped model's 100 training moves
 }
 
 // The short CI protocol of bin picking: the loop over many heaps, training and test, and its
