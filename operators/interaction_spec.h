@@ -77,7 +77,8 @@ struct ScriptStep {
   Kind kind = Kind::kSay;
   std::string text;          // kSay: the words; kReturn: the object's word
   double delay_s = 1.0;      // after the previous step completed (or started, if concurrent)
-  bool concurrent = false;   // start after the previous step *started* (e.g. "why" during a task)
+  bool concurrent = false;   // start after the previous step *started* (e.g. "why" during a task);
+                             // consecutive concurrent steps each delay_s after the active one started
   std::string object_id;     // kPlace
   std::optional<TablePose> pose;  // kReturn (optional), kPlace
   double depth_sigma_m = 0.0;       // kSensor: Gaussian depth noise, standard deviation (m)
@@ -122,6 +123,9 @@ struct InteractionSpec {
   // The agent's configuration of the scenario ("agent" key): how grasp preferences are
   // learned, "cnn" (default) or "demonstrated_point" (stand-in, see agent/memory/perceptual_memory.h).
   std::string agent_affordance = "cnn";
+  // The bin cell: the robot has the bin-picking skill binpick as prior knowledge (its module is
+  // installed with the bin, docs/bin_picking.md), and a script may request it.
+  bool bin_module = false;
 };
 
 }  // namespace irl::operators

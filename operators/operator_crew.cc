@@ -496,12 +496,16 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
     const ScriptStep& s = spec_.script[step_];
     const double ref = s.concurrent ? step_started_s_ : step_completed_s_;
     if (now_s >= ref + s.delay_s) StartStep(now_s, world, state);
-  } else if (step_active_ && step_ + 1 < spec_.script.size() && spec_.script[step_ + 1].concurrent) {
-    // A concurrent step ("why" while the robot works) runs beside the active one.
-    const ScriptStep& next = spec_.script[step_ + 1];
-    if (now_s >= step_started_s_ + next.delay_s && !concurrent_said_.count(step_ + 1)) {
-      concurrent_said_.insert(step_ + 1);
-      Speak(next.text, now_s, false);
+  } else if (step_active_) {
+    // Concurrent steps ("why", then "how", while the robot works) run beside the active one, in
+    // order, each delay_s after the active step started.
+    for (std::size_t k = step_ + 1; k < spec_.script.size() && spec_.script[k].concurrent; ++k) {
+      if (concurrent_said_.count(k)) continue;
+      if (now_s >= step_started_s_ + spec_.script[k].delay_s) {
+        concurrent_said_.insert(k);
+        Speak(spec_.script[k].text, now_s, false);
+      }
+      break;
     }
   }
   // Scheduled acts.

@@ -113,4 +113,9 @@ bool ObjectInBin(const World& world, const SimState& state, int object) {
   return std::abs(q[0] - kWorkspaceCentreX) <= half && std::abs(q[1] - kWorkspaceCentreY) <= half;
 }
 
+void RestartClock(SimState& state) {
+  state.data()->time = 0.0;
+  state.tick = 0;
+}
+
 }  // namespace irl::sim

@@ -56,6 +56,10 @@ struct SettleResult {
 // until the objects are settled or max_ticks have passed.
 SettleResult SettleObjects(const World& world, SimState& state, const SettleOptions& options = SettleOptions());
 
+// A heap settled before an episode starts: simulated time and the tick counter back to 0, so
+// that the settled state is the episode's first (the episode's clock and limits start there).
+void RestartClock(SimState& state);
+
 // Whether object `object`'s origin O lies over the bin's inner square (in x, y of K); for a
 // world without a bin, over the workspace square. Ground truth: for graders and tests only.
 bool ObjectInBin(const World& world, const SimState& state, int object);

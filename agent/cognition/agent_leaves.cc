@@ -185,7 +185,9 @@ bt::Status IrlAgent::Retreat(double now, bool first) {
   return motor_->Busy() ? bt::Status::kRunning : bt::Status::kSuccess;
 }
 
-void IrlAgent::HaltAction(const std::string& type, double now_s) {}
+void IrlAgent::HaltAction(const std::string& type, double now_s) {
+  if (type == "ClearBin") HaltBinClearing();
+}
 
 bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& object, double now, bool first) {
   if (!config_.trust.Enabled()) return bt::Status::kSuccess;

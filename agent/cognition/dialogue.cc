@@ -288,6 +288,10 @@ std::string IrlAgent::Explain(language::Intent intent) const {
     if (const auto g = semantic_.TaskGoal(request_->task)) {
       in.goal = knowledge::ToString(knowledge::Bind(*g, {{"?obj", in.object}}));
     }
+    if (request_->task == "binpick") {  // the prior bin skill: one step, its goal an empty bin
+      in.procedure = {ToString(*request_)};
+      in.goal = "Empty(" + in.object + ")";
+    }
   }
   if (tree_) {
     // The deepest running node, and its ancestors.

@@ -14,6 +14,11 @@ std::string Step(const std::string& step, const std::string& hand) {
   if (step.rfind("pickup(", 0) == 0) return "pick up the " + step.substr(7, step.size() - 8);
   if (step.rfind("putin(hand", 0) == 0) return "put it in " + hand;
   if (step.rfind("putin(", 0) == 0) return "put it in the " + step.substr(6, step.size() - 7);
+  if (step.rfind("binpick(", 0) == 0) {
+    return "look at the " + step.substr(8, step.size() - 9) +
+           " from above, push or grasp where my learned Q-network values a move most, put each part I pick up "
+           "in the drop zone and look again, until I see the " + step.substr(8, step.size() - 9) + " empty";
+  }
   return step;
 }
 
@@ -56,6 +61,7 @@ std::string Gerund(const std::vector<std::string>& path, const std::string& obje
   if (leaf == "move_to") return "bringing the " + object + " to your hand";
   if (leaf == "release") return "handing the " + object + " over";
   if (leaf == "retreat") return "moving back to look at the table";
+  if (leaf == "clear_bin") return "clearing the " + object;
   return "";
 }
 
@@ -98,7 +104,8 @@ std::string ExplainWhy(const ExplanationInput& in) {
 std::string ExplainHow(const ExplanationInput& in) {
   if (in.task.empty()) return "I have no task now.";
   if (in.procedure.empty()) return "I do not know yet how to " + in.task + ".";
-  std::string s = "To " + in.task + (in.object.empty() ? "" : " the " + in.object) + " I ";
+  const std::string task = in.task == "binpick" ? std::string("clear") : in.task;
+  std::string s = "To " + task + (in.object.empty() ? "" : " the " + in.object) + " I ";
   for (std::size_t i = 0; i < in.procedure.size(); ++i) {
     if (i) s += i + 1 == in.procedure.size() ? ", then I " : ", ";
     s += Step(in.procedure[i], Hand(in));

@@ -17,7 +17,7 @@ struct ExplanationInput {
   std::string task;                         // "give"
   std::string object;                       // "wrench"
   std::vector<std::string> running_path;    // node names root -> running leaf
-  std::vector<std::string> procedure;       // "pickup(wrench)", "putin(hand)"
+  std::vector<std::string> procedure;       // "pickup(wrench)", "putin(hand)"; "binpick(bin)" for the bin skill
   std::string goal;                         // "In(wrench, hand)"
   std::string person_name;                  // "Alice"
   std::string dominant_hand;                // "right"
@@ -32,7 +32,8 @@ std::string ExplainWhat(const ExplanationInput& in);
 // "... because Alice asked me to give the wrench: the goal is In(wrench, hand). I take it by
 // the head because Alice showed me so."
 std::string ExplainWhy(const ExplanationInput& in);
-// "To give the wrench I pick it up, then I put it in your hand."
+// "To give the wrench I pick it up, then I put it in your hand." For the bin skill
+// (task "binpick", procedure {"binpick(bin)"}): "To clear the bin I look at the bin from above, ...".
 std::string ExplainHow(const ExplanationInput& in);
 
 // The action a leaf name stands for, as a gerund phrase: "grasp" -> "picking up the wrench".

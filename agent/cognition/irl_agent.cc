@@ -57,6 +57,8 @@ IrlAgent::IrlAgent(const IrlAgentConfig& config)
   working_.AddEntity(memory::EntityKind::kSelf, "self");
   working_.AddEntity(memory::EntityKind::kLocation, "hand");
   working_.AddEntity(memory::EntityKind::kLocation, "gripper");
+  InstallBinModule();
+  if (config_.bin) RefreshVocabulary();  // the binpick skill's words
 }
 
 IrlAgent::~IrlAgent() {
@@ -127,6 +129,7 @@ void IrlAgent::StartRequest(const Request& r, double now, io::AgentOutput& out) 
   asks_.clear();
   shown_this_request_.clear();
   decision_.reset();
+  bin_seen_empty_ = false;  // a bin is judged empty only by a look during this request
   RebuildTree();
   Trace({{"request_started", ToString(*request_)}});
 }
@@ -251,11 +254,14 @@ io::AgentOutput IrlAgent::Tick(const io::Observation& obs, const io::Heard& hear
   Identify(obs, out);
   Listen(heard, now, out);
   Act(obs, out);
-  out.command = motor_->Tick(obs);
+  // While the bin skill clears the bin, its clearer commands the arm (bin_skill.cc).
+  out.command = bin_clearer_ && !bin_clearer_->Done() ? bin_clearer_->Tick(obs) : motor_->Tick(obs);
   out.grasp_reports = grasp_reports_;
   out.decisions = decisions_out_;
   out.phase = pending_ ? std::string("ask:") + ImpasseName(pending_->type)
-                       : request_ ? "request:" + ToString(*request_) + " " + motor_->Phase() : "idle";
+                       : request_ ? "request:" + ToString(*request_) + " " +
+                                        (bin_clearer_ ? "bin:" + bin_clearer_->Phase() : motor_->Phase())
+                                  : "idle";
   out.trace = trace_;
   out.look = NextLook();
   return out;

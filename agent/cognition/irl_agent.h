@@ -14,7 +14,7 @@
 // identification, listening, answers, explanations), grasp_learning.cc (grasps from the
 // learned preferences, training from demonstrations), agent_leaves.cc (the skill leaves'
 // conditions and actions), agent_state.cc (state save/load, reports), word_learning.cc (the
-// vocabulary: prior words and the words people teach).
+// vocabulary: prior words and the words people teach), bin_skill.cc (the bin-picking skill).
 #pragma once
 
 #include <cstdint>
@@ -48,6 +48,9 @@
 #include "agent/memory/procedural_memory.h"
 #include "agent/memory/semantic_memory.h"
 #include "agent/memory/working_memory.h"
+#include "agent/learning/bin_q_learner.h"
+#include "agent/motion/bin_clearer.h"
+#include "agent/motion/bin_layout.h"
 #include "agent/motion/motor_controller.h"
 #include "agent/perception/proto_object_detector.h"
 #include "sim/io/types.h"
@@ -75,6 +78,13 @@ struct IrlAgentConfig {
   // Act or ask on grasps: the trust method and its tau_thresh schedule. "none" (the
   // default) trusts every grasp, as the agent of chapter 6 did.
   TrustConfig trust;
+  // The bin-picking module (thesis 4.2, docs/bin_picking.md): a robot installed at a bin has
+  // its calibration and the prior skill binpick, which runs the Q-network saved in
+  // bin_model_file (learning::BinQLearner bytes, assets/agent/bin_q_small.pt) greedily, at most
+  // bin_max_moves moves a request. No bin: no binpick skill.
+  std::optional<BinLayout> bin;
+  std::string bin_model_file;
+  int bin_max_moves = 15;
 };
 
 // The prior vocabulary file of a configuration (IrlAgentConfig::vocabulary_file or its default).
@@ -128,11 +138,13 @@ class IrlAgent : public SkillContext {
   bool IsHuman(const std::string& human) override;
   bool HasAffordance(const std::string& human, const std::string& object) override;
   bool Delivered(const std::string& location) override;
+  bool BinEmpty(const std::string& location) override;
   bt::Status TrustsGrasp(const std::string& human, const std::string& object, double now_s, bool first) override;
   bt::Status Grasp(const std::string& human, const std::string& object, double now_s, bool first) override;
   bt::Status MoveTo(const std::string& location, double now_s, bool first) override;
   bt::Status OpenGripper(double now_s, bool first) override;
   bt::Status Retreat(double now_s, bool first) override;
+  bt::Status ClearBin(const std::string& location, double now_s, bool first) override;
   void HaltAction(const std::string& type, double now_s) override;
 
   const memory::SemanticMemory& semantic() const { return semantic_; }
@@ -245,6 +257,10 @@ class IrlAgent : public SkillContext {
   std::string HandWord() const;  // "your right hand"
   bool AtObservation() const;
   int EntityFor(memory::EntityKind kind, const std::string& name);
+  // The bin module (bin_skill.cc): its Q-network and skill, when the configuration has a bin.
+  void InstallBinModule();
+  void TraceBinMoves(bool all);  // the finished moves of the running clearing, into the trace
+  void HaltBinClearing();
   std::string Learned(double now) const;  // "human_1 at 12.300 s"
 
   IrlAgentConfig config_;
@@ -330,6 +346,12 @@ class IrlAgent : public SkillContext {
   std::optional<DecisionRun> last_decision_run_;  // LastDecisionIntermediates()
   std::vector<io::GraspDecision> decisions_out_;  // made this tick
   std::set<std::string> shown_this_request_;      // objects demonstrated during this request
+
+  // Bin picking (bin_skill.cc).
+  std::unique_ptr<learning::BinQLearner> bin_learner_;  // the bin module's Q-network
+  std::unique_ptr<BinClearer> bin_clearer_;             // the clearing under way (it commands the arm)
+  std::size_t bin_moves_traced_ = 0;
+  bool bin_seen_empty_ = false;  // the last clearing of this request ended seeing the bin empty
 
   // Learned this episode (for the report).
   nlohmann::json learned_ = nlohmann::json::array();

@@ -100,7 +100,7 @@ bool IrlAgent::ExpectsFingers() const {
 io::Look IrlAgent::NextLook() const {
   io::Look look;
   look.wrist = AtObservation() || ExpectsFingers() || !percepts_.tag_ids.empty() || percepts_.thumb_B ||
-               percepts_.index_B;
+               percepts_.index_B || (bin_clearer_ && bin_clearer_->WantsWrist());
   look.scene = !held_object_.empty();
   return look;
 }

@@ -25,6 +25,8 @@ class SkillContext {
   virtual bool IsHuman(const std::string& human) = 0;            // "human_1" is in front
   virtual bool HasAffordance(const std::string& human, const std::string& object) = 0;
   virtual bool Delivered(const std::string& location) = 0;       // the last release went there
+  // The bin looked empty on the agent's own last heightmap of it (the skill binpick).
+  virtual bool BinEmpty(const std::string& location) = 0;
 
   // Actions at simulated time now_s (s); `first` on the first tick of a run. Each returns
   // running, success or failure.
@@ -34,6 +36,9 @@ class SkillContext {
   virtual bt::Status MoveTo(const std::string& location, double now_s, bool first) = 0;
   virtual bt::Status OpenGripper(double now_s, bool first) = 0;
   virtual bt::Status Retreat(double now_s, bool first) = 0;
+  // Clears the bin with the learned push-and-grasp policy (thesis 4.2): success once the agent
+  // sees it empty, failure at its move budget or without a bin to clear.
+  virtual bt::Status ClearBin(const std::string& location, double now_s, bool first) = 0;
   // The running action of this leaf type was interrupted.
   virtual void HaltAction(const std::string& type, double now_s) = 0;
 };

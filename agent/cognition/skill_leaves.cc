@@ -157,6 +157,15 @@ class DeliveredLeaf final : public SkillCondition {
   bool Check(double) override { return ctx_.Delivered(Param("location")); }
 };
 
+class BinEmptyLeaf final : public SkillCondition {
+ public:
+  using SkillCondition::SkillCondition;
+  std::string type() const override { return "BinEmpty"; }
+
+ protected:
+  bool Check(double) override { return ctx_.BinEmpty(Param("location")); }
+};
+
 // --- Actions -----------------------------------------------------------------------------------
 
 class TrustsGraspLeaf final : public SkillAction {
@@ -208,6 +217,15 @@ class RetreatLeaf final : public SkillAction {
   bt::Status Step(double now_s, bool first) override { return ctx_.Retreat(now_s, first); }
 };
 
+class ClearBinLeaf final : public SkillAction {
+ public:
+  using SkillAction::SkillAction;
+  std::string type() const override { return "ClearBin"; }
+
+ protected:
+  bt::Status Step(double now_s, bool first) override { return ctx_.ClearBin(Param("location"), now_s, first); }
+};
+
 // --- The table -----------------------------------------------------------------------------------
 
 using MakeLeaf = std::unique_ptr<bt::Node> (*)(const std::string& name, const json& params, SkillContext& ctx);
@@ -239,6 +257,8 @@ const std::vector<LeafEntry>& Table() {
       {{"MoveTo", true, {"location"}}, &Make<MoveToLeaf>},
       {{"OpenGripper", true, {}}, &Make<OpenGripperLeaf>},
       {{"Retreat", true, {}}, &Make<RetreatLeaf>},
+      {{"BinEmpty", false, {"location"}}, &Make<BinEmptyLeaf>},
+      {{"ClearBin", true, {"location"}}, &Make<ClearBinLeaf>},
   };
   return table;
 }

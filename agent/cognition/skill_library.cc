@@ -65,6 +65,14 @@ json PutinTemplate() {
                            Leaf("Retreat", "retreat"), Leaf("Delivered", "post:delivered", {{"location", "?loc"}})})});
 }
 
+json BinpickTemplate() {
+  return Control("Fallback", "binpick(?loc)",
+                 {Leaf("BinEmpty", "bin_empty", {{"location", "?loc"}}),
+                  Control("Sequence", "do",
+                          {Leaf("ClearBin", "clear_bin", {{"location", "?loc"}}),
+                           Leaf("BinEmpty", "post:bin_empty", {{"location", "?loc"}})})});
+}
+
 bool AddHumanBranch(json* pickup, const std::string& human_key) {
   // Only reads until the insertion point is found (operator[] would add keys and elements to
   // a tree of another shape before the throw).
@@ -115,7 +123,7 @@ json BindVariables(const json& tree, const std::map<std::string, std::string>& b
   return tree;
 }
 
-bool IsLocationSymbol(const std::string& symbol) { return symbol == "hand" || symbol == "table"; }
+bool IsLocationSymbol(const std::string& symbol) { return symbol == "hand" || symbol == "table" || symbol == "bin"; }
 
 std::string ToString(const Request& r) {
   std::string s = r.task + "(";

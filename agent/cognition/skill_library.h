@@ -50,6 +50,13 @@ bt::NodeRegistry MakeRegistry(SkillContext& ctx);
 // Prior skill templates (table 6.2).
 nlohmann::json PickupTemplate();
 nlohmann::json PutinTemplate();
+// The bin-picking skill (thesis 4.2), prior knowledge of a robot installed at a bin:
+//   Fallback binpick(?loc)
+//     BinEmpty{?loc}                 postcondition already true (the last look saw it empty)
+//     Sequence do
+//       ClearBin{?loc}               the learned push-and-grasp policy, until it looks empty
+//       BinEmpty{?loc}               postcondition
+nlohmann::json BinpickTemplate();
 
 // Inserts person human_key's branch into a pickup template before its default branch.
 // Returns false (and changes nothing) if the branch is already there.
@@ -86,7 +93,7 @@ std::string ToString(const Request& r);  // "give(screwdriver)"
 nlohmann::json RequestTree(const Request& request, const memory::ProceduralMemory& procedures,
                            const memory::SemanticMemory& semantic);
 
-// The words of the arguments that are objects (not locations such as "hand").
+// The words of the arguments that are not objects: locations ("hand", "table", "bin").
 bool IsLocationSymbol(const std::string& symbol);
 
 }  // namespace irl::agent::cognition

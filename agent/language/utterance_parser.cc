@@ -26,7 +26,7 @@ bool IsPartWord(const std::string& w) {
   return parts.count(w) > 0;
 }
 
-bool IsLocationWord(const std::string& w) { return w == "hand" || w == "table"; }
+bool IsLocationWord(const std::string& w) { return w == "hand" || w == "table" || w == "bin"; }
 
 bool IsSideWord(const std::string& w) { return w == "left" || w == "right"; }
 

@@ -7,6 +7,7 @@
 #include "runner/episode/episode_support.h"
 #include "sim/ground_truth.h"
 #include "sim/hash.h"
+#include "sim/heap.h"
 #include "sim/renderer.h"
 
 namespace irl::runner {
@@ -51,8 +52,19 @@ json TimingJson(const WallTimes& w, const sim::SimState& state, bool agent_ticks
 EpisodeOutput RunEpisodeLoop(const Scenario& sc, const RunOptions& options, EpisodeKind& kind) {
   WallTimes wall;
 
-  auto world = sim::World::Create(sc.world);
+  // A heap (bin cell): its parts dropped after the scenario's objects, settled, and the clock
+  // restarted, so that the episode starts on the settled heap.
+  sim::WorldSpec spec = sc.world;
+  if (sc.heap) {
+    const std::vector<sim::ObjectInstance> heap = sim::HeapDrop(sc.heap->models, sc.heap->seed);
+    spec.objects.insert(spec.objects.end(), heap.begin(), heap.end());
+  }
+  auto world = sim::World::Create(spec);
   sim::SimState state(*world);
+  if (sc.heap) {
+    sim::SettleObjects(*world, state);
+    sim::RestartClock(state);
+  }
   std::unique_ptr<sim::Renderer> renderer;
   if (sc.world.render.wrist || sc.world.render.scene) renderer = std::make_unique<sim::Renderer>(*world);
   kind.Setup(*world, state);

@@ -24,6 +24,7 @@
 #include "runner/episode/question_oracle.h"
 #include "runner/input/input_error.h"
 #include "sim/grasp_watch.h"
+#include "sim/heap.h"
 #include "sim/ground_truth.h"
 #include "sim/io/check.h"
 #include "sim/io/json_path.h"
@@ -59,7 +60,10 @@ struct RequestGrades {
 // Requests: achieved when the robot finished them and, for "give" or a task the person taught
 // with a goal "... in hand" (the task they meant, operators::ScriptStep::task, and their
 // teaching), handed the object to the requester's dominant hand within tolerance.
-RequestGrades GradeRequests(const operators::OperatorCrew& crew) {
+//
+// binpick (the bin skill) is achieved when the robot finished it and, from ground truth, no part
+// is left in the bin at the end of the episode (bin_parts_left).
+RequestGrades GradeRequests(const operators::OperatorCrew& crew, std::optional<int> bin_parts_left) {
   RequestGrades out;
   out.all_ok = !crew.requests().empty();
   std::size_t next_handover = 0;
@@ -93,6 +97,10 @@ RequestGrades GradeRequests(const operators::OperatorCrew& crew) {
            h->error_m <= kHandoverToleranceM;
       rj["handover_error_m"] = h ? json(Round9(h->error_m)) : json(nullptr);
     }
+    if (r.task == "binpick") {
+      ok = ok && bin_parts_left && *bin_parts_left == 0;
+      rj["bin_parts_left"] = bin_parts_left ? json(*bin_parts_left) : json(nullptr);
+    }
     rj["achieved"] = ok;
     out.all_ok = out.all_ok && ok;
     out.requests.push_back(rj);
@@ -118,6 +126,12 @@ class InteractionKind : public EpisodeKind {
     config.encoder_file = options_.assets_dir + "/learning/encoder.pt";
     config.vocabulary_file = options_.assets_dir + "/agent/vocabulary.json";
     config.trust = sc_.agent_trust;
+    // A robot installed at a bin knows the bin (calibrated) and has the bin-picking module: the
+    // skill binpick with the shipped Q-network (docs/bin_picking.md).
+    if (world.spec().cell == sim::CellKind::kBin) {
+      config.bin = CalibratedBinLayout(world, state);
+      config.bin_model_file = options_.assets_dir + "/agent/bin_q_small.pt";
+    }
     for (const operators::KnownHuman& h : spec_.known_humans) {
       agent::knowledge::Human k;
       k.tag_id = h.tag_id;
@@ -228,7 +242,14 @@ class InteractionKind : public EpisodeKind {
   void AfterStep(const sim::World& world, const sim::SimState& state) override { watch_.RecordContacts(world, state); }
 
   json Metrics(const LoopEnd& end) override {
-    requests_ = GradeRequests(*crew_);
+    // Ground truth of the bin cell: the parts whose origin still lies over the bin's inside.
+    std::optional<int> bin_parts_left;
+    if (end.world.spec().cell == sim::CellKind::kBin) {
+      int left = 0;
+      for (int i = 0; i < static_cast<int>(end.world.objects().size()); ++i) left += sim::ObjectInBin(end.world, end.state, i);
+      bin_parts_left = left;
+    }
+    requests_ = GradeRequests(*crew_, bin_parts_left);
     const reports::GraspRates rates = reports::Rates(outcomes_);
     bool success = crew_->script_done() && !end.state.diverged && requests_.all_ok;
     for (const auto& o : outcomes_) success = success && o.in_authorised_area && !o.prohibited_contact;
@@ -250,6 +271,7 @@ class InteractionKind : public EpisodeKind {
         {"requests", crew_->requests().size()},
         {"requests_achieved", std::count_if(requests.begin(), requests.end(), [](const json& r) { return r["achieved"].get<bool>(); })},
     };
+    if (bin_parts_left) metrics["bin_parts_left"] = *bin_parts_left;  // the bin cell only
     if (decisions_) decisions_->AddMetrics(questions_, &metrics);
     return metrics;
   }

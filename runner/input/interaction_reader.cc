@@ -222,8 +222,9 @@ agent::cognition::TrustConfig ReadTrustConfig(const JsonReader& r) {
 
 operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::vector<sim::ObjectInstance>& objects,
                                            const std::map<std::string, std::string>& words,
-                                           const std::vector<std::string>& stock) {
+                                           const std::vector<std::string>& stock, bool bin_cell) {
   operators::InteractionSpec spec;
+  spec.bin_module = bin_cell;
   spec.object_words = words;
   spec.stock = stock;
   // Two objects people would call by the same word could not be told apart by speech (a stock
@@ -269,6 +270,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
   }
   // The words a request may use (ReadMeaning), and every taught step starts with a task word.
   std::vector<std::string> task_words = operators::PriorSkills();
+  if (bin_cell) task_words.push_back("binpick");
   for (const auto& op : spec.operators) {
     for (const auto& [task, t] : op.teaching) {
       if (std::find(task_words.begin(), task_words.end(), task) == task_words.end()) task_words.push_back(task);

@@ -21,7 +21,7 @@ inline constexpr std::size_t kMaxScriptSteps = 200;
 // stock: the ids of world objects marked "stock" (they may share a word with another object).
 operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::vector<sim::ObjectInstance>& objects,
                                            const std::map<std::string, std::string>& words,
-                                           const std::vector<std::string>& stock = {});
+                                           const std::vector<std::string>& stock = {}, bool bin_cell = false);
 
 // The agent's act-or-ask configuration ("agent": {"trust": {...}}, agent/cognition/trust_gate.h):
 // "method", "schedule" [{"from_decision", "threshold"}], "calibration_views", "trustnet_epochs",

@@ -77,10 +77,11 @@ std::vector<std::string> ReadPartList(const JsonReader& r, const sim::ObjectMode
 
 std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLibrary& library,
                                              std::map<std::string, std::string>* words,
-                                             std::vector<std::string>* stock) {
+                                             std::vector<std::string>* stock, bool heap) {
   if (!r.json().is_array()) r.Fail("expected an array of objects, found " + DescribeJson(r.json()));
   const std::size_t n = r.json().size();
-  if (n == 0) r.Fail("found no objects; expected at least 1 object");
+  if (n == 0 && heap) return {};  // the heap's parts are the scene
+  if (n == 0) r.Fail("found no objects; expected at least 1 object (or a heap)");
   if (n > kMaxScenarioObjects) {
     r.Fail("found " + std::to_string(n) + " objects; a scenario has at most " +
            std::to_string(kMaxScenarioObjects) + " objects");
@@ -158,7 +159,7 @@ std::vector<sim::ObjectInstance> ReadObjects(const JsonReader& r, const ObjectLi
 
 sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library,
                          std::map<std::string, std::string>* words, std::vector<std::string>* stock) {
-  r.ExpectObject({"objects", "initial_joints_deg", "physics_steps_per_tick", "cell"});
+  r.ExpectObject({"objects", "initial_joints_deg", "physics_steps_per_tick", "cell", "heap"});
   sim::WorldSpec world;
   // "cell": the cell's variant (sim::CellKind), "table" unless the scenario says "bin".
   if (const auto cell = r.Find("cell")) {
@@ -167,7 +168,7 @@ sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library,
     else if (kind == "bin") world.cell = sim::CellKind::kBin;
     else cell->Fail("found `" + kind + "`; expected one of `table`, `bin`");
   }
-  world.objects = ReadObjects(r.At("objects"), library, words, stock);
+  world.objects = ReadObjects(r.At("objects"), library, words, stock, r.Has("heap"));
   if (const auto joints = r.Find("initial_joints_deg")) {
     const std::vector<JsonReader> q = joints->Elements(io::kArmDof, io::kArmDof);
     for (int i = 0; i < io::kArmDof; ++i) {
@@ -179,6 +180,28 @@ sim::WorldSpec ReadWorld(const JsonReader& r, const ObjectLibrary& library,
     world.physics_steps_per_tick = static_cast<int>(steps->Integer(1, 100));
   }
   return world;
+}
+
+// "heap": the parts (library models) and the drop seed of a heap in the bin cell.
+Scenario::Heap ReadHeap(const JsonReader& r, const ObjectLibrary& library, const sim::WorldSpec& world) {
+  r.ExpectObject({"parts", "seed"});
+  if (world.cell != sim::CellKind::kBin) r.Fail("a heap needs the bin cell (\"cell\": \"bin\")");
+  Scenario::Heap heap;
+  const std::vector<JsonReader> parts = r.At("parts").Elements(1, kMaxScenarioObjects);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string m = parts[i].NonEmptyString();
+    if (!library.Has(m)) {
+      const std::vector<std::string> names = library.ModelNames();
+      parts[i].Fail("unknown object model `" + m + "`;" + DidYouMean(m, names) + " available models: " + JoinQuoted(names));
+    }
+    const std::string id = m + "_" + std::to_string(i);  // sim::HeapDrop's ids
+    for (const sim::ObjectInstance& o : world.objects) {
+      if (o.id == id) parts[i].Fail("the heap's part id `" + id + "` is also an id of world.objects");
+    }
+    heap.models.push_back(library.Load(m));
+  }
+  heap.seed = static_cast<std::uint64_t>(r.At("seed").Integer(0, std::numeric_limits<std::int64_t>::max()));
+  return heap;
 }
 
 PickTask ReadTask(const JsonReader& r, const std::vector<sim::ObjectInstance>& objects,
@@ -376,6 +399,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   std::vector<std::string> stock;
   s.world = ReadWorld(r.At("world"), library, &words, interaction ? &stock : nullptr);
   s.world.seed = s.seed;
+  if (const auto heap = r.At("world").Find("heap")) s.heap = ReadHeap(*heap, library, s.world);
 
   if (const auto render = r.Find("render")) {
     render->ExpectObject({"wrist", "scene", "every_ticks", "scene_every_ticks"});
@@ -389,7 +413,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   if (interaction) {
     task.ExpectObject({"type"});
     s.task_type = kInteraction;
-    s.interaction = ReadInteraction(r, s.world.objects, words, stock);
+    s.interaction = ReadInteraction(r, s.world.objects, words, stock, s.world.cell == sim::CellKind::kBin);
     if (const auto a = r.Find("agent")) {
       if (const auto t = a->Find("trust")) s.agent_trust = ReadTrustConfig(*t);
     }

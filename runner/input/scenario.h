@@ -57,6 +57,14 @@ struct Scenario {
   std::string description;
   std::uint64_t seed = 0;
   sim::WorldSpec world;     // world.seed == seed
+  // A heap in the bin cell ("world": {"heap": {"parts": [...], "seed": N}}): parts dropped from
+  // sim::HeapDrop's seeded poses (ids "<model>_<i>") after world.objects, and settled before
+  // the episode starts (runner/episode/episode_loop.h).
+  struct Heap {
+    std::vector<sim::ObjectModel> models;
+    std::uint64_t seed = 0;
+  };
+  std::optional<Heap> heap;
   std::string task_type = "pick_by_part";  // or "interaction"
   PickTask task;                           // pick_by_part
   std::optional<operators::InteractionSpec> interaction;  // interaction: people and script

@@ -11,6 +11,7 @@ ScriptKnowledge PriorKnowledge(const operators::InteractionSpec& spec) {
   ScriptKnowledge k;
   for (const std::string& s : operators::PriorSkills()) k.task_steps[s] = 0;
   k.tasks_with_pickup.insert("pickup");
+  if (spec.bin_module) k.task_steps["binpick"] = 0;
   for (const operators::KnownHuman& h : spec.known_humans) k.humans.insert(h.tag_id);
   return k;
 }

@@ -33,6 +33,24 @@ TEST(Explainer, RunningPickupUnderAPersonsBranch) {
   EXPECT_EQ(ExplainHow(in), "To give the wrench I pick up the wrench, then I put it in your right hand.");
 }
 
+// Alice asked the robot to clear the bin; it is running its bin skill (binpick, thesis 4.2).
+TEST(Explainer, ClearingTheBin) {
+  ExplanationInput in;
+  in.request_text = "clear the bin";
+  in.task = "binpick";
+  in.object = "bin";
+  in.running_path = {"request:binpick(bin)", "binpick(bin)", "do", "clear_bin"};
+  in.procedure = {"binpick(bin)"};
+  in.goal = "Empty(bin)";
+  in.person_name = "Alice";
+  in.dominant_hand = "right";
+  EXPECT_EQ(ExplainWhat(in), "I am clearing the bin.");
+  EXPECT_EQ(ExplainWhy(in), "I am clearing the bin because Alice asked me to clear the bin: the goal is Empty(bin).");
+  EXPECT_EQ(ExplainHow(in),
+            "To clear the bin I look at the bin from above, push or grasp where my learned Q-network values a move "
+            "most, put each part I pick up in the drop zone and look again, until I see the bin empty.");
+}
+
 TEST(Explainer, WithoutPartNamePersonOrHand) {
   ExplanationInput in = GraspingUnderAlicesBranch();
   in.preference_part.clear();

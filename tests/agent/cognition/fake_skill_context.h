@@ -44,6 +44,7 @@ class FakeSkillContext : public SkillContext {
   std::string moved_to;
   std::string delivered;         // location of the last release
   std::string delivered_object;  // what was released there
+  bool bin_empty = false;        // the bin looked empty (ClearBin empties it)
 
   std::vector<std::string> conditions;  // "KnowsHuman{}" in call order (the symbols it was asked)
   std::vector<std::string> actions;     // "Grasp{"human":...,"object":...}" on the first tick of a run
@@ -134,6 +135,16 @@ class FakeSkillContext : public SkillContext {
   bt::Status Retreat(double, bool first) override {
     if (first) actions.push_back("Retreat{}");
     return actions_succeed ? bt::Status::kSuccess : bt::Status::kFailure;
+  }
+  bool BinEmpty(const std::string& location) override {
+    Log("BinEmpty", {{"location", location}});
+    return bin_empty;
+  }
+  bt::Status ClearBin(const std::string& location, double, bool first) override {
+    if (first) actions.push_back("ClearBin" + nlohmann::json{{"location", location}}.dump());
+    if (!actions_succeed) return bt::Status::kFailure;
+    bin_empty = true;
+    return bt::Status::kSuccess;
   }
   void HaltAction(const std::string& type, double) override { halted.push_back(type); }
 

@@ -32,7 +32,7 @@ TEST(SkillLeaves, EveryTypeIsRegisteredAndKeepsItsParameters) {
   FakeSkillContext ctx;
   bt::NodeRegistry registry;
   RegisterSkillLeaves(&registry, ctx);
-  ASSERT_EQ(LeafTypes().size(), 15u);
+  ASSERT_EQ(LeafTypes().size(), 17u);
   for (const LeafType& t : LeafTypes()) {
     json params = json::object();
     for (const std::string& k : t.keys) params[k] = "v_" + k;

@@ -482,3 +482,37 @@ TEST(RequestTreeTick, APersonsGateFallsThroughToTheDefaultGateWithTheSameDecisio
 
 }  // namespace
 }  // namespace irl::agent::cognition
+
+namespace irl::agent::cognition {
+namespace {
+
+// The bin skill (thesis 4.2): prior, its tree checks the person only (the bin is a location, not
+// an object to learn), clears the bin once and stops when it looks empty.
+TEST(RequestTree, BinpickIsAPriorSkillOnTheBin) {
+  Memories m = WithGive(2);
+  m.procedures.Add({"binpick", {"?loc"}, true, {}, BinpickTemplate(), "prior"});
+  EXPECT_TRUE(IsLocationSymbol("bin"));
+  const Request r{"binpick", {"bin"}, "human_1"};
+  const json t = RequestTree(r, m.procedures, m.semantic);
+  EXPECT_EQ(ChildNames(t), (std::vector<std::string>{"knows_human", "binpick(bin)"}));
+  EXPECT_EQ(ChildNames(t["children"][1]), (std::vector<std::string>{"bin_empty", "do"}));
+  FakeSkillContext ctx;
+  ExpectRoundTrip(t, ctx);
+
+  const TickResult done = TickOnce(r, m, ctx);
+  EXPECT_EQ(done.status, bt::Status::kSuccess);
+  EXPECT_EQ(ctx.actions, (std::vector<std::string>{R"(ClearBin{"location":"bin"})"}));
+  // Seen empty already: nothing to do.
+  ctx.actions.clear();
+  EXPECT_EQ(TickOnce(r, m, ctx).status, bt::Status::kSuccess);
+  EXPECT_TRUE(ctx.actions.empty());
+  // A clearing that stops at its move budget fails the request, without an impasse to ask about.
+  FakeSkillContext fails;
+  fails.actions_succeed = false;
+  const TickResult failed = TickOnce(r, m, fails);
+  EXPECT_EQ(failed.status, bt::Status::kFailure);
+  EXPECT_EQ(failed.impasse, "");
+}
+
+}  // namespace
+}  // namespace irl::agent::cognition

@@ -50,7 +50,9 @@ INSTANTIATE_TEST_SUITE_P(
                       CommandCase{"grab the wrench", "pickup", "wrench", ""},
                       CommandCase{"putin hand", "putin", "", "hand"},
                       CommandCase{"put it in my hand", "putin", "", "hand"},
-                      CommandCase{"place it in my hand", "putin", "", "hand"}));
+                      CommandCase{"place it in my hand", "putin", "", "hand"},
+                      CommandCase{"clear the bin", "binpick", "", "bin"},
+                      CommandCase{"please empty the tray", "binpick", "", "bin"}));
 
 TEST(PriorVocabulary, HoldsNoWorkshopTaskOrObjectWord) {
   const Lexicon l = PriorLexicon();
