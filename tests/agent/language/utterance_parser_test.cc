@@ -60,7 +60,8 @@ TEST(PriorVocabulary, HoldsNoWorkshopTaskOrObjectWord) {
                         "cup", "screw"}) {
     EXPECT_FALSE(l.Find(w).has_value()) << w;
   }
-  EXPECT_EQ(l.Lemmas(PartOfSpeech::kVerb), (std::vector<std::string>{"pickup", "putin"}));
+  // The prior skills of table 6.2 and the bin skill of thesis 4.2 (docs/bin_picking.md).
+  EXPECT_EQ(l.Lemmas(PartOfSpeech::kVerb), (std::vector<std::string>{"binpick", "pickup", "putin"}));
   EXPECT_EQ(l.Find("hand")->pos, PartOfSpeech::kNoun);
   EXPECT_EQ(l.Find("task")->pos, PartOfSpeech::kKind);
   EXPECT_EQ(l.Find("object")->lemma, "object");
