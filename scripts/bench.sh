@@ -109,18 +109,19 @@ rm -f "$learning_out"
 # figures on executed decisions (extra_inference_ms_per_decision, trustnet_training_s_max).
 # (all objects: about 20 min on this machine; IRL_BENCH_FULL=1 runs them, the default runs 3).
 ./build/trust_bench $([ "${IRL_BENCH_FULL:-0}" = 1 ] || echo --objects 3)
-# Bin picking (docs/bin_picking.md, thesis 4.2): seconds per move of the short CI protocol
-# (3-part heaps, 50 training moves and 3 greedy test heaps, the Q-learner on one CPU thread), split
+# Bin picking (docs/bin_picking.md, thesis 4.2): seconds per move of the bench protocol
+# bin_picking_bench.json (3-part heaps, 50 training moves of a fresh learner and 3 greedy test
+# heaps, the Q-learner on one CPU thread), split
 # into the agent's ticks (heightmap, Q-maps, learning step, motion planning), physics and wrist
 # renders. Target: 2000 training moves <= 30 min on the 2-core machine, i.e. <= 0.9 s a move.
 bin_out=$(mktemp -d)
-./build/irlbench protocol scenarios/protocols/bin_picking_ci.json --out "$bin_out" --quiet > /dev/null
+./build/irlbench protocol scenarios/protocols/bin_picking_bench.json --out "$bin_out" --quiet > /dev/null
 python3 - "$bin_out/timing.json" "$(date -u +%Y-%m-%dT%H:%MZ)" <<'PY'
 import json, sys
 c = json.load(open(sys.argv[1]))["cells"][0]
 m = c["moves"]
 s = c["wall_s_per_move"]
-print("bin picking bin_picking_ci.json: %d moves, %.2f s a move (agent %.2f, physics %.2f, render %.2f s a move; %.0f ticks a move); 2000 moves: %.1f min (target <= 30): %s [%s]"
+print("bin picking bin_picking_bench.json: %d moves, %.2f s a move (agent %.2f, physics %.2f, render %.2f s a move; %.0f ticks a move); 2000 moves: %.1f min (target <= 30): %s [%s]"
       % (m, s, c["agent_s"] / m, c["physics_s"] / m, c["render_s"] / m, c["ticks"] / m, 2000 * s / 60,
          "met" if s <= 0.9 else "NOT MET", sys.argv[2]))
 PY
