@@ -111,6 +111,35 @@ TEST(ScenarioCellTest, TableByDefaultBinOnRequestOtherNamesRejected) {
   }
 }
 
+// world.heap: parts dropped and settled in the bin cell; "objects" may then be empty.
+TEST(ScenarioCellTest, AHeapNeedsTheBinCellAndLibraryModels) {
+  auto text = [](const std::string& cell, const std::string& parts) {
+    return R"({"schema_version": 1, "name": "s", "seed": 1,
+          "world": {)" + cell + R"("objects": [], "heap": {"parts": )" + parts + R"(, "seed": 7}},
+          "task": {"type": "pick_by_part", "object": "cube_0", "part": "body"}})";
+  };
+  try {  // a pick task needs one of world.objects: the heap's parts are not among them
+    ParseScenario(text(R"("cell": "bin", )", R"(["cube", "cube"])"), "s.json", DataDir());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "task.object");
+  }
+  try {
+    ParseScenario(text("", R"(["cube"])"), "s.json", DataDir());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "world.heap");
+    EXPECT_NE(std::string(e.what()).find("bin cell"), std::string::npos) << e.what();
+  }
+  try {
+    ParseScenario(text(R"("cell": "bin", )", R"(["cubee"])"), "s.json", DataDir());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "world.heap.parts[0]");
+    EXPECT_NE(std::string(e.what()).find("unknown object model `cubee`"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioErrorTest, InitialJointsWrongLength) {
   ExpectScenarioError("bad_initial_joints_length.json", "world.initial_joints_deg",
                       {"found 5 entries", "exactly 6"});

@@ -41,6 +41,8 @@ const BadCase kBad[] = {
     {"bad_kind.json", "kind", "expected \"protocol\""},
     {"bad_bin_picking_reward.json", "bin_picking.rewards[0]", "expected one of `dispersion`, `image_change`"},
     {"bad_bin_picking_with_objects.json", "objects", "not a key of a bin-picking protocol"},
+    {"bad_bin_picking_model.json", "bin_picking.model", "no file"},
+    {"bad_bin_picking_expect.json", "expect.bin.dispersion.completion", "completion_rate"},
     {"bad_schema_version.json", "schema_version", "unsupported schema_version 2"},
     {"bad_unknown_key.json", "evaluation_pose", "evaluation_poses"},
     {"bad_unknown_model.json", "objects[0].model", "socket_wrench"},
@@ -200,6 +202,11 @@ TEST(ProtocolReader, BinPickingProtocolsHaveARewardBySeedCell) {
   ASSERT_TRUE(ci.bin_picking);
   EXPECT_EQ(ci.bin_picking->parts, 3);
   EXPECT_EQ(ProtocolCells(ci).size(), 1u);
+  // The CI protocol tests the shipped small model, without training it further.
+  EXPECT_EQ(ci.bin_picking->model, "agent/bin_q_small.pt");
+  EXPECT_EQ(ci.bin_picking->train_moves, 0);
+  ASSERT_EQ(ci.expect.size(), 2u);
+  EXPECT_EQ(ci.expect[0].metric, "bin.dispersion.completion_rate");
 }
 
 fs::path Scratch(const std::string& name) {
