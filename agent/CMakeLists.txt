@@ -43,6 +43,7 @@ add_library(irl_agent STATIC
   cognition/grasp_learning.cc
   cognition/agent_leaves.cc
   cognition/agent_state.cc
+  cognition/repair.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
   perception/tag_detector.cc

@@ -2,6 +2,7 @@
 add_library(irl_operators STATIC
   scripted_operator.cc
   operator_crew.cc
+  scripted_mistakes.cc
   pinch.cc
 )
 target_link_libraries(irl_operators PUBLIC irl_io irl_sim)

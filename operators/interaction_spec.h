@@ -72,7 +72,9 @@ struct ScriptStep {
   // kSensor: the cell's sensing conditions change (scripted, not a person's act): the wrist
   //   camera's depth gets noise from now on (all 0 = clean again), the testbench's depth model
   //   of runner/protocols/protocol_depth_noise.h.
-  enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor };
+  // kStop: a scripted mistake of the robot's to stop (operators/scripted_mistakes.h): the person
+  //   says "stop" once the arm moves, at least `delay_s` after the previous step started.
+  enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor, kStop };
   std::string operator_id;
   Kind kind = Kind::kSay;
   std::string text;          // kSay: the words; kReturn: the object's word
@@ -94,6 +96,21 @@ struct ScriptStep {
   // the first time at the object with this word while naming the one asked about (speech and
   // gesture disagree); "" = no mistake.
   std::string points_at;
+  // kSay, the person's scripted errors and repairs (operators/scripted_mistakes.h); "" = none.
+  //   wrong_part: asked to demonstrate the grasp of this request's object, they first show this
+  //     part ("take it here by the <part>"), then say "no, not there" and show it right.
+  //   wrong_word: they call the object they mean (objects[0]) by this word, in the request and
+  //     when they point at it ("this is the <wrong_word>").
+  //   corrects: this step is not a request but the repair of an earlier wrong_word mistake with
+  //     this word ("that is not the wrench, it is the screwdriver").
+  std::string wrong_part;
+  std::string wrong_word;
+  std::string corrects;
+  std::string corrected_to;  // corrects: the object word they meant then
+  //   you_are_wrong: this step is not a request: "you are wrong" about the robot's last lesson (a
+  //     grasp preference or an object word), said although it was right (the person's error);
+  //     they teach it again when asked.
+  bool you_are_wrong = false;
 };
 
 // A person the agent knows before the episode (table 6.2: "H1 is known and right-handed").

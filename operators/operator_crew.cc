@@ -190,6 +190,10 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
     case ScriptStep::Kind::kSay: {
       current_ = s.operator_id;
       Speak(s.text, now_s, true);
+      if (!s.corrects.empty() || s.you_are_wrong) {
+        SayCorrection(s, now_s);
+        break;
+      }
       // A request names its object: the last word the robot's vocabulary would ground.
       std::istringstream words(s.text);
       std::string w;
@@ -200,11 +204,12 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
         const OperatorSpec* op = Find(current_);
         const TaskTeaching* tt = op ? ResolvedTeaching(*op, s.task) : nullptr;
         const bool hands_over = tt && tt->goal.size() >= 8 && tt->goal.compare(tt->goal.size() - 8, 8, " in hand") == 0;
-        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label, s.task, hands_over});
+        requests_.push_back({current_, s.text, now_s, false, "", 0.0, s.label, s.task, hands_over, s.objects});
         request_text_ = s.text;
         request_task_ = s.task;
         request_objects_ = s.objects;
         request_points_at_ = s.points_at;
+        StartRequestMistakes(s, now_s);
       }
       break;
     }
@@ -232,6 +237,9 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
       sensor_.sigma_m = s.depth_sigma_m;
       sensor_.edge_dropout = s.depth_edge_dropout;
       sensor_.speckle = s.depth_speckle;
+      Advance(now_s);
+      break;
+    case ScriptStep::Kind::kStop:  // the request ended before the arm moved: never said
       Advance(now_s);
       break;
     case ScriptStep::Kind::kLeave:
@@ -281,6 +289,7 @@ void OperatorCrew::OnRobotSpeech(const io::Speech& s, double now_s, const sim::W
     if (st.kind == ScriptStep::Kind::kArrive && s.act == "greet") completes = true;
     if (st.kind == ScriptStep::Kind::kSay) {
       completes = st.asks_explanation ? s.act == "explain" : s.act == "done";
+      if (!st.corrects.empty() || st.you_are_wrong) completes = true;  // a reply to the robot waits for its answer
     }
     if (completes) Advance(now_s);
   }
@@ -312,7 +321,9 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
   if (!op) return;
   const double t = now_s + op->reaction_s;
   const std::string& type = q.question;
-  if (type == "unclear_speech") {
+  if (type == "repair") {
+    AnswerRepair(q, now_s, world, state);
+  } else if (type == "unclear_speech") {
     if (!last_said_.empty()) Say(last_said_, t);
   } else if (type == "unclear_word") {
     const std::vector<std::string> said = LowerWords(last_said_);
@@ -364,7 +375,7 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     // Not a word of what they meant: the robot misheard them.
     Say("no, I said " + request_text_, t);  // a request to repeat repeats the denial
   } else if (type == "unknown_object" || type == "unknown_word") {
-    int obj = ObjectIndexForWord(world, q.about);
+    int obj = MeantObject(world, q.about);
     if (obj < 0) return;
     if (!request_points_at_.empty()) {  // the scripted mistake: the wrong object, the right word
       const int wrong = ObjectIndexForWord(world, request_points_at_);
@@ -373,11 +384,15 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     }
     PointAt(world, state, obj, (type == "unknown_word" ? "an object, this is the " : "this is the ") + q.about, t);
   } else if (type == "missing_affordance" || type == "uncertain_prediction") {
-    const int obj = ObjectIndexForWord(world, q.about);
+    const int obj = MeantObject(world, q.about);
     if (obj < 0) return;
     const auto pref = op->preferences.find(ModelOf(world, obj));
     if (pref == op->preferences.end() || pref->second.authorised.empty()) return;
     demo_.clear();
+    if (WrongPartStage(world, state, obj, t)) {
+      StartDemoStage(t);
+      return;
+    }
     const auto stage = [&](const std::string& part, const std::string& phrase) {
       DemoStage st;
       PinchPoints(world, state, obj, part, &st.thumb_W, &st.index_W);
@@ -429,6 +444,13 @@ void OperatorCrew::OnDemoFeedback(const io::Speech& s, double now_s) {
   if (s.about == "retry") {  // the robot did not see it: show it again
     acts_.push_back({now_s, Act::Kind::kParkMarkers});
     StartDemoStage(t);
+    return;
+  }
+  if (demo_[demo_stage_].retract) {  // a scripted wrong area, acknowledged: take it back
+    acts_.push_back({now_s + 0.3, Act::Kind::kParkMarkers});
+    Say("no, not there", t);
+    demo_.clear();
+    demo_stage_ = 0;
     return;
   }
   ++demo_stage_;
@@ -499,7 +521,12 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
   } else if (step_active_ && step_ + 1 < spec_.script.size() && spec_.script[step_ + 1].concurrent) {
     // A concurrent step ("why" while the robot works) runs beside the active one.
     const ScriptStep& next = spec_.script[step_ + 1];
-    if (now_s >= step_started_s_ + next.delay_s && !concurrent_said_.count(step_ + 1)) {
+    if (next.kind == ScriptStep::Kind::kStop) {
+      if (now_s >= step_started_s_ + next.delay_s && !concurrent_said_.count(step_ + 1) &&
+          TickStop(now_s, world, state)) {
+        concurrent_said_.insert(step_ + 1);
+      }
+    } else if (now_s >= step_started_s_ + next.delay_s && !concurrent_said_.count(step_ + 1)) {
       concurrent_said_.insert(step_ + 1);
       Speak(next.text, now_s, false);
     }

@@ -69,6 +69,20 @@ struct RequestRecord {
   std::string label;            // the script step's case label ("" if none)
   std::string task;             // the task word the person means (ScriptStep::task)
   bool hands_over = false;      // they taught it with a goal "... in hand" (give, deliver, ...)
+  std::vector<std::string> objects;  // the object words they mean (ScriptStep::objects)
+};
+
+// A scripted mistake (ScriptStep::wrong_part, wrong_word, kStop) as the person made it
+// (operators/scripted_mistakes.cc), for the testbench's grading of its repair.
+struct MistakeRecord {
+  std::string kind;          // "wrong_part" | "wrong_word" | "stop"
+  std::size_t step = 0;      // its script step
+  std::string operator_id;
+  std::string object;        // wrong_part, wrong_word: the object word meant
+  std::string detail;        // wrong_part: the part shown; wrong_word: the word used
+  double made_s = -1.0;      // when they made it (-1: the occasion never came)
+  double corrected_s = -1.0; // wrong_word: when they said the correction (-1: not yet)
+  int request = -1;          // stop: the index of the request it interrupted (requests())
 };
 
 // The wrist camera's depth noise the script has switched on (ScriptStep::kSensor).
@@ -97,6 +111,7 @@ class OperatorCrew {
   const OperatorSpec* Find(const std::string& id) const;
   const std::vector<Handover>& handovers() const { return handovers_; }
   const std::vector<RequestRecord>& requests() const { return requests_; }
+  const std::vector<MistakeRecord>& mistakes() const { return mistakes_; }
   bool script_done() const { return step_ >= spec_.script.size() && !step_active_; }
   // What the operators said (as spoken, before STT noise) with the times: the transcript
   // side that the agent does not hear exactly.
@@ -119,6 +134,7 @@ class OperatorCrew {
     Eigen::Vector3d thumb_W{0, 0, 0}, index_W{0, 0, 0};
     bool thumb_visible = true;
     std::string phrase;
+    bool retract = false;  // a scripted wrong area: once acknowledged, "no, not there"
   };
   void StartDemoStage(double at_s);
   // Index fingertip above object `obj` (thumb parked), then `phrase`, from `at_s`.
@@ -142,6 +158,17 @@ class OperatorCrew {
                    Eigen::Vector3d* thumb_W, Eigen::Vector3d* index_W);
   Eigen::Vector3d Jitter(double sigma_m);
   std::string Fill(const std::string& phrase) const;  // {object} -> the current request's object word
+  // Scripted mistakes (operators/scripted_mistakes.cc).
+  void StartRequestMistakes(const ScriptStep& s, double now_s);
+  void SayCorrection(const ScriptStep& s, double now_s);
+  // A concurrent stop step: "stop" once the arm moves; true once said.
+  bool TickStop(double now_s, const sim::World& world, const sim::SimState& state);
+  void AnswerRepair(const io::Speech& q, double now_s, const sim::World& world, const sim::SimState& state);
+  // The object the person means by `word` in the current request (a wrong_word mistake: the
+  // object they call so), or -1.
+  int MeantObject(const sim::World& world, const std::string& word) const;
+  // The first stage of a grasp demonstration: the scripted wrong part, once, if any.
+  bool WrongPartStage(const sim::World& world, const sim::SimState& state, int obj, double at_s);
 
   InteractionSpec spec_;
   std::uint64_t seed_;
@@ -177,6 +204,10 @@ class OperatorCrew {
   std::vector<DemoStage> demo_;            // the demonstration under way (empty: none)
   std::size_t demo_stage_ = 0;
   std::string demo_final_phrase_;          // said once every area was acknowledged
+  std::vector<MistakeRecord> mistakes_;
+  std::string request_wrong_part_;         // ScriptStep::wrong_part, until the mistake is made
+  std::string request_wrong_word_;         // ScriptStep::wrong_word for this request
+  std::size_t request_wrong_part_mistake_ = 0;  // its index in mistakes_
 };
 
 }  // namespace irl::operators

@@ -17,6 +17,7 @@ add_library(irl_reports STATIC
   html/decision_figures.cc
   html/trust_section.cc
   html/decisions_section.cc
+  html/mistakes_section.cc
   html/episode_report.cc
   html/suite_report.cc
   html/protocol_report.cc

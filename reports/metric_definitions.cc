@@ -33,6 +33,13 @@ std::vector<MetricDefinition> BuildTable() {
       {"questions_oracle_min_by_type.*", D::kExact, K::kCount, {}, "fewest questions of one type"},
       {"requests", D::kExact, K::kCount, {}, "operator requests in the script"},
       {"requests_achieved", D::kHigherBetter, K::kCount, {}, "operator requests the agent achieved"},
+      // --- the people's scripted mistakes and their repair (runner/episode/repair_grading.h) -------
+      {"mistakes_injected", D::kExact, K::kCount, {}, "mistakes the script makes the people make (wrong part, wrong word, stop)"},
+      {"mistakes_repaired", D::kHigherBetter, K::kCount, {},
+       "mistakes repaired, judged from the world and the robot's behaviour (grasps, hand-overs, the arm at rest)"},
+      {"wrong_knowledge_at_end", D::kLowerBetter, K::kCount, {},
+       "mistakes whose wrong lesson still shows at the end (or is never checked by a later grasp or request)"},
+      {"stop_halt_max_s", D::kLowerBetter, K::kValue, {}, "longest time from a spoken \"stop\" to the arm at rest, simulated s"},
       // --- act-or-ask decisions of an interaction episode (runner/episode/decision_log.h) ---------
       {"trust_decisions", D::kExact, K::kCount, {}, "act-or-ask decisions taken"},
       {"trust_asked", D::kExact, K::kCount, {}, "decisions that asked"},

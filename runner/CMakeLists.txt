@@ -13,6 +13,7 @@ add_library(irl_runner_input STATIC
   input/message_text.cc
   input/metrics_csv.cc
   input/interaction_reader.cc
+  input/mistake_reader.cc
   input/suite.cc
   input/protocol_reader.cc
   input/script_knowledge.cc
@@ -30,6 +31,7 @@ add_library(irl_runner STATIC
   episode/interaction_episode.cc
   episode/decision_log.cc
   episode/question_oracle.cc
+  episode/repair_grading.cc
   output_dir.cc
   episode/replay.cc
   episode/decision_picture.cc

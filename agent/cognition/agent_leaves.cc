@@ -185,7 +185,10 @@ bt::Status IrlAgent::Retreat(double now, bool first) {
   return motor_->Busy() ? bt::Status::kRunning : bt::Status::kSuccess;
 }
 
-void IrlAgent::HaltAction(const std::string& type, double now_s) {}
+void IrlAgent::HaltAction(const std::string& type, double now_s) {
+  // A "stop" halts the action under way (repair.cc); the motor program was ended with it.
+  if (stopping_) Trace({{"halted", type}, {"time_s", now_s}});
+}
 
 bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& object, double now, bool first) {
   if (!config_.trust.Enabled()) return bt::Status::kSuccess;

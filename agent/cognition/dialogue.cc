@@ -65,6 +65,14 @@ void IrlAgent::Ask(ImpasseType type, const std::string& about, double now, io::A
     case ImpasseType::kUncertainPrediction:
       text = "I am not sure where to take the " + about + ". Please show me.";
       break;
+    case ImpasseType::kRepair:
+      if (about == "stop") {
+        text = "I stopped. Shall I continue?";
+      } else {  // "missing_affordance:<object>": a demonstration taken back
+        const std::string object = about.substr(about.find(':') + 1);
+        text = "Sorry, I forget that. Please show me again where to take the " + object + ", and where not to.";
+      }
+      break;
   }
   io::Speech s;
   s.speaker = "robot";
@@ -119,6 +127,7 @@ void IrlAgent::Listen(const io::Heard& heard, double now, io::AgentOutput& out) 
     }
   }
   for (const io::Speech& s : heard.speech) {
+    if (HearRepair(s, now, out)) continue;
     const std::optional<language::ParsedUtterance> understood = Understand(s, now, out);
     if (!understood) continue;
     const language::ParsedUtterance& u = *understood;
@@ -222,6 +231,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
                  {"object", p.about}, {"report", train_report}});
         }
         perceptual_.SetAffordance(human, p.about, m);
+        last_lesson_ = Lesson{human, p.about};
         shown_this_request_.insert(p.about);  // the next grasp of it in this request follows the lesson
         if (!p.part_word.empty()) part_words_[{human, p.about}] = p.part_word;
         memory::SkillRecord* pickup = procedural_.FindMutable("pickup");
@@ -264,6 +274,8 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       return HandleWordAnswer(u, now, out);
     case ImpasseType::kContradiction:
       return HandleContradiction(u, now, out);
+    case ImpasseType::kRepair:
+      return HandleRepairAnswer(u, now, out);
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord:
       return;

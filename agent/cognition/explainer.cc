@@ -41,6 +41,9 @@ std::string Waiting(ImpasseType q, const std::string& about) {
       const std::size_t eq = about.find('=');
       return "I am waiting for you to point at the " + about.substr(0, eq) + " you mean.";
     }
+    case ImpasseType::kRepair:
+      return about == "stop" ? "I stopped: I am waiting for you to tell me whether to continue."
+                             : "I am waiting for you to show me again.";
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord: break;
   }

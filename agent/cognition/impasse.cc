@@ -9,11 +9,11 @@ namespace {
 
 // The name of each impasse type, in enum order: what the trees' "impasse" parameters, the
 // questions' "question" field and result.json's questions by type say.
-constexpr std::array<const char*, 11> kImpasseNames = {
+constexpr std::array<const char*, 12> kImpasseNames = {
     "unknown_human",      "unknown_goal",   "unknown_object",       "unknown_procedure_step",
     "missing_affordance", "unclear_speech", "uncertain_prediction", "unclear_word",
-    "unknown_word",       "synonym",        "contradiction"};
-static_assert(kImpasseNames.size() == static_cast<std::size_t>(ImpasseType::kContradiction) + 1,
+    "unknown_word",       "synonym",        "contradiction",        "repair"};
+static_assert(kImpasseNames.size() == static_cast<std::size_t>(ImpasseType::kRepair) + 1,
               "one name per impasse type");
 
 }  // namespace

@@ -23,11 +23,14 @@ enum class ImpasseType {
   kSynonym,               // a new task word taught with a known task's goal  -> yes / no
   kContradiction,         // "this is the wrench" pointing at an object recognised as another
                           // word ("wrench=screwdriver": said=recognised) -> point at the one meant
+  kRepair,                // the person repaired a mistake (agent/cognition/repair.cc): "stop" ->
+                          // "Shall I continue?" (yes / no); a demonstration or a lesson taken back
+                          // -> the question asked again ("missing_affordance:screwdriver")
 };
 
 // "unknown_human", "unknown_goal", "unknown_object", "unknown_procedure_step",
 // "missing_affordance", "unclear_speech", "uncertain_prediction", "unclear_word", "unknown_word",
-// "synonym", "contradiction".
+// "synonym", "contradiction", "repair".
 const char* ImpasseName(ImpasseType type);
 std::optional<ImpasseType> ImpasseFromName(const std::string& name);
 const std::vector<std::string>& ImpasseNames();  // in enum order

@@ -209,6 +209,14 @@ class IrlAgent : public SkillContext {
                          io::AgentOutput& out);
   void HandleContradiction(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
   void CancelRequest(double now);  // a misheard request: dropped without a word to the person
+  // Repair (repair.cc, docs/dialogue.md "Mistakes and repair"): "stop", "no, not there" during a
+  // grasp demonstration, "that is not the <word>[, it is the <word>]". True if `s` was one (and
+  // was handled); the other speech goes on to Understand.
+  bool HearRepair(const io::Speech& s, double now, io::AgentOutput& out);
+  void HandleRepairAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
+  // The object word `wrong` is withdrawn from the memories; what was learned under it (the
+  // appearance seen at the pointing, grasp preferences) goes to `right` if not "".
+  void WithdrawObjectWord(const std::string& wrong, const std::string& right, double now, io::AgentOutput& out);
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);
   void RebuildTree();
@@ -271,6 +279,13 @@ class IrlAgent : public SkillContext {
   double last_scene_s_ = -1.0;     // when the scene model was last refreshed
   std::string last_motion_ = "";   // label of the last motor program started
   bool started_ = false;
+  bool stopping_ = false;          // the tree is being halted by a "stop" (HaltAction traces it)
+  // The last lesson ("you are wrong" withdraws it, repair.cc): a grasp preference (human, object)
+  // or an object word (human "").
+  struct Lesson {
+    std::string human, object;
+  };
+  std::optional<Lesson> last_lesson_;
 
   // Interaction.
   int current_tag_ = -1;           // the person in front of the robot (-1: nobody identified)

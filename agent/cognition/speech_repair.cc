@@ -194,6 +194,8 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
       return std::find(u.objects.begin(), u.objects.end(), said) != u.objects.end() ||
              std::find(u.objects.begin(), u.objects.end(), seen) != u.objects.end();
     }
+    case ImpasseType::kRepair:  // "Shall I continue?"
+      return u.intent == Intent::kYes || u.intent == Intent::kNo;
     case ImpasseType::kUnknownHuman:
     case ImpasseType::kUnclearSpeech:
     case ImpasseType::kUnclearWord:

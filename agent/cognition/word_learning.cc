@@ -161,6 +161,7 @@ void IrlAgent::LearnObject(const std::string& word, const SceneObject& o, double
   const knowledge::ObjectAppearance a = AppearanceOf(o.proto);
   perceptual_.LearnAppearance(word, a);
   semantic_.AddConcept(memory::ConceptKind::kObject, word, {word}, Learned(now));
+  last_lesson_ = Lesson{"", word};
   const int e = EntityFor(memory::EntityKind::kPhysicalObject, word);
   working_.SetLocation(e, o.proto.centroid_B);
   learned_.push_back({{"kind", "object"}, {"object", word},

@@ -96,6 +96,17 @@ void PerceptualMemory::SetAffordance(const std::string& human_key, const std::st
   affordances_[{human_key, object}] = std::move(model);
 }
 
+void PerceptualMemory::ForgetAffordance(const std::string& human_key, const std::string& object) {
+  affordances_.erase({human_key, object});
+}
+
+void PerceptualMemory::ForgetObject(const std::string& object) {
+  appearances_.erase(object);
+  for (auto it = affordances_.begin(); it != affordances_.end();) {
+    it = it->first.second == object ? affordances_.erase(it) : std::next(it);
+  }
+}
+
 const AffordanceModel* PerceptualMemory::Affordance(const std::string& human_key,
                                                     const std::string& object) const {
   const auto it = affordances_.find({human_key, object});

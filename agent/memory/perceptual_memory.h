@@ -73,6 +73,9 @@ class PerceptualMemory {
 
   void SetAffordance(const std::string& human_key, const std::string& object, AffordanceModel model);
   const AffordanceModel* Affordance(const std::string& human_key, const std::string& object) const;
+  // Withdraws what was learned under an object word: its appearance and everyone's grasp of it.
+  void ForgetObject(const std::string& object);
+  void ForgetAffordance(const std::string& human_key, const std::string& object);
   const std::map<std::pair<std::string, std::string>, AffordanceModel>& affordances() const {
     return affordances_;
   }

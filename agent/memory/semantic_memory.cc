@@ -49,6 +49,18 @@ int SemanticMemory::AddConcept(ConceptKind kind, const std::string& label,
   return c.id;
 }
 
+bool SemanticMemory::RemoveConcept(ConceptKind kind, const std::string& label) {
+  const auto it = std::find_if(concepts_.begin(), concepts_.end(),
+                               [&](const Concept& c) { return c.kind == kind && c.label == label; });
+  if (it == concepts_.end()) return false;
+  const int id = it->id;
+  concepts_.erase(it);
+  edges_.erase(std::remove_if(edges_.begin(), edges_.end(),
+                              [id](const ConceptEdge& e) { return e.from == id || e.to == id; }),
+               edges_.end());
+  return true;
+}
+
 const Concept* SemanticMemory::Ground(const std::string& word, ConceptKind kind) const {
   for (const Concept& c : concepts_) {
     if (c.kind == kind && std::find(c.words.begin(), c.words.end(), word) != c.words.end()) return &c;

@@ -47,6 +47,8 @@ class SemanticMemory {
   const Concept* Find(ConceptKind kind, const std::string& label) const;
   const Concept* Get(int id) const;
   void Relate(int from, const std::string& relation, int to);
+  // Withdraws a concept and its edges (a word taught wrongly); false if there is none.
+  bool RemoveConcept(ConceptKind kind, const std::string& label);
   std::vector<int> Related(int from, const std::string& relation) const;
 
   // Goals of tasks (in variables: give(?obj) -> In(?obj, hand)).

@@ -62,6 +62,13 @@ void MotorController::Gripper(double closing, const io::Observation& obs) {
   failure_.clear();
 }
 
+void MotorController::Stop(const io::Observation& obs) {
+  command_.position = model_.Clamp(obs.joints.position);
+  program_ = Program::kIdle;
+  label_ = "stopped";
+  grasp_report_.reset();
+}
+
 bool MotorController::Settled(const io::Observation& obs) const {
   return ArmSettled(obs, command_.position, options_.settle_position_tol_rad, options_.settle_velocity_tol_rad_s);
 }

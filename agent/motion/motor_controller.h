@@ -38,6 +38,9 @@ class MotorController {
   bool MoveTcp(const Eigen::Isometry3d& X_BT, const io::Observation& obs, const std::string& label);
   void Grasp(const io::Grasp& grasp, const io::Observation& obs);
   void Gripper(double closing, const io::Observation& obs);  // 0 open .. 1 closed
+  // Ends the program under way at once: the measured joints become the held target (the
+  // gripper keeps its command), no report; the arm's position loop brakes it to rest.
+  void Stop(const io::Observation& obs);
 
   io::ArmCommand Tick(const io::Observation& obs);
   bool Busy() const { return program_ != Program::kIdle; }

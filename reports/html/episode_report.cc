@@ -14,6 +14,7 @@
 #include "reports/html/decisions_section.h"
 #include "reports/html/json_fields.h"
 #include "reports/html/metric_tables.h"
+#include "reports/html/mistakes_section.h"
 #include "reports/html/page.h"
 #include "reports/html/table.h"
 #include "reports/html/trust_section.h"
@@ -273,6 +274,7 @@ std::string EpisodeReportHtml(const Json& result, const std::string& replay_href
                          "The scenario sets no threshold (no \"expect\").");
   s += SectionOpen("s-metrics", "Metrics") + MetricsTable(metrics) + "</section>\n";
   s += QuestionsSection(metrics);
+  s += MistakesSection(result);
   s += GraspsSection(At(result, "grasps"), replay_href, Number(At(episode, "control_period_s")));
   s += InteractionSection(result);
   s += TranscriptSection(At(result, "transcript"));

@@ -22,6 +22,7 @@
 #include "runner/episode/episode_loop.h"
 #include "runner/episode/episode_support.h"
 #include "runner/episode/question_oracle.h"
+#include "runner/episode/repair_grading.h"
 #include "runner/input/input_error.h"
 #include "sim/grasp_watch.h"
 #include "sim/ground_truth.h"
@@ -180,6 +181,8 @@ class InteractionKind : public EpisodeKind {
   std::string CurrentOperator() const override { return crew_->current(); }
 
   KindTickResult OnTick(KindTick& t) override {
+    repair_.Observe(t.now_s, sim::ReadJoints(t.world, t.state).velocity, crew_->mistakes());
+    last_tick_s_ = t.now_s;
     for (const io::Speech& r : t.said) {
       if (r.act != "ask") continue;
       questions_.push_back({{"time_s", Round9(t.now_s)}, {"type", r.question}, {"about", r.about},
@@ -250,6 +253,11 @@ class InteractionKind : public EpisodeKind {
         {"requests", crew_->requests().size()},
         {"requests_achieved", std::count_if(requests.begin(), requests.end(), [](const json& r) { return r["achieved"].get<bool>(); })},
     };
+    repairs_ = repair_.Grade(spec_, *crew_, grasps_, requests, last_tick_s_);
+    metrics["mistakes_injected"] = repairs_.injected;
+    metrics["mistakes_repaired"] = repairs_.repaired;
+    metrics["wrong_knowledge_at_end"] = repairs_.wrong_knowledge;
+    metrics["stop_halt_max_s"] = repairs_.stop_halt_max_s ? json(Round9(*repairs_.stop_halt_max_s)) : json(nullptr);
     if (decisions_) decisions_->AddMetrics(questions_, &metrics);
     return metrics;
   }
@@ -265,6 +273,7 @@ class InteractionKind : public EpisodeKind {
         {"handovers", requests_.handovers},
         {"requests", requests_.requests},
         {"questions", questions_},
+        {"mistakes", repairs_.mistakes},
         {"knowledge", agent.KnowledgeReport()},
         {"skills", agent.SkillTrees()},
         {"agent_state", {{"initial", options_.agent_state.is_null() ? json("prior knowledge of the scenario")
@@ -369,6 +378,9 @@ class InteractionKind : public EpisodeKind {
   std::vector<reports::GraspOutcome> outcomes_;
   json grasps_ = json::array();
   RequestGrades requests_;
+  RepairGrader repair_;     // the scripted mistakes: the arm's halts, then their grades
+  RepairGrades repairs_;
+  double last_tick_s_ = 0.0;
   double quiet_since_ = -1.0;  // sim time the script was first seen done, s (-1: not done)
   std::int64_t tick_ = 0;      // the control tick the agent last ran
   json decision_pictures_ = json::array();

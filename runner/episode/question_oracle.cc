@@ -12,6 +12,8 @@ OracleCount OracleMinimumQuestions(const operators::InteractionSpec& spec, const
   };
   std::map<std::string, const operators::OperatorSpec*> ops;
   for (const auto& o : spec.operators) ops[o.id] = &o;
+  std::pair<std::string, std::string> last_lesson;  // ("grasp" | "object", object word)
+  std::pair<int, std::string> last_grasp;
   for (const operators::ScriptStep& s : spec.script) {
     const operators::OperatorSpec& op = *ops.at(s.operator_id);
     if (s.kind == operators::ScriptStep::Kind::kArrive) {
@@ -19,6 +21,26 @@ OracleCount OracleMinimumQuestions(const operators::InteractionSpec& spec, const
         add("unknown_human");
         k.humans.insert(op.tag_id);
       }
+      continue;
+    }
+    if (s.kind == operators::ScriptStep::Kind::kStop) {
+      add("repair");  // "Shall I continue?"
+      continue;
+    }
+    if (s.kind == operators::ScriptStep::Kind::kSay && s.you_are_wrong) {
+      // The robot withdraws its last lesson: taught again when next needed.
+      if (last_lesson.first == "grasp") k.grasps.erase(last_grasp);
+      if (last_lesson.first == "object") k.objects.erase(last_lesson.second);
+      last_lesson = {};
+      continue;
+    }
+    if (s.kind == operators::ScriptStep::Kind::kSay && !s.corrects.empty()) {
+      // The word taught wrongly is withdrawn; what was learned under it is the meant object's.
+      k.objects.erase(s.corrects);
+      k.objects.insert(s.corrected_to);
+      std::set<std::pair<int, std::string>> grasps;
+      for (const auto& [tag, obj] : k.grasps) grasps.insert({tag, obj == s.corrects ? s.corrected_to : obj});
+      k.grasps = grasps;
       continue;
     }
     if (s.kind != operators::ScriptStep::Kind::kSay || s.asks_explanation || s.task.empty()) continue;
@@ -52,17 +74,23 @@ OracleCount OracleMinimumQuestions(const operators::InteractionSpec& spec, const
       else add("unknown_goal");  // "a task" alone: its goal is asked next
     }
     bool mistake_due = !s.points_at.empty();
-    for (const std::string& obj : s.objects) {
+    for (const std::string& meant : s.objects) {
+      // A wrong_word mistake: the robot is taught the word they use for it.
+      const std::string& obj = meant == s.objects[0] && !s.wrong_word.empty() ? s.wrong_word : meant;
       if (!k.objects.count(obj)) {
         add("unknown_object");
         // Pointed at an object the robot already knows under another word: it asks which.
         if (mistake_due && k.objects.count(s.points_at)) add("contradiction");
         mistake_due = false;
         k.objects.insert(obj);
+        last_lesson = {"object", obj};
       }
       if (k.tasks_with_pickup.count(s.task) && !k.grasps.count({op.tag_id, obj})) {
         add("missing_affordance");
+        if (!s.wrong_part.empty() && meant == s.objects[0]) add("repair");  // "no, not there": shown again
         k.grasps.insert({op.tag_id, obj});
+        last_lesson = {"grasp", obj};
+        last_grasp = {op.tag_id, obj};
       }
     }
   }

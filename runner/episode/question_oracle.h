@@ -12,6 +12,14 @@
 //     the first of a request whose person points at another     + 1 (contradiction: "which one
 //     object (points_at) already known by its word                   do you mean?")
 //   a (person, object) pair whose grasp must be shown          1 (one demonstration session)
+//     shown first on a wrong part (mistake wrong_part)          + 1 (repair: "show me again")
+//   a "stop" step                                               1 (repair: "Shall I continue?")
+//   a request with the mistake wrong_word W                     its object counted as the word W;
+//   a correction of W (corrects)                                0; W unknown again, what was
+//                                                                  taught under W is the meant word's
+//   "you are wrong" (you_are_wrong)                             0; the script's last lesson (a
+//                                                                  grasp or an object word) is
+//                                                                  unknown again
 // A task needs a grasp of its object if it is pickup or its procedure has a pickup step.
 // What a request means (task word, object words) is data of its script step
 // (operators::ScriptStep); explanation requests ("why") and repetitions caused by speech noise
@@ -19,6 +27,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 
 #include "operators/interaction_spec.h"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "agent/memory/perceptual_memory.h"
+#include "runner/input/mistake_reader.h"
 #include "runner/input/object_library.h"
 
 namespace irl::runner {
@@ -298,7 +299,8 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const JsonReader& s = steps[i];
     s.ExpectObject({"operator", "arrive", "say", "request", "leave", "return", "place", "pose", "sensor", "case",
-                    "points_at", "delay_s", "concurrent"});
+                    "points_at", "delay_s", "concurrent", "stop", "mistake", "corrects",
+                    "you_are_wrong"});
     operators::ScriptStep st;
     const JsonReader who = s.At("operator");
     st.operator_id = who.String();
@@ -306,8 +308,9 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
       who.Fail("unknown operator `" + st.operator_id + "`;" + DidYouMean(st.operator_id, id_list) +
                " operators: " + JoinQuoted(id_list));
     }
-    const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return") + s.Has("place") + s.Has("sensor");
-    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `sensor`");
+    const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return") + s.Has("place") +
+                      s.Has("sensor") + s.Has("stop");
+    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `sensor`, `stop`");
     if (s.Has("pose") && !s.Has("return") && !s.Has("place")) s.At("pose").Fail("only a `return` or `place` step has a pose");
     if (s.Has("case") && !s.Has("say")) s.At("case").Fail("only a `say` step (a request) has a case label");
     if (s.Has("request") && !s.Has("say")) s.At("request").Fail("only a `say` step has a `request` meaning");
@@ -338,6 +341,9 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
                  JoinQuoted(obj_ids));
       }
       if (!st.pose) s.Fail("a `place` step needs a `pose`");
+    } else if (const auto sp = s.Find("stop")) {
+      if (!sp->Bool()) sp->Fail("expected true");
+      st.kind = operators::ScriptStep::Kind::kStop;
     } else if (const auto se = s.Find("sensor")) {
       st.kind = operators::ScriptStep::Kind::kSensor;
       // The keys of a trust protocol's "depth_noise" (sim/sensor_noise.h).
@@ -353,11 +359,12 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     if (const auto d = s.Find("delay_s")) st.delay_s = d->Number(kDelayRange);
     if (const auto c = s.Find("concurrent")) {
       st.concurrent = c->Bool();
-      if (st.concurrent && (i == 0 || st.kind != operators::ScriptStep::Kind::kSay)) {
-        c->Fail("only a `say` step after another step can be concurrent");
+      if (st.concurrent && (i == 0 || (st.kind != operators::ScriptStep::Kind::kSay &&
+                                        st.kind != operators::ScriptStep::Kind::kStop))) {
+        c->Fail("only a `say` or `stop` step after another step can be concurrent");
       }
     }
-    if (st.kind == operators::ScriptStep::Kind::kSay) ReadMeaning(s, task_words, object_words, &st);
+    if (st.kind == operators::ScriptStep::Kind::kSay && !s.Has("corrects") && !s.Has("you_are_wrong")) ReadMeaning(s, task_words, object_words, &st);
     if (const auto pa = s.Find("points_at")) {
       if (st.kind != operators::ScriptStep::Kind::kSay || st.asks_explanation) {
         pa->Fail("only a `say` step that is a request has `points_at` (a pointing mistake)");
@@ -371,6 +378,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
         pa->Fail("`" + st.points_at + "` is an object of this request: pointing at it is no mistake");
       }
     }
+    ReadScriptMistakes(s, objects, words, spec.operators, spec.script, &st);
     spec.script.push_back(st);
   }
   return spec;

@@ -330,6 +330,11 @@ const std::vector<std::string>& ExpectMetricNames() {
       "physics_warnings",
       "sim_time_s",
       "ticks",
+      // Interaction scenarios' scripted mistakes (runner/episode/repair_grading.h).
+      "mistakes_injected",
+      "mistakes_repaired",
+      "wrong_knowledge_at_end",
+      "stop_halt_max_s",
       // Interaction scenarios whose agent decides with a trust method (runner/episode/decision_log.h).
       "trust_decisions",
       "trust_asked",

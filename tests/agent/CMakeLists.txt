@@ -16,9 +16,9 @@ add_executable(agent_motion_tests
 target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_motion_tests DISCOVERY_TIMEOUT 60)
 
-# Bin-picking motion on the simulated arm (the push primitive in the bin cell): links the simulator
-# to make the plant.
-add_executable(agent_motion_bin_tests motion/push_executor_test.cc)
+# Motion on the simulated arm (the push primitive in the bin cell, stopping a move): links the
+# simulator to make the plant.
+add_executable(agent_motion_bin_tests motion/push_executor_test.cc motion/motor_stop_test.cc)
 target_link_libraries(agent_motion_bin_tests PRIVATE irl_agent irl_sim irl_runner_input GTest::gtest_main irl_test_paths)
 add_test(NAME agent_motion_bin_tests COMMAND agent_motion_bin_tests --gtest_filter=-PushFull.*)
 # Every push direction (8 pushes, a few seconds): the full tier.

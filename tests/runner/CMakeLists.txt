@@ -84,6 +84,13 @@ gtest_discover_tests(runner_dialogue_scenarios_tests DISCOVERY_TIMEOUT 60 PROPER
 # The word-learning dialogue scenarios (scenarios/dialogue/new_task_word.json, task_synonym.json,
 # contradiction.json): full interactions with grasp training (~15-130 s each on 2 shared cores),
 # hence the full tier; task_synonym and contradiction also run in the CI suite (ci/suite.json).
+# The repair scenarios (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json): full
+# interactions with grasp training, hence the full tier; both also run in the CI suite (ci/suite.json).
+add_executable(runner_repair_scenarios_tests episode/repair_scenarios_test.cc)
+target_link_libraries(runner_repair_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+gtest_discover_tests(runner_repair_scenarios_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES COST 30 TIMEOUT 900 LABELS "full")
+
 add_executable(runner_word_learning_tests episode/word_learning_scenarios_test.cc)
 target_link_libraries(runner_word_learning_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 gtest_discover_tests(runner_word_learning_tests DISCOVERY_TIMEOUT 60
@@ -101,7 +108,7 @@ gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
 # interaction keys of a scenario (runner/input/interaction_reader.cc): each bad fixture
 # (tests/data/scenarios/bad_interaction_*.json) through the library and the binary.
 add_executable(runner_interaction_tests episode/question_oracle_test.cc episode/grader_firewall_test.cc
-  input/interaction_reader_test.cc input/script_knowledge_test.cc)
+  input/interaction_reader_test.cc input/mistake_reader_test.cc input/script_knowledge_test.cc)
 target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_interaction_tests irlbench)
 gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 TIMEOUT 300)

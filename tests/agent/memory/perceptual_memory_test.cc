@@ -81,6 +81,21 @@ TEST(PerceptualMemory, AffordancesArePerPersonAndObject) {
   EXPECT_EQ(m.affordances().size(), 3u);
 }
 
+// A word taught wrongly is withdrawn with everything learned under it, and only that.
+TEST(PerceptualMemory, ForgettingAnObjectWithdrawsItsAppearanceAndEveryonesGrasp) {
+  PerceptualMemory m = Example();
+  m.ForgetObject("wrench");
+  EXPECT_EQ(m.Appearance("wrench"), nullptr);
+  EXPECT_EQ(m.Affordance("human_1", "wrench"), nullptr);
+  EXPECT_EQ(m.Affordance("human_2", "wrench"), nullptr);
+  ASSERT_NE(m.Appearance("screwdriver"), nullptr);
+  ASSERT_NE(m.Affordance("human_1", "screwdriver"), nullptr);
+  EXPECT_EQ(m.affordances().size(), 1u);
+  EXPECT_FALSE(m.ToJson().dump().find("wrench") != std::string::npos) << m.ToJson().dump();
+  m.ForgetObject("hammer");  // nothing learned under it: nothing changes
+  EXPECT_EQ(m.appearances().size(), 1u);
+}
+
 TEST(PerceptualMemory, GraspPointIsTheMeanOfAuthorisedDemonstrations) {
   AffordanceModel model;
   EXPECT_FALSE(model.GraspPoint_O().has_value());

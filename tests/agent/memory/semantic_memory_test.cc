@@ -244,5 +244,24 @@ TEST(SemanticMemoryJson, NonFiniteNumberIsNotAnInteger) {
               "expected an integer");
 }
 
+// A word taught wrongly: its concept and its relations are withdrawn; a word no longer grounds.
+TEST(SemanticMemory, RemovingAConceptWithdrawsItsWordsAndEdges) {
+  SemanticMemory m;
+  const int wrench = m.AddConcept(ConceptKind::kObject, "wrench", {"wrench"}, "human_1 at 5.000 s");
+  const int screwdriver = m.AddConcept(ConceptKind::kObject, "screwdriver", {"screwdriver"}, "human_1 at 9.000 s");
+  const int hand = m.AddConcept(ConceptKind::kLocation, "hand", {"hand"}, "prior");
+  m.Relate(wrench, "is_a", screwdriver);
+  m.Relate(screwdriver, "goal_of", hand);
+  EXPECT_FALSE(m.RemoveConcept(ConceptKind::kLocation, "wrench"));  // of another kind: none
+  EXPECT_TRUE(m.RemoveConcept(ConceptKind::kObject, "wrench"));
+  EXPECT_EQ(m.Ground("wrench", ConceptKind::kObject), nullptr);
+  ASSERT_NE(m.Ground("screwdriver", ConceptKind::kObject), nullptr);
+  EXPECT_EQ(m.edges().size(), 1u);
+  EXPECT_EQ(m.Related(screwdriver, "goal_of"), std::vector<int>{hand});
+  EXPECT_FALSE(m.RemoveConcept(ConceptKind::kObject, "wrench"));
+  // A new concept never reuses the withdrawn id.
+  EXPECT_GT(m.AddConcept(ConceptKind::kObject, "wrench", {"wrench"}, "human_1 at 20.000 s"), hand);
+}
+
 }  // namespace
 }  // namespace irl::agent::memory

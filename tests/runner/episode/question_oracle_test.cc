@@ -199,5 +199,49 @@ TEST(QuestionOracle, PointingAtAKnownObjectForANewWordIsOneContradiction) {
   EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).by_type.count("contradiction"), 0u);
 }
 
+// The repairs (operators/scripted_mistakes.cc): a wrong part costs one repair question (the
+// demonstration asked again) where its grasp is asked; a stop one ("Shall I continue?"); a wrong
+// word teaches the robot that word, and its correction makes it unknown again while what was
+// taught under it belongs to the object meant.
+TEST(QuestionOracle, RepairQuestionsComeFromTheScript) {
+  operators::InteractionSpec spec = Table64();
+  ScriptStep part = Say("h1", "give", {"screwdriver"});
+  part.wrong_part = "shaft";
+  ScriptStep stop{"h1", ScriptStep::Kind::kStop, "", 10.0, true};
+  spec.script = {Arrive("h1"), part, stop};
+  OracleCount c = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(c.by_type.at("repair"), 2);
+  EXPECT_EQ(c.total, 7);  // give, 2 steps, the screwdriver, its grasp, two repairs
+  // A wrong part where no grasp is shown (already known): no repair.
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), part};
+  EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).by_type.count("repair"), 0u);
+
+  ScriptStep word = Say("h1", "give", {"screwdriver"});
+  word.wrong_word = "wrench";
+  ScriptStep correction{"h1", ScriptStep::Kind::kSay, "that is not the wrench, it is the screwdriver", 1.0, false};
+  correction.corrects = "wrench";
+  correction.corrected_to = "screwdriver";
+  spec.script = {Arrive("h1"), word, correction, Say("h1", "give", {"wrench"}), Say("h1", "give", {"screwdriver"})};
+  c = OracleMinimumQuestions(spec, AliceKnown());
+  // give 1 + 2 steps; "wrench" taught (object, grasp), then the wrench itself (object, grasp);
+  // the screwdriver known from the correction, with its grasp: nothing more.
+  EXPECT_EQ(c.by_type.at("unknown_object"), 2);
+  EXPECT_EQ(c.by_type.at("missing_affordance"), 2);
+  EXPECT_EQ(c.total, 7);
+  EXPECT_EQ(c.taught.objects, (std::set<std::string>{"screwdriver", "wrench"}));
+  EXPECT_TRUE(c.taught.grasps.count({1, "screwdriver"}));
+  // Without the correction, the later wrench request is not asked about (the robot thinks it knows it).
+  spec.script = {Arrive("h1"), word, Say("h1", "give", {"wrench"})};
+  EXPECT_EQ(OracleMinimumQuestions(spec, AliceKnown()).total, 5);
+  // "you are wrong": the last lesson (the screwdriver's grasp) is asked again when next needed.
+  ScriptStep wrong{"h1", ScriptStep::Kind::kSay, "you are wrong", 1.0, false};
+  wrong.you_are_wrong = true;
+  spec.script = {Arrive("h1"), Say("h1", "give", {"screwdriver"}), wrong, Say("h1", "give", {"screwdriver"})};
+  c = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(c.by_type.at("missing_affordance"), 2);
+  EXPECT_EQ(c.by_type.at("unknown_object"), 1);
+  EXPECT_EQ(c.total, 6);
+}
+
 }  // namespace
 }  // namespace irl::runner

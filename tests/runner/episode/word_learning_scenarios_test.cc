@@ -10,20 +10,13 @@
 
 #include "runner/episode/episode.h"
 #include "runner/input/scenario.h"
-#include "tests/support/build_paths.h"
+#include "tests/support/run_dialogue.h"
 
 namespace irl::runner {
 namespace {
 using nlohmann::json;
 
-EpisodeOutput RunDialogue(const std::string& file) {
-  const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/dialogue/" + file,
-                                   irl::test_support::AssetsDir());
-  RunOptions opt;
-  opt.assets_dir = irl::test_support::AssetsDir();
-  opt.record = false;
-  return RunEpisode(sc, opt);
-}
+using test_support::RunDialogue;
 
 // The words of concept `label` of kind `kind` in the saved agent state.
 json Words(const json& state, const std::string& kind, const std::string& label) {

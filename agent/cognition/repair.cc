@@ -1,0 +1,165 @@
+// IrlAgent's repair of mistakes (docs/dialogue.md "Mistakes and repair"): what the person says
+// to take something back, heard before any other reading of the utterance.
+//
+//   "stop" (or "halt")     at any time during a request: the motor program ends at once (the
+//                          measured joints become the held target), the tree is halted (the
+//                          action under way is not done), and the agent asks "I stopped. Shall
+//                          I continue?" (repair, about "stop"). "yes": the request's tree is
+//                          built again and runs from its root, so the halted action starts
+//                          anew (a grasp from the observation pose, a move to the hand from
+//                          where the arm stands). "no": the request ends unachieved.
+//   "no, not there"        during a grasp demonstration: the last area shown is discarded and
+//                          the agent asks for the demonstration again (repair, about
+//                          "missing_affordance:<object>"); the areas shown before it are kept.
+//                          "there" points back at the area already acknowledged, where "not
+//                          here" shows a prohibited area with the fingers.
+//   "that is not the W, it is the V" (or "that is not the W"), with no question pending: the
+//                          object word W is withdrawn from the semantic and perceptual memories;
+//                          what was learned under it (the appearance of the object pointed at,
+//                          the grasp preferences of it) is learned as V. No question: nothing is
+//                          missing; a later request for W asks to point at it again.
+//   "you are wrong" with no request under way: the last lesson (the last grasp preference
+//                          learned, or the last object word) is withdrawn; the next request
+//                          that needs it asks for it again, as for anything not known.
+#include "agent/cognition/irl_agent.h"
+
+#include <algorithm>
+
+namespace irl::agent::cognition {
+using nlohmann::json;
+
+bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out) {
+  if (s.confidence < config_.parser.min_confidence || (repair_ && repair_->awaiting_targeted)) return false;
+  const language::ParsedUtterance u = parser_.ParseOpen(s.text, s.confidence);
+  const std::vector<std::string> words = language::Lexicon::Words(s.text);
+  const auto said = [&](const char* w) { return std::find(words.begin(), words.end(), w) != words.end(); };
+  if (u.intent == language::Intent::kCommand && u.verb == "stop") {
+    Trace({{"heard", s.text}, {"repair", "stop"}});
+    if (!request_ || pending_) {
+      Say(pending_ ? "I am not moving: I am waiting for your answer." : "I am not doing anything.", "say", now, out);
+      return true;
+    }
+    motor_->Stop(last_obs_);
+    stopping_ = true;
+    if (tree_) tree_->Halt();
+    stopping_ = false;
+    Trace({{"stopped", ToString(*request_)}, {"motion", last_motion_}, {"time_s", now}});
+    last_motion_ = "stopped";
+    scene_fresh_ = false;
+    Ask(ImpasseType::kRepair, "stop", now, out);
+    return true;
+  }
+  if (pending_ && (pending_->type == ImpasseType::kMissingAffordance ||
+                   pending_->type == ImpasseType::kUncertainPrediction) &&
+      u.intent == language::Intent::kNo && said("there")) {
+    Trace({{"heard", s.text}, {"repair", "demonstration withdrawn"}});
+    Pending keep = *pending_;
+    if (keep.demos.empty()) {
+      Say("I have not seen anything yet.", "say", now, out);
+      return true;
+    }
+    const memory::AffordanceDemo last = keep.demos.back();
+    keep.demos.pop_back();
+    const bool authorised_left = std::any_of(keep.demos.begin(), keep.demos.end(),
+                                             [](const memory::AffordanceDemo& d) { return d.authorised; });
+    if (last.authorised && !authorised_left) keep.part_word.clear();
+    Trace({{"demonstration", "withdrawn"}, {"object", keep.about}, {"authorised", last.authorised}});
+    Ask(ImpasseType::kRepair, std::string(ImpasseName(keep.type)) + ":" + keep.about, now, out);
+    keep.asked_s = now;
+    keep.asked = 1;
+    pending_ = keep;  // the demonstration goes on, without the area taken back
+    return true;
+  }
+  if (!pending_ && !request_ && u.intent == language::Intent::kNo && said("you") && said("wrong")) {
+    Trace({{"heard", s.text}, {"repair", "last lesson withdrawn"}});
+    if (!last_lesson_) {
+      Say("I have learned nothing I could take back.", "say", now, out);
+      return true;
+    }
+    const Lesson l = *last_lesson_;
+    last_lesson_.reset();
+    if (l.human.empty()) {
+      WithdrawObjectWord(l.object, "", now, out);
+      return true;
+    }
+    perceptual_.ForgetAffordance(l.human, l.object);
+    networks_.erase({l.human, l.object});
+    estimators_.erase({l.human, l.object});
+    part_words_.erase({l.human, l.object});
+    learned_.push_back({{"kind", "withdrawn"}, {"human", l.human}, {"affordance", l.object}, {"time_s", now}});
+    Trace({{"memory", "perceptual"}, {"withdraw", "affordance (" + l.human + ", " + l.object + ")"}});
+    Say("I see, I forget how you showed me to take the " + l.object + ". Please show me again when I need it.", "say",
+        now, out);
+    return true;
+  }
+  if (!pending_ && u.intent == language::Intent::kNo && said("not") && !u.objects.empty()) {
+    const memory::Concept* c = semantic_.Ground(u.objects[0], memory::ConceptKind::kObject);
+    if (!c) return false;
+    const std::string wrong = c->label;  // a copy: the concept goes
+    const std::string right = u.objects.size() > 1 && u.objects[1] != wrong ? u.objects[1] : "";
+    Trace({{"heard", s.text}, {"repair", "object word withdrawn"}, {"word", wrong}, {"instead", right}});
+    WithdrawObjectWord(wrong, right, now, out);
+    return true;
+  }
+  return false;
+}
+
+void IrlAgent::HandleRepairAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out) {
+  const Pending p = *pending_;
+  if (p.about != "stop") return;  // a demonstration asked again keeps its own pending type
+  if (u.intent == language::Intent::kYes) {
+    pending_.reset();
+    Say("OK, I continue.", "say", now, out);
+    RebuildTree();  // from the root: the halted action starts anew
+    return;
+  }
+  if (u.intent == language::Intent::kNo) {
+    pending_.reset();
+    FinishRequest(false, "OK, I stop " + (request_ ? ToString(*request_) : std::string("")) + ".", now, out);
+    return;
+  }
+  Ask(p.type, p.about, now, out);
+}
+
+void IrlAgent::WithdrawObjectWord(const std::string& wrong, const std::string& right, double now,
+                                  io::AgentOutput& out) {
+  const knowledge::ObjectAppearance* seen = perceptual_.Appearance(wrong);
+  const std::optional<knowledge::ObjectAppearance> appearance =
+      seen ? std::optional<knowledge::ObjectAppearance>(*seen) : std::nullopt;
+  std::vector<std::pair<std::string, memory::AffordanceModel>> grasps;
+  for (const auto& [key, m] : perceptual_.affordances()) {
+    if (key.second == wrong) grasps.push_back({key.first, m});
+  }
+  perceptual_.ForgetObject(wrong);
+  semantic_.RemoveConcept(memory::ConceptKind::kObject, wrong);
+  for (auto it = networks_.begin(); it != networks_.end();) it = it->first.second == wrong ? networks_.erase(it) : std::next(it);
+  for (auto it = estimators_.begin(); it != estimators_.end();) it = it->first.second == wrong ? estimators_.erase(it) : std::next(it);
+  learned_.push_back({{"kind", "withdrawn"}, {"object", wrong}, {"instead", right}, {"time_s", now}});
+  Trace({{"memory", "semantic"}, {"withdraw", "object word " + wrong}});
+  if (!right.empty() && appearance && !perceptual_.Appearance(right)) {
+    perceptual_.LearnAppearance(right, *appearance);
+    semantic_.AddConcept(memory::ConceptKind::kObject, right, {right}, Learned(now));
+    for (const auto& [human, m] : grasps) {
+      if (!perceptual_.Affordance(human, right)) perceptual_.SetAffordance(human, right, m);
+      const auto pw = part_words_.find({human, wrong});
+      if (pw != part_words_.end()) part_words_[{human, right}] = pw->second;
+    }
+    learned_.push_back({{"kind", "object"}, {"object", right}, {"from", "correction of " + wrong}, {"time_s", now}});
+    Trace({{"memory", "perceptual"}, {"write", "appearance of " + right + " (was " + wrong + ")"}});
+  }
+  for (auto it = part_words_.begin(); it != part_words_.end();) it = it->first.second == wrong ? part_words_.erase(it) : std::next(it);
+  for (SceneObject& o : scene_) {
+    if (o.word == wrong) o.word = "";
+  }
+  if (last_lesson_ && last_lesson_->object == wrong) {  // what it taught is now the right word's, or gone
+    if (right.empty()) last_lesson_.reset();
+    else last_lesson_->object = right;
+  }
+  scene_fresh_ = false;  // recognise again with the models as they are now
+  RefreshVocabulary();
+  Say(right.empty() ? "I see, that is not the " + wrong + ". I forget it."
+                    : "I see: that is the " + right + ", not the " + wrong + ".",
+      "say", now, out);
+}
+
+}  // namespace irl::agent::cognition

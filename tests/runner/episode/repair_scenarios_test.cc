@@ -1,0 +1,78 @@
+// The repair scenarios end to end (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json;
+// docs/dialogue.md "Mistakes and repair"): the people's scripted mistakes are repaired, judged
+// by the testbench from the world (grasp contacts, the objects handed over, the arm's joint
+// speeds), with the oracle's questions and no wrong knowledge at the end.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/support/run_dialogue.h"
+
+namespace irl::runner {
+namespace {
+using nlohmann::json;
+using test_support::RunDialogue;
+
+void ExpectRepaired(const EpisodeOutput& out, int mistakes) {
+  const json& r = out.result;
+  const json& m = r["metrics"];
+  ASSERT_TRUE(m["success"].get<bool>()) << r["transcript"].dump(1);
+  EXPECT_EQ(m["questions_asked"], m["questions_oracle_min"]) << r["questions"].dump(1);
+  EXPECT_EQ(m["questions_by_type"], m["questions_oracle_min_by_type"]);
+  EXPECT_EQ(m["mistakes_injected"], mistakes);
+  EXPECT_EQ(m["mistakes_repaired"], mistakes) << r["mistakes"].dump(1);
+  EXPECT_EQ(m["wrong_knowledge_at_end"], 0) << r["mistakes"].dump(1);
+  EXPECT_TRUE(out.thresholds_met) << r["thresholds"].dump(1);
+}
+
+bool Asked(const json& r, const std::string& text) {
+  for (const json& q : r["questions"]) {
+    if (q["text"] == text) return true;
+  }
+  return false;
+}
+
+TEST(RepairScenarios, AStopHaltsTheArmWithinATenthOfASecondAndTheRequestGoesOn) {
+  const EpisodeOutput out = RunDialogue("stop_mid_motion.json");
+  const json& r = out.result;
+  ExpectRepaired(out, 1);
+  EXPECT_TRUE(Asked(r, "I stopped. Shall I continue?")) << r["questions"].dump(1);
+  ASSERT_EQ(r["mistakes"].size(), 1u);
+  const json& stop = r["mistakes"][0];
+  EXPECT_EQ(stop["kind"], "stop");
+  // Measured by the testbench from the joint speeds after the spoken "stop".
+  EXPECT_LE(stop["halt_s"].get<double>(), 0.1);
+  EXPECT_GT(stop["halt_s"].get<double>(), 0.0);
+  EXPECT_LE(r["metrics"]["stop_halt_max_s"].get<double>(), 0.1);
+  ASSERT_EQ(r["handovers"].size(), 1u);
+  EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
+}
+
+TEST(RepairScenarios, AWrongWordAWrongPartAndAYouAreWrongAreRepairedAndNothingWrongIsLeft) {
+  const EpisodeOutput out = RunDialogue("mistakes_and_repair.json");
+  const json& r = out.result;
+  ExpectRepaired(out, 3);
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["repair"], 1);
+  EXPECT_TRUE(Asked(r, "Sorry, I forget that. Please show me again where to take the wrench, and where not to."))
+      << r["questions"].dump(1);
+  bool corrected = false;  // the robot's reply to the correction, in the transcript
+  for (const json& t : r["transcript"]) corrected = corrected || t["text"] == "I see: that is the screwdriver, not the wrench.";
+  EXPECT_TRUE(corrected) << r["transcript"].dump(1);
+  // "you are wrong": the wrench's grasp withdrawn, asked for again at the next wrench request.
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["missing_affordance"], 3);
+  // She meant the screwdriver, then the wrench twice, then the screwdriver by its right word
+  // (ground truth ids).
+  ASSERT_EQ(r["handovers"].size(), 4u);
+  EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
+  EXPECT_EQ(r["handovers"][1]["object"], "wrench_1");
+  EXPECT_EQ(r["handovers"][2]["object"], "wrench_1");
+  EXPECT_EQ(r["handovers"][3]["object"], "screwdriver_1");
+  // Every wrench grasp by the head, none touching the handle she showed by mistake.
+  for (const json& g : r["grasps"]) {
+    if (g["object"] != "wrench_1") continue;
+    for (const json& p : g["parts_touched"]) EXPECT_NE(p, "handle") << g.dump();
+  }
+}
+
+}  // namespace
+}  // namespace irl::runner
