@@ -420,7 +420,7 @@ TEST(RequestTreeTick, AFailingActionIsNotAnImpasse) {
 }
 
 TEST(Impasse, NamesRoundTrip) {
-  ASSERT_EQ(ImpasseNames().size(), 11u);
+  ASSERT_EQ(ImpasseNames().size(), 12u);
   for (const std::string& n : ImpasseNames()) {
     const auto t = ImpasseFromName(n);
     ASSERT_TRUE(t.has_value()) << n;

@@ -58,7 +58,8 @@ TEST(PriorVocabulary, HoldsNoWorkshopTaskOrObjectWord) {
                         "cup", "screw"}) {
     EXPECT_FALSE(l.Find(w).has_value()) << w;
   }
-  EXPECT_EQ(l.Lemmas(PartOfSpeech::kVerb), (std::vector<std::string>{"pickup", "putin"}));
+  // The prior skills and the command obeyed at any time (agent/cognition/repair.cc).
+  EXPECT_EQ(l.Lemmas(PartOfSpeech::kVerb), (std::vector<std::string>{"pickup", "putin", "stop"}));
   EXPECT_EQ(l.Find("hand")->pos, PartOfSpeech::kNoun);
   EXPECT_EQ(l.Find("task")->pos, PartOfSpeech::kKind);
   EXPECT_EQ(l.Find("object")->lemma, "object");

@@ -131,6 +131,8 @@ TEST(ScenarioTest, ExpectMetricNamesAreTheDocumentedOnes) {
       "success", "questions_asked", "questions_oracle_min", "grasp_attempts",
       "grasp_in_authorised_rate", "prohibited_contact_rate", "handover_max_error_m",
       "physics_warnings", "sim_time_s", "ticks",
+      // Interaction scenarios' scripted mistakes (runner/episode/repair_grading.h, docs/dialogue.md).
+      "mistakes_injected", "mistakes_repaired", "wrong_knowledge_at_end", "stop_halt_max_s",
       // Interaction scenarios with a trust method (runner/episode/decision_log.h, README "Active learning").
       "trust_decisions", "trust_asked", "trust_missed_alarms", "trust_false_alarms", "trust_npv",
       "trust_missed_alarms_last_block", "trust_questions_first_block", "trust_questions_last_block"};
