@@ -45,6 +45,7 @@ add_library(irl_agent STATIC
   cognition/agent_leaves.cc
   cognition/agent_state.cc
   cognition/bin_skill.cc
+  cognition/repair.cc
   perception/proto_object_detector.cc
   perception/proto_object_tracker.cc
   perception/tag_detector.cc

@@ -189,6 +189,8 @@ bt::Status IrlAgent::Retreat(double now, bool first) {
 
 void IrlAgent::HaltAction(const std::string& type, double now_s) {
   if (type == "ClearBin") HaltBinClearing();
+  // A "stop" halts the action under way (repair.cc); the motor program was ended with it.
+  if (stopping_) Trace({{"halted", type}, {"time_s", now_s}});
 }
 
 bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& object, double now, bool first) {

@@ -105,6 +105,15 @@ void PerceptualMemory::ShareAffordance(const std::string& human_key, const std::
   }
   affordances_.erase({human_key, object});
   shares_[{human_key, object}] = owner_key;
+void PerceptualMemory::ForgetAffordance(const std::string& human_key, const std::string& object) {
+  affordances_.erase({human_key, object});
+}
+
+void PerceptualMemory::ForgetObject(const std::string& object) {
+  appearances_.erase(object);
+  for (auto it = affordances_.begin(); it != affordances_.end();) {
+    it = it->first.second == object ? affordances_.erase(it) : std::next(it);
+  }
 }
 
 const AffordanceModel* PerceptualMemory::Affordance(const std::string& human_key,

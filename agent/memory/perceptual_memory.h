@@ -83,6 +83,9 @@ class PerceptualMemory {
   // Whose own model human_key uses for the object when it is another's; null otherwise.
   const std::string* SharedFrom(const std::string& human_key, const std::string& object) const;
   // Own models only (each trained network once).
+  // Withdraws what was learned under an object word: its appearance and everyone's grasp of it.
+  void ForgetObject(const std::string& object);
+  void ForgetAffordance(const std::string& human_key, const std::string& object);
   const std::map<std::pair<std::string, std::string>, AffordanceModel>& affordances() const {
     return affordances_;
   }
