@@ -16,6 +16,7 @@ add_library(irl_reports STATIC
   html/cells_section.cc
   html/decision_figures.cc
   html/trust_section.cc
+  html/tau_histograms.cc
   html/decisions_section.cc
   html/episode_report.cc
   html/suite_report.cc

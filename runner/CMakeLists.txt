@@ -43,6 +43,7 @@ add_library(irl_runner STATIC
   protocols/protocol_cell.cc
   protocols/cell_pictures.cc
   protocols/protocol_trust.cc
+  protocols/trust_pictures.cc
   compare/compare.cc
   compare/compare_html.cc
   compare/compare_output.cc

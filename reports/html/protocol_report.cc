@@ -11,6 +11,7 @@
 #include "reports/html/metric_tables.h"
 #include "reports/html/page.h"
 #include "reports/html/table.h"
+#include "reports/html/tau_histograms.h"
 #include "reports/html/trust_section.h"
 #include "reports/svg_plot.h"
 
@@ -126,6 +127,11 @@ std::string TrustProtocolSection(const Json& result, const Json& timing) {
   }
   s += "<h3>Evaluation subsets</h3>\n" + subsets.Html() + "\n";
   s += "<div class=\"plots\">" + SfprPlot(methods, trust) + "</div>\n";
+  const std::string histograms = SharedTauHistograms(tp);
+  if (!histograms.empty()) {
+    s += "<h3>\xCF\x84 of good and wrong decisions (each class as a fraction of its decisions; every method on the same "
+         "axes)</h3>\n" + histograms;
+  }
 
   // Every decision, folded.
   const Json& decisions = At(tp, "decisions");

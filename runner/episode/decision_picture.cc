@@ -146,4 +146,43 @@ std::string DecisionPictureDataUri(const DecisionPictureInput& input) {
   return reports::html::DataUri("image/png", DecisionPicturePng(input));
 }
 
+float GripperFrameTop(const learning::GripperFrame& frame) {
+  const std::size_t plane = static_cast<std::size_t>(std::max(frame.size, 0)) * std::max(frame.size, 0);
+  float top = 0.0f;
+  for (std::size_t k = 2 * plane; k < 3 * plane && k < frame.channels.size(); ++k) top = std::max(top, frame.channels[k]);
+  return top;
+}
+
+std::string GripperFramePng(const learning::GripperFrame& frame) {
+  const int n = frame.size;
+  const std::size_t plane = static_cast<std::size_t>(n) * n;
+  if (n <= 0 || frame.channels.size() != learning::kGripperFrameChannels * plane) {
+    throw std::invalid_argument("GripperFramePng: " + std::to_string(frame.channels.size()) + " values for " +
+                                std::to_string(learning::kGripperFrameChannels) + " channels of " + std::to_string(n) +
+                                " x " + std::to_string(n) + " cells");
+  }
+  const int side = n * kDecisionPictureScale;
+  const int panels = learning::kGripperFrameChannels;
+  cv::Mat img(side, panels * side + (panels - 1) * kPanelGapPx, CV_8UC3, Bgr(kGap));
+  const auto at = [&](int c, int i, int j) { return frame.channels[c * plane + static_cast<std::size_t>(j) * n + i]; };
+  const float top = GripperFrameTop(frame);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const bool object = at(0, i, j) > 0.5f;
+      const double h = top > 0 ? std::clamp(static_cast<double>(at(2, i, j) / top), 0.0, 1.0) : 0.0;
+      const Rgb panel[4] = {object ? kObject : kTable, object ? MapColour(at(1, i, j)) : kTable,
+                            Mix(Rgb{0, 0, 0}, Rgb{255, 255, 255}, h),
+                            at(3, i, j) > 0.5f ? kPad : (object ? kLabelObject : kTable)};
+      for (int c = 0; c < panels; ++c) FillPixel(img, c * (side + kPanelGapPx), i, j, panel[c]);
+    }
+  }
+  std::vector<unsigned char> buf;
+  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("GripperFramePng: PNG encoding failed");
+  return std::string(buf.begin(), buf.end());
+}
+
+std::string GripperFrameDataUri(const learning::GripperFrame& frame) {
+  return reports::html::DataUri("image/png", GripperFramePng(frame));
+}
+
 }  // namespace irl::runner

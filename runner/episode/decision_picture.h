@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "agent/learning/grasp_pipeline.h"
+#include "agent/learning/gripper_frame.h"
 
 namespace irl::runner {
 
@@ -61,5 +62,16 @@ std::string DecisionPicturePng(const DecisionPictureInput& input);
 
 // "data:image/png;base64,..." of the picture.
 std::string DecisionPictureDataUri(const DecisionPictureInput& input);
+
+// What the failure predictor saw of a decision (agent/learning/gripper_frame.h), four panels of
+// size x size cells scaled kDecisionPictureScale times, kPanelGapPx apart: shape (table dark grey,
+// object light grey), map (G on the object as in the G panel, table dark), height above the table
+// (black 0 to white = the frame's highest cell, GripperFrameTop), pads (their first-contact footprints yellow over the
+// object in grey). Columns = cells i along the closing direction (pad 0 on the left), rows = j
+// across it. Throws std::invalid_argument when the channels are not 4 x size x size.
+std::string GripperFramePng(const agent::learning::GripperFrame& frame);
+// The largest value of the height channel (a fraction of height_scale_m; 0 when none is known).
+float GripperFrameTop(const agent::learning::GripperFrame& frame);
+std::string GripperFrameDataUri(const agent::learning::GripperFrame& frame);
 
 }  // namespace irl::runner

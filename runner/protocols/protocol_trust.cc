@@ -15,7 +15,7 @@
 #include "reports/trust_intervals.h"
 #include "reports/trust_metrics.h"
 #include "runner/episode/episode_support.h"
-#include "runner/protocols/cell_pictures.h"
+#include "runner/protocols/trust_pictures.h"
 #include "sim/sensor_noise.h"
 #include "sim/io/seed.h"
 
@@ -24,6 +24,8 @@ namespace {
 
 // Bootstrap replicates of every AUROC interval (reports/trust_intervals.h).
 constexpr int kBootstrapResamples = 2000;
+// Good decisions pictured per subset and cell in report.html (every wrong one is).
+constexpr int kGoodPicturesPerSubset = 2;
 
 json Opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
@@ -146,7 +148,8 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   DemoStats ds;
   const std::vector<learning::TrainingExample> examples =
       Demonstrate(cell, p_, 0, obj.train, demos, var.prohibited_areas, &out.notes, &ds);
-  CellPictures pictures(examples.empty() ? nullptr : &examples.front());
+  TrustPictures pictures(examples.empty() ? nullptr : &examples.front(), kGoodPicturesPerSubset,
+                         learning::GripperFrameOptions{}.height_scale_m);
   // The agent's height profile of each demonstration: the same clean view (the object at its
   // demonstration pose, the markers away) sensed on the demonstration's crop.
   std::vector<learning::SensedHeights> demo_heights;
@@ -299,7 +302,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       if (!occluder_j.is_null()) a.j["occluder"] = occluder_j;
       out.tally.Add(a);
       out.attempts.push_back(a.j);
-      pictures.Offer(a, p);
+      if (pictures.Wants(sub.name, wrong)) pictures.Offer(a, p, learning::MakeGripperFrame(shape, map, gp, &sensed), taus);
       out.decisions.push_back({{"cell", cell_index},
                                {"subset", sub.name},
                                {"model", area.model},

@@ -34,6 +34,7 @@ TEST(ProtocolReport, TrustProtocolHasTableA2AndThePlots) {
     EXPECT_TRUE(Has(h, id)) << id;
   }
   for (const char* m : {"map-value", "trustnet", "trustnet-weighted-ensemble", "mc-dropout", "ensemble"}) {
+    EXPECT_TRUE(Has(h, std::string("svg id=\"plot-tau-shared-") + m + "\"")) << m;
     EXPECT_TRUE(Has(h, std::string("svg id=\"plot-tau-") + m + "\"")) << m;
     EXPECT_TRUE(Has(h, std::string("svg id=\"plot-reliability-") + m + "\"")) << m;
   }
@@ -86,6 +87,11 @@ TEST(ProtocolReport, DecisionPicturesPerCell) {
     EXPECT_FALSE(Has(ProtocolReportHtml(result, json(), none), "s-pictures")) << none.dump();
   }
   EXPECT_FALSE(Has(ProtocolReportHtml(result, json()), "s-pictures"));
+  // The gripper-frame legend only when a picture is a gripper frame.
+  EXPECT_FALSE(Has(h, "Each gripper-frame picture"));
+  json framed = pictures;
+  framed[1][0]["frame"] = true;
+  EXPECT_TRUE(Has(ProtocolReportHtml(result, json(), framed), "Each gripper-frame picture"));
 }
 
 }  // namespace

@@ -198,5 +198,36 @@ TEST(DecisionPicture, PipelineRunGivesTheInputAndThePadsCloseTheJaws) {
   EXPECT_FALSE(PictureInput(run, nullptr).grasp.has_value());
 }
 
+// The gripper frame's four panels: cell (i, j) of each channel at output column c (size S + gap) + i S,
+// row j S; shape grey, map coloured on the object, height a grey ramp, pads yellow.
+TEST(DecisionPicture, GripperFramePanelsShowTheFourChannels) {
+  agent::learning::GripperFrame f;
+  f.size = 8;
+  const std::size_t plane = 64;
+  f.channels.assign(agent::learning::kGripperFrameChannels * plane, 0.0f);
+  const auto cell = [&](int c, int i, int j) -> float& { return f.channels[c * plane + j * 8 + i]; };
+  cell(0, 2, 3) = 1.0f;  // an object cell
+  cell(1, 2, 3) = 1.0f;  // G = +1 on it
+  cell(2, 2, 3) = 0.8f;  // the highest cell
+  cell(2, 5, 3) = 0.4f;
+  cell(3, 6, 1) = 1.0f;  // a pad
+  const cv::Mat img = Decode(GripperFramePng(f));
+  const int side = 8 * kS, step = side + kPanelGapPx;
+  ASSERT_EQ(img.cols, 4 * side + 3 * kPanelGapPx);
+  ASSERT_EQ(img.rows, side);
+  const auto px = [&](int panel, int i, int j) { return Rgb(img, panel * step + i * kS + 1, j * kS + 1); };
+  EXPECT_EQ(px(0, 2, 3), (std::array<int, 3>{200, 200, 200}));  // object
+  EXPECT_EQ(px(0, 0, 0), (std::array<int, 3>{40, 40, 40}));     // table
+  EXPECT_EQ(px(1, 2, 3), (std::array<int, 3>{26, 152, 80}));    // G = +1
+  EXPECT_EQ(px(2, 2, 3), (std::array<int, 3>{255, 255, 255}));  // the frame's top (0.8): white
+  EXPECT_EQ(px(2, 5, 3)[0], 128);                               // half of it
+  EXPECT_FLOAT_EQ(GripperFrameTop(f), 0.8f);
+  EXPECT_EQ(px(3, 6, 1), (std::array<int, 3>{255, 220, 0}));    // pad
+  EXPECT_EQ(px(3, 2, 3), (std::array<int, 3>{110, 110, 110}));  // the object under the pads panel
+  EXPECT_EQ(GripperFramePng(f), GripperFramePng(f));
+  f.channels.pop_back();
+  EXPECT_THROW(GripperFramePng(f), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace irl::runner

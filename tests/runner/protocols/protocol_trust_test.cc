@@ -131,14 +131,21 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
                          "id=\"plot-tau-trustnet\"", "id=\"plot-reliability-ensemble\"", "id=\"trust-decisions\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
-  // The cell's pictures: its first success and its first failure over every subset, named by
-  // their subset; none in result.json.
+  // The cell's pictures: the gripper frame of every wrong decision with its I, L, G beside it,
+  // and of the first good decisions of each subset (here all: 2 per subset), named by their
+  // subset and captioned with their label and taus; none in result.json.
   int wrong = 0;
   for (const json& d : decisions) wrong += d.at("wrong").get<bool>();
-  EXPECT_EQ(html.find("<figure class=\"decision success\"") != std::string::npos, wrong < 8);
-  EXPECT_EQ(html.find("<figure class=\"decision failure\"") != std::string::npos, wrong > 0);
-  EXPECT_EQ(html.find("<figcaption>first failure: ") != std::string::npos, wrong > 0);
-  EXPECT_NE(html.find("(subset "), std::string::npos);
+  const auto count = [&](const std::string& what) {
+    int n = 0;
+    for (std::size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("mm), wrong"), wrong);
+  EXPECT_EQ(count("mm), good: subset "), 8 - wrong);
+  EXPECT_EQ(count("<figcaption>I, L, G of the same decision (subset "), wrong);
+  EXPECT_NE(html.find("Each gripper-frame picture"), std::string::npos);
+  EXPECT_NE(html.find("id=\"plot-tau-shared-trustnet\""), std::string::npos);
   EXPECT_EQ(bytes.find("data:image"), std::string::npos);
   // A ROC needs both a wrong and a good decision among the 8.
   EXPECT_EQ(html.find("id=\"plot-roc\"") != std::string::npos, wrong > 0 && wrong < 8) << wrong << " wrong";
