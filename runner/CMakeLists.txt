@@ -43,7 +43,9 @@ add_library(irl_runner STATIC
   protocols/protocol_cell.cc
   protocols/cell_pictures.cc
   protocols/protocol_trust.cc
+  protocols/trust_layout.cc
   protocols/trust_pictures.cc
+  protocols/trust_practice.cc
   compare/compare.cc
   compare/compare_html.cc
   compare/compare_output.cc

@@ -17,6 +17,7 @@ bool IsAgentTrustMethod(learning::TrustMethod method) {
       return true;
     case learning::TrustMethod::kMcDropout:
     case learning::TrustMethod::kEnsemble:
+    case learning::TrustMethod::kTrustNetPractice:  // needs a practice run: a protocol variant
       return false;
   }
   return false;

@@ -20,6 +20,7 @@ add_library(irl_learning STATIC
   trust_method.cc
   trust_uncertainty.cc
   part_region.cc
+  platt_scaling.cc
   bin_rotation.cc
   bin_q_learner.cc  # the bin-picking Q-learner: its own torch translation unit
 )

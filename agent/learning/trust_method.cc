@@ -7,9 +7,10 @@ namespace irl::agent::learning {
 namespace {
 
 // The name of each trust method, in enum order.
-constexpr std::array<const char*, 6> kTrustMethodNames = {"map_value", "trustnet", "trustnet_weighted_ensemble",
-                                                          "mc_dropout", "ensemble", "contact_check"};
-static_assert(kTrustMethodNames.size() == static_cast<std::size_t>(TrustMethod::kContactCheck) + 1,
+constexpr std::array<const char*, 7> kTrustMethodNames = {"map_value",  "trustnet", "trustnet_weighted_ensemble",
+                                                          "mc_dropout", "ensemble", "contact_check",
+                                                          "trustnet_practice"};
+static_assert(kTrustMethodNames.size() == static_cast<std::size_t>(TrustMethod::kTrustNetPractice) + 1,
               "one name per trust method");
 
 }  // namespace

@@ -17,6 +17,9 @@ enum class TrustMethod {
   kMcDropout,                 // "mc_dropout"
   kEnsemble,                  // "ensemble"
   kContactCheck,              // "contact_check"
+  // "trustnet_practice": the gamma = 1 TrustNet with its logit Platt-scaled to the outcomes of
+  // practice grasps the agent executed and sensed (platt_scaling.h); a protocol variant only.
+  kTrustNetPractice,
 };
 
 const char* TrustMethodName(TrustMethod method);

@@ -79,6 +79,27 @@ class TrustNetMethod final : public TrustEstimator {
   TrustNet net_;
 };
 
+class PracticeTrustNet final : public TrustEstimator {
+ public:
+  PracticeTrustNet(TrustNet net, const PlattScaling& platt) : net_(std::move(net)), platt_(platt) {
+    if (!net_.Valid()) throw std::invalid_argument("MakePracticeTrustNetEstimator: untrained TrustNet");
+  }
+  TrustMethod method() const override { return TrustMethod::kTrustNetPractice; }
+  TrustEstimate Estimate(const ShapeImage& shape, const GraspMap& map, const GraspPixel& grasp,
+                         const SensedHeights* sensed) const override {
+    TrustEstimate e;
+    e.method = method();
+    const double z = net_.PredictLogit(shape, map, &grasp, sensed);
+    e.score = platt_.Score(z);
+    e.tau = platt_.Tau(z);
+    return e;
+  }
+
+ private:
+  TrustNet net_;
+  PlattScaling platt_;
+};
+
 class WeightedEnsemble final : public TrustEstimator {
  public:
   WeightedEnsemble(TrustNet a, TrustNet b) : a_(std::move(a)), b_(std::move(b)) {
@@ -176,6 +197,9 @@ std::unique_ptr<TrustEstimator> MakeMapValueEstimator() { return std::make_uniqu
 std::unique_ptr<TrustEstimator> MakeContactCheckEstimator() { return std::make_unique<ContactCheck>(); }
 std::unique_ptr<TrustEstimator> MakeTrustNetEstimator(TrustNet net) {
   return std::make_unique<TrustNetMethod>(std::move(net));
+}
+std::unique_ptr<TrustEstimator> MakePracticeTrustNetEstimator(TrustNet net, const PlattScaling& platt) {
+  return std::make_unique<PracticeTrustNet>(std::move(net), platt);
 }
 std::unique_ptr<TrustEstimator> MakeWeightedTrustNetEnsemble(TrustNet gamma1, TrustNet gamma100) {
   return std::make_unique<WeightedEnsemble>(std::move(gamma1), std::move(gamma100));

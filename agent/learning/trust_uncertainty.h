@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/platt_scaling.h"
 #include "agent/learning/trust_method.h"
 #include "agent/learning/trust_net.h"
 
@@ -83,6 +84,8 @@ TrustEstimate SpreadEstimate(TrustMethod method, const ShapeImage& shape, const 
 std::unique_ptr<TrustEstimator> MakeMapValueEstimator();
 std::unique_ptr<TrustEstimator> MakeContactCheckEstimator();
 std::unique_ptr<TrustEstimator> MakeTrustNetEstimator(TrustNet net);
+// trustnet_practice: score = platt.Score(the net's logit), tau = platt.Tau(logit).
+std::unique_ptr<TrustEstimator> MakePracticeTrustNetEstimator(TrustNet net, const PlattScaling& platt);
 // gamma1.gamma() should be 1 and gamma100.gamma() 100 (not enforced: any two risk appetites).
 std::unique_ptr<TrustEstimator> MakeWeightedTrustNetEnsemble(TrustNet gamma1, TrustNet gamma100);
 std::unique_ptr<TrustEstimator> MakeMcDropoutEstimator(AffordanceModel model, const SpreadOptions& options = {});

@@ -117,7 +117,8 @@ struct TrustThesisFigure {
 // members, a calibration set from the agent's own demonstrations only and TrustNets gamma = 1 and
 // gamma = 100; every method scores every evaluation decision of the acting network.
 struct ProtocolTrust {
-  std::vector<agent::learning::TrustMethod> methods;  // default: all (learning::AllTrustMethods)
+  // Default: every method but trustnet_practice (which needs the practice grasps below).
+  std::vector<agent::learning::TrustMethod> methods;
   int calibration_views = 300;       // n held-out augmented views (CalibrationSet)
   int trustnet_epochs = 40;
   int mc_passes = 20;                // mc_dropout: T
@@ -127,6 +128,11 @@ struct ProtocolTrust {
   int bins = 10;                     // calibration bins (ECE, reliability)
   std::vector<TrustSubset> subsets;  // default: one "pose" subset
   std::vector<TrustThesisFigure> thesis;
+  // trustnet_practice (runner/protocols/trust_practice.h): before the evaluation each cell executes
+  // practice_grasps grasps of its own on a clean table, labels them by what it senses, and Platt-
+  // scales the gamma = 1 TrustNet's logit to them with this prior weight (platt_scaling.h).
+  int practice_grasps = 8;
+  double practice_prior = 1.0;
 };
 
 // The bin-picking protocol (thesis 4.2; runner/protocols/bin_picking_cell.h): one cell per push

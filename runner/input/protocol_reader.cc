@@ -183,7 +183,7 @@ bool Lists(const std::vector<agent::learning::TrustMethod>& methods, agent::lear
 
 ProtocolTrust ReadTrust(const JsonReader& r, const ObjectLibrary& library) {
   r.ExpectObject({"methods", "calibration_views", "trustnet", "mc_passes", "ensemble_members", "tau_thresh", "beta",
-                  "bins", "subsets", "thesis"});
+                  "bins", "subsets", "thesis", "practice"});
   ProtocolTrust t;
   const std::vector<std::string>& all = agent::learning::TrustMethodNames();
   if (const auto m = r.Find("methods")) {
@@ -197,7 +197,16 @@ ProtocolTrust ReadTrust(const JsonReader& r, const ObjectLibrary& library) {
       t.methods.push_back(*method);
     }
   } else {
-    t.methods = agent::learning::AllTrustMethods();
+    for (agent::learning::TrustMethod m : agent::learning::AllTrustMethods())
+      if (m != agent::learning::TrustMethod::kTrustNetPractice) t.methods.push_back(m);
+  }
+  if (const auto v = r.Find("practice")) {
+    if (!Lists(t.methods, agent::learning::TrustMethod::kTrustNetPractice)) {
+      v->Fail("practice grasps are only run for the method `trustnet_practice`; list it in trust.methods");
+    }
+    v->ExpectObject({"grasps", "prior"});
+    if (const auto g = v->Find("grasps")) t.practice_grasps = static_cast<int>(g->Integer(1, 200));
+    if (const auto g = v->Find("prior")) t.practice_prior = g->Number({1e-6, 1e6});
   }
   if (const auto v = r.Find("calibration_views")) t.calibration_views = static_cast<int>(v->Integer(10, 100000));
   if (const auto v = r.Find("trustnet")) {

@@ -138,6 +138,7 @@ Attempt Execute(Cell& cell, const learning::GraspPixel& gp, const io::Grasp& g, 
   a.in_authorised = r.in_authorised_area;
   a.prohibited = r.prohibited_contact;
   a.caught = r.caught_by_authorised_area;
+  a.sensed_success = r.sensed_success;
   a.warnings = r.physics_warnings;
   a.failure_kind = FailureKind(r, r.preference);
   a.j["grasp"] = GraspJson(g);

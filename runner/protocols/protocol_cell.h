@@ -186,6 +186,7 @@ struct Attempt {
   bool in_authorised = false;
   bool prohibited = false;
   bool caught = false;  // the thesis's rule (GraspTrialResult::caught_by_authorised_area)
+  bool sensed_success = false;  // the agent's own check (GraspTrialResult::sensed_success); not in j
   int warnings = 0;
   std::string failure_kind;  // empty on success (the strict rule)
 };

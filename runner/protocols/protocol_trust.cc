@@ -15,7 +15,9 @@
 #include "reports/trust_intervals.h"
 #include "reports/trust_metrics.h"
 #include "runner/episode/episode_support.h"
+#include "runner/protocols/trust_layout.h"
 #include "runner/protocols/trust_pictures.h"
+#include "runner/protocols/trust_practice.h"
 #include "sim/sensor_noise.h"
 #include "sim/io/seed.h"
 
@@ -37,48 +39,6 @@ const char* KindName(TrustSubset::Kind k) {
     case TrustSubset::Kind::kDepthNoise: return "depth_noise";
   }
   return "?";
-}
-
-// An occluder pose touching the object's footprint capsule: a point drawn along the object's
-// segment, a side, a yaw; the occluder's capsule is moved out along the object's normal until
-// the capsules are gap_m apart (1 mm scan, then bisection to 0.1 mm). nullopt if no draw fits
-// the workspace.
-std::optional<ProtocolPose> TouchingPose(const Footprint& object, const ProtocolPose& object_pose,
-                                         const Footprint& occluder, double gap_m, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u01(0.0, 1.0), yaw(0.0, 360.0);
-  const Segment s = PlacedSegment(object, object_pose);
-  Eigen::Vector2d axis = s.b - s.a;
-  if (axis.norm() < 1e-9) {
-    const double th = object_pose.yaw_deg * kPi / 180.0;
-    axis = Eigen::Vector2d(std::cos(th), std::sin(th));
-  }
-  axis.normalize();
-  const Eigen::Vector2d normal(-axis.y(), axis.x());
-  const double mid = 0.5 * (occluder.x0 + occluder.x1);
-  for (int attempt = 0; attempt < 200; ++attempt) {
-    const double t = u01(rng), side = u01(rng) < 0.5 ? -1.0 : 1.0, y = yaw(rng);
-    const Eigen::Vector2d at = s.a + t * (s.b - s.a);
-    const double th = y * kPi / 180.0;
-    const Eigen::Vector2d u(std::cos(th), std::sin(th));
-    const auto pose_at = [&](double d) {
-      const Eigen::Vector2d c = at + side * d * normal - mid * u;  // occluder origin
-      return ProtocolPose{c.x(), c.y(), y};
-    };
-    const auto clear = [&](double d) {
-      const Segment o = PlacedSegment(occluder, pose_at(d));
-      return SegmentDistance(s, o) >= s.w + o.w + gap_m;
-    };
-    double lo = 0.0, hi = 0.0;
-    while (!clear(hi) && hi < 0.3) lo = hi, hi += 0.001;
-    if (hi >= 0.3) continue;
-    for (int i = 0; i < 4 && hi - lo > 1e-4; ++i) {
-      const double m = 0.5 * (lo + hi);
-      (clear(m) ? hi : lo) = m;
-    }
-    const ProtocolPose p = pose_at(hi);
-    if (InWorkspace(PlacedSegment(occluder, p))) return p;
-  }
-  return std::nullopt;
 }
 
 // What the metrics need of one decision (an entry of trust_protocol.decisions).
@@ -110,7 +70,8 @@ std::vector<Decision> Decisions(const ProtocolTrust& t, const json& list) {
 std::unique_ptr<learning::TrustEstimator> MakeEstimator(learning::TrustMethod m, const learning::TrustNet (&nets)[2],
                                                         const learning::AffordanceModel& model,
                                                         const std::vector<learning::AffordanceModel>& ensemble,
-                                                        const learning::SpreadOptions& so) {
+                                                        const learning::SpreadOptions& so,
+                                                        const learning::PlattScaling& practice) {
   switch (m) {
     case learning::TrustMethod::kMapValue: return learning::MakeMapValueEstimator();
     case learning::TrustMethod::kTrustNet: return learning::MakeTrustNetEstimator(nets[0]);
@@ -118,6 +79,7 @@ std::unique_ptr<learning::TrustEstimator> MakeEstimator(learning::TrustMethod m,
     case learning::TrustMethod::kMcDropout: return learning::MakeMcDropoutEstimator(model, so);
     case learning::TrustMethod::kEnsemble: return learning::MakeEnsembleEstimator(ensemble, so);
     case learning::TrustMethod::kContactCheck: return learning::MakeContactCheckEstimator();
+    case learning::TrustMethod::kTrustNetPractice: return learning::MakePracticeTrustNetEstimator(nets[0], practice);
   }
   throw std::logic_error("MakeEstimator: unknown trust method");
 }
@@ -187,7 +149,8 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   std::vector<learning::TrustSample> cal;
   int cal_failures = 0;
   learning::TrustNet nets[2];
-  const bool need_g1 = uses(learning::TrustMethod::kTrustNet) || uses(learning::TrustMethod::kTrustNetWeightedEnsemble);
+  const bool need_g1 = uses(learning::TrustMethod::kTrustNet) || uses(learning::TrustMethod::kTrustNetWeightedEnsemble) ||
+                       uses(learning::TrustMethod::kTrustNetPractice);
   const bool need_g100 = uses(learning::TrustMethod::kTrustNetWeightedEnsemble);
   if (need_g1) {
     t0 = NowSeconds();
@@ -216,11 +179,22 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   learning::SpreadOptions so;
   so.passes = t_.mc_passes;
   so.seed = io::StreamSeed(p_.seed, "protocol.trust.mc_dropout." + key);
+  // Practice on a clean table, at poses clear of every evaluation and demonstration pose.
+  learning::PlattScaling practice;
+  if (uses(learning::TrustMethod::kTrustNetPractice)) {
+    const PracticeResult pr =
+        RunPractice(cell, PracticePoses(PracticeSeed(p_, key), t_.practice_grasps, PracticeExcludedPoses(p_)),
+                    static_cast<int>(ids.size()), model, nets[0], PipelineOpts(cell, ds.authorised_widths_m),
+                    {{obj.train.model, Preference(obj.train)}}, t_.practice_prior);
+    practice = pr.platt;
+    out.extra["practice"] = pr.j;
+    cell_timing["trustnet_practice_s"] = pr.seconds;
+  }
   std::vector<std::unique_ptr<learning::TrustEstimator>> methods;
-  for (learning::TrustMethod m : t_.methods) methods.push_back(MakeEstimator(m, nets, model, ensemble, so));
+  for (learning::TrustMethod m : t_.methods) methods.push_back(MakeEstimator(m, nets, model, ensemble, so, practice));
   out.train_s = 0;
   for (const char* k : {"ensemble_training_s", "calibration_set_s", "trustnet_gamma1_training_s",
-                        "trustnet_gamma100_training_s"})
+                        "trustnet_gamma100_training_s", "trustnet_practice_s"})
     if (cell_timing.contains(k)) out.train_s += cell_timing[k].get<double>();
 
   // Footprints for the occlusion layouts (measured once per cell).
@@ -287,7 +261,8 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       json taus = json::object(), scores = json::object();
       for (std::size_t m = 0; m < methods.size(); ++m) {
         const bool net = t_.methods[m] == learning::TrustMethod::kTrustNet ||
-                         t_.methods[m] == learning::TrustMethod::kTrustNetWeightedEnsemble;
+                         t_.methods[m] == learning::TrustMethod::kTrustNetWeightedEnsemble ||
+                         t_.methods[m] == learning::TrustMethod::kTrustNetPractice;
         t0 = NowSeconds();
         const learning::TrustEstimate e = methods[m]->Estimate(shape, map, gp, &sensed);
         method_s[m] += NowSeconds() - t0 + (net ? sense_s : 0.0);
@@ -319,6 +294,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   }
   for (std::size_t o = 0; o < ids.size(); ++o) cell.Park(static_cast<int>(o));
   out.pictures = pictures.Pictures();
+  const json practice_j = out.extra.value("practice", json(nullptr));
   out.extra = {{"trained_on", obj.train.model},
                {"evaluated_on", obj.evaluate ? json::array({obj.train.model, obj.evaluate->model})
                                              : json::array({obj.train.model})},
@@ -331,6 +307,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
                {"calibration_views", cal.size()},
                {"calibration_wrong", cal_failures},
                {"subsets", subset_counts}};
+  if (!practice_j.is_null()) out.extra["practice"] = practice_j;
   out.timing = {{"cell", cell_timing},
                 {"method_s", method_s},
                 {"acting_predict_s", acting_predict_s},

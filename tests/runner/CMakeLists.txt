@@ -127,6 +127,12 @@ gtest_discover_tests(runner_ci_tables_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIME
 # decisions per subset, every method's tau in [0, 1], metrics.trust = irlbench metrics of the
 # per-decision list, the binary's result.json byte-identical (~1-2 min: 2 runs); the depth
 # sensor model (runner/protocols/protocol_depth_noise.h) on a synthetic frame.
+# The practice poses of the trust protocol's practice variant (runner/protocols/trust_practice.h) on
+# the shipped trust protocols: clear of every evaluation pose, their own stream (< 1 s).
+add_executable(runner_trust_practice_tests protocols/trust_practice_test.cc)
+target_link_libraries(runner_trust_practice_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
+gtest_discover_tests(runner_trust_practice_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(runner_protocol_trust_tests protocols/protocol_trust_test.cc)
 target_link_libraries(runner_protocol_trust_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_protocol_trust_tests irlbench)

@@ -26,6 +26,7 @@ add_executable(agent_learning_trust_tests
   trust_method_test.cc
   contact_check_test.cc
   gripper_frame_test.cc
+  platt_scaling_test.cc
 )
 target_link_libraries(agent_learning_trust_tests PRIVATE irl_learning irl_reports GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_learning_trust_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 18 TIMEOUT 300)

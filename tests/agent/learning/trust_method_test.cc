@@ -7,7 +7,7 @@ namespace {
 
 TEST(TrustMethod, EveryNameRoundTripsInReportOrder) {
   const std::vector<std::string> expected = {"map_value", "trustnet", "trustnet_weighted_ensemble", "mc_dropout",
-                                             "ensemble", "contact_check"};
+                                             "ensemble", "contact_check", "trustnet_practice"};
   EXPECT_EQ(TrustMethodNames(), expected);
   ASSERT_EQ(AllTrustMethods().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {

@@ -77,6 +77,8 @@ const BadCase kBad[] = {
     {"bad_trust_expect_subset.json", "expect.trust.trustnet.auroc_by_subset.noise", "no subset `noise`"},
     {"bad_trust_expect_without_trust.json", "expect.trust.trustnet.auroc", "needs a \"trust\" section"},
     {"bad_trust_unknown_key.json", "trust.mc_pases", "mc_passes"},
+    {"bad_trust_practice_without_method.json", "trust.practice", "list it in trust.methods"},
+    {"bad_trust_practice_prior.json", "trust.practice.prior", "0"},
 };
 
 TEST(ProtocolReader, BadFixturesNameFileAndKey) {
@@ -162,9 +164,18 @@ TEST(ProtocolReader, TrustSectionKeysAndDefaults) {
   EXPECT_EQ(p.expect[3].metric, "trust.map_value.auroc_by_subset.occ");
   EXPECT_DOUBLE_EQ(p.expect[3].max.value(), 1.0);
 
-  // Without "methods" / "subsets": every method, one "pose" subset.
+  // ci_trust lists every method, the practice variant with 2 grasps; without "methods": every
+  // method but trustnet_practice (good_trust_defaults.json).
   const Protocol ci = ReadProtocol(std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/ci_trust.json", kAssets);
   EXPECT_EQ(ci.trust->methods, agent::learning::AllTrustMethods());
+  EXPECT_EQ(ci.trust->practice_grasps, 2);
+  const Protocol d = ReadProtocol(kData + "good_trust_defaults.json", kAssets);
+  std::vector<agent::learning::TrustMethod> six = agent::learning::AllTrustMethods();
+  six.pop_back();
+  ASSERT_EQ(six.size(), 6u);
+  EXPECT_EQ(d.trust->methods, six);
+  EXPECT_EQ(d.trust->practice_grasps, 8);
+  EXPECT_DOUBLE_EQ(d.trust->practice_prior, 1.0);
   const Protocol full = ReadProtocol(std::string(irl::test_support::SourceDir()) + "/scenarios/protocols/trust_methods.json", kAssets);
   EXPECT_EQ(full.trust->subsets.size(), 4u);
   EXPECT_EQ(full.trust->subsets[0].poses.size(), 36u);
