@@ -447,15 +447,19 @@ json TrustTimingSection(const ProtocolTrust& t, const std::vector<json>& cell_ti
   const double n = static_cast<double>(std::max<std::size_t>(1, decisions));
   json per_method = json::object();
   for (std::size_t m = 0; m < t.methods.size(); ++m) per_method[learning::TrustMethodName(t.methods[m])] = 1e3 * method_s[m] / n;
-  double worst_trustnet = 0.0;
-  for (const json& c : cells)
+  double worst_trustnet = 0.0, worst_practice = -1.0;
+  for (const json& c : cells) {
     for (const char* k : {"trustnet_gamma1_training_s", "trustnet_gamma100_training_s"})
       if (c.contains(k)) worst_trustnet = std::max(worst_trustnet, c[k].get<double>());
-  return {{"decisions", decisions},
-          {"extra_inference_ms_per_decision", per_method},
-          {"acting_network_predict_ms_per_decision", 1e3 * acting_predict_s / n},
-          {"trustnet_training_s_max", worst_trustnet},
-          {"cells", cells}};
+    if (c.contains("trustnet_practice_s")) worst_practice = std::max(worst_practice, c["trustnet_practice_s"].get<double>());
+  }
+  json out = {{"decisions", decisions},
+              {"extra_inference_ms_per_decision", per_method},
+              {"acting_network_predict_ms_per_decision", 1e3 * acting_predict_s / n},
+              {"trustnet_training_s_max", worst_trustnet},
+              {"cells", cells}};
+  if (worst_practice >= 0) out["trustnet_practice_s_max"] = worst_practice;  // the practice grasps and the fit
+  return out;
 }
 
 json WithFlatTrustPaths(const json& metrics) {
