@@ -51,6 +51,21 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   ASSERT_EQ(methods, agent::learning::TrustMethodNames());
   ASSERT_EQ(decisions.size(), 8u);  // 2 poses x 4 subsets, one cell
 
+  // The practice variant: 2 grasps on a clean table labelled by the gripper's check, an increasing
+  // Platt map, so trustnet_practice ranks every pair of decisions as trustnet does.
+  const json& practice = po.result.at("metrics").at("cells").at(0).at("practice");
+  EXPECT_EQ(practice.at("grasps"), 2);
+  EXPECT_EQ(practice.at("decisions").size(), 2u);
+  EXPECT_GT(practice.at("platt").at("a").get<double>(), 0.0);
+  for (const json& a : decisions)
+    for (const json& b : decisions) {
+      const double tn = a["score"]["trustnet"].get<double>() - b["score"]["trustnet"].get<double>();
+      const double tp = a["score"]["trustnet_practice"].get<double>() - b["score"]["trustnet_practice"].get<double>();
+      EXPECT_EQ(tn > 0, tp > 0);
+      EXPECT_EQ(tn < 0, tp < 0);
+    }
+  EXPECT_GT(po.timing.at("trust").at("trustnet_practice_s_max").get<double>(), 0.0);
+
   std::set<std::string> subsets;
   int occluded = 0;
   for (const json& d : decisions) {
