@@ -52,13 +52,16 @@ std::string SharedTauHistograms(const Json& tp, int bins) {
     hs.emplace_back(m, std::move(h));
   }
   if (hs.empty()) return "";
+  // The shared y range ends on a tick (NiceTicks covers [0, top]).
+  const std::vector<double> ticks = svg::NiceTicks(0.0, top > 0 ? top : 1.0);
+  const double y_max = ticks.empty() ? 1.0 : ticks.back();
   std::string s = "<div class=\"plots\" id=\"tau-histograms\">";
   for (const auto& [m, h] : hs) {
     svg::PlotOptions o;
     o.title = m + ": " + std::to_string(h.n_good) + " good, " + std::to_string(h.n_wrong) + " wrong";
     o.x_label = "\xCF\x84 (predicted failure)";
     o.y_label = "fraction of the class";
-    o.x_min = 0, o.x_max = 1, o.y_min = 0, o.y_max = top > 0 ? std::min(1.0, std::ceil(top * 10.0) / 10.0) : 1.0;
+    o.x_min = 0, o.x_max = 1, o.y_min = 0, o.y_max = y_max;
     o.width = 300;
     o.height = 220;
     s += PlotWithId(svg::Histogram(h.edges, {{"good", h.fraction_good}, {"wrong", h.fraction_wrong}}, o),

@@ -48,6 +48,8 @@ TEST(TauHistograms, OnePlotPerMethodOnTheSameAxes) {
   EXPECT_TRUE(Has(s, "a: 2 good, 1 wrong"));  // the decision without a boolean label is skipped
   // Both plots: the same y range (0 to the largest fraction of any bin: 1, method a's two goods
   // share [0, 0.1)), so the same tick labels; a good and a wrong series each.
+  EXPECT_EQ(Count(s, ">1</text>"), 4);   // the last tick, 1, of x and of y, on both
+  EXPECT_EQ(Count(s, ">1.2</text>"), 0);  // and nothing above it
   EXPECT_EQ(Count(s, "data-name=\"good\""), 2);
   EXPECT_EQ(Count(s, "data-name=\"wrong\""), 2);
   EXPECT_EQ(SharedTauHistograms(tp, 10), s);  // deterministic
