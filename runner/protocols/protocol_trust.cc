@@ -27,7 +27,7 @@ namespace {
 // Bootstrap replicates of every AUROC interval (reports/trust_intervals.h).
 constexpr int kBootstrapResamples = 2000;
 // Good decisions pictured per subset and cell in report.html (every wrong one is).
-constexpr int kGoodPicturesPerSubset = 2;
+constexpr int kGoodPicturesPerSubset = 1;
 
 json Opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 

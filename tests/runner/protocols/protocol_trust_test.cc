@@ -147,17 +147,21 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
   // The cell's pictures: the gripper frame of every wrong decision with its I, L, G beside it,
-  // and of the first good decisions of each subset (here all: 2 per subset), named by their
-  // subset and captioned with their label and taus; none in result.json.
+  // and of the first good decision of each subset, named by their subset and captioned with their
+  // label and taus; none in result.json.
   int wrong = 0;
-  for (const json& d : decisions) wrong += d.at("wrong").get<bool>();
+  std::set<std::string> subsets_with_good;
+  for (const json& d : decisions) {
+    wrong += d.at("wrong").get<bool>();
+    if (!d.at("wrong").get<bool>()) subsets_with_good.insert(d.at("subset").get<std::string>());
+  }
   const auto count = [&](const std::string& what) {
     int n = 0;
     for (std::size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
     return n;
   };
   EXPECT_EQ(count("mm), wrong"), wrong);
-  EXPECT_EQ(count("mm), good: subset "), 8 - wrong);
+  EXPECT_EQ(count("mm), good: subset "), static_cast<int>(subsets_with_good.size()));
   EXPECT_EQ(count("<figcaption>I, L, G of the same decision (subset "), wrong);
   EXPECT_NE(html.find("Each gripper-frame picture"), std::string::npos);
   EXPECT_NE(html.find("id=\"plot-tau-shared-trustnet\""), std::string::npos);
