@@ -160,8 +160,9 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
     for (std::size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
     return n;
   };
-  EXPECT_EQ(count("mm), wrong"), wrong);
-  EXPECT_EQ(count("mm), good: subset "), static_cast<int>(subsets_with_good.size()));
+  // A gripper-frame caption is the image's alt text and its figcaption: twice per picture.
+  EXPECT_EQ(count("mm), wrong"), 2 * wrong);
+  EXPECT_EQ(count("mm), good: subset "), 2 * static_cast<int>(subsets_with_good.size()));
   EXPECT_EQ(count("<figcaption>I, L, G of the same decision (subset "), wrong);
   EXPECT_NE(html.find("Each gripper-frame picture"), std::string::npos);
   EXPECT_NE(html.find("id=\"plot-tau-shared-trustnet\""), std::string::npos);
