@@ -51,6 +51,21 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
   ASSERT_EQ(methods, agent::learning::TrustMethodNames());
   ASSERT_EQ(decisions.size(), 8u);  // 2 poses x 4 subsets, one cell
 
+  // The practice variant: 2 grasps on a clean table labelled by the gripper's check, an increasing
+  // Platt map, so trustnet_practice ranks every pair of decisions as trustnet does.
+  const json& practice = po.result.at("metrics").at("cells").at(0).at("practice");
+  EXPECT_EQ(practice.at("grasps"), 2);
+  EXPECT_EQ(practice.at("decisions").size(), 2u);
+  EXPECT_GT(practice.at("platt").at("a").get<double>(), 0.0);
+  for (const json& a : decisions)
+    for (const json& b : decisions) {
+      const double tn = a["score"]["trustnet"].get<double>() - b["score"]["trustnet"].get<double>();
+      const double tp = a["score"]["trustnet_practice"].get<double>() - b["score"]["trustnet_practice"].get<double>();
+      EXPECT_EQ(tn > 0, tp > 0);
+      EXPECT_EQ(tn < 0, tp < 0);
+    }
+  EXPECT_GT(po.timing.at("trust").at("trustnet_practice_s_max").get<double>(), 0.0);
+
   std::set<std::string> subsets;
   int occluded = 0;
   for (const json& d : decisions) {
@@ -131,14 +146,26 @@ TEST(ProtocolTrust, CiTrustScoresEveryDecisionWithEveryMethodDeterministically) 
                          "id=\"plot-tau-trustnet\"", "id=\"plot-reliability-ensemble\"", "id=\"trust-decisions\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
-  // The cell's pictures: its first success and its first failure over every subset, named by
-  // their subset; none in result.json.
+  // The cell's pictures: the gripper frame of every wrong decision with its I, L, G beside it,
+  // and of the first good decision of each subset, named by their subset and captioned with their
+  // label and taus; none in result.json.
   int wrong = 0;
-  for (const json& d : decisions) wrong += d.at("wrong").get<bool>();
-  EXPECT_EQ(html.find("<figure class=\"decision success\"") != std::string::npos, wrong < 8);
-  EXPECT_EQ(html.find("<figure class=\"decision failure\"") != std::string::npos, wrong > 0);
-  EXPECT_EQ(html.find("<figcaption>first failure: ") != std::string::npos, wrong > 0);
-  EXPECT_NE(html.find("(subset "), std::string::npos);
+  std::set<std::string> subsets_with_good;
+  for (const json& d : decisions) {
+    wrong += d.at("wrong").get<bool>();
+    if (!d.at("wrong").get<bool>()) subsets_with_good.insert(d.at("subset").get<std::string>());
+  }
+  const auto count = [&](const std::string& what) {
+    int n = 0;
+    for (std::size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
+    return n;
+  };
+  // A gripper-frame caption is the image's alt text and its figcaption: twice per picture.
+  EXPECT_EQ(count("mm), wrong"), 2 * wrong);
+  EXPECT_EQ(count("mm), good: subset "), 2 * static_cast<int>(subsets_with_good.size()));
+  EXPECT_EQ(count("<figcaption>I, L, G of the same decision (subset "), wrong);
+  EXPECT_NE(html.find("Each gripper-frame picture"), std::string::npos);
+  EXPECT_NE(html.find("id=\"plot-tau-shared-trustnet\""), std::string::npos);
   EXPECT_EQ(bytes.find("data:image"), std::string::npos);
   // A ROC needs both a wrong and a good decision among the 8.
   EXPECT_EQ(html.find("id=\"plot-roc\"") != std::string::npos, wrong > 0 && wrong < 8) << wrong << " wrong";
