@@ -130,6 +130,10 @@ void IrlAgent::WithdrawObjectWord(const std::string& wrong, const std::string& r
   for (const auto& [key, m] : perceptual_.affordances()) {
     if (key.second == wrong) grasps.push_back({key.first, m});
   }
+  std::vector<std::pair<std::string, std::string>> uses;  // (person, whose model they use)
+  for (const auto& [key, owner] : perceptual_.shares()) {
+    if (key.second == wrong) uses.push_back({key.first, owner});
+  }
   perceptual_.ForgetObject(wrong);
   semantic_.RemoveConcept(memory::ConceptKind::kObject, wrong);
   for (auto it = networks_.begin(); it != networks_.end();) it = it->first.second == wrong ? networks_.erase(it) : std::next(it);
@@ -141,6 +145,13 @@ void IrlAgent::WithdrawObjectWord(const std::string& wrong, const std::string& r
     semantic_.AddConcept(memory::ConceptKind::kObject, right, {right}, Learned(now));
     for (const auto& [human, m] : grasps) {
       if (!perceptual_.Affordance(human, right)) perceptual_.SetAffordance(human, right, m);
+      const auto pw = part_words_.find({human, wrong});
+      if (pw != part_words_.end()) part_words_[{human, right}] = pw->second;
+    }
+    for (const auto& [human, owner] : uses) {
+      const auto own = perceptual_.affordances().find({owner, right});
+      if (!perceptual_.Affordance(human, right) && own != perceptual_.affordances().end() && owner != human)
+        perceptual_.ShareAffordance(human, right, owner);
       const auto pw = part_words_.find({human, wrong});
       if (pw != part_words_.end()) part_words_[{human, right}] = pw->second;
     }

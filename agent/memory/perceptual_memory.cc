@@ -105,14 +105,24 @@ void PerceptualMemory::ShareAffordance(const std::string& human_key, const std::
   }
   affordances_.erase({human_key, object});
   shares_[{human_key, object}] = owner_key;
+}
+
 void PerceptualMemory::ForgetAffordance(const std::string& human_key, const std::string& object) {
   affordances_.erase({human_key, object});
+  shares_.erase({human_key, object});
+  // Whoever used that model has no preference of the object any more either.
+  for (auto it = shares_.begin(); it != shares_.end();) {
+    it = it->first.second == object && it->second == human_key ? shares_.erase(it) : std::next(it);
+  }
 }
 
 void PerceptualMemory::ForgetObject(const std::string& object) {
   appearances_.erase(object);
   for (auto it = affordances_.begin(); it != affordances_.end();) {
     it = it->first.second == object ? affordances_.erase(it) : std::next(it);
+  }
+  for (auto it = shares_.begin(); it != shares_.end();) {
+    it = it->first.second == object ? shares_.erase(it) : std::next(it);
   }
 }
 

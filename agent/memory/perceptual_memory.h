@@ -82,10 +82,13 @@ class PerceptualMemory {
   const AffordanceModel* Affordance(const std::string& human_key, const std::string& object) const;
   // Whose own model human_key uses for the object when it is another's; null otherwise.
   const std::string* SharedFrom(const std::string& human_key, const std::string& object) const;
-  // Own models only (each trained network once).
-  // Withdraws what was learned under an object word: its appearance and everyone's grasp of it.
+  // Withdraws what was learned under an object word: its appearance and everyone's grasp of it
+  // (own models and uses of another's).
   void ForgetObject(const std::string& object);
+  // Withdraws a person's preference of the object: their own model or their use of another's;
+  // those who used their model lose it too.
   void ForgetAffordance(const std::string& human_key, const std::string& object);
+  // Own models only (each trained network once).
   const std::map<std::pair<std::string, std::string>, AffordanceModel>& affordances() const {
     return affordances_;
   }

@@ -209,6 +209,27 @@ TEST(PerceptualMemory, ASharedPreferenceIsTheOwnersModel) {
   EXPECT_THROW(m.ShareAffordance("human_1", "screwdriver", "human_1"), std::logic_error);
 }
 
+// Withdrawing a lesson also withdraws the uses of it: no pointer to a model that is gone (the
+// state would not load again).
+TEST(PerceptualMemory, ForgettingAPreferenceWithdrawsItsUses) {
+  PerceptualMemory m = Example();
+  m.ShareAffordance("human_3", "screwdriver", "human_1");
+  m.ForgetAffordance("human_1", "screwdriver");
+  EXPECT_EQ(m.Affordance("human_1", "screwdriver"), nullptr);
+  EXPECT_EQ(m.Affordance("human_3", "screwdriver"), nullptr);
+  EXPECT_TRUE(m.shares().empty());
+  EXPECT_NO_THROW(PerceptualMemory::FromJson(m.ToJson()));
+  m = Example();
+  m.ShareAffordance("human_3", "screwdriver", "human_1");
+  m.ForgetAffordance("human_3", "screwdriver");  // the user's own withdrawal keeps the owner's
+  EXPECT_EQ(m.Affordance("human_3", "screwdriver"), nullptr);
+  EXPECT_NE(m.Affordance("human_1", "screwdriver"), nullptr);
+  m.ShareAffordance("human_3", "screwdriver", "human_1");
+  m.ForgetObject("screwdriver");
+  EXPECT_TRUE(m.shares().empty());
+  EXPECT_NO_THROW(PerceptualMemory::FromJson(m.ToJson()));
+}
+
 TEST(PerceptualMemory, SharedPreferencesSurviveTheJsonRoundTrip) {
   EXPECT_FALSE(Example().ToJson().contains("shared_affordances")) << "a state without reuse keeps its form";
   PerceptualMemory m = Example();
