@@ -15,10 +15,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const irl::runner::Scenario s = irl::runner::ParseScenario(text, "fuzz.json", irl::test_support::AssetsDir());
-    // A scenario that parses must satisfy what the README promises.
-    if (s.world.objects.empty() || s.world.objects.size() > irl::runner::kMaxScenarioObjects) {
+    // A scenario that parses must satisfy what the README promises: 1 to kMaxScenarioObjects
+    // objects, or none with a heap (in the bin cell) whose 1 to kMaxScenarioObjects parts are the
+    // scene.
+    const bool heap_scene = s.world.objects.empty() && s.heap;
+    if ((s.world.objects.empty() && !heap_scene) || s.world.objects.size() > irl::runner::kMaxScenarioObjects) {
       irl::fuzz::Bug("accepted a scenario with " + std::to_string(s.world.objects.size()) +
                      " objects");
+    }
+    if (s.heap && (s.heap->models.empty() || s.heap->models.size() > irl::runner::kMaxScenarioObjects ||
+                   s.world.cell != irl::sim::CellKind::kBin)) {
+      irl::fuzz::Bug("accepted a heap with " + std::to_string(s.heap->models.size()) +
+                     " parts or outside the bin cell");
     }
     if (!(s.max_sim_time_s > 0.0 && s.max_sim_time_s <= 600.0)) {
       irl::fuzz::Bug("accepted max_sim_time_s out of range");
