@@ -1,27 +1,18 @@
 #include "runner/protocols/bin_picking_cell.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "runner/protocols/bin_heap_run.h"
 #include "sim/io/seed.h"
+#include "sim/hash.h"
 
 namespace irl::runner {
 namespace {
 
-std::string Fnv1a64Hex(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
-}
+std::string Fnv1a64Hex(const std::string& bytes) { return sim::HashHex(sim::Fnv1a64(bytes.data(), bytes.size())); }
 
 std::vector<std::string> HeapModels(const BinPickingCellOptions& o) {
   std::vector<std::string> m;

@@ -9,7 +9,6 @@
 // defaults (VPG's settings; epsilon from 0.5 falling over 1500 moves, so about 0.47 at the end).
 //
 //   irl_train_bin_model --out FILE [--assets DIR] [--quiet]
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -17,6 +16,7 @@
 #include <string>
 
 #include "runner/protocols/bin_picking_cell.h"
+#include "sim/hash.h"
 
 namespace {
 
@@ -24,16 +24,7 @@ constexpr std::uint64_t kCellSeed = 1;
 constexpr int kTrainMoves = 100;
 constexpr int kMovesPerHeap = 10;
 
-std::string Fnv1a64Hex(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
-}
+std::string Fnv1a64Hex(const std::string& bytes) { return irl::sim::HashHex(irl::sim::Fnv1a64(bytes.data(), bytes.size())); }
 
 }  // namespace
 

@@ -290,14 +290,7 @@ TEST(GripperGrasp, RejectsBadInput) {
 // square on; on a screw lying at 45 deg under a map that cannot tell head from thread, the term
 // picks the closing across the axis over the oblique ones that catch the head's corners.
 TEST(GripperGrasp, AntipodalTermClosesSquareOnTheSides) {
-  PlacedShape disc;
-  Primitive d;
-  d.kind = Primitive::Kind::kDisc;
-  d.half = {6, 6};
-  d.label = 1;
-  disc.primitives.push_back(d);
-  disc.position = {32, 32};
-  const TrainingExample round = Rasterize(disc, 64, kMetresPerPx);
+  const TrainingExample round = fixtures::DiscAtCentre(6);
   GripperGraspOptions o;
   o.angles = 8;
   o.antipodal_weight = 1.0;

@@ -35,6 +35,18 @@ inline GraspMap Constant(const ShapeImage& shape, float v) {
   return m;
 }
 
+// A disc of `radius` crop pixels centred at crop (32, 32), labelled +1, rasterised at kMetresPerPx.
+inline TrainingExample DiscAtCentre(double radius) {
+  PlacedShape disc;
+  Primitive p;
+  p.kind = Primitive::Kind::kDisc;
+  p.half = {radius, radius};
+  p.label = 1;
+  disc.primitives.push_back(p);
+  disc.position = {32, 32};
+  return Rasterize(disc, 64, kMetresPerPx);
+}
+
 // A screw lying on the table, axis along the crop's columns, its head centred at crop (24, 32):
 // head 2-3 x 5 px (about 9 x 17.5 mm) authorised (+1), thread 12 x 3 px (about 42 x 10.5 mm)
 // prohibited (-1).
