@@ -215,7 +215,20 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   // grasp the agent would execute.
   const learning::PipelineGrasp p = *LearnedGrasp(human, object);
   // No grasp pixel at all (nothing of the object in view) is the riskiest decision.
-  const double tau = p.pixel.valid ? Estimator(human, object).Estimate(p.shape, p.map, p.pixel).tau : 1.0;
+  double tau = p.pixel.valid ? Estimator(human, object).Estimate(p.shape, p.map, p.pixel).tau : 1.0;
+  // Beside the method, the height check: the person's grasps of this object were at these heights.
+  if (p.grasp) {
+    std::vector<double> shown;
+    for (const memory::AffordanceDemo& demo : m->demos) {
+      if (demo.authorised) shown.push_back(demo.height_m);
+    }
+    const double height_risk = HeightRisk(p.grasp->z - config_.body.table_z_B, shown, config_.trust.height_tolerance_m);
+    if (height_risk > tau) {
+      Trace({{"trust_height_check", object}, {"grasp_height_m", std::round((p.grasp->z - config_.body.table_z_B) * 1e6) / 1e6},
+             {"method_tau", std::round(tau * 1e9) / 1e9}});
+      tau = height_risk;
+    }
+  }
   const GateDecision gd = gate_.Decide(tau);
   io::GraspDecision d;
   d.index = gd.index;

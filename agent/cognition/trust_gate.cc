@@ -52,7 +52,16 @@ std::string ValidateTrustConfig(const TrustConfig& c) {
   if (c.retrain_tuples < 1) return "retrain_tuples: expected at least 1";
   if (c.retrain_epochs < 1) return "retrain_epochs: expected at least 1";
   if (!(c.failed_grasp_weight > 0) || !std::isfinite(c.failed_grasp_weight)) return "failed_grasp_weight: expected > 0";
+  if (!(c.height_tolerance_m >= 0) || !std::isfinite(c.height_tolerance_m)) return "height_tolerance_m: expected >= 0";
   return "";
+}
+
+double HeightRisk(double grasp_height_m, const std::vector<double>& shown_heights_m, double tolerance_m) {
+  if (!(tolerance_m > 0.0) || shown_heights_m.empty()) return 0.0;
+  for (double h : shown_heights_m) {
+    if (std::abs(grasp_height_m - h) <= tolerance_m) return 0.0;
+  }
+  return 1.0;
 }
 
 TrustGate::TrustGate(TrustConfig config) : config_(std::move(config)) {}

@@ -38,6 +38,9 @@ struct TrustConfig {
   int retrain_tuples = 800;
   int retrain_epochs = 1;
   double failed_grasp_weight = 5.0;  // weight of a sensed failed grasp in the calibration set
+  // The height check beside the method (HeightRisk): a grasp farther than this from the height of
+  // every grasp the person showed is a risk of 1, m; 0 turns the check off.
+  double height_tolerance_m = 0.01;
   bool Enabled() const { return method.has_value(); }
   // "none" or TrustMethodName(*method): what result.json and the trace print.
   const char* MethodName() const;
@@ -51,6 +54,13 @@ const std::vector<std::string>& AgentTrustMethodNames();
 
 // Checks the configuration; returns "" or what is wrong ("schedule[1].from_decision: ...").
 std::string ValidateTrustConfig(const TrustConfig& config);
+
+// The height check: the risk 1 when the grasp's height above the table is farther than
+// tolerance_m from every shown grasp height (the demonstrations' fingertip midpoints above the
+// table, m), else 0; 0 with no shown height or tolerance_m <= 0. A grasp much higher than any
+// the person showed closes on something else than the part (another object in the way, a
+// neighbour merged with the object's shape), which the trust method, blind to height, cannot see.
+double HeightRisk(double grasp_height_m, const std::vector<double>& shown_heights_m, double tolerance_m);
 
 struct GateDecision {
   int index = 0;           // the decision's number in the episode (0-based)

@@ -90,10 +90,10 @@ void DecisionLog::Add(const io::GraspDecision& d, double now_s, const sim::World
   entries_.push_back(std::move(e));
 }
 
-void DecisionLog::OnExecutedGrasp(bool right) {
+void DecisionLog::OnExecutedGrasp(const std::string& object_id, bool part_right) {
   for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
     if (it->decision.ask) continue;
-    if (!it->executed_right) it->executed_right = right;
+    if (!it->executed_right) it->executed_right = part_right && !object_id.empty() && object_id == it->object_id;
     return;  // only the last acted decision can own the grasp
   }
 }

@@ -45,9 +45,10 @@ class DecisionLog {
   // A decision made this tick, on the state as it is now (before the tick's command).
   void Add(const io::GraspDecision& d, double now_s, const sim::World& world, const sim::SimState& state,
            const operators::OperatorCrew& crew);
-  // A real grasp outcome (in the authorised area and no prohibited contact = right): it belongs
-  // to the last acted decision still without one.
-  void OnExecutedGrasp(bool right);
+  // A real grasp outcome: it belongs to the last acted decision still without one, and is right
+  // iff the object held is the decision's (object_id: the held object's id, "" for none) and
+  // part_right (in the authorised area, no prohibited contact).
+  void OnExecutedGrasp(const std::string& object_id, bool part_right);
 
   bool empty() const { return entries_.empty(); }
   // questions: result.json's questions (time_s); requests: result.json's requests (said_s,

@@ -367,7 +367,10 @@ class InteractionKind : public EpisodeKind {
     }
     const reports::GraspOutcome o = reports::EvaluateGrasp(g);
     outcomes_.push_back(o);
-    if (decisions_) decisions_->OnExecutedGrasp(o.in_authorised_area && !o.prohibited_contact);
+    if (decisions_) {
+      const std::string held_id = object >= 0 ? t.world.objects()[object].id : std::string();
+      decisions_->OnExecutedGrasp(held_id, o.in_authorised_area && !o.prohibited_contact);
+    }
     gj["held"] = o.held;
     gj["parts_touched"] = std::vector<std::string>(g.parts_touched.begin(), g.parts_touched.end());
     gj["authorised"] = std::vector<std::string>(g.authorised.begin(), g.authorised.end());

@@ -39,8 +39,10 @@ set_tests_properties(reports_result_schema PROPERTIES TIMEOUT 300 COST 35)
 add_test(NAME reports_result_schema_all_scenarios
   COMMAND ${IRL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py ${IRL_SCHEMA_ARGS}
     --scenarios ${CMAKE_SOURCE_DIR}/scenarios
-    # The long active-learning scenario: `scripts/test.sh --full` runs it once, after this.
+    # The long active-learning scenario: `scripts/test.sh --full` runs it once, after this; its
+    # development twin is run by hand while choosing the gate's settings.
     --skip ${CMAKE_SOURCE_DIR}/scenarios/active_learning/active_learning.json
+    --skip ${CMAKE_SOURCE_DIR}/scenarios/active_learning/dev_active_learning.json
     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_results_all)
 set_tests_properties(reports_result_schema_all_scenarios PROPERTIES TIMEOUT 2400 LABELS "full")
 

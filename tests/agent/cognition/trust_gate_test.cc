@@ -69,6 +69,19 @@ TEST(TrustGate, NoMethodMeansNoDecisions) {
   EXPECT_STREQ(Schedule({{0, 0.5}}).MethodName(), "trustnet");
 }
 
+TEST(TrustGate, HeightCheckFlagsAGraspFarFromEveryShownHeight) {
+  const std::vector<double> shown = {0.0162, 0.0169};  // m above the table
+  EXPECT_EQ(HeightRisk(0.0150, shown, 0.01), 0.0);      // 1.2 mm below the nearest
+  EXPECT_EQ(HeightRisk(0.0268, shown, 0.01), 0.0);      // 9.9 mm above
+  EXPECT_EQ(HeightRisk(0.0368, shown, 0.01), 1.0);      // a neighbour's height, 20 mm above
+  EXPECT_EQ(HeightRisk(0.0050, {0.0300}, 0.01), 1.0);   // far below
+  EXPECT_EQ(HeightRisk(0.0368, {}, 0.01), 0.0);         // nothing shown: no check
+  EXPECT_EQ(HeightRisk(0.0368, shown, 0.0), 0.0);       // turned off
+  TrustConfig c = Schedule({{0, 0.5}});
+  c.height_tolerance_m = -0.001;
+  EXPECT_NE(ValidateTrustConfig(c).find("height_tolerance_m"), std::string::npos);
+}
+
 TEST(TrustGate, AFileMayNameNoneOrAMethodTheAgentRuns) {
   EXPECT_EQ(AgentTrustMethodNames(),
             (std::vector<std::string>{"none", "map_value", "trustnet", "trustnet_weighted_ensemble", "contact_check"}));
