@@ -156,9 +156,9 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       reask();  // answered at the keyboard, not by speech
       return;
     case ImpasseType::kUnknownGoal: {
-      if (u.intent != language::Intent::kGoalStatement || u.objects.empty() || u.location.empty()) return reask();
+      if (u.intent != language::Intent::kGoalStatement || u.goal_object.empty() || u.location.empty()) return reask();
       const std::string rel = u.relation == "on" ? "On" : "In";
-      knowledge::Goal g{{{rel, {u.objects[0], u.location}}}};
+      knowledge::Goal g{{{rel, {u.goal_object, u.location}}}};
       std::map<std::string, std::string> bind;
       if (request_ && !request_->args.empty()) bind["?obj"] = request_->args[0];
       const knowledge::Goal general = knowledge::Generalise(g, bind);

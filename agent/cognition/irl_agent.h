@@ -199,6 +199,12 @@ class IrlAgent : public SkillContext {
   std::optional<language::ParsedUtterance> Understand(const io::Speech& s, double now, io::AgentOutput& out);
   void AskTargeted(double now, io::AgentOutput& out);
   bool AnswersPending(const language::ParsedUtterance& u) const;  // a complete answer to pending_
+  // A request for a known skill or task with as many arguments as it has parameters (fewer:
+  // IncompleteRequest, "give" with its object lost).
+  bool CompleteRequest(const language::ParsedUtterance& u) const;
+  bool IncompleteRequest(const language::ParsedUtterance& u) const;
+  // Some object in view has no word yet: a word outside the vocabulary may name it.
+  bool MayNameNewObject() const;
   void GiveUpUnderstanding(double now, io::AgentOutput& out);
   // Word learning (word_learning.cc): the vocabulary is the prior one plus the words of the
   // semantic memory; a request with words outside it is held while the agent asks about them.
@@ -328,6 +334,7 @@ class IrlAgent : public SkillContext {
   // A request heard with words outside the vocabulary, held while the agent asks about them.
   std::optional<std::string> held_;
   int word_denials_ = 0;  // "no, I said ..." in a row: the words asked about were misheard
+  std::set<std::string> misheard_;  // words a person denied saying: never taken for new words
   std::deque<Request> queue_;
   std::optional<Request> request_;
   std::unique_ptr<bt::NodeRegistry> registry_;

@@ -16,9 +16,24 @@
 //   4. then it gives up politely: the request (running, or the one being said) ends unachieved.
 //
 // Before all of it: a confident request with words outside the vocabulary is taken as it is
-// (its new words are asked about, word_learning.cc), an answer to a question about a word is
-// parsed open (it may teach new words), and "no, I said ..." to such a question drops what
-// was misheard and hears the rest as the request (at most kMaxWordDenials in a row).
+// (its new words are asked about, word_learning.cc) unless the context says they were misheard:
+// one of them was denied before ("no, I said ..."), or its task is known and every object in
+// view already has a word, so the word cannot name a new one; an answer to a question about a
+// word is parsed open (it may teach new words), and "no, I said ..." to such a question drops
+// what was misheard (remembered: that word is never taken for a new one) and hears the rest as
+// the request (at most kMaxWordDenials in a row).
+//
+// The dialogue context also weighs the STT confidence (ParserOptions): a hearing below
+// min_confidence, but at least context_min_confidence, is taken when its words in the
+// vocabulary make what the agent expects: a complete answer to the question just asked
+// (AnswersPending), or, with no question, a complete request of known words (a known skill or
+// task with all its arguments). The words outside the vocabulary around them are dropped. A
+// take-back ("no, not there", "stop", "you are wrong", "that is not the ...": repair.cc) is
+// never taken this way. The other way round, a parse that does not make what is expected is
+// not taken even when confident: an answer parsed open with words outside the vocabulary that
+// does not answer (a goal statement whose marker was lost), and a request of a known task
+// with fewer arguments than it takes ("give", its object dropped), are repaired like a hearing
+// not understood.
 //
 // A person's reply to a targeted question is heard as one more hearing: the one word fills
 // its position if it is in the vocabulary (sure if heard with confidence, else doubtful);
@@ -37,11 +52,27 @@ constexpr int kMaxRepeats = 2;   // requests to repeat one utterance
 constexpr int kMaxTargeted = 3;  // targeted questions on one utterance, then give up
 constexpr int kMaxWordDenials = 3;  // "no, I said ..." in a row to questions about words, then give up
 
+// The words of a take-back (repair.cc): such a hearing is never taken on context alone.
+bool LooksLikeRepair(const std::vector<std::string>& words) {
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    if (w == "stop" || w == "halt" || w == "there" || w == "wrong") return true;
+    if (w == "not" && i + 1 < words.size() && words[i + 1] == "the") return true;  // "that is not the W"
+  }
+  return false;
+}
+
 }  // namespace
 
 std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& s, double now, io::AgentOutput& out) {
   const double min_conf = config_.parser.min_confidence;
+  const double floor_conf = config_.parser.context_min_confidence;
   const language::UtteranceParser listening = ListeningParser();  // + the word of a pending pointing
+  // What the dialogue expects: a complete answer to the question pending, else a complete request.
+  const auto expected = [&](const language::ParsedUtterance& m) {
+    if (m.intent == language::Intent::kRepeat) return false;
+    return pending_ ? AnswersPending(m) : CompleteRequest(m) && m.unknown_words.empty();
+  };
   // An answer that teaches a word may hold new words ("a task, the goal is screwdriver in hand").
   const bool open = pending_ && (pending_->type == ImpasseType::kUnknownWord || pending_->type == ImpasseType::kUnknownGoal);
   // Merged hearings of a request may hold new words heard alike twice (hearing_merge.h), and
@@ -60,6 +91,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   if (word_question && !(repair_ && repair_->awaiting_targeted)) {
     if (const std::optional<std::string> rest = Denial(s.text)) {
       Trace({{"heard", s.text}, {"denies", pending_->about}});
+      misheard_.insert(pending_->about);
       const bool cancel = pending_->type == ImpasseType::kUnknownObject;
       pending_.reset();
       held_.reset();
@@ -105,7 +137,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     }
     if (r.merged.AllSure()) {
       language::ParsedUtterance u = parse_merged(r.merged.Text());
-      if (u.intent != language::Intent::kRepeat) {
+      if (u.intent != language::Intent::kRepeat && !(!pending_ && IncompleteRequest(u))) {
         Trace({{"understood", r.merged.Text()}, {"intent", language::IntentName(u.intent)}});
         repair_.reset();
         return u;
@@ -113,46 +145,81 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
       GiveUpUnderstanding(now, out);
       return std::nullopt;
     }
+    if (s.confidence >= floor_conf) {  // the doubtful words make what is expected
+      const std::string text = language::HeardText(r.merged, true);
+      const language::ParsedUtterance c = open ? listening.ParseOpen(text, 1.0) : listening.Parse(text, 1.0);
+      if (expected(c)) {
+        Trace({{"understood", text}, {"intent", language::IntentName(c.intent)}, {"from", "context"}});
+        repair_.reset();
+        return c;
+      }
+    }
     AskTargeted(now, out);
     return std::nullopt;
   }
   language::ParsedUtterance u = open ? listening.ParseOpen(s.text, s.confidence) : listening.Parse(s);
   Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
+  std::string reason = u.repeat_reason;
   if (u.intent != language::Intent::kRepeat) {
-    repair_.reset();
-    return u;
-  }
-  // A confident request with words outside the vocabulary: new words, or misheard ones (the
-  // questions about them tell, word_learning.cc).
-  if (!pending_ && s.confidence >= min_conf && !u.unknown_words.empty()) {
-    language::ParsedUtterance o = listening.ParseOpen(s.text, s.confidence);
-    const bool request = o.intent == language::Intent::kCommand ||
-                         (o.intent == language::Intent::kInformation && o.kind.empty());
-    if (request) {
-      Trace({{"understood", s.text}, {"intent", language::IntentName(o.intent)}, {"new_words", o.unknown_words}});
+    // Parsed, but not what is expected: an answer parsed open (it teaches a word or a goal)
+    // that does not make one, or a known task's request with an argument lost.
+    const bool question = u.intent == language::Intent::kWhy || u.intent == language::Intent::kWhat ||
+                          u.intent == language::Intent::kHow;
+    const bool partial = open && !question && !AnswersPending(u);
+    const bool incomplete = !pending_ && IncompleteRequest(u);
+    if (!partial && !incomplete) {
       repair_.reset();
-      return o;
+      return u;
+    }
+    reason = partial ? "no complete answer in the words heard" : "a request without all its arguments";
+  } else {
+    // A confident request with words outside the vocabulary: new words, or misheard ones (the
+    // questions about them tell, word_learning.cc), unless the context says misheard.
+    if (!pending_ && s.confidence >= min_conf && !u.unknown_words.empty()) {
+      language::ParsedUtterance o = listening.ParseOpen(s.text, s.confidence);
+      const bool request = o.intent == language::Intent::kCommand ||
+                           (o.intent == language::Intent::kInformation && o.kind.empty());
+      const bool denied = std::any_of(o.unknown_words.begin(), o.unknown_words.end(),
+                                      [&](const std::string& w) { return misheard_.count(w) > 0; });
+      const bool may_be_new = o.verb.empty() || MayNameNewObject();
+      if (request && !denied && may_be_new && !IncompleteRequest(o)) {
+        Trace({{"understood", s.text}, {"intent", language::IntentName(o.intent)}, {"new_words", o.unknown_words}});
+        repair_.reset();
+        return o;
+      }
+      if (request) reason = denied ? "a word denied before" : "a word outside the vocabulary, every object in view known";
+    }
+    // Heard below the confidence threshold: taken if its known words make what is expected.
+    if (s.confidence < min_conf && s.confidence >= floor_conf && !LooksLikeRepair(language::Lexicon::Words(s.text))) {
+      const language::ParsedUtterance c = open ? listening.ParseOpen(s.text, 1.0) : listening.Parse(s.text, 1.0);
+      if (expected(c)) {
+        Trace({{"understood", s.text}, {"intent", language::IntentName(c.intent)}, {"from", "context"}});
+        repair_.reset();
+        return c;
+      }
     }
   }
   if (!repair_) repair_.emplace(SpeechRepair{});
   SpeechRepair& r = *repair_;
   r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
-  r.merged = language::MergeHearings(listening.lexicon(), r.hearings, min_conf);
-  if (pending_) {
-    std::string sure;
-    for (std::size_t i = 0; i < r.merged.words.size(); ++i) {
-      if (r.merged.grades[i] == language::SlotGrade::kSure) sure += (sure.empty() ? "" : " ") + r.merged.words[i];
-    }
-    language::ParsedUtterance m = open ? listening.ParseOpen(sure, 1.0) : listening.Parse(sure, 1.0);
-    if (AnswersPending(m)) {
-      Trace({{"understood", sure}, {"intent", language::IntentName(m.intent)}, {"from", "sure words"}});
+  r.merged = language::MergeHearings(listening.lexicon(), r.hearings, min_conf, floor_conf);
+  // The sure words alone, then with the doubtful ones, may make what is expected.
+  const bool repair_words = LooksLikeRepair(language::Lexicon::Words(s.text));
+  for (const bool with_doubtful : {false, true}) {
+    if (with_doubtful && repair_words) break;
+    const std::string text = language::HeardText(r.merged, with_doubtful);
+    if (text.empty()) continue;
+    const language::ParsedUtterance m = open ? listening.ParseOpen(text, 1.0) : listening.Parse(text, 1.0);
+    if (expected(m) && (pending_ || m.unknown_words.empty())) {
+      Trace({{"understood", text}, {"intent", language::IntentName(m.intent)},
+             {"from", with_doubtful ? "context" : "sure words"}});
       repair_.reset();
       return m;
     }
   }
   if (r.hearings.size() > 1 && r.merged.AllSure()) {
     language::ParsedUtterance m = parse_merged(r.merged.Text());
-    if (m.intent != language::Intent::kRepeat) {
+    if (m.intent != language::Intent::kRepeat && !(!pending_ && IncompleteRequest(m))) {
       Trace({{"understood", r.merged.Text()}, {"intent", language::IntentName(m.intent)}});
       repair_.reset();
       return m;
@@ -160,7 +227,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   }
   if (r.repeats_asked < kMaxRepeats) {
     ++r.repeats_asked;
-    Ask(ImpasseType::kUnclearSpeech, u.repeat_reason, now, out);
+    Ask(ImpasseType::kUnclearSpeech, reason, now, out);
     return std::nullopt;
   }
   AskTargeted(now, out);
@@ -171,8 +238,9 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
   if (!pending_) return false;
   using language::Intent;
   switch (pending_->type) {
-    case ImpasseType::kUnknownGoal:
-      return u.intent == Intent::kGoalStatement;
+    case ImpasseType::kUnknownGoal:  // the goal of the request's object ("the goal is screwdriver in hand")
+      return u.intent == Intent::kGoalStatement &&
+             (!request_ || request_->args.empty() || u.goal_object == request_->args[0]);
     case ImpasseType::kUnknownProcedureStep: {
       // A known skill with as many arguments as it has parameters ("pickup screwdriver").
       const memory::SkillRecord* s = procedural_.Find(u.verb);
@@ -184,8 +252,13 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
     case ImpasseType::kMissingAffordance:
     case ImpasseType::kUncertainPrediction:
       return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes;
-    case ImpasseType::kUnknownWord:  // "a task, the goal is ...", the goal alone, "an object, ..."
-      return (!u.kind.empty() && u.intent != Intent::kRepeat) || u.intent == Intent::kGoalStatement;
+    case ImpasseType::kUnknownWord: {  // "a task, the goal is ...", the goal alone, "a task", "an object, ..."
+      if (u.intent == Intent::kGoalStatement) return true;
+      if (u.intent == Intent::kRepeat || u.kind.empty()) return false;
+      // "a task" with words of a goal that do not make one: its goal was misheard.
+      const bool goal_words = !u.relation.empty() || !u.location.empty() || !u.objects.empty();
+      return u.kind != "task" || !goal_words;
+    }
     case ImpasseType::kSynonym:
       return u.intent == Intent::kYes || u.intent == Intent::kNo;
     case ImpasseType::kContradiction: {  // "this is the wrench" (or the recognised word)
@@ -202,6 +275,32 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
       return false;
   }
   return false;
+}
+
+namespace {
+
+// The arguments of a command as HearRequest takes them: its objects, else its location.
+std::size_t RequestArgs(const language::ParsedUtterance& u) {
+  return !u.objects.empty() ? u.objects.size() : u.location.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+bool IrlAgent::CompleteRequest(const language::ParsedUtterance& u) const {
+  if (u.intent != language::Intent::kCommand || u.verb.empty()) return false;
+  const memory::SkillRecord* s = procedural_.Find(u.verb);
+  return s && RequestArgs(u) == s->params.size();
+}
+
+bool IrlAgent::IncompleteRequest(const language::ParsedUtterance& u) const {
+  if (u.intent != language::Intent::kCommand || u.verb.empty()) return false;
+  const memory::SkillRecord* s = procedural_.Find(u.verb);
+  return s && RequestArgs(u) < s->params.size();
+}
+
+bool IrlAgent::MayNameNewObject() const {
+  if (scene_.empty()) return true;  // nothing seen yet: it may be anything
+  return std::any_of(scene_.begin(), scene_.end(), [](const SceneObject& o) { return o.word.empty(); });
 }
 
 void IrlAgent::AskTargeted(double now, io::AgentOutput& out) {

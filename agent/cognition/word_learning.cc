@@ -16,6 +16,11 @@
 //   - "no, I said give screwdriver" to a question about a word (unknown_word, unknown_object):
 //     the word was misheard; the request asked about is dropped and the words after the
 //     denial are heard as the request. At most three in a row (speech_repair.cc), then it gives up.
+//     The denied word is remembered as a mishearing: never again taken for a new word.
+//   - with a known task word, a word outside the vocabulary is taken for a new object word only
+//     while some object in view has no word (speech_repair.cc); else it was misheard;
+//   - a held request that lost its object ("give"), once its task word is taught with a goal,
+//     takes the object the goal was stated with ("a task, the goal is screwdriver in hand").
 //   - "this is the wrench" pointing at an object the agent recognises as the screwdriver
 //     (its appearance within the recognition threshold of the screwdriver's model, and nearer
 //     to it than to any model of "wrench"): speech and gesture disagree, nothing is learned;
@@ -104,6 +109,14 @@ void IrlAgent::HearRequest(const language::ParsedUtterance& u, double now, io::A
     held_ = u.text;
     Trace({{"held", u.text}, {"unknown_words", u.unknown_words}});
     Ask(ImpasseType::kUnknownWord, u.unknown_words[0], now, out);
+    return;
+  }
+  // An answer with no question pending ("not here", "yes", "by the handle"): a late repeat of
+  // an answer already taken. Nothing to do, nothing to ask.
+  const bool answer_only = u.intent == language::Intent::kYes || u.intent == language::Intent::kNo ||
+                           (u.intent == language::Intent::kInformation && u.objects.empty() && u.unknown_words.empty());
+  if (answer_only) {
+    Trace({{"ignored", u.text}, {"intent", language::IntentName(u.intent)}});
     return;
   }
   Ask(ImpasseType::kUnclearSpeech, "not a request", now, out);
@@ -278,8 +291,8 @@ void IrlAgent::HandleWordAnswer(const language::ParsedUtterance& u, double now, 
     std::optional<knowledge::Goal> general;
     std::string object;
     if (u.intent == language::Intent::kGoalStatement) {
-      if (u.objects.empty() || u.location.empty()) return reask();
-      object = u.objects[0];
+      if (u.goal_object.empty() || u.location.empty()) return reask();
+      object = u.goal_object;
       const knowledge::Goal g{{{u.relation == "on" ? "On" : "In", {object, u.location}}}};
       general = knowledge::Generalise(g, {{"?obj", object}});
       for (const memory::Concept& c : semantic_.concepts()) {
@@ -293,6 +306,8 @@ void IrlAgent::HandleWordAnswer(const language::ParsedUtterance& u, double now, 
       }
     }
     LearnTask(word, general, object, now, out);
+    // The held request lost its object ("give"): it is the one its goal was stated with.
+    if (held_ && !object.empty() && IncompleteRequest(parser_.ParseOpen(*held_, 1.0))) *held_ += " " + object;
   } else if (u.kind == "object") {
     const SceneObject* o = PointedObject();
     if (!o) {

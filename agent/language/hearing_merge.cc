@@ -1,5 +1,6 @@
 #include "agent/language/hearing_merge.h"
 
+#include <cmath>
 #include <map>
 
 namespace irl::agent::language {
@@ -34,7 +35,17 @@ std::string MergedHearing::Text() const {
   return t;
 }
 
-MergedHearing MergeHearings(const Lexicon& lexicon, const std::vector<Hearing>& hearings, double min_confidence) {
+std::string HeardText(const MergedHearing& m, bool with_doubtful) {
+  std::string t;
+  for (std::size_t i = 0; i < m.words.size(); ++i) {
+    const bool take = m.grades[i] == SlotGrade::kSure || (with_doubtful && m.grades[i] == SlotGrade::kDoubtful);
+    if (take && !m.words[i].empty()) t += (t.empty() ? "" : " ") + m.words[i];
+  }
+  return t;
+}
+
+MergedHearing MergeHearings(const Lexicon& lexicon, const std::vector<Hearing>& hearings, double min_confidence,
+                            double floor_confidence) {
   MergedHearing m;
   if (hearings.empty()) return m;
   const std::size_t n = hearings.back().words.size();
@@ -49,7 +60,7 @@ MergedHearing MergeHearings(const Lexicon& lexicon, const std::vector<Hearing>& 
       ++votes[w];
       if (!lexicon.KnowsWord(w)) continue;  // a word outside the vocabulary is sure only heard twice
       if (h.confidence >= min_confidence) confident = w;  // the latest confident hearing wins
-      else doubtful = w;
+      else if (h.confidence >= floor_confidence || (std::isnan(h.confidence) && floor_confidence <= 0.0)) doubtful = w;
     }
     std::string agreed;
     for (const auto& [w, v] : votes) {

@@ -41,7 +41,13 @@ struct MergedHearing {
 };
 
 // Merges the hearings (oldest first; the latest sets the number of positions). A hearing
-// with a confidence below `min_confidence` (or NaN) counts as doubtful.
-MergedHearing MergeHearings(const Lexicon& lexicon, const std::vector<Hearing>& hearings, double min_confidence);
+// with a confidence below `min_confidence` (or NaN) counts as doubtful; one below
+// `floor_confidence` gives no doubtful word (its words still count in the votes; NaN gives
+// doubtful words only with a floor of 0).
+MergedHearing MergeHearings(const Lexicon& lexicon, const std::vector<Hearing>& hearings, double min_confidence,
+                            double floor_confidence = 0.0);
+
+// The words of the merged hearing that are sure or doubtful, in order ("" if none).
+std::string HeardText(const MergedHearing& m, bool with_doubtful);
 
 }  // namespace irl::agent::language

@@ -84,8 +84,12 @@ ParsedUtterance UtteranceParser::ParseTokens(const std::string& text, double con
         else p.objects.push_back(e.lemma);
         break;
       case PartOfSpeech::kPreposition:
-        if (e.lemma == "by") after_by = true;
-        else if (p.relation.empty()) p.relation = e.lemma;
+        if (e.lemma == "by") {
+          after_by = true;
+        } else if (p.relation.empty()) {
+          p.relation = e.lemma;
+          if (!p.objects.empty()) p.goal_object = p.objects.back();
+        }
         break;
       case PartOfSpeech::kYes: yes = true; break;
       case PartOfSpeech::kNo: no = true; break;
@@ -107,6 +111,7 @@ ParsedUtterance UtteranceParser::ParseTokens(const std::string& text, double con
       p.repeat_reason = "a goal needs an object, a relation and a location (\"the goal is screwdriver in hand\")";
     } else {
       p.intent = Intent::kGoalStatement;
+      if (p.goal_object.empty()) p.goal_object = p.objects[0];
     }
   } else if (!p.verb.empty()) {
     p.intent = Intent::kCommand;

@@ -43,6 +43,9 @@ struct ParsedUtterance {
   Intent intent = Intent::kRepeat;
   std::string verb;                  // lemma: give, pickup, putin, look, stop
   std::vector<std::string> objects;  // object lemmas in order
+  // A goal statement's object: the object word just before the relation ("the goal is
+  // screwdriver in hand"; "the goal crew screwdriver in hand": screwdriver), else the first.
+  std::string goal_object;
   std::string relation;              // preposition lemma: in, on
   std::string location;              // hand, table
   std::string side;                  // left, right (a hand side or a dominant hand)
@@ -56,6 +59,10 @@ struct ParsedUtterance {
 
 struct ParserOptions {
   double min_confidence = 0.6;  // below this the agent asks to repeat (STT confidence)
+  // Below min_confidence but at least this, a hearing is still taken when its words in the
+  // vocabulary make what the dialogue expects (a complete answer to the question just asked,
+  // or a complete request of known words: agent/cognition/speech_repair.cc). Below it, never.
+  double context_min_confidence = 0.4;
 };
 
 class UtteranceParser {

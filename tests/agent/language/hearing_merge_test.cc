@@ -75,5 +75,29 @@ TEST(HearingMerge, WordsOfMultiWordEntriesAreKnown) {
   EXPECT_EQ(Lexicon::Words("Give, the Wrench!"), (std::vector<std::string>{"give", "the", "wrench"}));
 }
 
+TEST(HearingMerge, BelowTheFloorAHearingGivesNoDoubtfulWord) {
+  const Lexicon l = TaughtLexicon();
+  const MergedHearing above = MergeHearings(l, {H("give crew", 0.5)}, kMin, 0.4);
+  EXPECT_EQ(above.grades[0], SlotGrade::kDoubtful);
+  EXPECT_EQ(above.grades[1], SlotGrade::kLost);
+  const MergedHearing below = MergeHearings(l, {H("give crew", 0.3)}, kMin, 0.4);
+  EXPECT_EQ(below.grades[0], SlotGrade::kLost);
+  // Its words still vote: two hearings below the floor that agree are sure.
+  const MergedHearing agree = MergeHearings(l, {H("give wrench", 0.3), H("give wrench", 0.35)}, kMin, 0.4);
+  EXPECT_TRUE(agree.AllSure());
+  // NaN is doubtful only without a floor.
+  EXPECT_EQ(MergeHearings(l, {H("give", std::nan(""))}, kMin, 0.4).grades[0], SlotGrade::kLost);
+  EXPECT_EQ(MergeHearings(l, {H("give", std::nan(""))}, kMin).grades[0], SlotGrade::kDoubtful);
+}
+
+TEST(HearingMerge, HeardTextTakesTheSureWordsThenTheDoubtfulOnes) {
+  const Lexicon l = TaughtLexicon();
+  // "give" sure in the first hearing, "screwdriver" doubtful in the second (below 0.6), "crew" lost.
+  const MergedHearing m = MergeHearings(l, {H("give crew river", 0.9), H("drive screwdriver french", 0.5)}, kMin, 0.4);
+  EXPECT_EQ(HeardText(m, false), "give");
+  EXPECT_EQ(HeardText(m, true), "give screwdriver");
+  EXPECT_EQ(HeardText(MergedHearing{}, true), "");
+}
+
 }  // namespace
 }  // namespace irl::agent::language

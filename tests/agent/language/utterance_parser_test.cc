@@ -131,6 +131,18 @@ TEST(OpenParse, KeepsNewWordsWhereTheyStand) {
   EXPECT_EQ(prior.ParseOpen("deliver screwdriver", 0.3).intent, Intent::kRepeat);
 }
 
+TEST(OpenParse, TheGoalObjectIsTheWordBeforeTheRelation) {
+  const UtteranceParser prior(PriorLexicon());
+  // "is" misheard as "gift": two new words stand before the relation; the goal's object is the
+  // one next to it, not the misheard word.
+  const ParsedUtterance misheard = prior.ParseOpen("a task, the goal gift screwdriver in hand");
+  ASSERT_EQ(misheard.intent, Intent::kGoalStatement);
+  EXPECT_EQ(misheard.objects, (std::vector<std::string>{"gift", "screwdriver"}));
+  EXPECT_EQ(misheard.goal_object, "screwdriver");
+  EXPECT_EQ(prior.ParseOpen("the goal is screwdriver in hand").goal_object, "screwdriver");
+  EXPECT_EQ(prior.ParseOpen("give screwdriver").goal_object, "");  // no relation, no goal object
+}
+
 TEST_F(Parser, GoalStatement) {
   for (const char* text : {"the goal is screwdriver in hand", "The goal is the screwdriver in my hand.",
                            "goal: screwdriver in hand"}) {
@@ -138,6 +150,7 @@ TEST_F(Parser, GoalStatement) {
     ASSERT_EQ(p.intent, Intent::kGoalStatement) << text << ": " << p.repeat_reason;
     ASSERT_EQ(p.objects.size(), 1u);
     EXPECT_EQ(p.objects[0], "screwdriver");
+    EXPECT_EQ(p.goal_object, "screwdriver");
     EXPECT_EQ(p.relation, "in");
     EXPECT_EQ(p.location, "hand");
   }
