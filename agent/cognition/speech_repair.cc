@@ -30,10 +30,11 @@
 // task with all its arguments). The words outside the vocabulary around them are dropped. A
 // take-back ("no, not there", "stop", "you are wrong", "that is not the ...": repair.cc) is
 // never taken this way. The other way round, a parse that does not make what is expected is
-// not taken even when confident: an answer parsed open with words outside the vocabulary that
-// does not answer (a goal statement whose marker was lost), and a request of a known task
-// with fewer arguments than it takes ("give", its object dropped), are repaired like a hearing
-// not understood.
+// not taken even when confident: an answer parsed open (to "is it a task or an object?" or
+// "what is the goal?") that does not answer (a goal statement whose marker was lost, a goal of
+// another object than the request's), and a request of a known task with fewer arguments than
+// it takes ("give", its object dropped), are repaired like a hearing not understood. With no
+// question pending, a late answer ("not here", "yes") is ignored (word_learning.cc).
 //
 // A person's reply to a targeted question is heard as one more hearing: the one word fills
 // its position if it is in the vocabulary (sure if heard with confidence, else doubtful);

@@ -100,6 +100,12 @@ void IrlAgent::HearRequest(const language::ParsedUtterance& u, double now, io::A
     r.args = u.objects;
     if (r.args.empty() && !u.location.empty()) r.args.push_back(u.location);
     r.human_key = CurrentHumanKey();
+    // Heard again (a misheard word denied with the request repeated) while it runs or waits: once.
+    const auto same = [&](const Request& o) { return o.task == r.task && o.args == r.args && o.human_key == r.human_key; };
+    if ((request_ && same(*request_)) || std::any_of(queue_.begin(), queue_.end(), same)) {
+      Trace({{"request_again", ToString(r)}});
+      return;
+    }
     queue_.push_back(r);
     last_request_text_ = u.text;
     Trace({{"request", ToString(r)}});
