@@ -18,7 +18,8 @@
 // Before all of it: a confident request with words outside the vocabulary is taken as it is
 // (its new words are asked about, word_learning.cc) unless the context says they were misheard:
 // one of them was denied before ("no, I said ..."), or its task is known and every object in
-// view already has a word, so the word cannot name a new one; an answer to a question about a
+// view already has a word, so the word cannot name a new one, or it has more arguments than
+// its task takes; an answer to a question about a
 // word is parsed open (it may teach new words), and "no, I said ..." to such a question drops
 // what was misheard (remembered: that word is never taken for a new one) and hears the rest as
 // the request (at most kMaxWordDenials in a row).
@@ -30,10 +31,12 @@
 // task with all its arguments). The words outside the vocabulary around them are dropped. A
 // take-back ("no, not there", "stop", "you are wrong", "that is not the ...": repair.cc) is
 // never taken this way. The other way round, a parse that does not make what is expected is
-// not taken even when confident: an answer parsed open (to "is it a task or an object?" or
-// "what is the goal?") that does not answer (a goal statement whose marker was lost, a goal of
-// another object than the request's), and a request of a known task with fewer arguments than
-// it takes ("give", its object dropped), are repaired like a hearing not understood. With no
+// not taken even when confident: an answer that is not a complete one to the question pending
+// (a goal statement whose marker was lost, a goal of another object than the request's, a
+// step without its argument, "putin"; a reply to "please point at the X" that holds a task
+// word), and a request of a known task with fewer arguments than it takes ("give", its object
+// dropped), are repaired like a hearing not understood (the question pending about who the
+// person is excepted: it is answered at the keyboard). With no
 // question pending, a late answer ("not here", "yes") is ignored (word_learning.cc).
 //
 // A person's reply to a targeted question is heard as one more hearing: the one word fills
@@ -162,11 +165,11 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
   std::string reason = u.repeat_reason;
   if (u.intent != language::Intent::kRepeat) {
-    // Parsed, but not what is expected: an answer parsed open (it teaches a word or a goal)
-    // that does not make one, or a known task's request with an argument lost.
+    // Parsed, but not what is expected: no complete answer to the question pending ("putin"
+    // as the next step, its location lost), or a known task's request with an argument lost.
     const bool question = u.intent == language::Intent::kWhy || u.intent == language::Intent::kWhat ||
                           u.intent == language::Intent::kHow;
-    const bool partial = open && !question && !AnswersPending(u);
+    const bool partial = pending_ && pending_->type != ImpasseType::kUnknownHuman && !question && !AnswersPending(u);
     const bool incomplete = !pending_ && IncompleteRequest(u);
     if (!partial && !incomplete) {
       repair_.reset();
@@ -182,8 +185,9 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
                            (o.intent == language::Intent::kInformation && o.kind.empty());
       const bool denied = std::any_of(o.unknown_words.begin(), o.unknown_words.end(),
                                       [&](const std::string& w) { return misheard_.count(w) > 0; });
-      const bool may_be_new = o.verb.empty() || MayNameNewObject();
-      if (request && !denied && may_be_new && !IncompleteRequest(o)) {
+      // With a known task: as many arguments as it takes (one more is a misheard word).
+      const bool may_be_new = o.verb.empty() || (MayNameNewObject() && CompleteRequest(o));
+      if (request && !denied && may_be_new) {
         Trace({{"understood", s.text}, {"intent", language::IntentName(o.intent)}, {"new_words", o.unknown_words}});
         repair_.reset();
         return o;
@@ -248,8 +252,8 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
       const std::size_t args = u.objects.size() + (u.location.empty() ? 0 : 1);
       return u.intent == Intent::kCommand && s && u.verb != pending_->about && args == s->params.size();
     }
-    case ImpasseType::kUnknownObject:
-      return std::find(u.objects.begin(), u.objects.end(), pending_->about) != u.objects.end();
+    case ImpasseType::kUnknownObject:  // "this is the wrench": the word, and no request in it
+      return u.verb.empty() && std::find(u.objects.begin(), u.objects.end(), pending_->about) != u.objects.end();
     case ImpasseType::kMissingAffordance:
     case ImpasseType::kUncertainPrediction:
       return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes;

@@ -85,9 +85,20 @@ std::optional<std::string> IrlAgent::Denial(const std::string& text) const {
   if (words.empty()) return std::nullopt;
   const std::optional<language::LexicalEntry> first = parser_.lexicon().Find(words[0]);
   if (!first || first->pos != language::PartOfSpeech::kNo) return std::nullopt;
+  // The request starts after "said"; with "said" misheard, at its first known task or skill word.
   std::size_t from = 1;
   const auto said = std::find(words.begin(), words.end(), "said");
-  if (said != words.end()) from = static_cast<std::size_t>(said - words.begin()) + 1;
+  if (said != words.end()) {
+    from = static_cast<std::size_t>(said - words.begin()) + 1;
+  } else {
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      const std::optional<language::LexicalEntry> e = parser_.lexicon().Find(words[i]);
+      if (e && e->pos == language::PartOfSpeech::kVerb) {
+        from = i;
+        break;
+      }
+    }
+  }
   std::string rest;
   for (std::size_t i = from; i < words.size(); ++i) rest += (rest.empty() ? "" : " ") + words[i];
   return rest;
