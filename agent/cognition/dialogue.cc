@@ -177,7 +177,9 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       return;
     }
     case ImpasseType::kUnknownProcedureStep: {
-      if (u.intent != language::Intent::kCommand || u.verb.empty() || !procedural_.Find(u.verb) || u.verb == p.about) {
+      // A known skill with all its arguments ("putin" with its location lost is no step).
+      if (u.intent != language::Intent::kCommand || u.verb.empty() || !procedural_.Find(u.verb) || u.verb == p.about ||
+          !CompleteRequest(u)) {
         return reask();
       }
       knowledge::SkillStep step{u.verb, u.objects};
