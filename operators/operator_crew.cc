@@ -526,7 +526,9 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
       if (concurrent_said_.count(k)) continue;
       const ScriptStep& next = spec_.script[k];
       if (now_s >= step_started_s_ + next.delay_s) {
-        if (next.kind != ScriptStep::Kind::kStop) {
+        if (next.you_are_wrong) {
+          if (TickWrongDuringGrasp(k, now_s, world, state)) concurrent_said_.insert(k);
+        } else if (next.kind != ScriptStep::Kind::kStop) {
           concurrent_said_.insert(k);
           Speak(next.text, now_s, false);
         } else if (TickStop(now_s, world, state)) {

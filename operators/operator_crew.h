@@ -75,14 +75,16 @@ struct RequestRecord {
 // A scripted mistake (ScriptStep::wrong_part, wrong_word, kStop) as the person made it
 // (operators/scripted_mistakes.cc), for the testbench's grading of its repair.
 struct MistakeRecord {
-  std::string kind;          // "wrong_part" | "wrong_word" | "stop"
+  std::string kind;          // "wrong_part" | "wrong_word" | "stop" | "you_are_wrong"
   std::size_t step = 0;      // its script step
   std::string operator_id;
   std::string object;        // wrong_part, wrong_word: the object word meant
   std::string detail;        // wrong_part: the part shown; wrong_word: the word used
   double made_s = -1.0;      // when they made it (-1: the occasion never came)
   double corrected_s = -1.0; // wrong_word: when they said the correction (-1: not yet)
-  int request = -1;          // stop: the index of the request it interrupted (requests())
+  int request = -1;          // stop, a you_are_wrong during a grasp: the index of the request it
+                             // interrupted (requests())
+  bool during_grasp = false; // you_are_wrong: said while the arm executed the grasp
 };
 
 // The wrist camera's depth noise the script has switched on (ScriptStep::kSensor).
@@ -163,6 +165,9 @@ class OperatorCrew {
   void SayCorrection(const ScriptStep& s, double now_s);
   // A concurrent stop step: "stop" once the arm moves; true once said.
   bool TickStop(double now_s, const sim::World& world, const sim::SimState& state);
+  // A concurrent you_are_wrong step (script step k): "you are wrong" once the gripper reaches for
+  // the object of the request (ground truth); true once said.
+  bool TickWrongDuringGrasp(std::size_t k, double now_s, const sim::World& world, const sim::SimState& state);
   void AnswerRepair(const io::Speech& q, double now_s, const sim::World& world, const sim::SimState& state);
   // The object the person means by `word` in the current request (a wrong_word mistake: the
   // object they call so), or -1.

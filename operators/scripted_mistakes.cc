@@ -10,7 +10,11 @@
 //               request, when they point at it ("this is the <wrong word>") and when they show
 //               its grasp. A later step `corrects` says "that is not the <wrong word>, ...".
 //   you_are_wrong  they say "you are wrong" about the robot's last lesson although it was right;
-//               they teach it again when asked (as any question).
+//               they teach it again when asked (as any question). As a concurrent step of a
+//               request, they say it during the grasp: at the first tick, at least delay_s after
+//               the request started, at which the TCP is within kReachingM of the object meant
+//               (ground truth), about the lesson that grasp follows; asked to show the grasp
+//               again (a "repair" question about "missing_affordance:<object>"), they do.
 //   stop        they say "stop" at the first tick, at least delay_s after the request started,
 //               at which the arm moves (a joint faster than kMovingRadS, ground truth); asked
 //               "Shall I continue?" (a "repair" question about "stop") they say "yes".
@@ -19,12 +23,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/state_edit.h"
 #include "sim/world.h"
 
 namespace irl::operators {
 namespace {
 
 constexpr double kMovingRadS = 0.1;  // a joint this fast means the arm is moving, rad/s
+constexpr double kReachingM = 0.16;  // the TCP this near the object's origin: the gripper reaches for it, m
 
 }  // namespace
 
@@ -83,6 +89,30 @@ bool OperatorCrew::TickStop(double now_s, const sim::World& world, const sim::Si
   m.request = static_cast<int>(requests_.size()) - 1;
   mistakes_.push_back(m);
   Speak("stop", now_s, false);
+  return true;
+}
+
+bool OperatorCrew::TickWrongDuringGrasp(std::size_t k, double now_s, const sim::World& world,
+                                        const sim::SimState& state) {
+  if (requests_.empty() || requests_.back().objects.empty()) return false;
+  const int obj = ObjectIndexForWord(world, requests_.back().objects[0]);
+  if (obj < 0) return false;
+  const sim::FreePose o = sim::ObjectPose(world, state, obj);
+  const double* tcp_W = state.data()->site_xpos + 3 * world.tcp_site();
+  const double d = std::sqrt((tcp_W[0] - o[0]) * (tcp_W[0] - o[0]) + (tcp_W[1] - o[1]) * (tcp_W[1] - o[1]) +
+                             (tcp_W[2] - o[2]) * (tcp_W[2] - o[2]));
+  if (d > kReachingM) return false;
+  const ScriptStep& s = spec_.script[k];
+  MistakeRecord m;
+  m.kind = "you_are_wrong";
+  m.step = k;
+  m.operator_id = s.operator_id;
+  m.object = requests_.back().objects[0];
+  m.made_s = now_s;
+  m.request = static_cast<int>(requests_.size()) - 1;
+  m.during_grasp = true;
+  mistakes_.push_back(m);
+  Speak(s.text, now_s, false);
   return true;
 }
 

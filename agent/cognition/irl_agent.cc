@@ -128,6 +128,7 @@ void IrlAgent::StartRequest(const Request& r, double now, io::AgentOutput& out) 
   delivered_to_.clear();
   asks_.clear();
   shown_this_request_.clear();
+  regrasp_object_.clear();
   decision_.reset();
   bin_seen_empty_ = false;  // a bin is judged empty only by a look during this request
   RebuildTree();
@@ -201,7 +202,7 @@ void IrlAgent::Act(const io::Observation& obs, io::AgentOutput& out) {
     queue_.pop_front();
     StartRequest(r, now, out);
   }
-  if (!request_ || pending_ || !tree_) return;
+  if (!request_ || pending_ || !tree_ || AskRegrasp(now, out)) return;
   const bt::Status st = tree_->Tick(now);
   for (std::size_t i = recorder_seen_; i < recorder_.changes().size(); ++i) {
     Trace({{"bt", bt::ToJson(recorder_.changes()[i])}});

@@ -221,14 +221,19 @@ class IrlAgent : public SkillContext {
                          io::AgentOutput& out);
   void HandleContradiction(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
   void CancelRequest(double now);  // a misheard request: dropped without a word to the person
-  // Repair (repair.cc, docs/dialogue.md "Mistakes and repair"): "stop", "no, not there" during a
-  // grasp demonstration, "that is not the <word>[, it is the <word>]". True if `s` was one (and
+  // Repair (repair.cc, docs/dialogue.md "Mistakes and repair"): "stop", "you are wrong" during a
+  // grasp or after it, "no, not there" during a grasp demonstration, "that is not the <word>[, it is the <word>]". True if `s` was one (and
   // was handled); the other speech goes on to Understand.
   bool HearRepair(const io::Speech& s, double now, io::AgentOutput& out);
   void HandleRepairAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
   // The object word `wrong` is withdrawn from the memories; what was learned under it (the
   // appearance seen at the pointing, grasp preferences) goes to `right` if not "".
   void WithdrawObjectWord(const std::string& wrong, const std::string& right, double now, io::AgentOutput& out);
+  // The grasp preference (human, object) is withdrawn from the memories.
+  void WithdrawGrasp(const std::string& human, const std::string& object, double now);
+  // A grasp rejected while it ran is asked for again once the arm is back at the observation
+  // pose with a fresh scene; true while that question is still to come (the tree waits).
+  bool AskRegrasp(double now, io::AgentOutput& out);
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);
   void RebuildTree();
@@ -343,6 +348,7 @@ class IrlAgent : public SkillContext {
   std::string delivered_to_;       // where the last released object went ("" after a pickup)
   std::string last_grasp_part_;    // the part word of the affordance used by the last grasp
   std::string last_grasp_human_;
+  std::string regrasp_object_;     // a grasp rejected while it ran, to be shown again ("" if none)
 
   int action_stage_ = 0;           // progress inside a multi-tick action
   Eigen::Vector3d target_B_{0, 0, 0};  // MoveTo target (TCP), m

@@ -18,6 +18,12 @@
 //                          what was learned under it (the appearance of the object pointed at,
 //                          the grasp preferences of it) is learned as V. No question: nothing is
 //                          missing; a later request for W asks to point at it again.
+//   "you are wrong" while the arm executes a grasp: the motor program stops (as for "stop"),
+//                          the tree is halted, the grasp preference of the person for the
+//                          object of the request is withdrawn, the arm, once braked to rest,
+//                          goes back to the observation pose, and from there the agent asks for the grasp again
+//                          (repair, about "missing_affordance:<object>"); once shown, the tree
+//                          runs from its root and grasps as shown.
 //   "you are wrong" with no request under way: the last lesson (the last grasp preference
 //                          learned, or the last object word) is withdrawn; the next request
 //                          that needs it asks for it again, as for anything not known.
@@ -70,6 +76,24 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
     pending_ = keep;  // the demonstration goes on, without the area taken back
     return true;
   }
+  if (!pending_ && request_ && u.intent == language::Intent::kNo && said("you") && said("wrong") &&
+      motor_->Busy() && last_motion_ == "grasp" && !request_->args.empty()) {
+    const std::string object = request_->args[0];  // the object of the grasp under way
+    Trace({{"heard", s.text}, {"repair", "grasp under way rejected"}, {"object", object}});
+    motor_->Stop(last_obs_);
+    stopping_ = true;
+    if (tree_) tree_->Halt();
+    stopping_ = false;
+    WithdrawGrasp(last_grasp_human_, object, now);
+    if (last_lesson_ && last_lesson_->human == last_grasp_human_ && last_lesson_->object == object) last_lesson_.reset();
+    shown_this_request_.erase(object);
+    Say("I see, I stop and forget how you showed me to take the " + object + ".", "say", now, out);
+    last_motion_ = "stopped";
+    scene_fresh_ = false;
+    regrasp_object_ = object;
+    RebuildTree();
+    return true;
+  }
   if (!pending_ && !request_ && u.intent == language::Intent::kNo && said("you") && said("wrong")) {
     Trace({{"heard", s.text}, {"repair", "last lesson withdrawn"}});
     if (!last_lesson_) {
@@ -82,12 +106,7 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
       WithdrawObjectWord(l.object, "", now, out);
       return true;
     }
-    perceptual_.ForgetAffordance(l.human, l.object);
-    networks_.erase({l.human, l.object});
-    estimators_.erase({l.human, l.object});
-    part_words_.erase({l.human, l.object});
-    learned_.push_back({{"kind", "withdrawn"}, {"human", l.human}, {"affordance", l.object}, {"time_s", now}});
-    Trace({{"memory", "perceptual"}, {"withdraw", "affordance (" + l.human + ", " + l.object + ")"}});
+    WithdrawGrasp(l.human, l.object, now);
     Say("I see, I forget how you showed me to take the " + l.object + ". Please show me again when I need it.", "say",
         now, out);
     return true;
@@ -102,6 +121,37 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
     return true;
   }
   return false;
+}
+
+void IrlAgent::WithdrawGrasp(const std::string& human, const std::string& object, double now) {
+  perceptual_.ForgetAffordance(human, object);
+  networks_.erase({human, object});
+  estimators_.erase({human, object});
+  part_words_.erase({human, object});
+  learned_.push_back({{"kind", "withdrawn"}, {"human", human}, {"affordance", object}, {"time_s", now}});
+  Trace({{"memory", "perceptual"}, {"withdraw", "affordance (" + human + ", " + object + ")"}});
+}
+
+bool IrlAgent::AskRegrasp(double now, io::AgentOutput& out) {
+  if (regrasp_object_.empty()) return false;
+  if (motor_->Braking()) return true;
+  if (last_motion_ == "stopped") {  // at rest: back to where demonstrations are watched
+    motor_->MoveJoints(q_observation_, last_obs_, "to_observation");
+    last_motion_ = "to_observation";
+    scene_fresh_ = false;
+    return true;
+  }
+  if (!AtObservation() || !scene_fresh_) return true;
+  Pending p;
+  p.type = ImpasseType::kMissingAffordance;
+  p.about = regrasp_object_;
+  p.asked_s = now;
+  regrasp_object_.clear();
+  Trace({{"impasse", ImpasseName(p.type)}, {"about", p.about}, {"repair", "grasp rejected"}});
+  Ask(ImpasseType::kRepair, std::string(ImpasseName(p.type)) + ":" + p.about, now, out);
+  pending_ = p;  // the demonstration of the grasp, asked as a repair
+  pending_->asked_s = now;
+  return true;
 }
 
 void IrlAgent::HandleRepairAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out) {

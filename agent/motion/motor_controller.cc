@@ -17,6 +17,7 @@ void MotorController::Hold(const io::Observation& obs) {
   command_.gripper_closing = 0.0;
   program_ = Program::kIdle;
   label_ = "idle";
+  braking_ = false;
 }
 
 void MotorController::MoveJoints(const io::JointVector& q_target, const io::Observation& obs,
@@ -24,6 +25,7 @@ void MotorController::MoveJoints(const io::JointVector& q_target, const io::Obse
   trajectory_ = JointTrajectory(command_.position, model_.Clamp(q_target), model_.VelocityLimits(),
                                 options_.joint_move);
   program_ = Program::kJoints;
+  braking_ = false;
   label_ = label;
   start_s_ = obs.time_s;
   failed_ = false;
@@ -48,6 +50,7 @@ void MotorController::Grasp(const io::Grasp& grasp, const io::Observation& obs) 
   failure_.clear();
   grasp_.Start(grasp, obs, command_.position);
   program_ = Program::kGrasp;
+  braking_ = false;
   label_ = "grasp";
   start_s_ = obs.time_s;
 }
@@ -56,6 +59,7 @@ void MotorController::Gripper(double closing, const io::Observation& obs) {
   gripper_from_ = command_.gripper_closing;
   gripper_to_ = std::clamp(closing, 0.0, 1.0);
   program_ = Program::kGripper;
+  braking_ = false;
   label_ = closing > 0.5 ? "close_gripper" : "open_gripper";
   start_s_ = obs.time_s;
   failed_ = false;
@@ -63,10 +67,17 @@ void MotorController::Gripper(double closing, const io::Observation& obs) {
 }
 
 void MotorController::Stop(const io::Observation& obs) {
-  command_.position = model_.Clamp(obs.joints.position);
   program_ = Program::kIdle;
   label_ = "stopped";
   grasp_report_.reset();
+  Brake(obs);  // the target of the program under way is dropped at once
+}
+
+void MotorController::Brake(const io::Observation& obs) {
+  double fastest = 0.0;
+  for (double v : obs.joints.velocity) fastest = std::max(fastest, std::abs(v));
+  command_.position = model_.Clamp(obs.joints.position);
+  braking_ = fastest >= options_.brake_rest_rad_s;
 }
 
 bool MotorController::Settled(const io::Observation& obs) const {
@@ -77,6 +88,7 @@ io::ArmCommand MotorController::Tick(const io::Observation& obs) {
   const double t = obs.time_s - start_s_;
   switch (program_) {
     case Program::kIdle:
+      if (braking_) Brake(obs);
       break;
     case Program::kJoints:
       command_.position = trajectory_.Sample(t).position;

@@ -25,6 +25,9 @@ struct MotorOptions {
   double gripper_ramp_s = 0.5;           // open / close ramps
   double gripper_wait_s = 0.3;           // after a ramp
   geometry::IkOptions ik;
+  // The brake after Stop: on every tick until every joint is slower than this, the held target is
+  // re-latched at the measured joints.
+  double brake_rest_rad_s = 0.005;
 };
 
 class MotorController {
@@ -38,9 +41,14 @@ class MotorController {
   bool MoveTcp(const Eigen::Isometry3d& X_BT, const io::Observation& obs, const std::string& label);
   void Grasp(const io::Grasp& grasp, const io::Observation& obs);
   void Gripper(double closing, const io::Observation& obs);  // 0 open .. 1 closed
-  // Ends the program under way at once: the measured joints become the held target (the
-  // gripper keeps its command), no report; the arm's position loop brakes it to rest.
+  // Ends the program under way at once (no report; the gripper keeps its command) and brakes:
+  // the held target is the measured joints, re-latched on every tick while any joint is faster
+  // than MotorOptions::brake_rest_rad_s, then held. The position servos thus act as dampers,
+  // braking at up to their torque limits, and the arm comes to rest where it stopped, without
+  // being pulled back to where "stop" was heard. Busy() is false at once; a new program ends
+  // the brake.
   void Stop(const io::Observation& obs);
+  bool Braking() const { return braking_; }
 
   io::ArmCommand Tick(const io::Observation& obs);
   bool Busy() const { return program_ != Program::kIdle; }
@@ -57,6 +65,7 @@ class MotorController {
  private:
   enum class Program { kIdle, kJoints, kGrasp, kGripper };
   bool Settled(const io::Observation& obs) const;
+  void Brake(const io::Observation& obs);  // one tick of the brake (Stop)
 
   const geometry::RobotModel& model_;
   MotorOptions options_;
@@ -67,6 +76,7 @@ class MotorController {
   JointTrajectory trajectory_;
   double gripper_from_ = 0.0, gripper_to_ = 0.0;
   io::ArmCommand command_;
+  bool braking_ = false;
   bool failed_ = false;
   std::string failure_;
   std::optional<io::GraspReport> grasp_report_;

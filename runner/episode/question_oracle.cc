@@ -27,6 +27,10 @@ OracleCount OracleMinimumQuestions(const operators::InteractionSpec& spec, const
       add("repair");  // "Shall I continue?"
       continue;
     }
+    if (s.kind == operators::ScriptStep::Kind::kSay && s.you_are_wrong && s.concurrent) {
+      add("repair");  // said during the grasp: the grasp is asked again at once, and shown again
+      continue;
+    }
     if (s.kind == operators::ScriptStep::Kind::kSay && s.you_are_wrong) {
       // The robot withdraws its last lesson: taught again when next needed.
       if (last_lesson.first == "grasp") k.grasps.erase(last_grasp);

@@ -15,7 +15,7 @@ void RepairGrader::Observe(double now_s, const io::JointVector& velocity,
   for (double v : velocity) fastest = std::max(fastest, std::abs(v));
   for (std::size_t i = 0; i < mistakes.size(); ++i) {
     const operators::MistakeRecord& m = mistakes[i];
-    if (m.kind != "stop" || m.made_s < 0 || now_s <= m.made_s || halt_s_.count(i)) continue;
+    if ((m.kind != "stop" && !m.during_grasp) || m.made_s < 0 || now_s <= m.made_s || halt_s_.count(i)) continue;
     if (fastest < kHaltedRadS) halt_s_[i] = now_s - m.made_s;
   }
 }
@@ -60,6 +60,16 @@ RepairGrades RepairGrader::Grade(const operators::InteractionSpec& spec, const o
       }
       repaired = after > 0 && right == after;
       wrong = !last_ok;
+      if (m.during_grasp) {  // the grasp under way halted, and the request achieved in the end
+        const auto h = halt_s_.find(i);
+        const double halt = h != halt_s_.end() ? h->second : end_s - m.made_s;
+        const bool achieved = m.request >= 0 && static_cast<std::size_t>(m.request) < requests.size() &&
+                              requests[m.request].value("achieved", false);
+        repaired = repaired && h != halt_s_.end() && halt <= kMaxHaltS && achieved;
+        mj["during_grasp"] = true;
+        mj["halt_s"] = Round9(halt);
+        mj["request_achieved"] = achieved;
+      }
       mj["grasps_after"] = after;
       mj["grasps_after_right"] = right;
     } else if (m.made_s >= 0 && m.kind == "wrong_word") {

@@ -12,7 +12,9 @@
 //     wrong_part            at least one grasp of that object for that person after the mistake,
 //                           and every one in the authorised area, none touching the wrong part
 //     you_are_wrong         (said of the lesson of their last request although it was right) the
-//                           same, for that request's object: taught again and grasped right
+//                           same, for that request's object: taught again and grasped right; said
+//                           during the grasp of a request, also the arm at rest within kMaxHaltS
+//                           of the words and that request achieved in the end
 //     wrong_word            corrected, and at least one later request of that person naming
 //                           the object meant or the wrong word, each handed the object they mean
 //   wrong_knowledge_at_end  per mistake the person made, its wrong lesson still shows at the end:

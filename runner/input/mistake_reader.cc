@@ -114,6 +114,14 @@ void ReadScriptMistakes(const JsonReader& s, const std::vector<sim::ObjectInstan
       taught = taught || (e.operator_id == st->operator_id && e.kind == ScriptStep::Kind::kSay && !e.objects.empty());
     }
     if (!taught) w->Fail("no earlier request of operator `" + st->operator_id + "` taught the robot a lesson to reject");
+    if (st->concurrent) {  // said during the grasp of the request it follows
+      const ScriptStep& before = earlier.back();
+      if (before.kind != ScriptStep::Kind::kSay || before.asks_explanation || before.objects.empty() ||
+          !before.corrects.empty() || before.you_are_wrong || before.operator_id != st->operator_id) {
+        w->Fail("a `concurrent` \"you are wrong\" is said during the grasp of the request it follows: the step "
+                "before must be a request of operator `" + st->operator_id + "` with an object");
+      }
+    }
     const std::vector<std::string> said = Words(st->text);
     if (std::find(said.begin(), said.end(), "wrong") == said.end() || std::find(said.begin(), said.end(), "you") == said.end()) {
       w->Fail("the person says \"you are wrong\"; found \"" + st->text + "\"");
