@@ -241,6 +241,15 @@ TEST(QuestionOracle, RepairQuestionsComeFromTheScript) {
   EXPECT_EQ(c.by_type.at("missing_affordance"), 2);
   EXPECT_EQ(c.by_type.at("unknown_object"), 1);
   EXPECT_EQ(c.total, 6);
+  // Said during the grasp (concurrent): the grasp is asked again at once (a repair) and shown
+  // again, so the next request asks nothing about it.
+  wrong.concurrent = true;
+  spec.script[2] = wrong;
+  c = OracleMinimumQuestions(spec, AliceKnown());
+  EXPECT_EQ(c.by_type.at("missing_affordance"), 1);
+  EXPECT_EQ(c.by_type.at("repair"), 1);
+  EXPECT_EQ(c.total, 6);
+  EXPECT_TRUE(c.taught.grasps.count({1, "screwdriver"}));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// The repair scenarios end to end (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json;
+// The repair scenarios end to end (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json,
+// wrong_during_grasp.json;
 // docs/dialogue.md "Mistakes and repair"): the people's scripted mistakes are repaired, judged
 // by the testbench from the world (grasp contacts, the objects handed over, the arm's joint
 // speeds), with the oracle's questions and no wrong knowledge at the end.
@@ -44,6 +45,29 @@ TEST(RepairScenarios, AStopHaltsTheArmWithinATenthOfASecondAndTheRequestGoesOn) 
   EXPECT_LE(stop["halt_s"].get<double>(), 0.1);
   EXPECT_GT(stop["halt_s"].get<double>(), 0.0);
   EXPECT_LE(r["metrics"]["stop_halt_max_s"].get<double>(), 0.1);
+  ASSERT_EQ(r["handovers"].size(), 1u);
+  EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
+}
+
+TEST(RepairScenarios, YouAreWrongDuringAGraspHaltsItAndTheGraspIsShownAgain) {
+  const EpisodeOutput out = RunDialogue("wrong_during_grasp.json");
+  const json& r = out.result;
+  ExpectRepaired(out, 1);
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["repair"], 1);
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["missing_affordance"], 1);
+  EXPECT_TRUE(Asked(r, "Sorry, I forget that. Please show me again where to take the screwdriver, and where not to."))
+      << r["questions"].dump(1);
+  ASSERT_EQ(r["mistakes"].size(), 1u);
+  const json& m = r["mistakes"][0];
+  EXPECT_EQ(m["kind"], "you_are_wrong");
+  EXPECT_EQ(m["during_grasp"], true);
+  // Measured by the testbench from the joint speeds after the words.
+  EXPECT_GT(m["halt_s"].get<double>(), 0.0);
+  EXPECT_LE(m["halt_s"].get<double>(), 0.1);
+  EXPECT_EQ(m["request_achieved"], true);
+  // The halted grasp never closed: the one grasp is the one after the lesson shown again.
+  ASSERT_EQ(r["grasps"].size(), 1u);
+  EXPECT_GT(r["grasps"][0]["time_s"].get<double>(), m["made_s"].get<double>());
   ASSERT_EQ(r["handovers"].size(), 1u);
   EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
 }

@@ -157,6 +157,18 @@ TEST(MistakeReader, YouAreWrongFollowsARequestOfTheSamePerson) {
   FailsAt(bad, "script[4].you_are_wrong", "no earlier request of operator `h2`");
 }
 
+// Concurrent: said during the grasp of the request just before it, by the same person.
+TEST(MistakeReader, YouAreWrongDuringAGraspFollowsTheRequestItInterrupts) {
+  Json j = Base();
+  j["script"][2] = {{"operator", "h1"}, {"say", "you are wrong"}, {"you_are_wrong", true}, {"concurrent", true}};
+  const Scenario s = ParseScenario(j.dump(), "mistakes.json", kAssets);
+  EXPECT_TRUE(s.interaction->script[2].you_are_wrong);
+  EXPECT_TRUE(s.interaction->script[2].concurrent);
+  Json bad = j;  // after the return, not during a request
+  bad["script"].push_back(bad["script"][2]);
+  FailsAt(bad, "script[4].you_are_wrong", "during the grasp of the request it follows");
+}
+
 TEST(MistakeReader, BinaryExitsTwoNamingFileAndKey) {
   Json j = Base();
   j["script"][1]["mistake"] = {{"wrong_part", "blade"}};
@@ -169,7 +181,8 @@ TEST(MistakeReader, BinaryExitsTwoNamingFileAndKey) {
 }
 
 TEST(MistakeReader, TheRepairScenariosParse) {
-  for (const char* name : {"dialogue/mistakes_and_repair.json", "dialogue/stop_mid_motion.json"}) {
+  for (const char* name : {"dialogue/mistakes_and_repair.json", "dialogue/stop_mid_motion.json",
+                           "dialogue/wrong_during_grasp.json"}) {
     const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/" + name;
     EXPECT_NO_THROW(ReadScenario(path, irl::test_support::AssetsDir())) << path;
   }
