@@ -73,7 +73,8 @@ struct ScriptStep {
   //   camera's depth gets noise from now on (all 0 = clean again), the testbench's depth model
   //   of runner/protocols/protocol_depth_noise.h.
   // kStop: a scripted mistake of the robot's to stop (operators/scripted_mistakes.h): the person
-  //   says "stop" once the arm moves, at least `delay_s` after the previous step started.
+  //   says "stop" once the arm moves (a joint faster than `stop_at_rad_s`), at least `delay_s`
+  //   after the previous step started.
   enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor, kStop };
   std::string operator_id;
   Kind kind = Kind::kSay;
@@ -112,6 +113,7 @@ struct ScriptStep {
   //     grasp preference or an object word), said although it was right (the person's error);
   //     they teach it again when asked.
   bool you_are_wrong = false;
+  double stop_at_rad_s = 0.1;  // kStop: the joint speed at which the person sees the arm move, rad/s
 };
 
 // A person the agent knows before the episode (table 6.2: "H1 is known and right-handed").

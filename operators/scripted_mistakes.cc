@@ -16,7 +16,8 @@
 //               (ground truth), about the lesson that grasp follows; asked to show the grasp
 //               again (a "repair" question about "missing_affordance:<object>"), they do.
 //   stop        they say "stop" at the first tick, at least delay_s after the request started,
-//               at which the arm moves (a joint faster than kMovingRadS, ground truth); asked
+//               at which the arm moves (a joint faster than stop_at_rad_s, 0.1 rad/s unless the
+//               script says otherwise, ground truth); asked
 //               "Shall I continue?" (a "repair" question about "stop") they say "yes".
 #include "operators/operator_crew.h"
 
@@ -29,7 +30,6 @@
 namespace irl::operators {
 namespace {
 
-constexpr double kMovingRadS = 0.1;  // a joint this fast means the arm is moving, rad/s
 constexpr double kReachingM = 0.16;  // the TCP this near the object's origin: the gripper reaches for it, m
 
 }  // namespace
@@ -79,8 +79,8 @@ bool OperatorCrew::TickStop(double now_s, const sim::World& world, const sim::Si
   const io::JointState j = sim::ReadJoints(world, state);
   double fastest = 0.0;
   for (double v : j.velocity) fastest = std::max(fastest, std::abs(v));
-  if (fastest < kMovingRadS) return false;
   const ScriptStep& s = spec_.script[step_ + 1];
+  if (fastest < s.stop_at_rad_s) return false;
   MistakeRecord m;
   m.kind = "stop";
   m.step = step_ + 1;

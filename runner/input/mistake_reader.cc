@@ -10,6 +10,8 @@ namespace {
 
 using operators::ScriptStep;
 
+const NumberRange kStopSpeedRange{0.0, 3.2, true, false};  // rad/s: above 0, at most the fastest joint's limit
+
 const sim::ObjectInstance* ObjectCalled(const std::vector<sim::ObjectInstance>& objects,
                                         const std::map<std::string, std::string>& words, const std::string& word) {
   for (const sim::ObjectInstance& o : objects) {
@@ -46,6 +48,10 @@ void ReadScriptMistakes(const JsonReader& s, const std::vector<sim::ObjectInstan
   }
   const bool request = st->kind == ScriptStep::Kind::kSay && !st->asks_explanation && !s.Has("corrects") &&
                        !s.Has("you_are_wrong");
+  if (const auto a = s.Find("stop_at_rad_s")) {
+    if (st->kind != ScriptStep::Kind::kStop) a->Fail("only a `stop` step has `stop_at_rad_s`");
+    st->stop_at_rad_s = a->Number(kStopSpeedRange);
+  }
   if (st->kind == ScriptStep::Kind::kStop) {
     if (!st->concurrent) s.At("stop").Fail("\"stop\" is said while the robot works on a request: make the step `concurrent`");
     const ScriptStep& before = earlier.back();  // concurrent steps are never first

@@ -92,8 +92,8 @@ set_tests_properties(runner_bin_scenarios_tests PROPERTIES TIMEOUT 1200 LABELS "
 # contradiction.json): full interactions with grasp training (~15-130 s each on 2 shared cores),
 # hence the full tier; task_synonym and contradiction also run in the CI suite (ci/suite.json).
 # The repair scenarios (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json,
-# wrong_during_grasp.json): full interactions with grasp training, hence the full tier; the first two
-# also run in the CI suite (ci/suite.json).
+# stop_at_full_speed.json, wrong_during_grasp.json): full interactions with grasp training, hence the
+# full tier; the first two also run in the CI suite (ci/suite.json).
 add_executable(runner_repair_scenarios_tests episode/repair_scenarios_test.cc)
 target_link_libraries(runner_repair_scenarios_tests PRIVATE irl_runner GTest::gtest_main irl_test_dialogue)
 gtest_discover_tests(runner_repair_scenarios_tests DISCOVERY_TIMEOUT 60

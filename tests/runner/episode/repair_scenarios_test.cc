@@ -1,5 +1,5 @@
 // The repair scenarios end to end (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json,
-// wrong_during_grasp.json;
+// stop_at_full_speed.json, wrong_during_grasp.json;
 // docs/dialogue.md "Mistakes and repair"): the people's scripted mistakes are repaired, judged
 // by the testbench from the world (grasp contacts, the objects handed over, the arm's joint
 // speeds), with the oracle's questions and no wrong knowledge at the end.
@@ -47,6 +47,17 @@ TEST(RepairScenarios, AStopHaltsTheArmWithinATenthOfASecondAndTheRequestGoesOn) 
   EXPECT_LE(r["metrics"]["stop_halt_max_s"].get<double>(), 0.1);
   ASSERT_EQ(r["handovers"].size(), 1u);
   EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
+}
+
+// "stop" once a joint is faster than 1 rad/s (the arm at full speed, ground truth).
+TEST(RepairScenarios, AStopAtFullSpeedHaltsTheArmWithinATenthOfASecond) {
+  const EpisodeOutput out = RunDialogue("stop_at_full_speed.json");
+  const json& r = out.result;
+  ExpectRepaired(out, 1);
+  ASSERT_EQ(r["mistakes"].size(), 1u);
+  EXPECT_EQ(r["mistakes"][0]["kind"], "stop");
+  EXPECT_GT(r["mistakes"][0]["halt_s"].get<double>(), 0.0);
+  EXPECT_LE(r["metrics"]["stop_halt_max_s"].get<double>(), 0.1);
 }
 
 TEST(RepairScenarios, YouAreWrongDuringAGraspHaltsItAndTheGraspIsShownAgain) {

@@ -157,6 +157,19 @@ TEST(MistakeReader, YouAreWrongFollowsARequestOfTheSamePerson) {
   FailsAt(bad, "script[4].you_are_wrong", "no earlier request of operator `h2`");
 }
 
+TEST(MistakeReader, AStopStepMayNameTheSpeedAtWhichItIsSaid) {
+  Json j = Base();
+  EXPECT_DOUBLE_EQ(ParseScenario(j.dump(), "mistakes.json", kAssets).interaction->script[2].stop_at_rad_s, 0.1);
+  j["script"][2]["stop_at_rad_s"] = 1.0;
+  EXPECT_DOUBLE_EQ(ParseScenario(j.dump(), "mistakes.json", kAssets).interaction->script[2].stop_at_rad_s, 1.0);
+  Json bad = j;
+  bad["script"][2]["stop_at_rad_s"] = 0.0;
+  FailsAt(bad, "script[2].stop_at_rad_s", "");
+  bad = j;
+  bad["script"][1]["stop_at_rad_s"] = 1.0;
+  FailsAt(bad, "script[1].stop_at_rad_s", "only a `stop` step");
+}
+
 // Concurrent: said during the grasp of the request just before it, by the same person.
 TEST(MistakeReader, YouAreWrongDuringAGraspFollowsTheRequestItInterrupts) {
   Json j = Base();
@@ -182,7 +195,7 @@ TEST(MistakeReader, BinaryExitsTwoNamingFileAndKey) {
 
 TEST(MistakeReader, TheRepairScenariosParse) {
   for (const char* name : {"dialogue/mistakes_and_repair.json", "dialogue/stop_mid_motion.json",
-                           "dialogue/wrong_during_grasp.json"}) {
+                           "dialogue/stop_at_full_speed.json", "dialogue/wrong_during_grasp.json"}) {
     const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/" + name;
     EXPECT_NO_THROW(ReadScenario(path, irl::test_support::AssetsDir())) << path;
   }
