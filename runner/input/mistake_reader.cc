@@ -10,6 +10,8 @@ namespace {
 
 using operators::ScriptStep;
 
+const NumberRange kStopSpeedRange{0.0, 3.2, true, false};  // rad/s: above 0, at most the fastest joint's limit
+
 const sim::ObjectInstance* ObjectCalled(const std::vector<sim::ObjectInstance>& objects,
                                         const std::map<std::string, std::string>& words, const std::string& word) {
   for (const sim::ObjectInstance& o : objects) {
@@ -46,6 +48,10 @@ void ReadScriptMistakes(const JsonReader& s, const std::vector<sim::ObjectInstan
   }
   const bool request = st->kind == ScriptStep::Kind::kSay && !st->asks_explanation && !s.Has("corrects") &&
                        !s.Has("you_are_wrong");
+  if (const auto a = s.Find("stop_at_rad_s")) {
+    if (st->kind != ScriptStep::Kind::kStop) a->Fail("only a `stop` step has `stop_at_rad_s`");
+    st->stop_at_rad_s = a->Number(kStopSpeedRange);
+  }
   if (st->kind == ScriptStep::Kind::kStop) {
     if (!st->concurrent) s.At("stop").Fail("\"stop\" is said while the robot works on a request: make the step `concurrent`");
     const ScriptStep& before = earlier.back();  // concurrent steps are never first
@@ -114,6 +120,14 @@ void ReadScriptMistakes(const JsonReader& s, const std::vector<sim::ObjectInstan
       taught = taught || (e.operator_id == st->operator_id && e.kind == ScriptStep::Kind::kSay && !e.objects.empty());
     }
     if (!taught) w->Fail("no earlier request of operator `" + st->operator_id + "` taught the robot a lesson to reject");
+    if (st->concurrent) {  // said during the grasp of the request it follows
+      const ScriptStep& before = earlier.back();
+      if (before.kind != ScriptStep::Kind::kSay || before.asks_explanation || before.objects.empty() ||
+          !before.corrects.empty() || before.you_are_wrong || before.operator_id != st->operator_id) {
+        w->Fail("a `concurrent` \"you are wrong\" is said during the grasp of the request it follows: the step "
+                "before must be a request of operator `" + st->operator_id + "` with an object");
+      }
+    }
     const std::vector<std::string> said = Words(st->text);
     if (std::find(said.begin(), said.end(), "wrong") == said.end() || std::find(said.begin(), said.end(), "you") == said.end()) {
       w->Fail("the person says \"you are wrong\"; found \"" + st->text + "\"");
