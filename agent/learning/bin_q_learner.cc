@@ -96,6 +96,7 @@ struct BinQLearner::Impl {
   int q = 0, m = 0;
   std::vector<std::vector<int>> source, cell_of;  // per rotation
   std::vector<std::uint8_t> feasible[2];          // per primitive, q x q
+  std::vector<std::uint8_t> inside;               // q x q: the cell lies inside the walls
   Params online, target;
   std::unique_ptr<torch::optim::Adam> optimiser;
   std::mt19937_64 explore_rng, replay_rng;
@@ -133,8 +134,47 @@ struct BinQLearner::Impl {
     for (int k = 0; k < kBinRotations; ++k) Canvas(grid, k, x.data_ptr<float>() + static_cast<std::size_t>(k) * m * m);
     return x;
   }
+  bool Occupied(const std::vector<float>& grid, std::size_t j) const {
+    return grid[j] > static_cast<float>(o.occupied_min_height_m / o.input_scale_m);
+  }
+  // Per Q cell of a scaled grid: 1 where a push may start (feasible, and no occupied cell within
+  // push_clear_radius_m).
+  std::vector<std::uint8_t> PushStarts(const std::vector<float>& grid) const {
+    std::vector<std::uint8_t> ok = feasible[0];
+    const double px = 2.0 * o.map_pixel_m;
+    const int reach = static_cast<int>(std::floor(o.push_clear_radius_m / px));
+    for (int r = 0; r < q; ++r)
+      for (int c = 0; c < q; ++c) {
+        if (!Occupied(grid, static_cast<std::size_t>(r) * q + c)) continue;
+        for (int dr = -reach; dr <= reach; ++dr)
+          for (int dc = -reach; dc <= reach; ++dc) {
+            const int rr = r + dr, cc = c + dc;
+            if (rr < 0 || rr >= q || cc < 0 || cc >= q || (dr * dr + dc * dc) * px * px > o.push_clear_radius_m * o.push_clear_radius_m)
+              continue;
+            ok[static_cast<std::size_t>(rr) * q + cc] = 0;
+          }
+      }
+    return ok;
+  }
+  // Whether a push from Q cell j in direction k meets an occupied cell inside the walls within
+  // push_explore_reach_m (before a wall).
+  bool PushTouches(const std::vector<float>& grid, int j, int k) const {
+    const double px = 2.0 * o.map_pixel_m, a = BinRotationAngle(k);
+    const int steps = static_cast<int>(std::ceil(o.push_explore_reach_m / px));
+    for (int i = 1; i <= steps; ++i) {
+      const int r = j / q + static_cast<int>(std::lround(i * std::sin(a)));
+      const int c = j % q + static_cast<int>(std::lround(i * std::cos(a)));
+      if (r < 0 || r >= q || c < 0 || c >= q) return false;
+      const std::size_t cell = static_cast<std::size_t>(r) * q + c;
+      if (!inside[cell]) return false;  // the line reached a wall first
+      if (Occupied(grid, cell)) return true;
+    }
+    return false;
+  }
   // Q-maps of the online or target net: [primitive][rotation][cell].
   std::vector<std::vector<std::vector<float>>> Maps(const Params& p, const std::vector<float>& grid) const {
+    const std::vector<std::uint8_t> push_ok = PushStarts(grid);
+    const std::vector<std::uint8_t>* allowed[2] = {&push_ok, &feasible[1]};
     torch::NoGradGuard no_grad;
     const torch::Tensor out = Forward(p, AllViews(grid)).contiguous();
     const float* v = out.data_ptr<float>();
@@ -144,7 +184,7 @@ struct BinQLearner::Impl {
         const float* plane = v + (static_cast<std::size_t>(k) * 2 + a) * m * m;
         std::vector<float>& map = maps[a][k];
         map.resize(static_cast<std::size_t>(q) * q);
-        for (std::size_t j = 0; j < map.size(); ++j) map[j] = feasible[a][j] ? plane[cell_of[k][j]] : kInfeasible;
+        for (std::size_t j = 0; j < map.size(); ++j) map[j] = (*allowed[a])[j] ? plane[cell_of[k][j]] : kInfeasible;
       }
     return maps;
   }
@@ -188,9 +228,11 @@ BinQLearner::BinQLearner(const BinQOptions& options) : impl_(std::make_unique<Im
   if (options.map_cells <= 0 || options.map_cells % 2 != 0 || options.map_pixel_m <= 0.0 || options.input_scale_m <= 0.0)
     throw std::invalid_argument("BinQLearner: map_cells must be positive and even, map_pixel_m and input_scale_m positive");
   if (options.replay_capacity < 1 || options.replay_batch < 0 || options.target_sync_updates < 1 || options.gamma < 0.0 ||
-      options.gamma >= 1.0 || options.learning_rate <= 0.0)
+      options.gamma >= 1.0 || options.learning_rate <= 0.0 || options.push_clear_radius_m < 0.0 ||
+      options.push_explore_reach_m <= 0.0)
     throw std::invalid_argument("BinQLearner: replay_capacity >= 1, replay_batch >= 0, target_sync_updates >= 1, "
-                                "gamma in [0, 1) and a positive learning_rate are required");
+                                "gamma in [0, 1), a positive learning_rate and push_explore_reach_m and a "
+                                "non-negative push_clear_radius_m are required");
   affordance_net::Configure(options.threads);
   s.q = options.map_cells / 2;
   s.m = CanvasCells(s.q);
@@ -198,6 +240,14 @@ BinQLearner::BinQLearner(const BinQOptions& options) : impl_(std::make_unique<Im
     s.source.push_back(RotatedViewSource(s.q, s.m, k));
     s.cell_of.push_back(RotatedViewCellOf(s.q, s.m, k));
   }
+  s.inside.assign(static_cast<std::size_t>(s.q) * s.q, 0);
+  for (int r = 0; r < s.q; ++r)
+    for (int c = 0; c < s.q; ++c) {
+      double dx = 0.0, dy = 0.0;
+      QCellOffset(r, c, &dx, &dy);
+      const double half = options.bin_inner_half_size_m - options.map_pixel_m;  // the cell's half-width
+      s.inside[static_cast<std::size_t>(r) * s.q + c] = std::abs(dx) < half && std::abs(dy) < half;
+    }
   const double margins[2] = {options.push_region_margin_m, options.grasp_region_margin_m};
   for (int a = 0; a < 2; ++a) {
     s.feasible[a].assign(static_cast<std::size_t>(s.q) * s.q, 0);
@@ -265,15 +315,26 @@ BinAction BinQLearner::Choose(const std::vector<float>& height_m, bool explore) 
   const auto maps = s.Maps(s.online, s.Scale(pooled));
   BinAction a;
   if (explore && std::uniform_real_distribution<double>(0.0, 1.0)(s.explore_rng) < s.Epsilon()) {
-    const int prim = std::uniform_int_distribution<int>(0, 1)(s.explore_rng);
+    int prim = std::uniform_int_distribution<int>(0, 1)(s.explore_rng);
     const int k = std::uniform_int_distribution<int>(0, kBinRotations - 1)(s.explore_rng);
-    std::vector<int> cells, occupied;
-    for (std::size_t j = 0; j < pooled.size(); ++j) {
-      if (!s.feasible[prim][j]) continue;
-      cells.push_back(static_cast<int>(j));
-      if (pooled[j] > s.o.occupied_min_height_m) occupied.push_back(static_cast<int>(j));
+    const std::vector<float> grid = s.Scale(pooled);
+    std::vector<int> cells, aimed;
+    if (prim == 0) {  // push starts (finite on the push maps), those that touch a part first
+      for (std::size_t j = 0; j < pooled.size(); ++j) {
+        if (maps[0][k][j] == kInfeasible) continue;
+        cells.push_back(static_cast<int>(j));
+        if (s.PushTouches(grid, static_cast<int>(j), k)) aimed.push_back(static_cast<int>(j));
+      }
+      if (cells.empty()) prim = 1;
     }
-    const std::vector<int>& pool = occupied.empty() ? cells : occupied;
+    if (prim == 1) {
+      for (std::size_t j = 0; j < pooled.size(); ++j) {
+        if (!s.feasible[1][j]) continue;
+        cells.push_back(static_cast<int>(j));
+        if (s.Occupied(grid, j)) aimed.push_back(static_cast<int>(j));
+      }
+    }
+    const std::vector<int>& pool = aimed.empty() ? cells : aimed;
     const int j = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(s.explore_rng)];
     a.primitive = static_cast<BinPrimitive>(prim);
     a.rotation = k;

@@ -15,8 +15,10 @@
 // the jaw-closing axis along the rotated +x axis (io::Grasp theta = k * 45 deg; as in VPG, k and
 // k + 4 are the same jaw line, valued from two views). Each map is rotated back onto the Q grid:
 // 8 push and 8 grasp Q-maps of 80 x 80 cells. Only cells where the primitive is feasible are
-// valued (pushes: the push start inside the bin shrunk by push_region_margin_m; grasps: inside
-// it shrunk by grasp_region_margin_m).
+// valued (pushes: the push start inside the bin shrunk by push_region_margin_m, on floor clear
+// of parts within push_clear_radius_m: the pusher descends to 5 mm above the floor there, so a
+// start on or beside a part would press the part into the floor rather than push it; grasps:
+// inside the bin shrunk by grasp_region_margin_m).
 //
 // Network (input 120 x 120 x 1): the project's pretrained affordance encoder
 // (assets/learning/encoder.pt, agent/learning/affordance_network.h: 4 conv3x3 layers, 1 -> 32
@@ -34,8 +36,10 @@
 // replay_capacity moves); the target network copies the online one every target_sync_updates
 // steps. Exploration: epsilon-greedy, epsilon decreasing linearly from epsilon_start to
 // epsilon_end over epsilon_decay_moves moves, then constant; an explored move draws the
-// primitive, the rotation and, among the feasible cells higher than occupied_min_height_m, the
-// cell uniformly (every feasible cell if none is occupied).
+// primitive, the rotation and the cell uniformly: a grasp among the feasible cells higher than
+// occupied_min_height_m, a push among the feasible starts whose line meets such a cell within
+// push_explore_reach_m ahead (a push that touches a part); every feasible cell of the primitive
+// if there is none (an explored push with no feasible start becomes a grasp).
 //
 // Determinism: weights from a generator seeded from `seed`, exploration and replay draws from
 // io::MakeStream(seed, ...), one intra-op thread, deterministic kernels (cpu_kernels.h): the same
@@ -63,6 +67,11 @@ struct BinQOptions {
   double push_region_margin_m = 0.025;   // PushOptions::wall_clearance_m
   double grasp_region_margin_m = 0.012;  // the closing fingers' half-width beside a wall
   double occupied_min_height_m = 0.004;  // explored cells: above this (HeapBlobOptions' floor)
+  // Push starts: no occupied cell within this distance (the closed fingers reach 16 mm from
+  // the TCP in the floor's plane, PushOptions) ...
+  double push_clear_radius_m = 0.016;
+  // ... and explored pushes meet an occupied cell within this distance ahead of the start.
+  double push_explore_reach_m = 0.05;
   // DQN.
   double gamma = 0.5;  // VPG's discount
   double learning_rate = 3e-4;

@@ -97,19 +97,44 @@ TEST(BinQLearner, LearningMovesTheChosenValueTowardsItsTargetAndExplorationHitsP
   for (int i = 0; i < 60; ++i) l.Learn(s, a, 1.0, empty, /*terminal=*/true);
   const float after = l.QMaps(s)[1][1][40 * 80 + 32];
   EXPECT_LT(std::abs(after - 1.0f), std::abs(before - 1.0f) * 0.5f) << before << " -> " << after;
-  // Explored moves (epsilon 0.5 at the start) land on occupied cells.
+  // Explored moves (epsilon 0.5 at the start): grasps land on the part (Q rows 35..44, columns
+  // 32..35); pushes start on the floor at least 16 mm (4 cells) from it, with the part within
+  // 5 cm (12.5 cells) ahead.
   BinQLearner e(SmallOptions(3));
-  int explored = 0;
-  for (int i = 0; i < 40; ++i) {
+  int grasps = 0, pushes = 0;
+  for (int i = 0; i < 80; ++i) {
     const BinAction x = e.Choose(s, true);
     if (!x.explored) continue;
-    ++explored;
-    EXPECT_GE(x.row, 35);
-    EXPECT_LE(x.row, 44);
-    EXPECT_GE(x.col, 32);
-    EXPECT_LE(x.col, 35);
+    if (x.primitive == BinPrimitive::kGrasp) {
+      ++grasps;
+      EXPECT_GE(x.row, 35);
+      EXPECT_LE(x.row, 44);
+      EXPECT_GE(x.col, 32);
+      EXPECT_LE(x.col, 35);
+      continue;
+    }
+    ++pushes;
+    const double dr = x.row < 35 ? 35 - x.row : (x.row > 44 ? x.row - 44 : 0);
+    const double dc = x.col < 32 ? 32 - x.col : (x.col > 35 ? x.col - 35 : 0);
+    EXPECT_GT(dr * dr + dc * dc, 16.0) << x.row << " " << x.col;
+    bool meets = false;
+    const double a = x.rotation * M_PI / 4;
+    for (int step = 1; step <= 13; ++step) {
+      const long r = x.row + std::lround(step * std::sin(a)), c = x.col + std::lround(step * std::cos(a));
+      meets = meets || (r >= 35 && r <= 44 && c >= 32 && c <= 35);
+    }
+    EXPECT_TRUE(meets) << x.row << " " << x.col << " k " << x.rotation;
   }
-  EXPECT_GT(explored, 5);
+  EXPECT_GT(grasps, 3);
+  EXPECT_GT(pushes, 3);
+  // No push starts on or beside the part; a push on the floor far from it is valued.
+  const auto maps = e.QMaps(s);
+  for (int k = 0; k < kBinRotations; ++k) {
+    EXPECT_TRUE(std::isinf(maps[0][k][40 * 80 + 33])) << k;  // on the part
+    EXPECT_TRUE(std::isinf(maps[0][k][40 * 80 + 29])) << k;  // 3 cells (12 mm) beside it
+    EXPECT_TRUE(std::isfinite(maps[0][k][40 * 80 + 27])) << k;  // 5 cells (20 mm) beside it
+    EXPECT_TRUE(std::isfinite(maps[1][k][40 * 80 + 33])) << k;  // a grasp on it
+  }
 }
 
 TEST(BinQLearner, SameSeedSameMovesAndWeightsAndTheBytesRoundTrip) {
