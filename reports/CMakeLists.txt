@@ -21,6 +21,7 @@ add_library(irl_reports STATIC
   html/mistakes_section.cc
   html/episode_report.cc
   html/suite_report.cc
+  html/bin_learning_section.cc
   html/protocol_report.cc
   html/replay_page.cc
 )

@@ -18,13 +18,15 @@ using nlohmann::json;
 json IrlAgent::SaveState() const {
   json parts = json::array();
   for (const auto& [key, word] : part_words_) parts.push_back({{"human", key.first}, {"object", key.second}, {"part", word}});
-  return {{"format", "irlbench-agent-state"}, {"version", 1}, {"semantic", semantic_.ToJson()},
-          {"procedural", procedural_.ToJson()}, {"perceptual", perceptual_.ToJson()}, {"part_words", parts}};
+  json s = {{"format", "irlbench-agent-state"}, {"version", 1}, {"semantic", semantic_.ToJson()},
+            {"procedural", procedural_.ToJson()}, {"perceptual", perceptual_.ToJson()}, {"part_words", parts}};
+  if (bin_learner_) s["bin_q_network"] = SaveBinState();  // a robot at a bin (bin_skill.cc)
+  return s;
 }
 
 void IrlAgent::LoadState(const json& state) {
   namespace jc = memory::json_check;
-  jc::Keys(state, {"format", "version", "semantic", "procedural", "perceptual", "part_words"}, "");
+  jc::Keys(state, {"format", "version", "semantic", "procedural", "perceptual", "part_words", "bin_q_network"}, "");
   if (jc::String(state, "format", "") != "irlbench-agent-state") jc::Fail("format", "expected \"irlbench-agent-state\"");
   if (jc::Integer(state, "version", "") != 1) jc::Fail("version", "expected 1");
   auto prefixed = [](const std::string& prefix, auto&& f) {
@@ -92,6 +94,7 @@ void IrlAgent::LoadState(const json& state) {
     jc::Keys(pw[i], {"human", "object", "part"}, p);
     parts[{jc::String(pw[i], "human", p), jc::String(pw[i], "object", p)}] = jc::String(pw[i], "part", p);
   }
+  std::unique_ptr<learning::BinQLearner> bin = LoadBinState(state);
   // Prior people of this scenario's configuration stay known.
   for (const knowledge::Human& h : config_.known_humans) {
     if (!sem.FindHuman(h.tag_id)) sem.UpsertHuman(h, "prior");
@@ -100,6 +103,7 @@ void IrlAgent::LoadState(const json& state) {
   procedural_ = std::move(proc);
   perceptual_ = std::move(perc);
   part_words_ = std::move(parts);
+  if (bin) bin_learner_ = std::move(bin);
   RefreshVocabulary();  // the words people taught are the semantic memory's
   networks_.clear();
   estimators_.clear();

@@ -6,12 +6,19 @@
 // carry a part it senses held to the drop zone, and again, until its own heightmap shows no
 // proto-object (success) or it has made bin_max_moves moves (failure). While it runs, the
 // clearer commands the arm and asks for the wrist frames (IrlAgent::Tick, NextLook).
+//
+// The Q-network is part of the agent state (agent_state.cc): "bin_q_network" holds its
+// BinQLearner::SaveBytes (online and target networks, move and update counters) in Base64; a
+// state that has it replaces the model file's network, so a saved-and-reloaded agent values the
+// bin as the saved one did.
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "agent/cognition/irl_agent.h"
 #include "agent/learning/bin_q_learner.h"
+#include "agent/memory/json_check.h"
+#include "agent/memory/perceptual_memory.h"
 #include "agent/motion/bin_clearer.h"
 
 namespace irl::agent::cognition {
@@ -23,15 +30,40 @@ void IrlAgent::InstallBinModule() {
   if (!in) throw std::runtime_error("IrlAgentConfig::bin_model_file: cannot read '" + config_.bin_model_file + "'");
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  learning::BinQOptions o;
-  o.use_pretrained = false;  // the saved networks replace the initial weights
-  o.bin_inner_half_size_m = config_.bin->inner_half_size_m;
-  bin_learner_ = std::make_unique<learning::BinQLearner>(o);
+  bin_learner_ = std::make_unique<learning::BinQLearner>(BinLearnerOptions());
   bin_learner_->LoadBytes(bytes.str(), config_.bin_model_file);
   procedural_.Add({"binpick", {"?loc"}, true, {}, BinpickTemplate(), "prior"});
   semantic_.AddConcept(memory::ConceptKind::kSkill, "binpick", {"binpick"}, "prior");
   semantic_.AddConcept(memory::ConceptKind::kLocation, "bin", {"bin"}, "prior");
   working_.AddEntity(memory::EntityKind::kLocation, "bin");
+}
+
+learning::BinQOptions IrlAgent::BinLearnerOptions() const {
+  learning::BinQOptions o;
+  o.use_pretrained = false;  // the saved networks replace the initial weights
+  if (config_.bin) o.bin_inner_half_size_m = config_.bin->inner_half_size_m;
+  return o;
+}
+
+std::string IrlAgent::SaveBinState() const { return memory::Base64Encode(bin_learner_->SaveBytes()); }
+
+std::unique_ptr<learning::BinQLearner> IrlAgent::LoadBinState(const json& state) const {
+  namespace jc = memory::json_check;
+  if (!state.contains("bin_q_network")) return nullptr;
+  const std::string text = jc::String(state, "bin_q_network", "");
+  std::string bytes;
+  try {
+    bytes = memory::Base64Decode(text);
+  } catch (const std::exception& e) {
+    jc::Fail("bin_q_network", std::string("not Base64: ") + e.what());
+  }
+  auto learner = std::make_unique<learning::BinQLearner>(BinLearnerOptions());
+  try {
+    learner->LoadBytes(bytes, "the bin Q-network");
+  } catch (const std::exception& e) {
+    jc::Fail("bin_q_network", e.what());
+  }
+  return learner;
 }
 
 bool IrlAgent::BinEmpty(const std::string& location) { return location == "bin" && bin_seen_empty_; }

@@ -118,6 +118,8 @@ class IrlAgent : public SkillContext {
   // leaves the agent unchanged.
   nlohmann::json SaveState() const;
   void LoadState(const nlohmann::json& state);
+  // The bin module's Q-network (part of the agent state: "bin_q_network"); null without a bin.
+  const learning::BinQLearner* bin_learner() const { return bin_learner_.get(); }
 
   // For result.json: what was learned this episode (table 6.3 as data), the skills as
   // behaviour-tree JSON, the memories' sizes.
@@ -276,6 +278,12 @@ class IrlAgent : public SkillContext {
   int EntityFor(memory::EntityKind kind, const std::string& name);
   // The bin module (bin_skill.cc): its Q-network and skill, when the configuration has a bin.
   void InstallBinModule();
+  learning::BinQOptions BinLearnerOptions() const;
+  // The agent state's "bin_q_network" (Base64 of BinQLearner::SaveBytes), and back: the learner
+  // of state["bin_q_network"], null when the state has none; throws io::JsonInputError at
+  // "bin_q_network" for bytes that are not such a learner.
+  std::string SaveBinState() const;
+  std::unique_ptr<learning::BinQLearner> LoadBinState(const nlohmann::json& state) const;
   void TraceBinMoves(bool all);  // the finished moves of the running clearing, into the trace
   void HaltBinClearing();
   std::string Learned(double now) const;  // "human_1 at 12.300 s"

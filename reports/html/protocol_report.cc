@@ -5,6 +5,7 @@
 #include <set>
 #include <vector>
 
+#include "reports/html/bin_learning_section.h"
 #include "reports/html/cells_section.h"
 #include "reports/html/decision_figures.h"
 #include "reports/html/json_fields.h"
@@ -282,6 +283,7 @@ std::string ProtocolReportHtml(const Json& result, const Json& timing, const Jso
   s += "</section>\n";
   s += SectionOpen("s-metrics", "Metrics") + MetricsTable(metrics) + "</section>\n";
   s += TrustProtocolSection(result, timing);
+  s += BinLearningSection(metrics);
   s += CellsSection(At(metrics, "cells"));
   s += FailedAttemptsSection(At(metrics, "cells"));
   s += pictures_html;

@@ -1,6 +1,7 @@
 #include "runner/protocols/bin_heap_run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -36,6 +37,8 @@ nlohmann::json BinHeapResult::ToJson() const {
           {"pushes_followed", pushes_followed},
           {"pushes_then_grasp_success", pushes_then_grasp_success},
           {"pushed_out", pushed_out},
+          {"pushed_over_walls", pushed_over_walls},
+          {"parts_returned", parts_returned},
           {"settle_ticks", settle_ticks},
           {"ticks", ticks},
           {"physics_warnings", physics_warnings},
@@ -83,20 +86,32 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
     return obs;
   };
   std::vector<bool> before = in_bin();
-  std::vector<int> removed_by_move;
+  std::vector<int> removed_by_move, back_by_move;
+  std::vector<int> exit_move(parts.size(), -1);   // per part: the move it last left the workspace in
+  std::vector<bool> exit_outside(parts.size());   // ... and whether it was then beyond the walls
   std::vector<nlohmann::json> left_at;  // per move: where the parts that left the bin lie (K, m)
   const auto grade = [&](int k) {  // move k just ended: who left the bin during it
     const std::vector<bool> now = in_bin();
-    int removed = 0;
+    int removed = 0, back = 0;
     nlohmann::json at = nlohmann::json::array();
     for (std::size_t i = 0; i < now.size(); ++i) {
+      if (!before[i] && now[i]) {  // back in the workspace (e.g. off a wall's edge): in the heap again
+        ++back;
+        exit_move[i] = -1;
+      }
       if (!before[i] || now[i]) continue;
       ++removed;
       const sim::FreePose q = sim::ObjectPose(*world, state, static_cast<int>(i));
+      const double x = q[0] - sim::kWorkspaceCentreX, y = q[1] - sim::kWorkspaceCentreY;
+      const sim::BinSpec& bin = world->spec().bin;
+      const bool in_wall = std::max(std::abs(x), std::abs(y)) <= bin.inner_half_size_m + bin.wall_thickness_m;
+      exit_move[i] = k;
+      exit_outside[i] = !in_wall;
       at.push_back({{"object", world->objects()[i].id},
-                    {"x_K", q[0] - sim::kWorkspaceCentreX},
-                    {"y_K", q[1] - sim::kWorkspaceCentreY},
-                    {"z_above_table", q[2] - sim::kTableTopZ}});
+                    {"x_K", x},
+                    {"y_K", y},
+                    {"z_above_table", q[2] - sim::kTableTopZ},
+                    {"where", in_wall ? "in_wall" : "outside"}});
     }
     left_at.push_back(at);
     before = now;
@@ -105,12 +120,12 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
     if (grasp) {
       ++r.grasps;
       r.grasp_successes += removed > 0;
-      r.parts_picked += removed;
     } else {
       ++r.pushes;
-      r.pushed_out += removed;
     }
+    r.parts_returned += back;
     removed_by_move.push_back(removed);
+    back_by_move.push_back(back);
   };
 
   clearer.Start(observe(false));
@@ -141,6 +156,16 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
   const std::vector<bool> end = in_bin();
   r.completed = std::none_of(end.begin(), end.end(), [](bool b) { return b; });
   r.physics_warnings = state.physics_warnings;
+  // Each part out at the end counts once, for the move it last left in.
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (end[i] || exit_move[i] < 0) continue;
+    if (clearer.moves()[exit_move[i]].action.primitive == agent::learning::BinPrimitive::kGrasp) {
+      ++r.parts_picked;
+    } else {
+      ++r.pushed_out;
+      r.pushed_over_walls += exit_outside[i];
+    }
+  }
   for (int k = 0; k < r.moves; ++k) {
     const agent::BinMove& m = clearer.moves()[k];
     const bool push = m.action.primitive == agent::learning::BinPrimitive::kPush;
@@ -157,6 +182,7 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
                        {"agent_outcome", m.outcome},
                        {"reward", m.reward},
                        {"parts_out_of_bin", removed_by_move[k]},
+                       {"parts_back_in_bin", back_by_move[k]},
                        {"parts_left_at", left_at[k]}});
   }
   return r;

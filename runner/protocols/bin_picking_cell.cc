@@ -34,7 +34,7 @@ void AddPushedOut(const char* phase, int heap, const BinHeapResult& r, nlohmann:
 
 struct Totals {
   int heaps = 0, completed = 0, moves = 0, moves_completed = 0, grasps = 0, grasp_successes = 0, pushes_followed = 0,
-      pushes_then_grasp = 0, pushes = 0, pushed_out = 0, parts_picked = 0, physics_warnings = 0;
+      pushes_then_grasp = 0, pushes = 0, pushed_out = 0, pushed_over_walls = 0, parts_picked = 0, physics_warnings = 0;
   void Add(const BinHeapResult& r) {
     ++heaps;
     completed += r.completed;
@@ -46,6 +46,7 @@ struct Totals {
     pushes_followed += r.pushes_followed;
     pushes_then_grasp += r.pushes_then_grasp_success;
     pushed_out += r.pushed_out;
+    pushed_over_walls += r.pushed_over_walls;
     parts_picked += r.parts_picked;
     physics_warnings += r.physics_warnings;
   }
@@ -60,11 +61,36 @@ struct Totals {
             {"push_then_grasp_rate", Rate(pushes_then_grasp, pushes_followed)},
             {"parts_picked", parts_picked},
             {"parts_pushed_out", pushed_out},
+            {"parts_pushed_over_walls", pushed_over_walls},
             {"moves_per_completion", completed > 0 ? nlohmann::json(static_cast<double>(moves_completed) / completed)
                                                    : nlohmann::json()},
             {"physics_warnings", physics_warnings}};
   }
 };
+
+// The learning curves of a training run: at the end of each training heap, the completion rate
+// of the heaps that ended within the last window_moves moves and the grasp success and
+// push-then-grasp rates of their moves, as [moves so far, rate] (rate null when nothing counted).
+nlohmann::json SmoothedCurves(const nlohmann::json& heaps, int window_moves) {
+  nlohmann::json completion = nlohmann::json::array(), grasp = nlohmann::json::array(), push = nlohmann::json::array();
+  for (std::size_t i = 0; i < heaps.size(); ++i) {
+    const int end = heaps[i]["moves_so_far"].get<int>();
+    int n = 0, done = 0, grasps = 0, held = 0, followed = 0, then_grasp = 0;
+    for (std::size_t j = i + 1; j-- > 0;) {
+      if (heaps[j]["moves_so_far"].get<int>() <= end - window_moves) break;
+      ++n;
+      done += heaps[j]["completed"].get<bool>();
+      grasps += heaps[j]["grasps"].get<int>();
+      held += heaps[j]["grasp_successes"].get<int>();
+      followed += heaps[j]["pushes_followed"].get<int>();
+      then_grasp += heaps[j]["pushes_then_grasp_success"].get<int>();
+    }
+    completion.push_back({end, Rate(done, n)});
+    grasp.push_back({end, Rate(held, grasps)});
+    push.push_back({end, Rate(then_grasp, followed)});
+  }
+  return {{"window_moves", window_moves}, {"completion", completion}, {"grasp_success", grasp}, {"push_then_grasp", push}};
+}
 
 }  // namespace
 
@@ -117,7 +143,9 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
     time(r);
     train.Add(r);
     curve.push_back({{"heap", h}, {"moves_so_far", learner.moves()}, {"moves", r.moves}, {"completed", r.completed},
-                     {"parts_picked", r.parts_picked}, {"pushed_out", r.pushed_out}, {"epsilon", learner.Epsilon()}});
+                     {"parts_picked", r.parts_picked}, {"pushed_out", r.pushed_out}, {"grasps", r.grasps},
+                     {"grasp_successes", r.grasp_successes}, {"pushes", r.pushes}, {"pushes_followed", r.pushes_followed},
+                     {"pushes_then_grasp_success", r.pushes_then_grasp_success}, {"epsilon", learner.Epsilon()}});
     AddPushedOut("train", h, r, &pushed_out_events);
     if (o.progress)
       o.progress("train heap " + std::to_string(h) + ": " + std::to_string(r.moves) + " moves, " +
@@ -157,6 +185,7 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
           {"parts", o.parts},
           {"train", train.ToJson()},
           {"learning_curve", curve},
+          {"learning_curves", SmoothedCurves(curve, o.curve_window_moves)},
           {"test", test.ToJson()},
           {"test_heaps", heaps},
           {"pushed_out_events", pushed_out_events},

@@ -13,8 +13,11 @@
 //
 // Result (deterministic): the test metrics (completion rate, grasp success, pushes followed by a
 // successful grasp, parts pushed out of the workspace, moves per completion), the training
-// totals, the learning curve (per training heap: the moves made so far and whether it was
-// cleared) and the FNV-1a hash of the trained learner's bytes.
+// totals, the learning curve (per training heap: the moves made so far, whether it was cleared,
+// its grasps and pushes), the smoothed learning curves ("learning_curves": at the end of each
+// training heap, over the heaps that ended within the last curve_window_moves moves: the
+// completion rate, the grasp success rate and the rate of pushes followed by a successful grasp)
+// and the FNV-1a hash of the trained learner's bytes.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +48,7 @@ struct BinPickingCellOptions {
   std::function<void(const std::string&)> progress;  // one line per heap; may be empty
   std::string model_out;  // when not empty, the trained learner's bytes are written there
   std::string model_in;   // when not empty, the learner starts from these bytes (SaveBytes)
+  int curve_window_moves = 200;  // the smoothed learning curves' trailing window, training moves
 };
 
 // Wall-clock seconds of a cell's heaps (timing.json only).

@@ -36,7 +36,21 @@ ThesisFigure CompletionFigure(const std::string& reward) {
   return f;
 }
 
+// The published figures the learning curves are drawn beside: the thesis's completion after
+// 2000 moves (section 4.2, the dispersion reward) and the reference's (Zeng et al. 2018, VPG, the
+// image-change reward) completion and pushes followed by a successful grasp, at the end of its
+// training.
+json ReferenceMarks() {
+  return json::array({{{"source", "thesis 4.2"}, {"metric", "completion_rate"}, {"rate", 0.82}, {"moves", 2000},
+                       {"text", "82% completion after 2000 moves (thesis 4.2, dispersion reward)"}},
+                      {{"source", "VPG (Zeng et al. 2018)"}, {"metric", "completion_rate"}, {"rate", 0.827}, {"moves", nullptr},
+                       {"text", "82.7% completion (VPG, image-change reward)"}},
+                      {{"source", "VPG (Zeng et al. 2018)"}, {"metric", "push_then_grasp_rate"}, {"rate", 0.609},
+                       {"moves", nullptr}, {"text", "60.9% of pushes followed by a successful grasp (VPG)"}}});
+}
+
 const char* kMetrics[] = {"completion_rate", "grasp_success_rate", "push_then_grasp_rate", "parts_pushed_out",
+                          "parts_pushed_over_walls",
                           "moves_per_completion"};
 
 }  // namespace
@@ -120,9 +134,14 @@ void AddBinMetrics(const Protocol& p, const std::vector<json>& parts, json* metr
       if (!c.contains("bin") || c["labels"]["reward"] != reward) continue;
       for (const char* m : kMetrics)
         if (c["bin"]["test"][m].is_number()) values[m].push_back(c["bin"]["test"][m].get<double>());
-      curves.push_back({{"seed", c["labels"]["seed"]}, {"curve", c["bin"]["learning_curve"]}});
+      curves.push_back({{"seed", c["labels"]["seed"]}, {"curve", c["bin"]["learning_curve"]},
+                        {"smoothed", c["bin"]["learning_curves"]}, {"train_moves", c["bin"]["train"]["moves"]},
+                        {"test_completion_rate", c["bin"]["test"]["completion_rate"]},
+                        {"test_grasp_success_rate", c["bin"]["test"]["grasp_success_rate"]},
+                        {"test_push_then_grasp_rate", c["bin"]["test"]["push_then_grasp_rate"]}});
     }
-    json r = {{"thesis_completion", CompletionFigure(reward).text}, {"learning_curves", curves}};
+    json r = {{"thesis_completion", CompletionFigure(reward).text}, {"learning_curves", curves},
+              {"reference_marks", ReferenceMarks()}};
     for (const char* m : kMetrics) {
       const std::vector<double>& v = values[m];
       if (v.empty()) {

@@ -11,7 +11,7 @@ gtest_discover_tests(reports_junit_tests)
 # their table builder), the timeline descriptions and the SVG plots.
 add_executable(reports_html_tests svg_plot_test.cc timeline_description_test.cc html/table_test.cc
   html/episode_report_test.cc html/suite_report_test.cc html/protocol_report_test.cc html/replay_page_test.cc
-  html/tau_histograms_test.cc)
+  html/tau_histograms_test.cc html/bin_learning_section_test.cc)
 target_link_libraries(reports_html_tests PRIVATE irl_reports GTest::gtest_main irl_test_paths)
 gtest_discover_tests(reports_html_tests)
 
