@@ -21,17 +21,18 @@ using nlohmann::json;
 
 namespace {
 
-// The widths of a preference's authorised demonstrated pinches: the gripper rule's chord rules
-// (learning::GripperGraspOptions::pinch_widths_m).
-std::vector<double> PinchWidths(const memory::AffordanceModel& m) {
-  std::vector<double> widths;
+// What a preference's authorised demonstrated pinches tell the gripper rule: their widths (its
+// chord rules, learning::GripperGraspOptions::pinch_widths_m) and their closings relative to the
+// object's major axis (its axis term, pinch_axis_angles_rad).
+void SetPinchPriors(const memory::AffordanceModel& m, learning::GripperGraspOptions* o) {
+  o->pinch_widths_m.clear();
+  o->pinch_axis_angles_rad.clear();
   for (const memory::AffordanceDemo& d : m.demos) {
-    if (d.authorised) {
-      widths.push_back(
-          learning::PinchWidth(d.thumb_B, d.index_B, perception::FingertipDetectorOptions{}.marker_radius_m));
-    }
+    if (!d.authorised) continue;
+    o->pinch_widths_m.push_back(
+        learning::PinchWidth(d.thumb_B, d.index_B, perception::FingertipDetectorOptions{}.marker_radius_m));
+    if (d.axis_closing_rad) o->pinch_axis_angles_rad.push_back(*d.axis_closing_rad);
   }
-  return widths;
 }
 
 }  // namespace
@@ -43,7 +44,7 @@ std::optional<learning::PipelineGrasp> IrlAgent::LearnedGrasp(const std::string&
   if (!m || !o || m->method != memory::AffordanceMethod::kCnn) return std::nullopt;
   learning::GraspPipelineOptions po = learning::PipelineOnTable(config_.body.table_z_B);
   po.centre_px = o->proto.centroid_px;
-  po.gripper.pinch_widths_m = PinchWidths(*m);
+  SetPinchPriors(*m, &po.gripper);
   return learning::RunGraspPipeline(Network(human_key, object), clean_frame_, clean_X_BC_, po);
 }
 
@@ -153,7 +154,7 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
   for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
   const std::string key = human_key + "." + object + "." + std::to_string(m.examples.size());
   learning::CalibrationOptions co;
-  co.grasp.gripper.pinch_widths_m = PinchWidths(m);  // the rule the agent executes
+  SetPinchPriors(m, &co.grasp.gripper);  // the rule the agent executes
   std::vector<learning::TrustSample> cal = learning::CalibrationSet(
       net, examples, tc.calibration_views, io::StreamSeed(config_.body.seed, "agent.trust.calibration." + key), co);
   for (const std::string& b : m.failed_grasps) {
@@ -196,6 +197,13 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
   }
   m.method = memory::AffordanceMethod::kCnn;
   const learning::TrainingExample ex = DemonstrationExample(demos, o);
+  // Each new authorised pinch's closing relative to the object's axis, in the lesson's own crop.
+  for (std::size_t k = m.demos.size() - demos.size(); k < m.demos.size(); ++k) {
+    memory::AffordanceDemo& d = m.demos[k];
+    if (!d.authorised) continue;
+    d.axis_closing_rad = learning::PinchAxisAngle(
+        ex.shape, learning::GestureFromBase(d.thumb_B, d.index_B, true, clean_frame_.intrinsics, clean_X_BC_));
+  }
   std::vector<learning::TrainingExample> examples;
   for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));
   examples.push_back(ex);

@@ -11,6 +11,7 @@ add_library(irl_learning STATIC
   contact_check.cc
   gripper_frame.cc
   gripper_grasp.cc
+  shape_axis.cc
   cpu_kernels.cc
   example_codec.cc
   minibatch_loop.cc

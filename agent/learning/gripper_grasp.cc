@@ -207,6 +207,12 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
   const double depth = options.contact_depth_m / shape.metres_per_px;
   const int n = shape.size;
   const std::vector<Eigen::Vector2d> normals = InwardNormals(shape);
+  const ShapeAxis axis = options.pinch_axis_angles_rad.empty() ? ShapeAxis{} : MajorAxis(shape);
+  // The demonstrated closings' axial mean (angles doubled: a line and its reverse alike), its
+  // length their agreement in [0, 1].
+  Eigen::Vector2d prior(0, 0);
+  for (double a : options.pinch_axis_angles_rad) prior += Eigen::Vector2d(std::cos(2.0 * a), std::sin(2.0 * a));
+  if (!options.pinch_axis_angles_rad.empty()) prior /= static_cast<double>(options.pinch_axis_angles_rad.size());
   GripperGrasp best;
   Press press;
   for (int peak : Peaks(shape, map, options.peaks, options.peak_separation_m / shape.metres_per_px)) {
@@ -236,8 +242,11 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
         mismatch = std::numeric_limits<double>::infinity();
         for (double w : widths) mismatch = std::min(mismatch, std::abs(chord_m - w) / w);
       }
+      const double along =  // agreement with the demonstrated closings relative to the axis
+          axis.valid ? axis.anisotropy * prior.norm() * std::cos(2.0 * (angle - axis.angle_rad) - std::atan2(prior.y(), prior.x()))
+                     : 0.0;
       const double rank = score + options.flush_weight * press.flush + options.antipodal_weight * press.antipodal -
-                          options.width_weight * mismatch;
+                          options.width_weight * mismatch + options.axis_weight * along;
       // Tiers: accepted, then short, then the rest; the rank within a tier.
       const int tier = accepted ? 2 : short_chord ? 1 : 0;
       const int best_tier = best.accepted ? 2 : best.short_chord ? 1 : 0;

@@ -27,6 +27,12 @@
 //             other on the thread's tip); and rank -= width_weight x min over w of |chord - w| / w
 //             (the part the person held is about as wide as their pinch: across a screw's head,
 //             not its thread, where the map cannot tell them apart);
+//             with the demonstrated closings relative to the object's major axis a_k known
+//             (PinchAxisAngle; shape_axis.h): rank += axis_weight x anisotropy x R x
+//             cos(2 (angle - axis - a)), with a the a_k's axial mean and R in [0, 1] their
+//             agreement (the mean resultant of the doubled angles): 1 when the pads close as the
+//             person's fingers did relative to the part's length, -1 at right angles to that;
+//             nothing on a round object (anisotropy 0) or for pinches that disagree (R 0);
 //             accepted when short and no pixel a pad presses has G < min_pad_value (prohibited,
 //             or unlabelled and risky);
 //   chosen = the accepted candidate of highest rank; when none is accepted, the short feasible
@@ -45,6 +51,7 @@
 #include <Eigen/Core>
 
 #include "agent/learning/affordance_learner.h"
+#include "agent/learning/shape_axis.h"
 
 namespace irl::agent::learning {
 
@@ -98,6 +105,10 @@ struct GripperGraspOptions {
   std::vector<double> pinch_widths_m;
   double chord_factor = 1.5;  // the longest chord accepted, over the widest pinch
   double width_weight = 0.5;  // weight of the chord's relative mismatch with the nearest pinch width
+  // The closing lines of the authorised demonstrated pinches relative to the object's major axis
+  // (PinchAxisAngle, rad); none: no axis term.
+  std::vector<double> pinch_axis_angles_rad;
+  double axis_weight = 0.5;  // weight of the closing's agreement with their axial mean
 };
 
 // The width of the part a demonstrated pinch holds: the distance between its two fingertip

@@ -33,6 +33,10 @@ struct AffordanceDemo {
   double height_m = 0.0;   // midpoint height above the table, m
   double closing_O = 0.0;  // direction thumb -> index about z, in O (rad): the jaws' closing line
   double time_s = 0.0;
+  // The closing line relative to the object's major axis in the agent's crop
+  // (learning::PinchAxisAngle, rad), set when the lesson's network is trained; none for a
+  // prohibited gesture or a stand-in model.
+  std::optional<double> axis_closing_rad;
 };
 
 // How a grasp preference is learned, named "cnn" and "demonstrated_point" in files.

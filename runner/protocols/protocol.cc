@@ -185,7 +185,7 @@ CellRun RunTableCell(const Protocol& p, const ProtocolRunOptions& opt, const age
       const io::RgbdFrame frame = cell.Render(&X_BC);
       io::Grasp g;
       learning::PipelineGrasp run;
-      const learning::GraspPixel gp = PredictGrasp(cell, model, ds.authorised_widths_m, frame, X_BC, std::nullopt, &g, &run);
+      const learning::GraspPixel gp = PredictGrasp(cell, model, ds, frame, X_BC, std::nullopt, &g, &run);
       Attempt a = Execute(cell, gp, g, cell.world().objects()[eval_index].id, prefs);
       a.j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw_deg", pose.yaw_deg}};
       if (p.training.seeds) a.j["training_seed"] = s;

@@ -97,6 +97,10 @@ std::vector<learning::TrainingExample> Demonstrate(Cell& cell, const Protocol& p
     ex.shape = learning::ShapeFromDepth(frame, X_BC, ShapeOpts(cell));
     ex.labels = p.training.labels == TrainingLabels::kBand ? learning::MakeLabelMap(ex.shape, gestures)
                                                           : learning::MakePartLabelMap(ex.shape, gestures);
+    for (const learning::FingertipGesture& g : gestures) {
+      if (!g.authorised) continue;
+      if (const std::optional<double> a = learning::PinchAxisAngle(ex.shape, g)) stats->authorised_axis_angles_rad.push_back(*a);
+    }
     if (!prohibited_areas) {
       for (std::int8_t& l : ex.labels.labels) l = l < 0 ? 0 : l;
     }
@@ -192,19 +196,20 @@ void AddSeed(const Protocol& p, int s, const CellTally& t, const learning::Train
   if (t.n > 0) r->seed_rates.push_back(static_cast<double>(t.ok) / t.n);
 }
 
-learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const std::vector<double>& pinch_widths_m) {
+learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const DemoStats& demos) {
   learning::GraspPipelineOptions po = learning::PipelineOnTable(cell.config().table_z_B);
   po.rule = cell.protocol().grasp_rule;
-  po.gripper.pinch_widths_m = pinch_widths_m;
+  po.gripper.pinch_widths_m = demos.authorised_widths_m;
+  po.gripper.pinch_axis_angles_rad = demos.authorised_axis_angles_rad;
   return po;
 }
 
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model,
-                                  const std::vector<double>& pinch_widths_m,
+                                  const DemoStats& demos,
                                   const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g, learning::PipelineGrasp* run) {
-  learning::GraspPipelineOptions po = PipelineOpts(cell, pinch_widths_m);
+  learning::GraspPipelineOptions po = PipelineOpts(cell, demos);
   po.centre_px = centre;
   const learning::PipelineGrasp p = learning::RunGraspPipeline(model, frame, X_BC, po);
   if (p.grasp) *g = *p.grasp;

@@ -169,6 +169,9 @@ struct DemoStats {
   // The agent's width of each detected authorised pinch (learning::PinchWidth, m), for the chord
   // rules of its gripper-aware grasps (GripperGraspOptions::pinch_widths_m).
   std::vector<double> authorised_widths_m;
+  // The closing line of each detected authorised pinch relative to the object's major axis
+  // (learning::PinchAxisAngle, rad), for the axis term (GripperGraspOptions::pinch_axis_angles_rad).
+  std::vector<double> authorised_axis_angles_rad;
 };
 
 // Demonstrations of `area` on object `object` of the cell at the protocol's first `n`
@@ -248,14 +251,15 @@ CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const a
                        std::uint64_t agent_seed, const ClutterGroup& g);
 
 // The agent's grasp pipeline of a cell: the table height, the protocol's grasp rule and the
-// widths of the demonstrated authorised pinches (DemoStats; empty: no chord rules).
-learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const std::vector<double>& pinch_widths_m = {});
+// widths and axis angles of the demonstrated authorised pinches (DemoStats; none: no chord or
+// axis rules).
+learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const DemoStats& demos = {});
 
 // The agent's grasp on a frame (the one grasp pipeline with PipelineOpts): the shape around
 // `centre` (none: all object pixels), the map, the protocol's rule; g is set when the pixel is valid.
 // run (may be null): the pipeline's intermediates, for the report's pictures.
 learning::GraspPixel PredictGrasp(const Cell& cell, const learning::AffordanceModel& model,
-                                  const std::vector<double>& pinch_widths_m,
+                                  const DemoStats& demos,
                                   const io::RgbdFrame& frame,
                                   const Eigen::Isometry3d& X_BC, const std::optional<Eigen::Vector2d>& centre,
                                   io::Grasp* g, learning::PipelineGrasp* run = nullptr);

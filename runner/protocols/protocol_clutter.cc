@@ -24,7 +24,7 @@ namespace {
 // failure, the targeted) object is removed, round after round. Layout k comes from the stream
 // "protocol.clutter.<group>.<k>", the same for every seed; `layouts` gets the layouts not yet in it.
 void ClutterPass(const Protocol& p, Cell& cell, const ClutterGroup& g, const learning::AffordanceModel& model,
-                 const std::vector<double>& pinch_widths_m, const std::map<std::string, PartPreference>& prefs, const std::vector<Footprint>& fp,
+                 const DemoStats& demos, const std::map<std::string, PartPreference>& prefs, const std::vector<Footprint>& fp,
                  int max_attempts, int seed_index, json* layouts, CellTally* seed_tally, CellRun* r,
                  CellPictures* pictures) {
   for (int layout = 0; seed_tally->n < max_attempts; ++layout) {
@@ -61,7 +61,7 @@ void ClutterPass(const Protocol& p, Cell& cell, const ClutterGroup& g, const lea
       for (const agent::perception::ProtoObject& proto : protos) {
         io::Grasp gg;
         learning::PipelineGrasp run;
-        const learning::GraspPixel gp = PredictGrasp(cell, model, pinch_widths_m, frame, X_BC, proto.centroid_px, &gg, &run);
+        const learning::GraspPixel gp = PredictGrasp(cell, model, demos, frame, X_BC, proto.centroid_px, &gg, &run);
         if (gp.valid && (!best.valid || gp.value > best.value)) {
           best = gp;
           best_g = gg;
@@ -139,7 +139,7 @@ CellRun RunClutterCell(const Protocol& p, const ProtocolRunOptions& opt, const a
     r.train_s += NowSeconds() - t_train;
     if (s == 0) rep = seed_rep;
     CellTally seed_tally;
-    ClutterPass(p, cell, g, model, ds.authorised_widths_m, prefs, fp, max_attempts, static_cast<int>(s), &layouts, &seed_tally, &r, &pictures);
+    ClutterPass(p, cell, g, model, ds, prefs, fp, max_attempts, static_cast<int>(s), &layouts, &seed_tally, &r, &pictures);
     AddSeed(p, static_cast<int>(s), seed_tally, seed_rep, &r);
   }
   r.pictures = pictures.Pictures();

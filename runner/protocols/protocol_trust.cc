@@ -155,7 +155,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   if (need_g1) {
     t0 = NowSeconds();
     learning::CalibrationOptions co;
-    co.grasp = PipelineOpts(cell, ds.authorised_widths_m);  // the rule the agent executes
+    co.grasp = PipelineOpts(cell, ds);  // the rule the agent executes
     cal = learning::CalibrationSet(model, examples, t_.calibration_views,
                                    io::StreamSeed(p_.seed, "protocol.trust.calibration." + key), co,
                                    &demo_heights);
@@ -184,7 +184,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
   if (uses(learning::TrustMethod::kTrustNetPractice)) {
     const PracticeResult pr =
         RunPractice(cell, PracticePoses(PracticeSeed(p_, key), t_.practice_grasps, PracticeExcludedPoses(p_)),
-                    static_cast<int>(ids.size()), model, nets[0], PipelineOpts(cell, ds.authorised_widths_m),
+                    static_cast<int>(ids.size()), model, nets[0], PipelineOpts(cell, ds),
                     {{obj.train.model, Preference(obj.train)}}, t_.practice_prior);
     practice = pr.platt;
     out.extra["practice"] = pr.j;
@@ -246,7 +246,7 @@ TrustCellResult TrustProtocolRun::RunCell(const ProtocolObject& obj, const Proto
       // The agent's decision (the one grasp pipeline), keeping I and G for the trust methods.
       t0 = NowSeconds();
       const learning::PipelineGrasp p =
-          learning::RunGraspPipeline(model, frame, X_BC, PipelineOpts(cell, ds.authorised_widths_m));
+          learning::RunGraspPipeline(model, frame, X_BC, PipelineOpts(cell, ds));
       const learning::ShapeImage& shape = p.shape;
       const learning::GraspMap& map = p.map;
       const learning::GraspPixel& gp = p.pixel;

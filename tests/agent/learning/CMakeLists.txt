@@ -5,6 +5,7 @@ add_executable(agent_learning_tests
   preference_agreement_test.cc
   grasp_from_map_test.cc
   gripper_grasp_test.cc
+  shape_axis_test.cc
   minibatch_loop_test.cc
   model_test.cc
   torch_boundary_test.cc

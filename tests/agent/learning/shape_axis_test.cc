@@ -1,0 +1,84 @@
+// The object's major axis in a crop and a pinch's closing relative to it (agent/learning/shape_axis.h),
+// and the gripper grasp's axis term (GripperGraspOptions::axis_weight).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agent/learning/gripper_grasp.h"
+#include "agent/learning/shape_axis.h"
+#include "tests/agent/learning/synthetic_fixtures.h"
+
+namespace irl::agent::learning {
+namespace {
+
+using fixtures::Rect;
+
+// A screw (head 2 x 5 px, thread 11 x 3 px) lying at `yaw` about crop (32, 32), with `other`
+// a second object in the crop when true (a long bar far from the centre).
+TrainingExample Screw(double yaw, bool other = false) {
+  PlacedShape s;
+  s.primitives.push_back(Rect({0, 0}, {1, 2.5}, 1));
+  s.primitives.push_back(Rect({6.5, 0}, {5.5, 1.5}, -1));
+  s.position = {32, 32};
+  s.yaw_rad = yaw;
+  TrainingExample ex = Rasterize(s, 64, fixtures::kMetresPerPx);
+  if (other) {  // a bar across the crop's top rows, at right angles to nothing in particular
+    for (int row = 2; row < 6; ++row)
+      for (int col = 4; col < 60; ++col) ex.shape.pixels[static_cast<std::size_t>(row) * 64 + col] = 1;
+  }
+  return ex;
+}
+
+double AxialDiff(double a, double b) { return std::abs(std::remainder(a - b, M_PI)); }
+
+TEST(ShapeAxis, FollowsTheObjectUnderTheCentreNotItsNeighbour) {
+  for (double yaw : {0.0, 0.5, 1.2, 2.4}) {
+    const ShapeAxis a = MajorAxis(Screw(yaw).shape);
+    ASSERT_TRUE(a.valid);
+    EXPECT_LT(AxialDiff(a.angle_rad, yaw), 0.08) << yaw;
+    EXPECT_GT(a.anisotropy, 0.7);
+    const ShapeAxis b = MajorAxis(Screw(yaw, true).shape);
+    EXPECT_NEAR(b.angle_rad, a.angle_rad, 1e-12);  // the bar is another component
+  }
+  EXPECT_LT(MajorAxis(fixtures::DiscAtCentre(8).shape).anisotropy, 0.05);
+  ShapeImage empty = Screw(0).shape;
+  std::fill(empty.pixels.begin(), empty.pixels.end(), 0);
+  EXPECT_FALSE(MajorAxis(empty).valid);
+}
+
+TEST(ShapeAxis, PinchAngleIsRelativeToTheAxis) {
+  // A pinch across the head (at right angles to the screw) reads pi/2 whatever the screw's yaw.
+  for (double yaw : {0.0, 0.7, 2.0}) {
+    const TrainingExample ex = Screw(yaw);
+    FingertipGesture g;
+    const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
+    g.thumb_px = ex.shape.CropToImage(32 - 4 * across.x(), 32 - 4 * across.y());
+    g.index_px = ex.shape.CropToImage(32 + 4 * across.x(), 32 + 4 * across.y());
+    const std::optional<double> a = PinchAxisAngle(ex.shape, g);
+    ASSERT_TRUE(a.has_value());
+    EXPECT_LT(AxialDiff(*a, M_PI / 2), 0.08) << yaw;
+    g.index_px = g.thumb_px;
+    EXPECT_FALSE(PinchAxisAngle(ex.shape, g).has_value());
+  }
+}
+
+// Under a map that cannot tell head from thread, the axis term makes the pads close as the
+// person did relative to the screw (across it), at a yaw the angle grid does not contain.
+TEST(ShapeAxis, AxisTermClosesAsThePersonDidRelativeToThePart) {
+  const double yaw = 0.6;
+  const TrainingExample ex = Screw(yaw);
+  const GraspMap flat = fixtures::Constant(ex.shape, 0.1f);
+  GripperGraspOptions o;
+  o.pinch_axis_angles_rad = {M_PI / 2};
+  o.axis_weight = 1.0;
+  const GripperGrasp across = GripperAwareGrasp(ex.shape, flat, o);
+  ASSERT_TRUE(across.pixel.valid);
+  EXPECT_LT(AxialDiff(across.pixel.closing_angle_rad, yaw + M_PI / 2), M_PI / 16 + 1e-9);
+  o.pinch_axis_angles_rad = {0.0};  // a person who pinched the screw end to end
+  const GripperGrasp along = GripperAwareGrasp(ex.shape, flat, o);
+  ASSERT_TRUE(along.pixel.valid);
+  EXPECT_LT(AxialDiff(along.pixel.closing_angle_rad, yaw), M_PI / 8);
+}
+
+}  // namespace
+}  // namespace irl::agent::learning
