@@ -64,7 +64,11 @@ struct RequestGrades {
 //
 // binpick (the bin skill) is achieved when the robot finished it and, from ground truth, no part
 // is left in the bin at the end of the episode (bin_parts_left).
-RequestGrades GradeRequests(const operators::OperatorCrew& crew, std::optional<int> bin_parts_left) {
+// A give request is achieved when the person who asked got, in the intended hand, an object
+// called by one of the words they meant (InteractionSpec::object_words, the scenario's ground
+// truth), within kHandoverToleranceM.
+RequestGrades GradeRequests(const operators::OperatorCrew& crew, const operators::InteractionSpec& spec,
+                            std::optional<int> bin_parts_left) {
   RequestGrades out;
   out.all_ok = !crew.requests().empty();
   std::size_t next_handover = 0;
@@ -94,9 +98,13 @@ RequestGrades GradeRequests(const operators::OperatorCrew& crew, std::optional<i
           break;
         }
       }
+      const auto word = h ? spec.object_words.find(h->object_id) : spec.object_words.end();
+      const bool meant = r.objects.empty() || (word != spec.object_words.end() &&
+                                               std::find(r.objects.begin(), r.objects.end(), word->second) != r.objects.end());
       ok = ok && h && h->operator_id == r.operator_id && h->hand == h->intended_hand &&
-           h->error_m <= kHandoverToleranceM;
+           h->error_m <= kHandoverToleranceM && meant;
       rj["handover_error_m"] = h ? json(Round9(h->error_m)) : json(nullptr);
+      rj["handed_object"] = h ? json(h->object_id) : json(nullptr);
     }
     if (r.task == "binpick") {
       ok = ok && bin_parts_left && *bin_parts_left == 0;
@@ -260,7 +268,7 @@ class InteractionKind : public EpisodeKind {
       for (int i = 0; i < static_cast<int>(end.world.objects().size()); ++i) left += sim::ObjectInBin(end.world, end.state, i);
       bin_parts_left = left;
     }
-    requests_ = GradeRequests(*crew_, bin_parts_left);
+    requests_ = GradeRequests(*crew_, spec_, bin_parts_left);
     const reports::GraspRates rates = reports::Rates(outcomes_);
     bool success = crew_->script_done() && !end.state.diverged && requests_.all_ok;
     for (const auto& o : outcomes_) success = success && o.in_authorised_area && !o.prohibited_contact;
