@@ -3,6 +3,7 @@
 // its skills as behaviour-tree JSON.
 #include "agent/cognition/irl_agent.h"
 
+#include <set>
 #include <stdexcept>
 
 #include "agent/bt/serialization.h"
@@ -21,12 +22,15 @@ json IrlAgent::SaveState() const {
   json s = {{"format", "irlbench-agent-state"}, {"version", 1}, {"semantic", semantic_.ToJson()},
             {"procedural", procedural_.ToJson()}, {"perceptual", perceptual_.ToJson()}, {"part_words", parts}};
   if (bin_learner_) s["bin_q_network"] = SaveBinState();  // a robot at a bin (bin_skill.cc)
+  // Words a person denied saying (speech_repair.cc): never again taken for new words.
+  if (!misheard_.empty()) s["misheard_words"] = json(std::vector<std::string>(misheard_.begin(), misheard_.end()));
   return s;
 }
 
 void IrlAgent::LoadState(const json& state) {
   namespace jc = memory::json_check;
-  jc::Keys(state, {"format", "version", "semantic", "procedural", "perceptual", "part_words", "bin_q_network"}, "");
+  jc::Keys(state, {"format", "version", "semantic", "procedural", "perceptual", "part_words", "bin_q_network",
+                   "misheard_words"}, "");
   if (jc::String(state, "format", "") != "irlbench-agent-state") jc::Fail("format", "expected \"irlbench-agent-state\"");
   if (jc::Integer(state, "version", "") != 1) jc::Fail("version", "expected 1");
   auto prefixed = [](const std::string& prefix, auto&& f) {
@@ -94,6 +98,15 @@ void IrlAgent::LoadState(const json& state) {
     jc::Keys(pw[i], {"human", "object", "part"}, p);
     parts[{jc::String(pw[i], "human", p), jc::String(pw[i], "object", p)}] = jc::String(pw[i], "part", p);
   }
+  std::set<std::string> misheard;  // optional: states saved before it have none
+  if (state.contains("misheard_words")) {
+    const json& mw = jc::Array(state["misheard_words"], "misheard_words");
+    for (std::size_t i = 0; i < mw.size(); ++i) {
+      const std::string p = jc::Item("misheard_words", i);
+      if (!mw[i].is_string() || mw[i].get<std::string>().empty()) jc::Fail(p, "expected a non-empty string");
+      misheard.insert(mw[i].get<std::string>());
+    }
+  }
   std::unique_ptr<learning::BinQLearner> bin = LoadBinState(state);
   // Prior people of this scenario's configuration stay known.
   for (const knowledge::Human& h : config_.known_humans) {
@@ -103,6 +116,7 @@ void IrlAgent::LoadState(const json& state) {
   procedural_ = std::move(proc);
   perceptual_ = std::move(perc);
   part_words_ = std::move(parts);
+  misheard_ = std::move(misheard);
   if (bin) bin_learner_ = std::move(bin);
   RefreshVocabulary();  // the words people taught are the semantic memory's
   networks_.clear();

@@ -171,6 +171,47 @@ TEST_F(AgentState, TheWordsPeopleTaughtAreSavedAndUnderstoodAfterLoading) {
   EXPECT_FALSE(other.vocabulary().Find("deliver"));
 }
 
+// What the agent says to `text` heard with confidence 0.9 at `time_s` (no camera frame: the
+// words alone), as the questions it asks ("unknown_word", "unclear_speech", ...).
+std::vector<std::string> QuestionsTo(IrlAgent& agent, const std::string& text, double time_s) {
+  io::Observation obs;
+  obs.time_s = time_s;
+  io::Heard heard;
+  io::Speech s;
+  s.speaker = "operator:h1";
+  s.text = text;
+  s.confidence = 0.9;
+  s.time_s = time_s;
+  heard.speech.push_back(s);
+  std::vector<std::string> asked;
+  for (const io::Speech& said : agent.Tick(obs, heard).speech) {
+    if (said.act == "ask") asked.push_back(said.question + ":" + said.about);
+  }
+  return asked;
+}
+
+TEST_F(AgentState, AWordDeniedBeforeIsSavedAndNeverAgainTakenForANewWord) {
+  // "drive" (heard for "give screwdriver") is asked about, and denied.
+  ASSERT_EQ(QuestionsTo(*agent_, "drive", 1.0), (std::vector<std::string>{"unknown_word:drive"}));
+  QuestionsTo(*agent_, "no, I said give screwdriver", 2.0);
+  const json s = agent_->SaveState();
+  ASSERT_TRUE(s.contains("misheard_words")) << s.dump(1).substr(0, 400);
+  EXPECT_EQ(s["misheard_words"], json::array({"drive"}));
+  // Another agent, from that state: "drive" is repaired, not asked about as a new word.
+  IrlAgent other(Config());
+  other.LoadState(s);
+  EXPECT_EQ(other.SaveState(), s);
+  EXPECT_EQ(QuestionsTo(other, "drive", 1.0), (std::vector<std::string>{"unclear_speech:a word denied before"}));
+  // A fresh agent asks about it.
+  IrlAgent fresh(Config());
+  EXPECT_EQ(QuestionsTo(fresh, "drive", 1.0), (std::vector<std::string>{"unknown_word:drive"}));
+  // States without the key load (saved before it existed); a malformed one is refused at the key.
+  EXPECT_FALSE(learned_.contains("misheard_words"));
+  ExpectRejected([](json& st) { st["misheard_words"] = "drive"; }, "misheard_words", "expected an array");
+  ExpectRejected([](json& st) { st["misheard_words"] = json::array({"drive", 3}); }, "misheard_words[1]",
+                 "expected a non-empty string");
+}
+
 TEST_F(AgentState, AMissingVocabularyFileIsAnErrorNamingIt) {
   IrlAgentConfig c = Config();
   c.vocabulary_file = "/nonexistent/vocabulary.json";
