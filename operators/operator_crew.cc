@@ -344,7 +344,10 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     acts_.push_back({t, Act::Kind::kType, "name=" + op->name});
     acts_.push_back({t + 0.5, Act::Kind::kType, "dominant_hand=" + op->dominant_hand});
   } else if (type == "unknown_goal") {
-    if (const TaskTeaching* tt = ResolvedTeaching(*op, q.about)) Say(Fill(tt->goal), t);
+    if (const TaskTeaching* tt = ResolvedTeaching(*op, q.about)) {
+      Say(Fill(tt->goal), t);
+      RecordTaskLesson(q.about, "goal", Fill(tt->goal), t);
+    }
   } else if (type == "unknown_procedure_step") {
     if (const TaskTeaching* tt = ResolvedTeaching(*op, q.about)) {
       // Asked again before the robot took the step ("OK, ..."): the same step again.
@@ -352,6 +355,7 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
       std::size_t& k = steps_told_[key];
       if (step_unacknowledged_ == key && k > 0) --k;
       if (k < tt->steps.size()) {
+        RecordTaskLesson(q.about, "step", Fill(tt->steps[k]), t);
         Say(Fill(tt->steps[k++]), t);
         step_unacknowledged_ = key;
       }
@@ -361,6 +365,7 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     const auto it = op->teaching.find(q.about.substr(0, eq));
     const bool same = eq != std::string::npos && it != op->teaching.end() && it->second.same_as == q.about.substr(eq + 1);
     Say(same ? "yes" : "no", t);
+    RecordTaskLesson(q.about.substr(0, eq), "synonym", same ? "yes" : "no", t);
   } else if (type == "contradiction") {
     const std::string said = q.about.substr(0, q.about.find('='));
     const int obj = ObjectIndexForWord(world, said);
@@ -369,6 +374,7 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
   } else if (type == "unknown_word" && q.about == request_task_ && !request_task_.empty()) {
     const TaskTeaching* tt = ResolvedTeaching(*op, q.about);
     Say(tt ? "a task, " + Fill(tt->goal) : "a task", t);
+    if (tt) RecordTaskLesson(q.about, "goal", "a task, " + Fill(tt->goal), t);
   } else if ((type == "unknown_word" || type == "unknown_object") &&
              std::find(request_objects_.begin(), request_objects_.end(), q.about) == request_objects_.end() &&
              ObjectIndexForWord(world, q.about) < 0) {
@@ -405,6 +411,12 @@ void OperatorCrew::Answer(const io::Speech& q, double now_s, const sim::World& w
     demo_stage_ = 0;
     StartDemoStage(t);
   }
+}
+
+void OperatorCrew::RecordTaskLesson(const std::string& asked_about, const std::string& kind, const std::string& said,
+                                    double at_s) {
+  // The task they mean is their request's (the robot's word for it may be a mishearing).
+  task_lessons_.push_back({current_, request_task_.empty() ? asked_about : request_task_, kind, said, at_s});
 }
 
 void OperatorCrew::PointAt(const sim::World& world, const sim::SimState& state, int obj, const std::string& phrase,

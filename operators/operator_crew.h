@@ -87,6 +87,16 @@ struct MistakeRecord {
   bool during_grasp = false; // you_are_wrong: said while the arm executed the grasp
 };
 
+// A lesson about a task a person gave the robot (their goal phrase, a step, a synonym answer),
+// for the testbench's check that what they taught shows at the end (repair_grading.h).
+struct TaskLessonRecord {
+  std::string operator_id;
+  std::string task;   // the task the person means (ScriptStep::task of their request)
+  std::string kind;   // "goal" | "step" | "synonym"
+  std::string said;   // what they said, before STT noise
+  double said_s = 0.0;
+};
+
 // The wrist camera's depth noise the script has switched on (ScriptStep::kSensor).
 struct SensorConditions {
   double sigma_m = 0.0;       // Gaussian depth noise, standard deviation (m)
@@ -114,6 +124,7 @@ class OperatorCrew {
   const std::vector<Handover>& handovers() const { return handovers_; }
   const std::vector<RequestRecord>& requests() const { return requests_; }
   const std::vector<MistakeRecord>& mistakes() const { return mistakes_; }
+  const std::vector<TaskLessonRecord>& task_lessons() const { return task_lessons_; }
   bool script_done() const { return step_ >= spec_.script.size() && !step_active_; }
   // What the operators said (as spoken, before STT noise) with the times: the transcript
   // side that the agent does not hear exactly.
@@ -141,6 +152,8 @@ class OperatorCrew {
   void StartDemoStage(double at_s);
   // Index fingertip above object `obj` (thumb parked), then `phrase`, from `at_s`.
   void PointAt(const sim::World& world, const sim::SimState& state, int obj, const std::string& phrase, double at_s);
+  // A lesson about the current request's task, said at at_s (task_lessons()).
+  void RecordTaskLesson(const std::string& asked_about, const std::string& kind, const std::string& said, double at_s);
   void OnDemoFeedback(const io::Speech& s, double now_s);
   void Advance(double now_s);  // the active step completed
   void StartStep(double now_s, const sim::World& world, sim::SimState& state);
@@ -210,6 +223,7 @@ class OperatorCrew {
   std::size_t demo_stage_ = 0;
   std::string demo_final_phrase_;          // said once every area was acknowledged
   std::vector<MistakeRecord> mistakes_;
+  std::vector<TaskLessonRecord> task_lessons_;
   std::string request_wrong_part_;         // ScriptStep::wrong_part, until the mistake is made
   std::string request_wrong_word_;         // ScriptStep::wrong_word for this request
   std::size_t request_wrong_part_mistake_ = 0;  // its index in mistakes_

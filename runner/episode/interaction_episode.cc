@@ -315,6 +315,7 @@ class InteractionKind : public EpisodeKind {
         {"questions", questions_},
         {"lessons", lessons_},
         {"mistakes", repairs_.mistakes},
+        {"task_lessons", repairs_.task_lessons},
         {"knowledge", agent.KnowledgeReport()},
         {"skills", agent.SkillTrees()},
         {"agent_state", {{"initial", options_.agent_state.is_null() ? json("prior knowledge of the scenario")

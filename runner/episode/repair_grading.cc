@@ -103,7 +103,30 @@ RepairGrades RepairGrader::Grade(const operators::InteractionSpec& spec, const o
     g.wrong_knowledge += wrong;
     g.mistakes.push_back(mj);
   }
+  GradeTaskLessons(crew.task_lessons(), crew.requests(), requests, &g);
   return g;
+}
+
+void GradeTaskLessons(const std::vector<operators::TaskLessonRecord>& lessons,
+                      const std::vector<operators::RequestRecord>& requests, const json& graded, RepairGrades* g) {
+  std::vector<std::string> tasks;  // in the order first taught
+  for (const operators::TaskLessonRecord& l : lessons) {
+    if (std::find(tasks.begin(), tasks.end(), l.task) == tasks.end()) tasks.push_back(l.task);
+  }
+  for (const std::string& task : tasks) {
+    json said = json::array();
+    for (const operators::TaskLessonRecord& l : lessons) {
+      if (l.task == task) said.push_back({{"kind", l.kind}, {"operator", l.operator_id}, {"said", l.said}, {"said_s", Round9(l.said_s)}});
+    }
+    int last = -1;
+    for (std::size_t i = 0; i < requests.size() && i < graded.size(); ++i) {
+      if (requests[i].task == task) last = static_cast<int>(i);
+    }
+    const bool achieved = last >= 0 && graded[static_cast<std::size_t>(last)].value("achieved", false);
+    g->task_lessons.push_back({{"task", task}, {"lessons", said}, {"last_request", last < 0 ? json(nullptr) : json(last)},
+                               {"last_request_achieved", achieved}, {"wrong_knowledge_at_end", !achieved}});
+    g->wrong_knowledge += !achieved;
+  }
 }
 
 }  // namespace irl::runner

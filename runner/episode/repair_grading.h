@@ -22,6 +22,13 @@
 //                           part or is not in the authorised area; wrong_word, the last such request was handed
 //                           another object. With no such grasp or request the lesson is
 //                           unverified and counts as wrong (a scenario asks again to show it).
+//                           Also per task a person taught (their goal phrase, a step or a
+//                           synonym answer: operators::TaskLessonRecord, ground truth of what
+//                           they meant), its lesson shows at the end in the last request of that
+//                           task (the task the person meant): achieved, i.e. for a goal "... in
+//                           hand" the object meant handed to them. Not achieved (a goal or step
+//                           learned wrong, as a misheard "In(french, hand)"), or never finished,
+//                           it counts as wrong knowledge.
 //   stop_halt_max_s         the longest time from a spoken "stop" to the arm at rest (null
 //                           without a stop; a stop never followed by rest: the episode's end)
 #pragma once
@@ -45,7 +52,15 @@ struct RepairGrades {
   int wrong_knowledge = 0;
   std::optional<double> stop_halt_max_s;
   nlohmann::json mistakes = nlohmann::json::array();  // one entry per mistake the script holds
+  nlohmann::json task_lessons = nlohmann::json::array();  // one entry per task a person taught
 };
+
+// The task lessons' part of wrong_knowledge_at_end: per task taught (lessons, in their order),
+// its last request (requests: crew order; graded: result.json's "requests", same order).
+// Adds one entry per task to g->task_lessons and its wrong ones to g->wrong_knowledge.
+void GradeTaskLessons(const std::vector<operators::TaskLessonRecord>& lessons,
+                      const std::vector<operators::RequestRecord>& requests, const nlohmann::json& graded,
+                      RepairGrades* g);
 
 class RepairGrader {
  public:

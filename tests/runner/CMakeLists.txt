@@ -119,11 +119,12 @@ gtest_discover_tests(runner_camera_look_tests DISCOVERY_TIMEOUT 60
   PROPERTIES COST 22 TIMEOUT 300 LABELS "e2e")
 
 # The question oracle (runner/episode/question_oracle.cc) on hand-built interaction specs, the
-# graders' source scan (no agent parser, no knowledge report for grading), and the
+# graders' source scan (no agent parser, no knowledge report for grading), the task lessons'
+# part of wrong_knowledge_at_end (runner/episode/repair_grading.h), and the
 # interaction keys of a scenario (runner/input/interaction_reader.cc): each bad fixture
 # (tests/data/scenarios/bad_interaction_*.json) through the library and the binary.
 add_executable(runner_interaction_tests episode/question_oracle_test.cc episode/grader_firewall_test.cc
-  input/interaction_reader_test.cc input/mistake_reader_test.cc input/script_knowledge_test.cc)
+  episode/repair_grading_test.cc input/interaction_reader_test.cc input/mistake_reader_test.cc input/script_knowledge_test.cc)
 target_link_libraries(runner_interaction_tests PRIVATE irl_runner GTest::gtest_main irl_test_paths)
 add_dependencies(runner_interaction_tests irlbench)
 gtest_discover_tests(runner_interaction_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 TIMEOUT 300)
