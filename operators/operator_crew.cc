@@ -542,7 +542,7 @@ io::Heard OperatorCrew::Tick(double now_s, const sim::World& world, sim::SimStat
           if (TickWrongDuringGrasp(k, now_s, world, state)) concurrent_said_.insert(k);
         } else if (next.kind != ScriptStep::Kind::kStop) {
           concurrent_said_.insert(k);
-          Speak(next.text, now_s, false);
+          Speak(next.text, now_s, true);  // their latest words: what a request to repeat repeats
         } else if (TickStop(now_s, world, state)) {
           concurrent_said_.insert(k);
         }

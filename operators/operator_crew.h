@@ -18,7 +18,7 @@
 //                             "this is the <said>"
 //   synonym                -> "<word>=<task>": "yes" if they teach <word> as the same as <task>,
 //                             else "no"
-//   unclear_speech         -> repeat what they last said
+//   unclear_speech         -> repeat what they last said (a "why" during a task included)
 //   unclear_word           -> "after:<w>": say the one word that followed <w> in what they last
 //                             said (the first word if <w> is empty); "confirm:<words>": "yes" if
 //                             those are the words they last said, else "no"

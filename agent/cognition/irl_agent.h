@@ -207,6 +207,10 @@ class IrlAgent : public SkillContext {
   bool IncompleteRequest(const language::ParsedUtterance& u) const;
   // Some object in view has no word yet: a word outside the vocabulary may name it.
   bool MayNameNewObject() const;
+  // To "please point at the X": the fingertip on an object without a word, and words that hold
+  // nothing but function words and at most one word outside the vocabulary ("this is the
+  // gift"): the pointing answers, the word heard is X misheard (speech_repair.cc).
+  bool PointingAnswers(const std::string& text) const;
   void GiveUpUnderstanding(double now, io::AgentOutput& out);
   // Word learning (word_learning.cc): the vocabulary is the prior one plus the words of the
   // semantic memory; a request with words outside it is held while the agent asks about them.
@@ -233,6 +237,9 @@ class IrlAgent : public SkillContext {
   // grasp or after it, "no, not there" during a grasp demonstration, "that is not the <word>[, it is the <word>]". True if `s` was one (and
   // was handled); the other speech goes on to Understand.
   bool HearRepair(const io::Speech& s, double now, io::AgentOutput& out);
+  // The words may be a take-back (repair.cc's marker words: "stop", "there", "wrong", "not the"):
+  // such a hearing is never taken on context alone (speech_repair.cc).
+  bool MayBeTakeBack(const std::vector<std::string>& words) const;
   void HandleRepairAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out);
   // The object word `wrong` is withdrawn from the memories; what was learned under it (the
   // appearance seen at the pointing, grasp preferences) goes to `right` if not "".

@@ -34,11 +34,38 @@
 namespace irl::agent::cognition {
 using nlohmann::json;
 
+namespace {
+
+// The words that mark each take-back, beside a word of "no" (the vocabulary's `no` entry):
+// "no, not there" (kThere), "you are wrong" (kYou and kWrong), "that is not the W" (kNot and
+// an object word). "stop" is the vocabulary's verb `stop`.
+constexpr const char* kThere = "there";
+constexpr const char* kYou = "you";
+constexpr const char* kWrong = "wrong";
+constexpr const char* kNot = "not";
+constexpr const char* kThe = "the";
+
+bool Has(const std::vector<std::string>& words, const char* w) {
+  return std::find(words.begin(), words.end(), w) != words.end();
+}
+
+}  // namespace
+
+bool IrlAgent::MayBeTakeBack(const std::vector<std::string>& words) const {
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::optional<language::LexicalEntry> e = parser_.lexicon().Find(words[i]);
+    if (e && e->pos == language::PartOfSpeech::kVerb && e->lemma == "stop") return true;
+    if (words[i] == kThere || words[i] == kWrong) return true;
+    if (words[i] == kNot && i + 1 < words.size() && words[i + 1] == kThe) return true;  // "that is not the W"
+  }
+  return false;
+}
+
 bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out) {
   if (s.confidence < config_.parser.min_confidence || (repair_ && repair_->awaiting_targeted)) return false;
   const language::ParsedUtterance u = parser_.ParseOpen(s.text, s.confidence);
   const std::vector<std::string> words = language::Lexicon::Words(s.text);
-  const auto said = [&](const char* w) { return std::find(words.begin(), words.end(), w) != words.end(); };
+  const auto said = [&](const char* w) { return Has(words, w); };
   if (u.intent == language::Intent::kCommand && u.verb == "stop") {
     Trace({{"heard", s.text}, {"repair", "stop"}});
     if (!request_ || pending_) {
@@ -57,7 +84,7 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
   }
   if (pending_ && (pending_->type == ImpasseType::kMissingAffordance ||
                    pending_->type == ImpasseType::kUncertainPrediction) &&
-      u.intent == language::Intent::kNo && said("there")) {
+      u.intent == language::Intent::kNo && said(kThere)) {
     Trace({{"heard", s.text}, {"repair", "demonstration withdrawn"}});
     Pending keep = *pending_;
     if (keep.demos.empty()) {
@@ -76,7 +103,7 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
     pending_ = keep;  // the demonstration goes on, without the area taken back
     return true;
   }
-  if (!pending_ && request_ && u.intent == language::Intent::kNo && said("you") && said("wrong") &&
+  if (!pending_ && request_ && u.intent == language::Intent::kNo && said(kYou) && said(kWrong) &&
       motor_->Busy() && last_motion_ == "grasp" && !request_->args.empty()) {
     const std::string object = request_->args[0];  // the object of the grasp under way
     Trace({{"heard", s.text}, {"repair", "grasp under way rejected"}, {"object", object}});
@@ -94,7 +121,7 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
     RebuildTree();
     return true;
   }
-  if (!pending_ && !request_ && u.intent == language::Intent::kNo && said("you") && said("wrong")) {
+  if (!pending_ && !request_ && u.intent == language::Intent::kNo && said(kYou) && said(kWrong)) {
     Trace({{"heard", s.text}, {"repair", "last lesson withdrawn"}});
     if (!last_lesson_) {
       Say("I have learned nothing I could take back.", "say", now, out);
@@ -111,7 +138,7 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
         now, out);
     return true;
   }
-  if (!pending_ && u.intent == language::Intent::kNo && said("not") && !u.objects.empty()) {
+  if (!pending_ && u.intent == language::Intent::kNo && said(kNot) && !u.objects.empty()) {
     const memory::Concept* c = semantic_.Ground(u.objects[0], memory::ConceptKind::kObject);
     if (!c) return false;
     const std::string wrong = c->label;  // a copy: the concept goes

@@ -30,7 +30,12 @@
 // (AnswersPending), or, with no question, a complete request of known words (a known skill or
 // task with all its arguments). The words outside the vocabulary around them are dropped. A
 // take-back ("no, not there", "stop", "you are wrong", "that is not the ...": repair.cc) is
-// never taken this way. The other way round, a parse that does not make what is expected is
+// never taken this way. Between the two thresholds also: a question alone ("why"; an
+// explanation changes no knowledge), a reply to "please point at the X" of function words and
+// at most one word outside the vocabulary with the fingertip on an object without a word (the
+// pointing answers: PointingAnswers), and a complete request of a known task whose argument may
+// name an object in view without a word (asked about as when confident: if it was misheard, the
+// denial repeats the request). The other way round, a parse that does not make what is expected is
 // not taken even when confident: an answer that is not a complete one to the question pending
 // (a goal statement whose marker was lost, a goal of another object than the request's, a
 // step without its argument, "putin"; a reply to "please point at the X" that holds a task
@@ -55,16 +60,6 @@ namespace {
 constexpr int kMaxRepeats = 2;   // requests to repeat one utterance
 constexpr int kMaxTargeted = 3;  // targeted questions on one utterance, then give up
 constexpr int kMaxWordDenials = 3;  // "no, I said ..." in a row to questions about words, then give up
-
-// The words of a take-back (repair.cc): such a hearing is never taken on context alone.
-bool LooksLikeRepair(const std::vector<std::string>& words) {
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string& w = words[i];
-    if (w == "stop" || w == "halt" || w == "there" || w == "wrong") return true;
-    if (w == "not" && i + 1 < words.size() && words[i + 1] == "the") return true;  // "that is not the W"
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -177,31 +172,56 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     }
     reason = partial ? "no complete answer in the words heard" : "a request without all its arguments";
   } else {
-    // A confident request with words outside the vocabulary: new words, or misheard ones (the
-    // questions about them tell, word_learning.cc), unless the context says misheard.
-    if (!pending_ && s.confidence >= min_conf && !u.unknown_words.empty()) {
-      language::ParsedUtterance o = listening.ParseOpen(s.text, s.confidence);
-      const bool request = o.intent == language::Intent::kCommand ||
-                           (o.intent == language::Intent::kInformation && o.kind.empty());
+    // A request with words outside the vocabulary: new words, or misheard ones (the questions
+    // about them tell, word_learning.cc), unless the context says misheard. Confident: any
+    // request. Below the threshold (not below the floor): only a complete request of a known
+    // task whose new word may name an object in view that has no word yet ("give wrench", the
+    // wrench not yet pointed at): the question about the word costs what a request to repeat
+    // would when it was misheard (the denial repeats the request), and nothing more otherwise.
+    const bool confident = s.confidence >= min_conf;
+    const std::vector<std::string> heard_words = language::Lexicon::Words(s.text);
+    if (!pending_ && s.confidence >= floor_conf) {
+      language::ParsedUtterance o = listening.ParseOpen(s.text, confident ? s.confidence : 1.0);
+      const bool request = !o.unknown_words.empty() && (o.intent == language::Intent::kCommand ||
+                                                        (o.intent == language::Intent::kInformation && o.kind.empty()));
       const bool denied = std::any_of(o.unknown_words.begin(), o.unknown_words.end(),
                                       [&](const std::string& w) { return misheard_.count(w) > 0; });
       // With a known task: as many arguments as it takes (one more is a misheard word).
-      const bool may_be_new = o.verb.empty() || (MayNameNewObject() && CompleteRequest(o));
+      const bool names_new_object = !o.verb.empty() && MayNameNewObject() && CompleteRequest(o);
+      const bool may_be_new = confident ? o.verb.empty() || names_new_object
+                                        : names_new_object && !MayBeTakeBack(heard_words);
       if (request && !denied && may_be_new) {
         Trace({{"understood", s.text}, {"intent", language::IntentName(o.intent)}, {"new_words", o.unknown_words}});
         repair_.reset();
         return o;
       }
-      if (request) reason = denied ? "a word denied before" : "a word outside the vocabulary, every object in view known";
+      if (request && confident) reason = denied ? "a word denied before" : "a word outside the vocabulary, every object in view known";
     }
-    // Heard below the confidence threshold: taken if its known words make what is expected.
-    if (s.confidence < min_conf && s.confidence >= floor_conf && !LooksLikeRepair(language::Lexicon::Words(s.text))) {
+    // Heard below the confidence threshold: taken if its known words make what is expected, or
+    // if they are a question alone ("why"): an explanation changes no knowledge, so a misheard
+    // one costs nothing where a request to repeat costs a question.
+    if (!confident && s.confidence >= floor_conf && !MayBeTakeBack(heard_words)) {
       const language::ParsedUtterance c = open ? listening.ParseOpen(s.text, 1.0) : listening.Parse(s.text, 1.0);
-      if (expected(c)) {
+      const bool question_alone = (c.intent == language::Intent::kWhy || c.intent == language::Intent::kWhat ||
+                                   c.intent == language::Intent::kHow) &&
+                                  c.verb.empty() && c.objects.empty() && c.location.empty() && c.part.empty() &&
+                                  c.kind.empty() && c.unknown_words.empty();
+      if (expected(c) || question_alone) {
         Trace({{"understood", s.text}, {"intent", language::IntentName(c.intent)}, {"from", "context"}});
         repair_.reset();
         return c;
       }
+    }
+    // To "please point at the X", words that say nothing else, with the fingertip on an object
+    // that has no word: the pointing is the answer.
+    if (pending_ && pending_->type == ImpasseType::kUnknownObject && s.confidence >= floor_conf &&
+        PointingAnswers(s.text)) {
+      language::ParsedUtterance c = listening.Parse("this is the " + pending_->about, 1.0);
+      c.text = s.text;
+      Trace({{"understood", s.text}, {"intent", language::IntentName(c.intent)}, {"from", "pointing"},
+             {"object", pending_->about}});
+      repair_.reset();
+      return c;
     }
   }
   if (!repair_) repair_.emplace(SpeechRepair{});
@@ -209,7 +229,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
   r.merged = language::MergeHearings(listening.lexicon(), r.hearings, min_conf, floor_conf);
   // The sure words alone, then with the doubtful ones, may make what is expected.
-  const bool repair_words = LooksLikeRepair(language::Lexicon::Words(s.text));
+  const bool repair_words = MayBeTakeBack(language::Lexicon::Words(s.text));
   for (const bool with_doubtful : {false, true}) {
     if (with_doubtful && repair_words) break;
     const std::string text = language::HeardText(r.merged, with_doubtful);
@@ -301,6 +321,18 @@ bool IrlAgent::IncompleteRequest(const language::ParsedUtterance& u) const {
   if (u.intent != language::Intent::kCommand || u.verb.empty()) return false;
   const memory::SkillRecord* s = procedural_.Find(u.verb);
   return s && RequestArgs(u) < s->params.size();
+}
+
+bool IrlAgent::PointingAnswers(const std::string& text) const {
+  const SceneObject* o = PointedObject();
+  if (!o || !o->word.empty() || MayBeTakeBack(language::Lexicon::Words(text))) return false;
+  int function_words = 0, unknown = 0;
+  for (const language::Token& t : parser_.lexicon().Tokenize(text)) {
+    if (!t.entry) ++unknown;
+    else if (t.entry->pos == language::PartOfSpeech::kFunction) ++function_words;
+    else return false;  // a word that says something else: a task, an object, an answer
+  }
+  return function_words > 0 && unknown <= 1;
 }
 
 bool IrlAgent::MayNameNewObject() const {
