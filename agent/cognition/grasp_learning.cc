@@ -22,16 +22,19 @@ using nlohmann::json;
 namespace {
 
 // What a preference's authorised demonstrated pinches tell the gripper rule: their widths (its
-// chord rules, learning::GripperGraspOptions::pinch_widths_m) and their closings relative to the
-// object's major axis (its axis term, pinch_axis_angles_rad).
+// chord rules, learning::GripperGraspOptions::pinch_widths_m), their closings relative to the
+// object's major axis (its axis term, pinch_axis_angles_rad) and their positions along it (its
+// position term, pinch_axis_positions).
 void SetPinchPriors(const memory::AffordanceModel& m, learning::GripperGraspOptions* o) {
   o->pinch_widths_m.clear();
   o->pinch_axis_angles_rad.clear();
+  o->pinch_axis_positions.clear();
   for (const memory::AffordanceDemo& d : m.demos) {
     if (!d.authorised) continue;
     o->pinch_widths_m.push_back(
         learning::PinchWidth(d.thumb_B, d.index_B, perception::FingertipDetectorOptions{}.marker_radius_m));
     if (d.axis_closing_rad) o->pinch_axis_angles_rad.push_back(*d.axis_closing_rad);
+    if (d.axis_position) o->pinch_axis_positions.push_back(*d.axis_position);
   }
 }
 
@@ -197,12 +200,15 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
   }
   m.method = memory::AffordanceMethod::kCnn;
   const learning::TrainingExample ex = DemonstrationExample(demos, o);
-  // Each new authorised pinch's closing relative to the object's axis, in the lesson's own crop.
+  // Each new authorised pinch's closing and position relative to the object's axis, in the
+  // lesson's own crop.
   for (std::size_t k = m.demos.size() - demos.size(); k < m.demos.size(); ++k) {
     memory::AffordanceDemo& d = m.demos[k];
     if (!d.authorised) continue;
-    d.axis_closing_rad = learning::PinchAxisAngle(
-        ex.shape, learning::GestureFromBase(d.thumb_B, d.index_B, true, clean_frame_.intrinsics, clean_X_BC_));
+    const learning::FingertipGesture g =
+        learning::GestureFromBase(d.thumb_B, d.index_B, true, clean_frame_.intrinsics, clean_X_BC_);
+    d.axis_closing_rad = learning::PinchAxisAngle(ex.shape, g);
+    d.axis_position = learning::PinchAxisPosition(ex.shape, g);
   }
   std::vector<learning::TrainingExample> examples;
   for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));

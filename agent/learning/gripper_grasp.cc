@@ -199,6 +199,8 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
     throw std::invalid_argument("GripperAwareGrasp: peaks and angles must be >= 1");
   if (!(shape.metres_per_px > 0)) throw std::invalid_argument("GripperAwareGrasp: shape.metres_per_px must be > 0");
   if (!(options.contact_depth_m > 0)) throw std::invalid_argument("GripperAwareGrasp: contact_depth_m must be > 0");
+  if (!(options.position_tolerance > 0) || !(options.end_contrast_full > 0))
+    throw std::invalid_argument("GripperAwareGrasp: position_tolerance and end_contrast_full must be > 0");
   std::vector<double> widths;  // the positive ones (a pinch narrower than its markers says nothing)
   for (double w : options.pinch_widths_m)
     if (w > 0) widths.push_back(w);
@@ -207,12 +209,30 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
   const double depth = options.contact_depth_m / shape.metres_per_px;
   const int n = shape.size;
   const std::vector<Eigen::Vector2d> normals = InwardNormals(shape);
-  const ShapeAxis axis = options.pinch_axis_angles_rad.empty() ? ShapeAxis{} : MajorAxis(shape);
+  const ShapeAxis axis = options.pinch_axis_angles_rad.empty() && options.pinch_axis_positions.empty()
+                             ? ShapeAxis{}
+                             : MajorAxis(shape);
   // The demonstrated closings' axial mean (angles doubled: a line and its reverse alike), its
   // length their agreement in [0, 1].
   Eigen::Vector2d prior(0, 0);
   for (double a : options.pinch_axis_angles_rad) prior += Eigen::Vector2d(std::cos(2.0 * a), std::sin(2.0 * a));
   if (!options.pinch_axis_angles_rad.empty()) prior /= static_cast<double>(options.pinch_axis_angles_rad.size());
+  // The demonstrated positions along the axis: their mean, the mean of their distances from the
+  // middle, and the nearness's variance; how well this crop's ends are told apart.
+  const std::vector<double>& positions = options.pinch_axis_positions;
+  double p_mean = 0.0, p_abs = 0.0, p_var = 0.0;
+  for (double u : positions) {
+    p_mean += u;
+    p_abs += std::abs(u);
+  }
+  if (!positions.empty()) {
+    p_mean /= static_cast<double>(positions.size());
+    p_abs /= static_cast<double>(positions.size());
+    for (double u : positions) p_var += (u - p_mean) * (u - p_mean) / static_cast<double>(positions.size());
+  }
+  const double s2 = options.position_tolerance * options.position_tolerance + p_var;
+  const double ends = std::min(1.0, std::abs(axis.end_contrast) / options.end_contrast_full);
+  const double prior_angle = std::atan2(prior.y(), prior.x());
   GripperGrasp best;
   Press press;
   for (int peak : Peaks(shape, map, options.peaks, options.peak_separation_m / shape.metres_per_px)) {
@@ -243,13 +263,20 @@ GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, con
         for (double w : widths) mismatch = std::min(mismatch, std::abs(chord_m - w) / w);
       }
       const double along =  // agreement with the demonstrated closings relative to the axis
-          axis.valid ? axis.anisotropy * prior.norm() * std::cos(2.0 * (angle - axis.angle_rad) - std::atan2(prior.y(), prior.x()))
-                     : 0.0;
+          axis.valid ? axis.anisotropy * prior.norm() * std::cos(2.0 * (angle - axis.angle_rad) - prior_angle) : 0.0;
+      double near = 0.0;  // nearness to the demonstrated positions along the axis
+      if (axis.valid && !positions.empty()) {
+        const double u = AxialPosition(axis, l.centre);
+        const double oriented = u - p_mean, unoriented = std::abs(u) - p_abs;
+        near = axis.anisotropy * (ends * std::exp(-oriented * oriented / (2.0 * s2)) +
+                                  (1.0 - ends) * std::exp(-unoriented * unoriented / (2.0 * s2)));
+      }
       const double rank = score + options.flush_weight * press.flush + options.antipodal_weight * press.antipodal -
-                          options.width_weight * mismatch + options.axis_weight * along;
-      // Tiers: accepted, then short, then the rest; the rank within a tier.
-      const int tier = accepted ? 2 : short_chord ? 1 : 0;
-      const int best_tier = best.accepted ? 2 : best.short_chord ? 1 : 0;
+                          options.width_weight * mismatch + options.axis_weight * along +
+                          options.position_weight * near - options.risk_weight * std::max(0.0, options.min_pad_value - low);
+      // Tiers: short, then the rest; the rank within a tier.
+      const int tier = short_chord ? 1 : 0;
+      const int best_tier = best.short_chord ? 1 : 0;
       const bool better = !best.pixel.valid || tier > best_tier || (tier == best_tier && rank > best.rank);
       if (!better) continue;
       best.pixel.valid = true;

@@ -33,11 +33,20 @@
 //             agreement (the mean resultant of the doubled angles): 1 when the pads close as the
 //             person's fingers did relative to the part's length, -1 at right angles to that;
 //             nothing on a round object (anisotropy 0) or for pinches that disagree (R 0);
-//             accepted when short and no pixel a pad presses has G < min_pad_value (prohibited,
-//             or unlabelled and risky);
-//   chosen = the accepted candidate of highest rank; when none is accepted, the short feasible
-//            one of highest rank, then any feasible one; ties go to the earlier candidate (peak
-//            rank, then angle index).
+//             with the demonstrated pinches' positions along the object p_k known
+//             (PinchAxisPosition, -1 .. 1 towards the heavier end): rank += position_weight x
+//             anisotropy x (c N(u - p) + (1 - c) N(|u| - mean |p_k|)), u the chord centre's
+//             AxialPosition, p the p_k's mean, N(x) = exp(-x^2 / 2 s^2) with s^2 =
+//             position_tolerance^2 + the p_k's variance, c = min(1, |end_contrast| /
+//             end_contrast_full) how well the ends are told apart (a screw's head from its tip;
+//             on a symmetric part only the distance from the middle counts);
+//             rank -= risk_weight x max(0, min_pad_value - the lowest G a pad presses) (a pad
+//             on a prohibited, or unlabelled and risky, pixel); accepted when short and that
+//             lowest G is at least min_pad_value (reported, not a tier: where the map is wrong
+//             over the part the person showed, as on a screw's head, the geometric terms still
+//             count);
+//   chosen = the short feasible candidate of highest rank, then any feasible one; ties go to the
+//            earlier candidate (peak rank, then angle index).
 //
 // Crop pixels (col, row) as in affordance_learner.h; the closing angle is atan2(drow, dcol) in
 // the image, as GraspPixel::closing_angle_rad. Metres are turned into crop pixels with
@@ -97,7 +106,8 @@ struct GripperGraspOptions {
   double peak_separation_m = 0.01;  // a maximum is kept when farther than this from every kept one
   int angles = 16;                  // closing directions k pi / angles, k = 0 .. angles-1
   double contact_depth_m = 0.002;   // how far inward of a pad's inner face its pressed pixels reach
-  double min_pad_value = 0.0;       // a pressed pixel with G below this rejects the candidate
+  double min_pad_value = 0.0;       // a pressed pixel with G below this makes the candidate risky
+  double risk_weight = 1.0;         // weight of how far the lowest pressed G is below min_pad_value
   double flush_weight = 0.1;        // weight of the pads' flushness in the rank
   double antipodal_weight = 0.5;    // weight of the contacts' antipodal alignment in the rank
   // The widths of the authorised demonstrated pinches (PinchWidth, m); those <= 0 are ignored;
@@ -109,6 +119,12 @@ struct GripperGraspOptions {
   // (PinchAxisAngle, rad); none: no axis term.
   std::vector<double> pinch_axis_angles_rad;
   double axis_weight = 0.5;  // weight of the closing's agreement with their axial mean
+  // Where along the object's major axis the authorised demonstrated pinches were
+  // (PinchAxisPosition); none: no position term.
+  std::vector<double> pinch_axis_positions;
+  double position_weight = 0.5;       // weight of the chord centre's nearness to their mean
+  double position_tolerance = 0.25;   // s of that nearness, in half lengths, before their spread
+  double end_contrast_full = 0.1;     // |end_contrast| from which the object's ends are told apart
 };
 
 // The width of the part a demonstrated pinch holds: the distance between its two fingertip
@@ -129,13 +145,13 @@ struct GripperGrasp {
   double min_pressed = 0.0;      // the lowest G a pad presses
   double flush = 0.0;            // min over the pads of their flushness, in (0, 1]
   double antipodal = 0.0;        // min over the pads of cos(inward normal, pad motion), in [-1, 1]
-  double rank = 0.0;             // score + flush, antipodal and width terms (see above)
+  double rank = 0.0;             // score + flush, antipodal, width, axis and position terms (see above)
   int candidates = 0;            // positions x angles tried
   int feasible = 0;              // of which the gripper closes on
 };
 
 // Throws std::invalid_argument when the map and shape sizes differ, peaks or angles are < 1, or
-// shape.metres_per_px or contact_depth_m is not > 0.
+// shape.metres_per_px, contact_depth_m, position_tolerance or end_contrast_full is not > 0.
 GripperGrasp GripperAwareGrasp(const ShapeImage& shape, const GraspMap& map, const GripperGraspOptions& options = {});
 
 }  // namespace irl::agent::learning

@@ -1,5 +1,6 @@
 #include "agent/learning/shape_axis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -31,11 +32,13 @@ ShapeAxis MajorAxis(const ShapeImage& shape) {
   if (seed < 0) return axis;
   std::vector<char> seen(static_cast<std::size_t>(n) * n, 0);
   std::vector<int> stack{seed};
+  std::vector<int> component;
   seen[seed] = 1;
   double s = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
   while (!stack.empty()) {
     const int i = stack.back();
     stack.pop_back();
+    component.push_back(i);
     const double x = i % n, y = i / n;
     s += 1;
     sx += x;
@@ -60,7 +63,32 @@ ShapeAxis MajorAxis(const ShapeImage& shape) {
   axis.valid = true;
   axis.angle_rad = HalfTurn(0.5 * std::atan2(2.0 * cxy, cxx - cyy));
   axis.anisotropy = cxx + cyy > 0 ? spread / (cxx + cyy) : 0.0;
+  // The extent along the axis (pixel squares: +-0.5 px beyond the centres), then the two end
+  // quarters' pixel counts.
+  const Eigen::Vector2d dir(std::cos(axis.angle_rad), std::sin(axis.angle_rad));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i : component) {
+    const double t = dir.dot(Eigen::Vector2d(i % n - mx, i / n - my));
+    lo = std::min(lo, t - 0.5);
+    hi = std::max(hi, t + 0.5);
+  }
+  axis.half_length_px = 0.5 * (hi - lo);
+  axis.middle_crop = Eigen::Vector2d(mx, my) + 0.5 * (lo + hi) * dir;
+  double plus = 0, minus = 0;
+  for (int i : component) {
+    const double t = dir.dot(Eigen::Vector2d(i % n - mx, i / n - my));
+    plus += t >= hi - 0.5 * axis.half_length_px;
+    minus += t <= lo + 0.5 * axis.half_length_px;
+  }
+  axis.end_contrast = plus + minus > 0 ? (plus - minus) / (plus + minus) : 0.0;
   return axis;
+}
+
+double AxialPosition(const ShapeAxis& axis, const Eigen::Vector2d& crop_px) {
+  if (!axis.valid || !(axis.half_length_px > 0)) return 0.0;
+  const Eigen::Vector2d dir(std::cos(axis.angle_rad), std::sin(axis.angle_rad));
+  const double u = dir.dot(crop_px - axis.middle_crop) / axis.half_length_px;
+  return axis.end_contrast < 0 ? -u : u;
 }
 
 std::optional<double> PinchAxisAngle(const ShapeImage& shape, const FingertipGesture& gesture) {
@@ -68,6 +96,13 @@ std::optional<double> PinchAxisAngle(const ShapeImage& shape, const FingertipGes
   const ShapeAxis axis = MajorAxis(shape);
   if (!axis.valid || d.norm() < 1e-9) return std::nullopt;
   return HalfTurn(std::atan2(d.y(), d.x()) - axis.angle_rad);
+}
+
+std::optional<double> PinchAxisPosition(const ShapeImage& shape, const FingertipGesture& gesture) {
+  const ShapeAxis axis = MajorAxis(shape);
+  if (!axis.valid) return std::nullopt;
+  const Eigen::Vector2d mid = 0.5 * (gesture.thumb_px + gesture.index_px);
+  return AxialPosition(axis, shape.ImageToCrop(mid.x(), mid.y()));
 }
 
 }  // namespace irl::agent::learning

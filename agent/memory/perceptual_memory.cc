@@ -177,6 +177,7 @@ json PerceptualMemory::ToJson() const {
                        {"midpoint_O", Vec(d.midpoint_O)}, {"height_m", d.height_m},
                        {"closing_O", d.closing_O}, {"time_s", d.time_s}});
       if (d.axis_closing_rad) demos.back()["axis_closing_rad"] = *d.axis_closing_rad;
+      if (d.axis_position) demos.back()["axis_position"] = *d.axis_position;
     }
     json a = {{"human", key.first}, {"object", key.second}, {"method", AffordanceMethodName(m.method)},
               {"demos", demos}, {"learned_from", m.learned_from},
@@ -259,7 +260,7 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     const json& demos = jc::Array(jc::Member(affs[i], "demos", p), jc::Child(p, "demos"));
     for (std::size_t k = 0; k < demos.size(); ++k) {
       const std::string q = jc::Item(jc::Child(p, "demos"), k);
-      jc::Keys(demos[k], {"authorised", "thumb_B", "index_B", "midpoint_O", "height_m", "closing_O", "time_s", "axis_closing_rad"}, q);
+      jc::Keys(demos[k], {"authorised", "thumb_B", "index_B", "midpoint_O", "height_m", "closing_O", "time_s", "axis_closing_rad", "axis_position"}, q);
       AffordanceDemo d;
       d.authorised = jc::Boolean(demos[k], "authorised", q);
       d.thumb_B = ReadVec(demos[k], "thumb_B", 3, q);
@@ -269,6 +270,7 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
       d.closing_O = jc::Number(demos[k], "closing_O", q);
       d.time_s = jc::Number(demos[k], "time_s", q);
       if (demos[k].contains("axis_closing_rad")) d.axis_closing_rad = jc::Number(demos[k], "axis_closing_rad", q);
+      if (demos[k].contains("axis_position")) d.axis_position = jc::Number(demos[k], "axis_position", q);
       model.demos.push_back(d);
     }
     if (!model.GraspPoint_O()) jc::Fail(jc::Child(p, "demos"), "expected at least one authorised demonstration");

@@ -37,6 +37,9 @@ struct AffordanceDemo {
   // (learning::PinchAxisAngle, rad), set when the lesson's network is trained; none for a
   // prohibited gesture or a stand-in model.
   std::optional<double> axis_closing_rad;
+  // Where along that axis it was (learning::PinchAxisPosition, -1 .. 1 towards the heavier end),
+  // set with axis_closing_rad.
+  std::optional<double> axis_position;
 };
 
 // How a grasp preference is learned, named "cnn" and "demonstrated_point" in files.

@@ -100,6 +100,7 @@ std::vector<learning::TrainingExample> Demonstrate(Cell& cell, const Protocol& p
     for (const learning::FingertipGesture& g : gestures) {
       if (!g.authorised) continue;
       if (const std::optional<double> a = learning::PinchAxisAngle(ex.shape, g)) stats->authorised_axis_angles_rad.push_back(*a);
+      if (const std::optional<double> u = learning::PinchAxisPosition(ex.shape, g)) stats->authorised_axis_positions.push_back(*u);
     }
     if (!prohibited_areas) {
       for (std::int8_t& l : ex.labels.labels) l = l < 0 ? 0 : l;
@@ -201,6 +202,7 @@ learning::GraspPipelineOptions PipelineOpts(const Cell& cell, const DemoStats& d
   po.rule = cell.protocol().grasp_rule;
   po.gripper.pinch_widths_m = demos.authorised_widths_m;
   po.gripper.pinch_axis_angles_rad = demos.authorised_axis_angles_rad;
+  po.gripper.pinch_axis_positions = demos.authorised_axis_positions;
   return po;
 }
 

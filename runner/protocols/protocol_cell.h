@@ -172,6 +172,9 @@ struct DemoStats {
   // The closing line of each detected authorised pinch relative to the object's major axis
   // (learning::PinchAxisAngle, rad), for the axis term (GripperGraspOptions::pinch_axis_angles_rad).
   std::vector<double> authorised_axis_angles_rad;
+  // Where along the object's major axis each was (learning::PinchAxisPosition), for the position
+  // term (GripperGraspOptions::pinch_axis_positions).
+  std::vector<double> authorised_axis_positions;
 };
 
 // Demonstrations of `area` on object `object` of the cell at the protocol's first `n`

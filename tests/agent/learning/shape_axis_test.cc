@@ -1,5 +1,6 @@
-// The object's major axis in a crop and a pinch's closing relative to it (agent/learning/shape_axis.h),
-// and the gripper grasp's axis term (GripperGraspOptions::axis_weight).
+// The object's major axis in a crop and a pinch's closing and position relative to it
+// (agent/learning/shape_axis.h), and the gripper grasp's axis and position terms
+// (GripperGraspOptions::axis_weight, position_weight).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,6 +79,82 @@ TEST(ShapeAxis, AxisTermClosesAsThePersonDidRelativeToThePart) {
   const GripperGrasp along = GripperAwareGrasp(ex.shape, flat, o);
   ASSERT_TRUE(along.pixel.valid);
   EXPECT_LT(AxialDiff(along.pixel.closing_angle_rad, yaw), M_PI / 8);
+}
+
+// Crop point `along` px from the screw's head centre along the screw (thread side +).
+Eigen::Vector2d OnScrew(double yaw, double along) {
+  return Eigen::Vector2d(32 + along * std::cos(yaw), 32 + along * std::sin(yaw));
+}
+
+TEST(ShapeAxis, PositionIsTowardsTheHeavierEndWhateverTheYaw) {
+  for (double yaw : {0.0, 0.7, 2.0, 3.5, 5.0}) {
+    const ShapeAxis a = MajorAxis(Screw(yaw).shape);
+    ASSERT_TRUE(a.valid);
+    EXPECT_GT(std::abs(a.end_contrast), 0.1) << yaw;
+    EXPECT_NEAR(a.half_length_px, 6.5, 1.0) << yaw;
+    EXPECT_GT(AxialPosition(a, OnScrew(yaw, 0.0)), 0.7) << yaw;     // the head
+    EXPECT_LT(AxialPosition(a, OnScrew(yaw, 11.0)), -0.7) << yaw;   // the thread's tip
+    EXPECT_NEAR(AxialPosition(a, OnScrew(yaw, 5.5)), 0.0, 0.2) << yaw;
+  }
+  EXPECT_EQ(AxialPosition(ShapeAxis{}, {32, 32}), 0.0);
+}
+
+// Under a map that cannot tell head from tip, the position term closes where the person pinched.
+TEST(ShapeAxis, PositionTermClosesWhereThePersonPinched) {
+  for (double yaw : {0.4, 3.6}) {
+    const TrainingExample ex = Screw(yaw);
+    const GraspMap flat = fixtures::Constant(ex.shape, 0.1f);
+    for (double at : {0.0, 10.0}) {  // the head, then near the thread's tip
+      FingertipGesture g;
+      const Eigen::Vector2d c = OnScrew(yaw, at), across(-std::sin(yaw), std::cos(yaw));
+      g.thumb_px = ex.shape.CropToImage(c.x() - 4 * across.x(), c.y() - 4 * across.y());
+      g.index_px = ex.shape.CropToImage(c.x() + 4 * across.x(), c.y() + 4 * across.y());
+      const std::optional<double> u = PinchAxisPosition(ex.shape, g);
+      ASSERT_TRUE(u.has_value());
+      GripperGraspOptions o;
+      o.pinch_axis_angles_rad = {M_PI / 2};
+      o.pinch_axis_positions = {*u};
+      o.position_weight = 1.0;
+      o.peaks = 16;
+      o.peak_separation_m = 2 * fixtures::kMetresPerPx;
+      const GripperGrasp chosen = GripperAwareGrasp(ex.shape, flat, o);
+      ASSERT_TRUE(chosen.pixel.valid);
+      const Eigen::Vector2d at_px = ex.shape.ImageToCrop(chosen.pixel.image_px.x(), chosen.pixel.image_px.y());
+      const double along = (at_px - OnScrew(yaw, 0.0)).dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw)));
+      EXPECT_NEAR(along, at, 2.5) << "yaw " << yaw << " pinched at " << at;
+    }
+  }
+  // A map slightly negative over the head, slightly positive over the thread (a wrong map): the
+  // lowest pressed G costs the head candidates a little rank, not their place; a strongly
+  // negative head is left alone.
+  const double yaw = 0.4;
+  const TrainingExample ex0 = Screw(yaw);
+  FingertipGesture g;
+  const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
+  g.thumb_px = ex0.shape.CropToImage(32 - 4 * across.x(), 32 - 4 * across.y());
+  g.index_px = ex0.shape.CropToImage(32 + 4 * across.x(), 32 + 4 * across.y());
+  GripperGraspOptions o;
+  o.pinch_axis_angles_rad = {M_PI / 2};
+  o.pinch_axis_positions = {*PinchAxisPosition(ex0.shape, g)};
+  for (float head : {-0.05f, -1.0f}) {
+    GraspMap wrong = fixtures::Constant(ex0.shape, 0.05f);
+    for (int i = 0; i < 64 * 64; ++i)
+      if (ex0.labels.labels[static_cast<std::size_t>(i)] > 0) wrong.values[static_cast<std::size_t>(i)] = head;
+    const GripperGrasp chosen = GripperAwareGrasp(ex0.shape, wrong, o);
+    ASSERT_TRUE(chosen.pixel.valid);
+    const Eigen::Vector2d at_px = ex0.shape.ImageToCrop(chosen.pixel.image_px.x(), chosen.pixel.image_px.y());
+    const double along = (at_px - OnScrew(yaw, 0.0)).dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw)));
+    if (head > -0.5f) {
+      EXPECT_LT(along, 2.5);
+      EXPECT_FALSE(chosen.accepted);
+    } else {
+      EXPECT_GT(along, 3.0);
+    }
+  }
+  GripperGraspOptions bad;
+  bad.position_tolerance = 0.0;
+  const TrainingExample ex = Screw(0.0);
+  EXPECT_THROW(GripperAwareGrasp(ex.shape, fixtures::Constant(ex.shape, 0.1f), bad), std::invalid_argument);
 }
 
 }  // namespace
