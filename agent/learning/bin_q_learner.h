@@ -30,7 +30,8 @@
 //
 // Learning: Double DQN (van Hasselt et al. 2016) with a target network. The target of a
 // transition (s, a, r, s') is r + gamma * Q_target(s', argmax_a' Q_online(s', a')), or r when s'
-// is terminal (the bin looked empty); the online network is trained on the Huber loss at the
+// is terminal (the bin looked empty, or the caller learns the move without the future term:
+// agent/motion/bin_clearer.h's BinFutureTerm); the online network is trained on the Huber loss at the
 // chosen map and cell only (VPG), one Adam step per move on a minibatch of the newest transition
 // and replay_batch transitions drawn uniformly from the experience replay (the last
 // replay_capacity moves); the target network copies the online one every target_sync_updates
@@ -121,7 +122,8 @@ class BinQLearner {
   BinAction Choose(const std::vector<float>& height_m, bool explore);
 
   // One learning step on the transition (height_m, action, reward, next_height_m); terminal:
-  // next_height_m is the end of the episode (no bootstrap). Stores the transition in the replay
+  // no bootstrap, the target is the reward alone (next_height_m is the end of the episode, or
+  // the caller learns this move without the future term). Stores the transition in the replay
   // and counts the move (epsilon's schedule). Returns the step's mean Huber loss.
   double Learn(const std::vector<float>& height_m, const BinAction& action, double reward,
                const std::vector<float>& next_height_m, bool terminal);

@@ -71,7 +71,9 @@ void BinClearer::Observe(const io::Observation& obs) {
       m.reward = rewarded ? options_.push_reward : 0.0;
     }
     m.terminal = empty;
-    if (options_.learn) m.loss = learner_.Learn(last_map_->height_m, m.action, m.reward, map.height_m, empty);
+    const bool changed = m.outcome == "grasp_held" || m.image_changed;
+    m.bootstrapped = !empty && (options_.future == BinFutureTerm::kAlways || changed);
+    if (options_.learn) m.loss = learner_.Learn(last_map_->height_m, m.action, m.reward, map.height_m, !m.bootstrapped);
   }
   last_map_ = std::move(map);
   if (empty) saw_empty_ = true;

@@ -20,6 +20,12 @@
 // A move is terminal when the heightmap after it shows no proto-object (agent/perception/
 // heap_measures.h).
 //
+// The future term (BinFutureTerm): with kChanged (VPG's rule, Zeng et al.'s trainer) a move is
+// learned with the bootstrapped term gamma * V(s') only when it changed something: the gripper
+// held a part, or the image changed (perception::ImageChanged, whichever the push reward); a
+// move that changed nothing is learned as its reward alone (0), so a futile grasp is not worth
+// gamma * V(s) of the unchanged heap. With kAlways every non-terminal move bootstraps.
+//
 // Actions on the learner's Q grid become motions: a push starts at the cell's centre in
 // direction `rotation`; a grasp is centred on the cell, jaw-closing axis at rotation * 45 deg,
 // TCP grasp_depth_m below the highest point of the 3 x 3 Q cells about it, never lower than
@@ -41,9 +47,11 @@
 namespace irl::agent {
 
 enum class BinPushReward { kDispersion, kImageChange };
+enum class BinFutureTerm { kChanged, kAlways };
 
 struct BinClearerOptions {
   BinPushReward reward = BinPushReward::kDispersion;
+  BinFutureTerm future = BinFutureTerm::kChanged;
   double grasp_reward = 1.0;
   double push_reward = 0.5;
   double min_dispersion_gain_m = 0.002;  // one heightmap cell
@@ -65,6 +73,7 @@ struct BinMove {
   double loss = 0.0;           // of its learning step (0 when not learning)
   double dispersion_before_m = 0.0, dispersion_after_m = 0.0;
   bool image_changed = false;
+  bool bootstrapped = false;   // learned with the future term gamma * V(s')
 };
 
 class BinClearer {

@@ -149,6 +149,10 @@ struct BinPickingSection {
   int test_moves_per_heap = 30;
   std::optional<int> replay_batch, epsilon_decay_moves;  // BinQOptions' defaults when absent
   std::optional<double> learning_rate;
+  // The future term of the learning targets (agent::BinFutureTerm): "always" (every non-terminal
+  // move bootstraps) or "changed" (VPG's: only moves that held a part or changed the image).
+  std::string future_term = "always";
+  bool test_learns = false;  // the test phase learns online from the trained learner (VPG's test)
   // A learner to start every cell from (BinQLearner bytes; the key "model", a path in the assets
   // folder, e.g. "agent/bin_q_small.pt"), instead of fresh weights on the pretrained encoder.
   // Empty: fresh. model_file is the resolved path.

@@ -362,7 +362,7 @@ std::vector<Bound> ReadProtocolExpect(const JsonReader& r, const std::optional<P
 
 BinPickingSection ReadBinPicking(const JsonReader& b, const std::string& assets_dir) {
   b.ExpectObject({"rewards", "seeds", "parts", "part_cycle", "train_moves", "moves_per_heap", "test_heaps",
-                  "test_moves_per_heap", "replay_batch", "epsilon_decay_moves", "learning_rate", "model"});
+                  "test_moves_per_heap", "replay_batch", "epsilon_decay_moves", "learning_rate", "future_term", "test_learns", "model"});
   BinPickingSection s;
   if (const auto v = b.Find("rewards")) {
     s.rewards.clear();
@@ -395,6 +395,13 @@ BinPickingSection ReadBinPicking(const JsonReader& b, const std::string& assets_
   if (const auto v = b.Find("replay_batch")) s.replay_batch = static_cast<int>(v->Integer(0, 64));
   if (const auto v = b.Find("epsilon_decay_moves")) s.epsilon_decay_moves = static_cast<int>(v->Integer(0, 100000));
   if (const auto v = b.Find("learning_rate")) s.learning_rate = v->Number({1e-7, 1.0});
+  if (const auto v = b.Find("test_learns")) s.test_learns = v->Bool();
+  if (const auto v = b.Find("future_term")) {
+    const std::vector<std::string> names = {"changed", "always"};
+    s.future_term = v->String();
+    if (std::find(names.begin(), names.end(), s.future_term) == names.end())
+      v->Fail("found `" + s.future_term + "`;" + DidYouMean(s.future_term, names) + " expected one of " + JoinQuoted(names));
+  }
   if (const auto v = b.Find("model")) {
     s.model = v->NonEmptyString();
     s.model_file = (fs::path(assets_dir) / s.model).string();

@@ -181,6 +181,8 @@ BinHeapResult RunBinHeap(const BinHeapOptions& o, agent::learning::BinQLearner& 
                        {"q", m.action.q},
                        {"agent_outcome", m.outcome},
                        {"reward", m.reward},
+                       {"image_changed", m.image_changed},
+                       {"bootstrapped", m.bootstrapped},
                        {"parts_out_of_bin", removed_by_move[k]},
                        {"parts_back_in_bin", back_by_move[k]},
                        {"parts_left_at", left_at[k]}});

@@ -166,8 +166,9 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
   for (int h = 0; h < o.test_heaps; ++h) {
     heap.heap_seed = io::StreamSeed(o.test_seed, "bin.test.heap." + std::to_string(h));
     heap.clearer.max_moves = o.test_moves_per_heap;
-    heap.clearer.learn = false;
+    heap.clearer.learn = o.test_learns;
     heap.clearer.explore = false;
+    if (o.test_learns) learner.LoadBytes(model, "the trained learner");  // every heap from the trained one
     const BinHeapResult r = RunBinHeap(heap, learner);
     time(r);
     test.Add(r);
@@ -181,6 +182,8 @@ nlohmann::json RunBinPickingCell(const BinPickingCellOptions& o, BinPickingTimin
   }
   if (timing) *timing = clock;
   nlohmann::json result = {{"reward", BinPushRewardName(o.reward)},
+          {"future_term", o.clearer.future == agent::BinFutureTerm::kAlways ? "always" : "changed"},
+          {"test_learns", o.test_learns},
           {"seed", o.seed},
           {"parts", o.parts},
           {"train", train.ToJson()},

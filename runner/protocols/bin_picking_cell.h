@@ -1,7 +1,8 @@
 // One cell of the bin-picking protocol (thesis 4.2: a push reward variant x a training seed): a
 // fresh BinQLearner trained for train_moves moves over successive heaps (each cleared until the
-// agent sees it empty or moves_per_heap moves), then tested greedily, without learning, on
-// test_heaps fresh heaps, every heap graded from ground truth (bin_heap_run.h).
+// agent sees it empty or moves_per_heap moves), then tested greedily on test_heaps fresh heaps
+// (without learning, or with test_learns learning online from the trained learner on each heap,
+// as VPG's test runs do), every heap graded from ground truth (bin_heap_run.h).
 //
 // With model_in the learner starts from a saved one (its networks and counters, so epsilon goes
 // on from its move count) instead of fresh weights.
@@ -49,6 +50,10 @@ struct BinPickingCellOptions {
   std::string model_out;  // when not empty, the trained learner's bytes are written there
   std::string model_in;   // when not empty, the learner starts from these bytes (SaveBytes)
   int curve_window_moves = 200;  // the smoothed learning curves' trailing window, training moves
+  // The test phase learns online as VPG's does (Zeng et al.'s test runs): every test heap starts
+  // from the trained learner's bytes and learns from each of its moves, still greedy; false:
+  // greedy and frozen.
+  bool test_learns = false;
 };
 
 // Wall-clock seconds of a cell's heaps (timing.json only).

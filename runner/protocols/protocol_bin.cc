@@ -91,6 +91,8 @@ ProtocolCellOutput RunBinProtocolCell(const Protocol& p, const ProtocolRunOption
   if (b.replay_batch) o.learner.replay_batch = *b.replay_batch;
   if (b.epsilon_decay_moves) o.learner.epsilon_decay_moves = *b.epsilon_decay_moves;
   if (b.learning_rate) o.learner.learning_rate = *b.learning_rate;
+  o.test_learns = b.test_learns;
+  o.clearer.future = b.future_term == "always" ? agent::BinFutureTerm::kAlways : agent::BinFutureTerm::kChanged;
   o.model_in = b.model_file;
   if (opt.progress) o.progress = [&](const std::string& s) { opt.progress("cell " + std::to_string(k) + ": " + s); };
   BinPickingTiming clock;

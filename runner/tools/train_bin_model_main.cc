@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
   o.seed = kCellSeed;
   o.test_seed = 0;
   o.reward = irl::agent::BinPushReward::kDispersion;
+  // Every non-terminal move bootstraps (the protocols' default "future_term": "always"); with
+  // VPG's rule the model cleared 2 of bin_picking_ci's 5 heaps instead of 4 and failed
+  // scenarios/bin/clear_bin_request.json (docs/bin_picking.md).
+  o.clearer.future = irl::agent::BinFutureTerm::kAlways;
   o.part_cycle = {"screw", "bolt", "nut"};
   o.parts = 3;
   o.train_moves = kTrainMoves;

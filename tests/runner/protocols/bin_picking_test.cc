@@ -44,7 +44,16 @@ TEST(BinHeapRun, MovesAreGradedFromGroundTruthAndTheSameSeedGivesTheSameHeapAndL
     EXPECT_EQ(r.completed, r.parts_picked + r.pushed_out == 3);
     EXPECT_EQ(r.physics_warnings, 0);
     ASSERT_EQ(r.move_log.size(), static_cast<std::size_t>(r.moves));
-    for (const auto& m : r.move_log) {
+    for (std::size_t k = 0; k < r.move_log.size(); ++k) {
+      const auto& m = r.move_log[k];
+      // VPG's future term (the default): a move bootstraps exactly when it held a part or changed
+      // the image, unless it left the bin looking empty (only the last move can).
+      const bool changed = m["agent_outcome"] == "grasp_held" || m["image_changed"].get<bool>();
+      if (k + 1 < r.move_log.size()) {
+        EXPECT_EQ(m["bootstrapped"].get<bool>(), changed) << m.dump();
+      } else if (!changed) {
+        EXPECT_FALSE(m["bootstrapped"].get<bool>()) << m.dump();
+      }
       // A grasp the agent sensed empty took nothing out; a push never carries a part out.
       if (m["agent_outcome"] == "grasp_empty" || m["agent_outcome"] == "grasp_failed") {
         EXPECT_EQ(m["parts_out_of_bin"], 0);

@@ -40,6 +40,8 @@ struct BadCase {
 const BadCase kBad[] = {
     {"bad_kind.json", "kind", "expected \"protocol\""},
     {"bad_bin_picking_reward.json", "bin_picking.rewards[0]", "expected one of `dispersion`, `image_change`"},
+    {"bad_bin_picking_future_term.json", "bin_picking.future_term", "expected one of `changed`, `always`"},
+    {"bad_bin_picking_test_learns.json", "bin_picking.test_learns", "a boolean"},
     {"bad_bin_picking_with_objects.json", "objects", "not a key of a bin-picking protocol"},
     {"bad_bin_picking_model.json", "bin_picking.model", "no file"},
     {"bad_bin_picking_expect.json", "expect.bin.dispersion.completion", "completion_rate"},
