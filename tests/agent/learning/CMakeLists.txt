@@ -13,12 +13,13 @@ add_executable(agent_learning_tests
 target_link_libraries(agent_learning_tests PRIVATE irl_learning GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 22 TIMEOUT 120)
 
-# The grown part region (agent/learning/part_region.h) on rendered frames of every library object,
-# against the simulator's true part masks: the test links the simulator and the operators.
-add_executable(agent_learning_part_region_tests part_region_test.cc)
-target_link_libraries(agent_learning_part_region_tests PRIVATE irl_learning irl_agent irl_sim irl_operators
+# The grown part region (agent/learning/part_region.h) and the major axis's end cue
+# (shape_axis.h) on rendered frames of every library object, against the simulator's true part
+# masks: the tests link the simulator and the operators.
+add_executable(agent_learning_rendered_tests part_region_test.cc shape_axis_on_library_test.cc)
+target_link_libraries(agent_learning_rendered_tests PRIVATE irl_learning irl_agent irl_sim irl_operators
                       irl_runner_input GTest::gtest_main irl_test_paths)
-gtest_discover_tests(agent_learning_part_region_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(agent_learning_rendered_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # Trust methods of irl_learning (trust_net.h, trust_uncertainty.h), scored with reports/trust_metrics.
 add_executable(agent_learning_trust_tests
