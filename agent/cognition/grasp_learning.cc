@@ -207,8 +207,9 @@ memory::AffordanceModel IrlAgent::LearnGrasp(const std::string& human_key, const
     if (!d.authorised) continue;
     const learning::FingertipGesture g =
         learning::GestureFromBase(d.thumb_B, d.index_B, true, clean_frame_.intrinsics, clean_X_BC_);
-    d.axis_closing_rad = learning::PinchAxisAngle(ex.shape, g);
-    d.axis_position = learning::PinchAxisPosition(ex.shape, g);
+    const std::optional<learning::PinchOnAxis> on = learning::PinchOnShapeAxis(ex.shape, g);
+    d.axis_closing_rad = on ? on->closing_rad : std::nullopt;
+    d.axis_position = on ? std::optional<double>(on->position) : std::nullopt;
   }
   std::vector<learning::TrainingExample> examples;
   for (const std::string& b : m.examples) examples.push_back(learning::DecodeExample(b));

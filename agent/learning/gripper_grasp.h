@@ -28,13 +28,13 @@
 //             (the part the person held is about as wide as their pinch: across a screw's head,
 //             not its thread, where the map cannot tell them apart);
 //             with the demonstrated closings relative to the object's major axis a_k known
-//             (PinchAxisAngle; shape_axis.h): rank += axis_weight x anisotropy x R x
+//             (PinchOnShapeAxis; shape_axis.h): rank += axis_weight x anisotropy x R x
 //             cos(2 (angle - axis - a)), with a the a_k's axial mean and R in [0, 1] their
 //             agreement (the mean resultant of the doubled angles): 1 when the pads close as the
 //             person's fingers did relative to the part's length, -1 at right angles to that;
 //             nothing on a round object (anisotropy 0) or for pinches that disagree (R 0);
 //             with the demonstrated pinches' positions along the object p_k known
-//             (PinchAxisPosition, -1 .. 1 towards the heavier end): rank += position_weight x
+//             (PinchOnShapeAxis, -1 .. 1 towards the heavier end): rank += position_weight x
 //             anisotropy x (c N(u - p) + (1 - c) N(|u| - mean |p_k|)), u the chord centre's
 //             AxialPosition, p the p_k's mean, N(x) = exp(-x^2 / 2 s^2) with s^2 =
 //             position_tolerance^2 + the p_k's variance, c = min(1, |end_contrast| /
@@ -116,11 +116,11 @@ struct GripperGraspOptions {
   double chord_factor = 1.5;  // the longest chord accepted, over the widest pinch
   double width_weight = 0.5;  // weight of the chord's relative mismatch with the nearest pinch width
   // The closing lines of the authorised demonstrated pinches relative to the object's major axis
-  // (PinchAxisAngle, rad); none: no axis term.
+  // (PinchOnShapeAxis, rad); none: no axis term.
   std::vector<double> pinch_axis_angles_rad;
   double axis_weight = 0.5;  // weight of the closing's agreement with their axial mean
   // Where along the object's major axis the authorised demonstrated pinches were
-  // (PinchAxisPosition); none: no position term.
+  // (PinchOnShapeAxis); none: no position term.
   std::vector<double> pinch_axis_positions;
   double position_weight = 0.5;       // weight of the chord centre's nearness to their mean
   double position_tolerance = 0.25;   // s of that nearness, in half lengths, before their spread

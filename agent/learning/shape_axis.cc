@@ -91,18 +91,15 @@ double AxialPosition(const ShapeAxis& axis, const Eigen::Vector2d& crop_px) {
   return axis.end_contrast < 0 ? -u : u;
 }
 
-std::optional<double> PinchAxisAngle(const ShapeImage& shape, const FingertipGesture& gesture) {
-  const Eigen::Vector2d d = gesture.index_px - gesture.thumb_px;  // the crop is the image scaled
-  const ShapeAxis axis = MajorAxis(shape);
-  if (!axis.valid || d.norm() < 1e-9) return std::nullopt;
-  return HalfTurn(std::atan2(d.y(), d.x()) - axis.angle_rad);
-}
-
-std::optional<double> PinchAxisPosition(const ShapeImage& shape, const FingertipGesture& gesture) {
+std::optional<PinchOnAxis> PinchOnShapeAxis(const ShapeImage& shape, const FingertipGesture& gesture) {
   const ShapeAxis axis = MajorAxis(shape);
   if (!axis.valid) return std::nullopt;
+  PinchOnAxis p;
+  const Eigen::Vector2d d = gesture.index_px - gesture.thumb_px;  // the crop is the image scaled
+  if (d.norm() >= 1e-9) p.closing_rad = HalfTurn(std::atan2(d.y(), d.x()) - axis.angle_rad);
   const Eigen::Vector2d mid = 0.5 * (gesture.thumb_px + gesture.index_px);
-  return AxialPosition(axis, shape.ImageToCrop(mid.x(), mid.y()));
+  p.position = AxialPosition(axis, shape.ImageToCrop(mid.x(), mid.y()));
+  return p;
 }
 
 }  // namespace irl::agent::learning

@@ -39,12 +39,17 @@ ShapeAxis MajorAxis(const ShapeImage& shape);
 // direction when end_contrast is 0). 0 for an invalid axis.
 double AxialPosition(const ShapeAxis& axis, const Eigen::Vector2d& crop_px);
 
-// The closing line of a pinch (thumb -> index, full-image pixels) relative to the shape's major
-// axis, (-pi/2, pi/2]; none when the shape has no object pixel or the fingertips coincide.
-std::optional<double> PinchAxisAngle(const ShapeImage& shape, const FingertipGesture& gesture);
+// A demonstrated pinch relative to the object's major axis, in the crop it was seen in.
+struct PinchOnAxis {
+  // The closing line (thumb -> index, full-image pixels) relative to the axis, (-pi/2, pi/2];
+  // none when the fingertips coincide.
+  std::optional<double> closing_rad;
+  // Where along the object the pinch is: the AxialPosition of the fingertips' midpoint.
+  double position = 0.0;
+};
 
-// Where along the object a pinch is: the AxialPosition of its fingertips' midpoint (full-image
-// pixels turned into crop pixels); none when the shape has no object pixel.
-std::optional<double> PinchAxisPosition(const ShapeImage& shape, const FingertipGesture& gesture);
+// The pinch on the shape's major axis (one axis for both); none when the shape has no object
+// pixel.
+std::optional<PinchOnAxis> PinchOnShapeAxis(const ShapeImage& shape, const FingertipGesture& gesture);
 
 }  // namespace irl::agent::learning

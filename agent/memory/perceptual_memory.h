@@ -34,10 +34,10 @@ struct AffordanceDemo {
   double closing_O = 0.0;  // direction thumb -> index about z, in O (rad): the jaws' closing line
   double time_s = 0.0;
   // The closing line relative to the object's major axis in the agent's crop
-  // (learning::PinchAxisAngle, rad), set when the lesson's network is trained; none for a
+  // (learning::PinchOnShapeAxis, rad), set when the lesson's network is trained; none for a
   // prohibited gesture or a stand-in model.
   std::optional<double> axis_closing_rad;
-  // Where along that axis it was (learning::PinchAxisPosition, -1 .. 1 towards the heavier end),
+  // Where along that axis it was (learning::PinchOnShapeAxis, -1 .. 1 towards the heavier end),
   // set with axis_closing_rad.
   std::optional<double> axis_position;
 };

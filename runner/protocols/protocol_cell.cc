@@ -99,8 +99,10 @@ std::vector<learning::TrainingExample> Demonstrate(Cell& cell, const Protocol& p
                                                           : learning::MakePartLabelMap(ex.shape, gestures);
     for (const learning::FingertipGesture& g : gestures) {
       if (!g.authorised) continue;
-      if (const std::optional<double> a = learning::PinchAxisAngle(ex.shape, g)) stats->authorised_axis_angles_rad.push_back(*a);
-      if (const std::optional<double> u = learning::PinchAxisPosition(ex.shape, g)) stats->authorised_axis_positions.push_back(*u);
+      const std::optional<learning::PinchOnAxis> on = learning::PinchOnShapeAxis(ex.shape, g);
+      if (!on) continue;
+      if (on->closing_rad) stats->authorised_axis_angles_rad.push_back(*on->closing_rad);
+      stats->authorised_axis_positions.push_back(on->position);
     }
     if (!prohibited_areas) {
       for (std::int8_t& l : ex.labels.labels) l = l < 0 ? 0 : l;

@@ -170,9 +170,9 @@ struct DemoStats {
   // rules of its gripper-aware grasps (GripperGraspOptions::pinch_widths_m).
   std::vector<double> authorised_widths_m;
   // The closing line of each detected authorised pinch relative to the object's major axis
-  // (learning::PinchAxisAngle, rad), for the axis term (GripperGraspOptions::pinch_axis_angles_rad).
+  // (learning::PinchOnShapeAxis, rad), for the axis term (GripperGraspOptions::pinch_axis_angles_rad).
   std::vector<double> authorised_axis_angles_rad;
-  // Where along the object's major axis each was (learning::PinchAxisPosition), for the position
+  // Where along the object's major axis each was (learning::PinchOnShapeAxis), for the position
   // term (GripperGraspOptions::pinch_axis_positions).
   std::vector<double> authorised_axis_positions;
 };

@@ -55,11 +55,12 @@ TEST(ShapeAxis, PinchAngleIsRelativeToTheAxis) {
     const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
     g.thumb_px = ex.shape.CropToImage(32 - 4 * across.x(), 32 - 4 * across.y());
     g.index_px = ex.shape.CropToImage(32 + 4 * across.x(), 32 + 4 * across.y());
-    const std::optional<double> a = PinchAxisAngle(ex.shape, g);
-    ASSERT_TRUE(a.has_value());
-    EXPECT_LT(AxialDiff(*a, M_PI / 2), 0.08) << yaw;
+    const std::optional<PinchOnAxis> a = PinchOnShapeAxis(ex.shape, g);
+    ASSERT_TRUE(a.has_value() && a->closing_rad.has_value());
+    EXPECT_LT(AxialDiff(*a->closing_rad, M_PI / 2), 0.08) << yaw;
     g.index_px = g.thumb_px;
-    EXPECT_FALSE(PinchAxisAngle(ex.shape, g).has_value());
+    ASSERT_TRUE(PinchOnShapeAxis(ex.shape, g).has_value());
+    EXPECT_FALSE(PinchOnShapeAxis(ex.shape, g)->closing_rad.has_value());
   }
 }
 
@@ -109,8 +110,9 @@ TEST(ShapeAxis, PositionTermClosesWhereThePersonPinched) {
       const Eigen::Vector2d c = OnScrew(yaw, at), across(-std::sin(yaw), std::cos(yaw));
       g.thumb_px = ex.shape.CropToImage(c.x() - 4 * across.x(), c.y() - 4 * across.y());
       g.index_px = ex.shape.CropToImage(c.x() + 4 * across.x(), c.y() + 4 * across.y());
-      const std::optional<double> u = PinchAxisPosition(ex.shape, g);
-      ASSERT_TRUE(u.has_value());
+      const std::optional<PinchOnAxis> on = PinchOnShapeAxis(ex.shape, g);
+      ASSERT_TRUE(on.has_value());
+      const std::optional<double> u = on->position;
       GripperGraspOptions o;
       o.pinch_axis_angles_rad = {M_PI / 2};
       o.pinch_axis_positions = {*u};
@@ -135,7 +137,7 @@ TEST(ShapeAxis, PositionTermClosesWhereThePersonPinched) {
   g.index_px = ex0.shape.CropToImage(32 + 4 * across.x(), 32 + 4 * across.y());
   GripperGraspOptions o;
   o.pinch_axis_angles_rad = {M_PI / 2};
-  o.pinch_axis_positions = {*PinchAxisPosition(ex0.shape, g)};
+  o.pinch_axis_positions = {PinchOnShapeAxis(ex0.shape, g)->position};
   for (float head : {-0.05f, -1.0f}) {
     GraspMap wrong = fixtures::Constant(ex0.shape, 0.05f);
     for (int i = 0; i < 64 * 64; ++i)
