@@ -69,20 +69,22 @@ struct ScriptStep {
   // kReturn: the person puts an object they took back on the table, where it first was or at
   //   `pose`.
   // kPlace: the person puts object `object_id` (taken, or from the stock behind them) at `pose`.
+  // kStow: the person takes object `object_id` off the table (wherever it lies) to the shelf
+  //   behind them, out of the robot's view (nothing happens if it is already there).
   // kSensor: the cell's sensing conditions change (scripted, not a person's act): the wrist
   //   camera's depth gets noise from now on (all 0 = clean again), the testbench's depth model
   //   of runner/protocols/protocol_depth_noise.h.
   // kStop: a scripted mistake of the robot's to stop (operators/scripted_mistakes.h): the person
   //   says "stop" once the arm moves (a joint faster than `stop_at_rad_s`), at least `delay_s`
   //   after the previous step started.
-  enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor, kStop };
+  enum class Kind { kArrive, kSay, kLeave, kReturn, kPlace, kSensor, kStop, kStow };
   std::string operator_id;
   Kind kind = Kind::kSay;
   std::string text;          // kSay: the words; kReturn: the object's word
   double delay_s = 1.0;      // after the previous step completed (or started, if concurrent)
   bool concurrent = false;   // start after the previous step *started* (e.g. "why" during a task);
                              // consecutive concurrent steps each delay_s after the active one started
-  std::string object_id;     // kPlace
+  std::string object_id;     // kPlace, kStow
   std::optional<TablePose> pose;  // kReturn (optional), kPlace
   double depth_sigma_m = 0.0;       // kSensor: Gaussian depth noise, standard deviation (m)
   double depth_edge_dropout = 0.0;  // kSensor: probability an edge pixel returns no depth

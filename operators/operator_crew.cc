@@ -233,6 +233,16 @@ void OperatorCrew::StartStep(double now_s, const sim::World& world, sim::SimStat
       Advance(now_s);
       break;
     }
+    case ScriptStep::Kind::kStow: {
+      EnsureObjectState(world);
+      for (std::size_t i = 0; i < world.objects().size(); ++i) {
+        if (world.objects()[i].id != s.object_id || taken_[i]) continue;
+        taken_[i] = true;
+        ToShelf(world, state, i);
+      }
+      Advance(now_s);
+      break;
+    }
     case ScriptStep::Kind::kSensor:
       sensor_.sigma_m = s.depth_sigma_m;
       sensor_.edge_dropout = s.depth_edge_dropout;

@@ -73,7 +73,17 @@ bt::Status IrlAgent::Grasp(const std::string& human, const std::string& object, 
   }
   if (action_stage_ == 0) {
     if (!AtObservation() || !scene_fresh_) return bt::Status::kRunning;
-    const std::optional<io::Grasp> g = GraspFor(human, object);
+    // A learned grasp keeps what the network saw, for the calibration of its sensed outcome.
+    executed_grasp_.reset();
+    std::optional<io::Grasp> g;
+    const memory::AffordanceModel* am = perceptual_.Affordance(human, object);
+    if (am && am->method == memory::AffordanceMethod::kCnn && FindInScene(object)) {
+      const std::optional<learning::PipelineGrasp> p = LearnedGrasp(human, object);
+      if (p) g = p->grasp;
+      if (p && g && config_.trust.Enabled()) executed_grasp_ = ExecutedGrasp{human, object, p->shape};
+    } else {
+      g = GraspFor(human, object);
+    }
     if (!g) return bt::Status::kFailure;
     episodic_.RecordBeforeAction(working_, "pickup(" + object + ")", now);
     motor_->Grasp(*g, obs);
@@ -90,20 +100,22 @@ bt::Status IrlAgent::Grasp(const std::string& human, const std::string& object, 
   if (motor_->Busy()) return bt::Status::kRunning;
   const auto& report = motor_->grasp_report();
   if (report) grasp_reports_.push_back(*report);
-  if (report && !report->sensed_success && decision_ && decision_->object == object &&
-      decision_->human == human) {
-    // A sensed failure joins the calibration set of the next recalibration.
-    if (const memory::AffordanceModel* m = perceptual_.Affordance(decision_->human, object); m && m->method == memory::AffordanceMethod::kCnn) {
+  if (report && executed_grasp_ && executed_grasp_->object == object && executed_grasp_->human == human) {
+    // The sensed outcome of the learned grasp (held or dropped) joins the model's calibration:
+    // the next recalibration's set and the refit of every later decision (SensedCalibration).
+    if (const memory::AffordanceModel* m = perceptual_.Affordance(human, object); m && m->method == memory::AffordanceMethod::kCnn) {
       memory::AffordanceModel updated = *m;
       learning::TrainingExample e;
-      e.shape = decision_->shape;
-      updated.failed_grasps.push_back(learning::EncodeExample(e));
+      e.shape = executed_grasp_->shape;
+      (report->sensed_success ? updated.held_grasps : updated.failed_grasps).push_back(learning::EncodeExample(e));
       // A shared model's dataset is its owner's (the preference is one).
-      const std::string* owner = perceptual_.SharedFrom(decision_->human, object);
-      perceptual_.SetAffordance(owner ? *owner : decision_->human, object, updated);
-      Trace({{"memory", "perceptual"}, {"write", "failed grasp of " + object + " kept for calibration"}});
+      const std::string* owner = perceptual_.SharedFrom(human, object);
+      perceptual_.SetAffordance(owner ? *owner : human, object, updated);
+      Trace({{"memory", "perceptual"}, {"write", std::string(report->sensed_success ? "held" : "failed") + " grasp of " + object +
+                                                     " kept for calibration"}});
     }
   }
+  executed_grasp_.reset();
   if (!report || !report->sensed_success) return bt::Status::kFailure;
   held_object_ = object;
   delivered_to_.clear();
@@ -215,7 +227,18 @@ bt::Status IrlAgent::TrustsGrasp(const std::string& human, const std::string& ob
   // grasp the agent would execute.
   const learning::PipelineGrasp p = *LearnedGrasp(human, object);
   // No grasp pixel at all (nothing of the object in view) is the riskiest decision.
-  double tau = p.pixel.valid ? Estimator(human, object).Estimate(p.shape, p.map, p.pixel).tau : 1.0;
+  double tau = 1.0;
+  if (p.pixel.valid) {
+    const learning::TrustEstimate est = Estimator(human, object).Estimate(p.shape, p.map, p.pixel);
+    tau = est.tau;
+    // The method's calibration refitted to this model's sensed grasps.
+    if (const std::optional<learning::PlattScaling> platt = SensedCalibration(human, object)) {
+      tau = platt->Tau(est.score);
+      Trace({{"trust_sensed_refit", object}, {"sensed", platt->samples}, {"sensed_wrong", platt->wrong},
+             {"a", std::round(platt->a * 1e6) / 1e6}, {"b", std::round(platt->b * 1e6) / 1e6},
+             {"method_tau", std::round(est.tau * 1e9) / 1e9}});
+    }
+  }
   // Beside the method, the height check: the person's grasps of this object were at these heights.
   if (p.grasp) {
     std::vector<double> shown;

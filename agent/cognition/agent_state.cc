@@ -82,6 +82,7 @@ void IrlAgent::LoadState(const json& state) {
     try {
       for (const std::string& b : m.examples) learning::DecodeExample(b);
       for (const std::string& b : m.failed_grasps) learning::DecodeExample(b);
+      for (const std::string& b : m.held_grasps) learning::DecodeExample(b);
       for (const std::string& b : m.trust_nets) learning::TrustNet::Load(b);
     } catch (const std::exception& e) {
       jc::Fail("perceptual.affordances", "the dataset or trust networks of " + pair + " do not load: " + e.what());

@@ -123,6 +123,40 @@ const learning::TrustEstimator& IrlAgent::Estimator(const std::string& human_key
   return *it->second;
 }
 
+std::optional<learning::PlattScaling> IrlAgent::SensedCalibration(const std::string& human_key,
+                                                                  const std::string& object) const {
+  const TrustConfig& tc = config_.trust;
+  if (!(tc.sensed_platt_prior > 0.0)) return std::nullopt;
+  if (tc.method != learning::TrustMethod::kTrustNet && tc.method != learning::TrustMethod::kTrustNetWeightedEnsemble) {
+    return std::nullopt;
+  }
+  const memory::AffordanceModel* m = perceptual_.Affordance(human_key, object);
+  if (!m || m->method != memory::AffordanceMethod::kCnn || m->trust_nets.empty()) return std::nullopt;
+  if (m->failed_grasps.empty() && m->held_grasps.empty()) return std::nullopt;
+  // Each sensed grasp as the current networks decide and score it now (the calibration set's
+  // rule for executed grasps, learning::AppendExecutedOutcome).
+  learning::GraspPipelineOptions po;
+  SetPinchPriors(*m, &po.gripper);
+  const learning::AffordanceModel& net = Network(human_key, object);
+  const learning::TrustEstimator& e = Estimator(human_key, object);
+  std::vector<double> logits;
+  std::vector<bool> wrong;
+  const auto add = [&](const std::string& bytes, bool failed) {
+    const learning::ShapeImage shape = learning::DecodeExample(bytes).shape;
+    const learning::GraspMap map = net.Predict(shape);
+    const learning::GraspDecision d = learning::DecideGrasp(shape, map, po);
+    if (!d.pixel.valid) return;
+    logits.push_back(e.Estimate(shape, map, d.pixel).score);
+    wrong.push_back(failed);
+  };
+  for (const std::string& b : m->failed_grasps) add(b, true);
+  for (const std::string& b : m->held_grasps) add(b, false);
+  if (logits.empty()) return std::nullopt;
+  learning::PlattOptions o;
+  o.prior = tc.sensed_platt_prior;
+  return learning::FitPlatt(logits, wrong, o);
+}
+
 learning::TrainingExample IrlAgent::DemonstrationExample(const std::vector<memory::AffordanceDemo>& demos,
                                                          const SceneObject& o) const {
   // Thesis 4.3.2: the object's binary shape from a frame without the fingers in it, the label
@@ -160,6 +194,9 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
   for (const std::string& b : m.failed_grasps) {
     learning::AppendExecutedOutcome(cal, net, learning::DecodeExample(b).shape, true, tc.failed_grasp_weight, co.grasp);
   }
+  for (const std::string& b : m.held_grasps) {
+    learning::AppendExecutedOutcome(cal, net, learning::DecodeExample(b).shape, false, tc.failed_grasp_weight, co.grasp);
+  }
   int failures = 0;
   for (const learning::TrustSample& t : cal) failures += t.wrong ? 1 : 0;
   std::vector<std::string> nets;
@@ -176,6 +213,7 @@ std::vector<std::string> IrlAgent::Recalibrate(const std::string& human_key, con
                        {"last_epoch_loss", tr.last_epoch_loss}});
   }
   *report = {{"calibration_views", tc.calibration_views}, {"failed_grasps", m.failed_grasps.size()},
+             {"held_grasps", m.held_grasps.size()},
              {"samples", cal.size()}, {"wrong", failures}, {"trust_nets", trained}};
   return nets;
 }

@@ -284,6 +284,10 @@ class IrlAgent : public SkillContext {
                                        nlohmann::json* report) const;
   const learning::AffordanceModel& Network(const std::string& human_key, const std::string& object) const;
   const learning::TrustEstimator& Estimator(const std::string& human_key, const std::string& object) const;
+  // The trust method's calibration refitted to the agent's own sensed grasps of the model (held =
+  // right, dropped = wrong): Platt scaling of the method's logit on those grasps' decisions, none
+  // when the method has no logit (map_value, contact_check), no grasp was sensed or the refit is off.
+  std::optional<learning::PlattScaling> SensedCalibration(const std::string& human_key, const std::string& object) const;
   std::string HandWord() const;  // "your right hand"
   bool AtObservation() const;
   int EntityFor(memory::EntityKind kind, const std::string& name);
@@ -382,6 +386,11 @@ class IrlAgent : public SkillContext {
     learning::ShapeImage shape;  // what the network saw
   };
   std::optional<Decision> decision_;              // the last decision (a failing branch re-asks it)
+  struct ExecutedGrasp {
+    std::string human, object;
+    learning::ShapeImage shape;  // what the network saw when it chose the grasp under way
+  };
+  std::optional<ExecutedGrasp> executed_grasp_;   // the learned grasp under way, for its sensed outcome
   struct DecisionRun {
     int index = -1;
     std::string human, object;

@@ -52,6 +52,7 @@ std::string ValidateTrustConfig(const TrustConfig& c) {
   if (c.retrain_tuples < 1) return "retrain_tuples: expected at least 1";
   if (c.retrain_epochs < 1) return "retrain_epochs: expected at least 1";
   if (!(c.failed_grasp_weight > 0) || !std::isfinite(c.failed_grasp_weight)) return "failed_grasp_weight: expected > 0";
+  if (!(c.sensed_platt_prior >= 0) || !std::isfinite(c.sensed_platt_prior)) return "sensed_platt_prior: expected >= 0";
   if (!(c.height_tolerance_m >= 0) || !std::isfinite(c.height_tolerance_m)) return "height_tolerance_m: expected >= 0";
   return "";
 }

@@ -102,7 +102,7 @@ bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap&
 }
 
 TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
-                              std::mt19937_64& rng) {
+                              std::mt19937_64& rng, bool border_takes_part) {
   if (!(border_flip >= 0.0 && border_flip <= 1.0) || !(speckle >= 0.0 && speckle <= 1.0))
     throw std::invalid_argument("AddShapeNoise: probabilities must be in [0, 1]");
   const int n = example.shape.size;
@@ -122,6 +122,18 @@ TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       out.shape.pixels[i] = v ? 0 : 1;
       out.labels.labels[i] = 0;  // a flipped-off pixel loses its label, a flipped-on one is unlabelled
+      if (!v && border && border_takes_part) {
+        // The object's edge seen one pixel wider: the part it borders (prohibited first).
+        bool authorised = false, prohibited = false;
+        for (int k = 0; k < 4; ++k) {
+          const int C = c + dc[k], R = r + dr[k];
+          if (C < 0 || C >= n || R < 0 || R >= n || !example.shape.at(C, R)) continue;
+          const std::int8_t l = example.labels.labels[static_cast<std::size_t>(R) * n + C];
+          prohibited = prohibited || l == -1;
+          authorised = authorised || l == 1;
+        }
+        out.labels.labels[i] = prohibited ? -1 : authorised ? 1 : 0;
+      }
     }
   return out;
 }
@@ -238,9 +250,20 @@ std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>
     const std::vector<std::uint8_t> before_noise = v.example.shape.pixels;
     if (o.border_flip > 0.0 || o.speckle > 0.0) {
       copy = rng;
-      v.example = AddShapeNoise(v.example, o.border_flip, o.speckle, rng);
+      v.example = AddShapeNoise(v.example, o.border_flip, o.speckle, rng, o.border_takes_part);
       if (coded) *coded = AddShapeNoise(*coded, o.border_flip, o.speckle, copy);
       for (std::size_t i = 0; i < v.foreign.size(); ++i) v.foreign[i] &= v.example.shape.pixels[i];
+    }
+    // What the sensor returned, before the pipeline's own filtering below.
+    const std::vector<std::uint8_t> after_noise = v.example.shape.pixels;
+    if (o.largest_component) {
+      // ShapeFromDepth keeps the largest component: isolated speckle and erased-off pieces never
+      // reach the network in use, so a view keeps none either.
+      KeepLargestComponent(v.example, v.foreign);
+      if (coded) {
+        std::vector<std::uint8_t> foreign(v.foreign.size(), 0);
+        KeepLargestComponent(*coded, foreign);
+      }
     }
     if (coded) {
       if (coded->shape.pixels != v.example.shape.pixels)
@@ -255,7 +278,7 @@ std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>
         if (v.foreign[i]) h.height_m[i] = static_cast<float>(distractor_m);
         else if (v.example.shape.pixels[i]) h.height_m[i] = static_cast<float>(coded->labels.labels[i] * kHeightCodeM);
         // A pixel the sensor model turned off is a missing return (a ragged depth edge).
-        if (before_noise[i] && !v.example.shape.pixels[i]) h.missing[i] = 1.0f;
+        if (before_noise[i] && !after_noise[i]) h.missing[i] = 1.0f;
       }
       v.sensed = std::move(h);
     }

@@ -80,6 +80,11 @@ struct CalibrationOptions {
   }();
   double border_flip = 0.15;
   double speckle = 0.003;
+  // Labels of the pixels the border flips turn on (AddShapeNoise's border_takes_part): a pad
+  // closing on a ragged edge still lands on the part behind it. Off = such a pixel is unlabelled,
+  // and a pad pressing only it counts as off the part (on a small part such as a screw head the
+  // pads press one or two edge pixels, so nearly every noisy view was labelled wrong).
+  bool border_takes_part = true;
   // Another object in view (the agent knows its table is not always clear; its segmentation keeps
   // what touches the object): with probability distractor_fraction a view gets a distractor, one
   // of the agent's own synthetic shapes (synthetic_shapes.h, RandomPretrainShape, never the object
@@ -90,7 +95,9 @@ struct CalibrationOptions {
   // the crop centre (distractor_recentre: ShapeFromDepth centres its crop on every object pixel)
   // and, with largest_component, reduced to its largest 8-connected component as
   // ShapeOptions::keep_largest_component does (a larger, detached distractor then replaces the
-  // object). Drawn from its own stream, so the views without a distractor are unchanged.
+  // object). Drawn from its own stream, so the views without a distractor keep their draws. With
+  // largest_component, every view is also reduced to its largest component after the sensor noise
+  // (isolated speckle and erased-off pieces never reach the network in use either).
   double distractor_fraction = 0.3;
   double distractor_scale_min = 0.6, distractor_scale_max = 1.4;
   // With the demonstrations' heights (CalibrationViews' demo_heights), a distractor's height above
@@ -116,8 +123,12 @@ struct CalibrationOptions {
 };
 
 // The sensor-noise model of CalibrationOptions on one example (I and L together), drawing from rng.
+// A flipped-off pixel loses its label; a flipped-on one is unlabelled (0), or, with
+// border_takes_part, a flipped-on border pixel (a ragged depth edge: the object seen one pixel
+// wider) takes the label of the part it borders: -1 if a 4-neighbour of the original is
+// prohibited, else 1 if one is authorised, else 0. Isolated speckle stays 0.
 TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
-                              std::mt19937_64& rng);
+                              std::mt19937_64& rng, bool border_takes_part = false);
 
 // The distractor of CalibrationOptions pasted into `view` (I, L and `foreign`, the mask of other
 // objects' pixels, resized to I when it differs), drawing from rng. Returns false (view unchanged)

@@ -191,6 +191,7 @@ json PerceptualMemory::ToJson() const {
     };
     put("examples_base64", m.examples);
     put("failed_grasps_base64", m.failed_grasps);
+    put("held_grasps_base64", m.held_grasps);
     put("trust_nets_base64", m.trust_nets);
     affordances.push_back(a);
   }
@@ -223,7 +224,7 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
   for (std::size_t i = 0; i < affs.size(); ++i) {
     const std::string p = jc::Item("affordances", i);
     jc::Keys(affs[i], {"human", "object", "method", "demos", "learned_from", "weights_base64", "examples_base64",
-                       "failed_grasps_base64", "trust_nets_base64"}, p);
+                       "failed_grasps_base64", "held_grasps_base64", "trust_nets_base64"}, p);
     AffordanceModel model;
     const std::string human = jc::String(affs[i], "human", p);
     const std::string object = jc::String(affs[i], "object", p);
@@ -253,8 +254,10 @@ PerceptualMemory PerceptualMemory::FromJson(const json& j) {
     };
     get("examples_base64", &model.examples);
     get("failed_grasps_base64", &model.failed_grasps);
+    get("held_grasps_base64", &model.held_grasps);
     get("trust_nets_base64", &model.trust_nets);
-    if (model.method != AffordanceMethod::kCnn && !(model.examples.empty() && model.trust_nets.empty() && model.failed_grasps.empty()))
+    if (model.method != AffordanceMethod::kCnn && !(model.examples.empty() && model.trust_nets.empty() && model.failed_grasps.empty() &&
+                                                     model.held_grasps.empty()))
       jc::Fail(p, "only a cnn model has a dataset and trust networks");
     const json& demos = jc::Array(jc::Member(affs[i], "demos", p), jc::Child(p, "demos"));
     for (std::size_t k = 0; k < demos.size(); ++k) {

@@ -54,9 +54,11 @@ struct AffordanceModel {
   std::string weights;  // kCnn: learning::AffordanceModel::Save() bytes (base64 in JSON)
   // The agent's dataset for this model (empty unless the agent decides with a trust
   // method), as learning/example_codec.h bytes: the (I, L) example of every demonstration, and
-  // the shapes I of executed grasps it sensed failing (labels all 0). Base64 in JSON.
+  // the shapes I of executed grasps it sensed failing, and of those it sensed holding (labels
+  // all 0). Base64 in JSON.
   std::vector<std::string> examples;
   std::vector<std::string> failed_grasps;
+  std::vector<std::string> held_grasps;
   // The trust networks (learning::TrustNet::Save() bytes): gamma = 1, then gamma = 100 when
   // the method is the weighted ensemble. Base64 in JSON.
   std::vector<std::string> trust_nets;

@@ -300,7 +300,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
   const std::vector<JsonReader> steps = root.At("script").Elements(1, kMaxScriptSteps);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const JsonReader& s = steps[i];
-    s.ExpectObject({"operator", "arrive", "say", "request", "leave", "return", "place", "pose", "sensor", "case",
+    s.ExpectObject({"operator", "arrive", "say", "request", "leave", "return", "place", "stow", "pose", "sensor", "case",
                     "points_at", "delay_s", "concurrent", "stop", "mistake", "corrects",
                     "you_are_wrong", "stop_at_rad_s"});
     operators::ScriptStep st;
@@ -311,8 +311,9 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
                " operators: " + JoinQuoted(id_list));
     }
     const int kinds = s.Has("arrive") + s.Has("say") + s.Has("leave") + s.Has("return") + s.Has("place") +
-                      s.Has("sensor") + s.Has("stop");
-    if (kinds != 1) s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `sensor`, `stop`");
+                      s.Has("stow") + s.Has("sensor") + s.Has("stop");
+    if (kinds != 1)
+      s.Fail("a script step has exactly one of `arrive`, `say`, `leave`, `return`, `place`, `stow`, `sensor`, `stop`");
     if (s.Has("pose") && !s.Has("return") && !s.Has("place")) s.At("pose").Fail("only a `return` or `place` step has a pose");
     if (s.Has("case") && !s.Has("say")) s.At("case").Fail("only a `say` step (a request) has a case label");
     if (s.Has("request") && !s.Has("say")) s.At("request").Fail("only a `say` step has a `request` meaning");
@@ -333,8 +334,8 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
         ws.push_back(w);
       }
       if (!known) ret->Fail("no object is called `" + st.text + "`;" + DidYouMean(st.text, ws) + " words: " + JoinQuoted(ws));
-    } else if (const auto pl = s.Find("place")) {
-      st.kind = operators::ScriptStep::Kind::kPlace;
+    } else if (const auto pl = s.Has("place") ? s.Find("place") : s.Find("stow")) {
+      st.kind = s.Has("place") ? operators::ScriptStep::Kind::kPlace : operators::ScriptStep::Kind::kStow;
       st.object_id = pl->String();
       std::vector<std::string> obj_ids;
       for (const auto& o : objects) obj_ids.push_back(o.id);
@@ -342,7 +343,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
         pl->Fail("no object has id `" + st.object_id + "`;" + DidYouMean(st.object_id, obj_ids) + " ids: " +
                  JoinQuoted(obj_ids));
       }
-      if (!st.pose) s.Fail("a `place` step needs a `pose`");
+      if (st.kind == operators::ScriptStep::Kind::kPlace && !st.pose) s.Fail("a `place` step needs a `pose`");
     } else if (const auto sp = s.Find("stop")) {
       if (!sp->Bool()) sp->Fail("expected true");
       st.kind = operators::ScriptStep::Kind::kStop;

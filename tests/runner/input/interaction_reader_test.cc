@@ -283,6 +283,19 @@ TEST(InteractionReader, ActiveLearningScenarioReadsTrustStockAndTheNewSteps) {
   EXPECT_EQ(labelled, 7); // every request names its case
 }
 
+TEST(InteractionReader, DevelopmentScenarioStowsObjectsBetweenTheLastRequests) {
+  const Scenario sc = ReadScenario(std::string(irl::test_support::SourceDir()) + "/scenarios/active_learning/dev_active_learning.json",
+                                   std::string(irl::test_support::SourceDir()) + "/assets");
+  int stows = 0;
+  for (const operators::ScriptStep& st : sc.interaction->script) {
+    if (st.kind != operators::ScriptStep::Kind::kStow) continue;
+    ++stows;
+    EXPECT_FALSE(st.object_id.empty());
+    EXPECT_FALSE(st.pose.has_value());
+  }
+  EXPECT_EQ(stows, 7 * 6);  // every object before the first reset request and after each of the six
+}
+
 TEST_P(BadInteraction, BinaryExitsTwoNamingFileAndKeyAndWritesNothing) {
   const BadCase& c = GetParam();
   const std::string path = kData + "/scenarios/" + c.file;
