@@ -39,8 +39,10 @@ struct TrustConfig {
   int retrain_epochs = 1;
   double failed_grasp_weight = 5.0;  // weight of a sensed grasp (failed or held) in the calibration set
   // The refit on the agent's own sensed grasps (IrlAgent::SensedCalibration): the weight of the
-  // Platt fit's pull towards the identity (learning::PlattOptions::prior); 0 turns it off.
-  double sensed_platt_prior = 1.0;
+  // Platt fit's pull towards the identity (learning::PlattOptions::prior); 0 turns it off (the
+  // default: with Platt's smoothed targets one held grasp pulls a confident tau up towards 1/3,
+  // which on active_learning_short turned three right wrench decisions into questions).
+  double sensed_platt_prior = 0.0;
   // The height check beside the method (HeightRisk): a grasp farther than this from the height of
   // every grasp the person showed is a risk of 1, m; 0 turns the check off.
   double height_tolerance_m = 0.01;

@@ -101,8 +101,14 @@ bool DecisionWrong(const ShapeImage& shape, const GraspMap& map, const LabelMap&
   return !(near_auth <= rule.authorised_tolerance_px);
 }
 
-TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
-                              std::mt19937_64& rng, bool border_takes_part) {
+namespace {
+
+// What a pixel the border flips turn on gets: nothing, the part it borders, or the highest value
+// beside it (height codes).
+enum class BorderLabel { kUnlabelled, kPart, kHighest };
+
+TrainingExample ShapeNoise(const TrainingExample& example, double border_flip, double speckle, std::mt19937_64& rng,
+                           BorderLabel border_label) {
   if (!(border_flip >= 0.0 && border_flip <= 1.0) || !(speckle >= 0.0 && speckle <= 1.0))
     throw std::invalid_argument("AddShapeNoise: probabilities must be in [0, 1]");
   const int n = example.shape.size;
@@ -122,20 +128,30 @@ TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       out.shape.pixels[i] = v ? 0 : 1;
       out.labels.labels[i] = 0;  // a flipped-off pixel loses its label, a flipped-on one is unlabelled
-      if (!v && border && border_takes_part) {
-        // The object's edge seen one pixel wider: the part it borders (prohibited first).
+      if (!v && border && border_label != BorderLabel::kUnlabelled) {
+        // The object's edge seen one pixel wider: the part it borders (prohibited first), or the
+        // highest value beside it.
         bool authorised = false, prohibited = false;
+        std::int8_t highest = 0;
         for (int k = 0; k < 4; ++k) {
           const int C = c + dc[k], R = r + dr[k];
           if (C < 0 || C >= n || R < 0 || R >= n || !example.shape.at(C, R)) continue;
           const std::int8_t l = example.labels.labels[static_cast<std::size_t>(R) * n + C];
           prohibited = prohibited || l == -1;
           authorised = authorised || l == 1;
+          highest = std::max(highest, l);
         }
-        out.labels.labels[i] = prohibited ? -1 : authorised ? 1 : 0;
+        out.labels.labels[i] = border_label == BorderLabel::kHighest ? highest : prohibited ? -1 : authorised ? 1 : 0;
       }
     }
   return out;
+}
+
+}  // namespace
+
+TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
+                              std::mt19937_64& rng, bool border_takes_part) {
+  return ShapeNoise(example, border_flip, speckle, rng, border_takes_part ? BorderLabel::kPart : BorderLabel::kUnlabelled);
 }
 
 bool AddDistractor(TrainingExample& view, std::vector<std::uint8_t>& foreign, const CalibrationOptions& o,
@@ -250,8 +266,13 @@ std::vector<CalibrationView> CalibrationViews(const std::vector<TrainingExample>
     const std::vector<std::uint8_t> before_noise = v.example.shape.pixels;
     if (o.border_flip > 0.0 || o.speckle > 0.0) {
       copy = rng;
-      v.example = AddShapeNoise(v.example, o.border_flip, o.speckle, rng, o.border_takes_part);
-      if (coded) *coded = AddShapeNoise(*coded, o.border_flip, o.speckle, copy);
+      v.example = ShapeNoise(v.example, o.border_flip, o.speckle, rng,
+                             o.border_takes_part ? BorderLabel::kPart : BorderLabel::kUnlabelled);
+      // The heights of such a pixel: the highest beside it (the edge of what it borders).
+      if (coded) {
+        *coded = ShapeNoise(*coded, o.border_flip, o.speckle, copy,
+                            o.border_takes_part ? BorderLabel::kHighest : BorderLabel::kUnlabelled);
+      }
       for (std::size_t i = 0; i < v.foreign.size(); ++i) v.foreign[i] &= v.example.shape.pixels[i];
     }
     // What the sensor returned, before the pipeline's own filtering below.

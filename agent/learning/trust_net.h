@@ -126,7 +126,8 @@ struct CalibrationOptions {
 // A flipped-off pixel loses its label; a flipped-on one is unlabelled (0), or, with
 // border_takes_part, a flipped-on border pixel (a ragged depth edge: the object seen one pixel
 // wider) takes the label of the part it borders: -1 if a 4-neighbour of the original is
-// prohibited, else 1 if one is authorised, else 0. Isolated speckle stays 0.
+// prohibited, else 1 if one is authorised, else 0. Isolated speckle stays 0. (The calibration
+// views' heights take the highest of those neighbours instead.)
 TrainingExample AddShapeNoise(const TrainingExample& example, double border_flip, double speckle,
                               std::mt19937_64& rng, bool border_takes_part = false);
 

@@ -92,6 +92,40 @@ TEST(AddShapeNoise, FlipsBorderPixelsMoreThanInteriorOnes) {
   EXPECT_THROW(AddShapeNoise(demo, 1.5, 0.0, rng2), std::invalid_argument);
 }
 
+TEST(AddShapeNoise, RaggedEdgePixelsTakeThePartTheyBorder) {
+  const TrainingExample demo = HammerDemo(0.3);
+  const int n = demo.shape.size;
+  std::mt19937_64 a(5), b(5);
+  const TrainingExample plain = AddShapeNoise(demo, 1.0, 0.0, a);
+  const TrainingExample part = AddShapeNoise(demo, 1.0, 0.0, b, true);
+  EXPECT_EQ(part.shape.pixels, plain.shape.pixels);  // the same draws, only labels differ
+  int turned_on = 0;
+  for (int i = 0; i < n * n; ++i) {
+    if (demo.shape.pixels[i] || !part.shape.pixels[i]) continue;
+    ++turned_on;
+    bool prohibited = false, authorised = false;
+    const int c = i % n, r = i / n;
+    for (auto [dc, dr] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      if (c + dc < 0 || c + dc >= n || r + dr < 0 || r + dr >= n || !demo.shape.pixels[(r + dr) * n + c + dc]) continue;
+      prohibited = prohibited || demo.labels.labels[(r + dr) * n + c + dc] == -1;
+      authorised = authorised || demo.labels.labels[(r + dr) * n + c + dc] == 1;
+    }
+    EXPECT_EQ(part.labels.labels[i], prohibited ? -1 : authorised ? 1 : 0) << i;
+    EXPECT_EQ(plain.labels.labels[i], 0) << i;
+  }
+  EXPECT_GT(turned_on, 20);
+}
+
+TEST(CalibrationViews, KeepOnlyTheLargestComponentAsThePipelineDoes) {
+  const std::vector<TrainingExample> demos = {HammerDemo(0.1)};
+  CalibrationOptions co;
+  co.speckle = 0.02;  // many isolated returns
+  for (const CalibrationView& v : CalibrationViews(demos, 12, 3, co)) {
+    EXPECT_TRUE(OutsideLargestComponent(v.example.shape.pixels, v.example.shape.size).empty());
+    for (std::size_t i = 0; i < v.foreign.size(); ++i) EXPECT_LE(v.foreign[i], v.example.shape.pixels[i]);
+  }
+}
+
 class CalibrationSetTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -160,6 +194,8 @@ TEST_F(CalibrationSetTest, DeterministicHeldOutViewsPredictedByTheModel) {
   plain.distractor_fraction = 0.0;
   plain.label = CalibrationLabel::kArgmaxBand;
   plain.authorised_tolerance_m = plain.prohibited_clearance_m = 0.0;
+  plain.largest_component = false;
+  plain.border_takes_part = false;
   const auto p = CalibrationSet(*model_, demos, 24, 7, plain);
   std::mt19937_64 rng = io::MakeStream(7, "trust.calibration");
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -314,6 +350,9 @@ TEST(CalibrationViews, CarryTheDemonstrationsHeightsThroughTheirEdits) {
   const std::vector<SensedHeights> heights = {h};
   CalibrationOptions co;
   co.distractor_fraction = 0.5;
+  // Ragged-edge pixels stay unlabelled here, so every labelled pixel is one of the demonstration's
+  // (with border_takes_part they take a neighbour's part and the highest neighbour's height).
+  co.border_takes_part = false;
   const std::vector<CalibrationView> with = CalibrationViews(demos, 40, 9, co, &heights);
   const std::vector<CalibrationView> without = CalibrationViews(demos, 40, 9, co);
   ASSERT_EQ(with.size(), without.size());
