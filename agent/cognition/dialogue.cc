@@ -277,6 +277,10 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
       const bool prohibited = u.intent == language::Intent::kNo;
       if (!authorised && !prohibited) return reask();
       if (!o || !percepts_.thumb_B || !percepts_.index_B) {
+        // A demonstration the agent cannot see is an answer it cannot use: it counts as one more
+        // ask of the question (Pending::asked), so the request is given up once the asks and such
+        // answers exceed the agent's limit (kMaxAsksPerItem, irl_agent.cc) instead of forever.
+        ++p.asked;
         Say("I cannot see your fingers on the " + p.about + ". Please show me again.", "say", now, out, "retry");
         return;
       }

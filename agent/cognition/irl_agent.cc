@@ -145,6 +145,14 @@ void IrlAgent::FinishRequest(bool achieved, const std::string& text, double now,
     tree_->RemoveObserver(&recorder_);
   }
   tree_.reset();
+  // A request that ends on a failed grasp leaves the empty gripper where it lifted: back to the
+  // observation pose, the only place the scene model is refreshed (else the next request would
+  // look for its object in the scene seen before that grasp).
+  if (!achieved && held_object_.empty() && last_motion_ == "grasp" && !motor_->Busy()) {
+    motor_->MoveJoints(q_observation_, last_obs_, "to_observation");
+    last_motion_ = "to_observation";
+    scene_fresh_ = false;
+  }
   // The person took the object away: the robot no longer knows where it is.
   for (const auto& p : working_.Query("In")) {
     const memory::Entity* loc = working_.Get(p.args.size() > 1 ? p.args[1] : -1);
