@@ -5,6 +5,7 @@ add_library(irl_agent STATIC
   motion/arm_tracking.cc
   motion/grasp_executor.cc
   motion/motor_controller.cc
+  motion/put_back_executor.cc
   motion/push_executor.cc
   motion/bin_clearer.cc
   bt/node.cc

@@ -113,6 +113,11 @@ struct ScriptStep {
   //     grasp preference or an object word), said although it was right (the person's error);
   //     they teach it again when asked.
   bool you_are_wrong = false;
+  //   once_lifted_m (a concurrent you_are_wrong, > 0): said once a finger pad touches the object
+  //     and it is this much higher than where it rested (m), rather than as the gripper reaches
+  //     for it (0): the fingers closed on it, and it is lifted (the grasp's own lift is 0.05 m)
+  //     or carried away.
+  double once_lifted_m = 0.0;
   double stop_at_rad_s = 0.1;  // kStop: the joint speed at which the person sees the arm move, rad/s
 };
 

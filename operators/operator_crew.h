@@ -219,6 +219,7 @@ class OperatorCrew {
   void ToShelf(const sim::World& world, sim::SimState& state, std::size_t object);
   void EnsureObjectState(const sim::World& world);
   std::set<std::size_t> concurrent_said_;  // concurrent steps already spoken
+  std::optional<double> held_rest_z_;      // a lifted object's "you are wrong": its rest height, W z (m)
   std::vector<DemoStage> demo_;            // the demonstration under way (empty: none)
   std::size_t demo_stage_ = 0;
   std::string demo_final_phrase_;          // said once every area was acknowledged

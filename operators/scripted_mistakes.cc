@@ -15,6 +15,8 @@
 //               the request started, at which the TCP is within kReachingM of the object meant
 //               (ground truth), about the lesson that grasp follows; asked to show the grasp
 //               again (a "repair" question about "missing_affordance:<object>"), they do.
+//               With once_lifted_m, they wait instead until a pad touches the object and it is
+//               that much above where it rested (ground truth): the fingers closed on it.
 //   stop        they say "stop" at the first tick, at least delay_s after the request started,
 //               at which the arm moves (a joint faster than stop_at_rad_s, 0.1 rad/s unless the
 //               script says otherwise, ground truth); asked
@@ -101,8 +103,14 @@ bool OperatorCrew::TickWrongDuringGrasp(std::size_t k, double now_s, const sim::
   const double* tcp_W = state.data()->site_xpos + 3 * world.tcp_site();
   const double d = std::sqrt((tcp_W[0] - o[0]) * (tcp_W[0] - o[0]) + (tcp_W[1] - o[1]) * (tcp_W[1] - o[1]) +
                              (tcp_W[2] - o[2]) * (tcp_W[2] - o[2]));
-  if (d > kReachingM) return false;
   const ScriptStep& s = spec_.script[k];
+  if (s.once_lifted_m > 0.0) {
+    const bool touched = static_cast<std::size_t>(obj) < pad_contact_.size() && pad_contact_[obj];
+    if (!touched) held_rest_z_ = o[2];  // not yet touched: where it rests
+    if (!touched || !held_rest_z_ || o[2] < *held_rest_z_ + s.once_lifted_m) return false;
+  } else if (d > kReachingM) {
+    return false;
+  }
   MistakeRecord m;
   m.kind = "you_are_wrong";
   m.step = k;

@@ -129,6 +129,7 @@ void IrlAgent::StartRequest(const Request& r, double now, io::AgentOutput& out) 
   asks_.clear();
   shown_this_request_.clear();
   regrasp_object_.clear();
+  put_back_ = false;
   decision_.reset();
   bin_seen_empty_ = false;  // a bin is judged empty only by a look during this request
   RebuildTree();

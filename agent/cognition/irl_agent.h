@@ -249,6 +249,9 @@ class IrlAgent : public SkillContext {
   // A grasp rejected while it ran is asked for again once the arm is back at the observation
   // pose with a fresh scene; true while that question is still to come (the tree waits).
   bool AskRegrasp(double now, io::AgentOutput& out);
+  // Before that, the object the fingers closed on is put back where the grasp took it (once at
+  // rest); true while it is under way.
+  bool PutBack(double now, io::AgentOutput& out);
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);
   void RebuildTree();
@@ -371,6 +374,7 @@ class IrlAgent : public SkillContext {
   std::string last_grasp_part_;    // the part word of the affordance used by the last grasp
   std::string last_grasp_human_;
   std::string regrasp_object_;     // a grasp rejected while it ran, to be shown again ("" if none)
+  bool put_back_ = false;          // ... and the object it took is to be put back first
 
   int action_stage_ = 0;           // progress inside a multi-tick action
   Eigen::Vector3d target_B_{0, 0, 0};  // MoveTo target (TCP), m

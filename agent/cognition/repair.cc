@@ -18,12 +18,14 @@
 //                          what was learned under it (the appearance of the object pointed at,
 //                          the grasp preferences of it) is learned as V. No question: nothing is
 //                          missing; a later request for W asks to point at it again.
-//   "you are wrong" while the arm executes a grasp: the motor program stops (as for "stop"),
-//                          the tree is halted, the grasp preference of the person for the
-//                          object of the request is withdrawn, the arm, once braked to rest,
-//                          goes back to the observation pose, and from there the agent asks for the grasp again
-//                          (repair, about "missing_affordance:<object>"); once shown, the tree
-//                          runs from its root and grasps as shown.
+//   "you are wrong" while the arm executes a grasp, or carries what it took: the motor program
+//                          stops (as for "stop"), the tree is halted, the grasp preference of
+//                          the person for the object of the request is withdrawn; the arm, once
+//                          braked to rest, puts the object back where it took it if the fingers
+//                          had closed on it (the put-back motion: over the place, down, open,
+//                          up), goes back to the observation pose, and from there the agent asks
+//                          for the grasp again (repair, about "missing_affordance:<object>");
+//                          once shown, the tree runs from its root and grasps as shown.
 //   "you are wrong" with no request under way: the last lesson (the last grasp preference
 //                          learned, or the last object word) is withdrawn; the next request
 //                          that needs it asks for it again, as for anything not known.
@@ -103,10 +105,15 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
     pending_ = keep;  // the demonstration goes on, without the area taken back
     return true;
   }
+  const bool grasping = motor_->Busy() && last_motion_ == "grasp";
+  const bool carrying = request_ && !request_->args.empty() && held_object_ == request_->args[0] &&
+                        motor_->Phase() != "open_gripper";  // not yet letting go at the hand
   if (!pending_ && request_ && u.intent == language::Intent::kNo && said(kYou) && said(kWrong) &&
-      motor_->Busy() && last_motion_ == "grasp" && !request_->args.empty()) {
-    const std::string object = request_->args[0];  // the object of the grasp under way
-    Trace({{"heard", s.text}, {"repair", "grasp under way rejected"}, {"object", object}});
+      (grasping || carrying) && !request_->args.empty() && regrasp_object_.empty()) {
+    const std::string object = request_->args[0];  // the object of the grasp under way, or carried
+    put_back_ = motor_->command().gripper_closing > 0.0;  // the fingers closing or closed on it
+    Trace({{"heard", s.text}, {"repair", carrying ? "grasp rejected while carried" : "grasp under way rejected"},
+           {"object", object}, {"put_back", put_back_}});
     motor_->Stop(last_obs_);
     stopping_ = true;
     if (tree_) tree_->Halt();
@@ -114,7 +121,9 @@ bool IrlAgent::HearRepair(const io::Speech& s, double now, io::AgentOutput& out)
     WithdrawGrasp(last_grasp_human_, object, now);
     if (last_lesson_ && last_lesson_->human == last_grasp_human_ && last_lesson_->object == object) last_lesson_.reset();
     shown_this_request_.erase(object);
-    Say("I see, I stop and forget how you showed me to take the " + object + ".", "say", now, out);
+    Say(put_back_ ? "I see, I stop, put the " + object + " back and forget how you showed me to take it."
+                  : "I see, I stop and forget how you showed me to take the " + object + ".",
+        "say", now, out);
     last_motion_ = "stopped";
     scene_fresh_ = false;
     regrasp_object_ = object;
@@ -162,6 +171,7 @@ void IrlAgent::WithdrawGrasp(const std::string& human, const std::string& object
 bool IrlAgent::AskRegrasp(double now, io::AgentOutput& out) {
   if (regrasp_object_.empty()) return false;
   if (motor_->Braking()) return true;
+  if (put_back_ && PutBack(now, out)) return true;
   if (last_motion_ == "stopped") {  // at rest: back to where demonstrations are watched
     motor_->MoveJoints(q_observation_, last_obs_, "to_observation");
     last_motion_ = "to_observation";
@@ -179,6 +189,32 @@ bool IrlAgent::AskRegrasp(double now, io::AgentOutput& out) {
   pending_ = p;  // the demonstration of the grasp, asked as a repair
   pending_->asked_s = now;
   return true;
+}
+
+bool IrlAgent::PutBack(double now, io::AgentOutput& out) {
+  if (last_motion_ == "stopped") {  // at rest, the object in the fingers
+    motor_->PutBack(last_obs_);
+    last_motion_ = "put_back";
+    const io::Grasp& g = motor_->last_grasp();
+    Trace({{"action", "put_back"}, {"object", regrasp_object_}, {"place_B", {g.x, g.y, g.z, g.theta}}});
+    return true;
+  }
+  if (motor_->Busy()) return true;
+  put_back_ = false;
+  if (motor_->failed()) {  // still held: nothing more is done with it
+    Trace({{"put_back", "failed"}, {"reason", motor_->failure()}});
+    regrasp_object_.clear();
+    FinishRequest(false, "Sorry, I cannot put the " + held_object_ + " back.", now, out);
+    return true;
+  }
+  if (!held_object_.empty()) {
+    const int e = EntityFor(memory::EntityKind::kPhysicalObject, held_object_);
+    working_.Retract("In", {e, EntityFor(memory::EntityKind::kLocation, "gripper")});
+    Trace({{"memory", "working"}, {"retract", "In(" + held_object_ + ", gripper)"}});
+    held_object_.clear();
+  }
+  last_motion_ = "stopped";  // released and risen: on to the observation pose
+  return false;
 }
 
 void IrlAgent::HandleRepairAnswer(const language::ParsedUtterance& u, double now, io::AgentOutput& out) {

@@ -7,10 +7,28 @@
 #include "agent/motion/arm_tracking.h"
 
 namespace irl::agent {
+namespace {
+
+// The put-back moves as the grasp does (its carry as the grasp's approach, its lines as the
+// grasp's), over the place at the grasp's pregrasp height.
+PutBackOptions PutBackLike(const GraspExecutorOptions& g) {
+  PutBackOptions o;
+  o.above_m = g.pregrasp_height_m;
+  o.settle_position_tol_rad = g.settle_position_tol_rad;
+  o.settle_velocity_tol_rad_s = g.settle_velocity_tol_rad_s;
+  o.settle_timeout_s = g.settle_timeout_s;
+  o.max_ik_step_rad = g.max_ik_step_rad;
+  o.carry = g.approach;
+  o.line = g.line;
+  o.ik = g.ik;
+  return o;
+}
+
+}  // namespace
 
 MotorController::MotorController(const geometry::RobotModel& model, GraspExecutorOptions grasp_options,
                                  MotorOptions options)
-    : model_(model), options_(options), grasp_(model, std::move(grasp_options)) {}
+    : model_(model), options_(options), grasp_(model, grasp_options), put_back_(model, PutBackLike(grasp_options)) {}
 
 void MotorController::Hold(const io::Observation& obs) {
   command_.position = model_.Clamp(obs.joints.position);
@@ -66,6 +84,16 @@ void MotorController::Gripper(double closing, const io::Observation& obs) {
   failure_.clear();
 }
 
+void MotorController::PutBack(const io::Observation& obs) {
+  failed_ = false;
+  failure_.clear();
+  put_back_.Start(grasp_.executed_grasp(), obs, command_.position, command_.gripper_closing);
+  program_ = Program::kPutBack;
+  braking_ = false;
+  label_ = "put_back";
+  start_s_ = obs.time_s;
+}
+
 void MotorController::Stop(const io::Observation& obs) {
   program_ = Program::kIdle;
   label_ = "stopped";
@@ -108,6 +136,14 @@ io::ArmCommand MotorController::Tick(const io::Observation& obs) {
         program_ = Program::kIdle;
       }
       break;
+    case Program::kPutBack:
+      command_ = put_back_.Tick(obs);
+      if (put_back_.Done()) {
+        failed_ = !put_back_.failure_reason().empty();
+        failure_ = put_back_.failure_reason();
+        program_ = Program::kIdle;
+      }
+      break;
     case Program::kGripper: {
       const double a = options_.gripper_ramp_s > 0 ? std::min(1.0, t / options_.gripper_ramp_s) : 1.0;
       command_.gripper_closing = gripper_from_ + (gripper_to_ - gripper_from_) * a;
@@ -120,6 +156,7 @@ io::ArmCommand MotorController::Tick(const io::Observation& obs) {
 
 std::string MotorController::Phase() const {
   if (program_ == Program::kGrasp) return "grasp:" + grasp_.Phase();
+  if (program_ == Program::kPutBack) return "put_back:" + put_back_.Phase();
   return program_ == Program::kIdle ? "idle" : label_;
 }
 

@@ -1,7 +1,7 @@
 // The agent's motor programs, one at a time, driven by simulated time: a joint move
 // (minimum-jerk trajectory, then wait until the arm has settled), a TCP move (damped
 // least-squares IK for the target pose, then a joint move), the top-down grasp
-// (GraspExecutor) and a gripper ramp. Between programs the last command is held.
+// (GraspExecutor), the put-back of what a grasp took (PutBackExecutor) and a gripper ramp. Between programs the last command is held.
 // Frames: B = robot base; X_BT = tool-centre-point pose (metres, radians).
 #pragma once
 
@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "agent/motion/grasp_executor.h"
+#include "agent/motion/put_back_executor.h"
 #include "agent/geometry/robot_model.h"
 #include "agent/motion/trajectory.h"
 #include "sim/io/types.h"
@@ -41,6 +42,11 @@ class MotorController {
   bool MoveTcp(const Eigen::Isometry3d& X_BT, const io::Observation& obs, const std::string& label);
   void Grasp(const io::Grasp& grasp, const io::Observation& obs);
   void Gripper(double closing, const io::Observation& obs);  // 0 open .. 1 closed
+  // Puts the object in the gripper back where the last grasp took it (its executed pose), opens
+  // and rises (PutBackExecutor). failed() after it if the place was out of reach.
+  void PutBack(const io::Observation& obs);
+  // The last grasp started, as executed (z clamped, theta as turned), kept after Stop.
+  const io::Grasp& last_grasp() const { return grasp_.executed_grasp(); }
   // Ends the program under way at once (no report; the gripper keeps its command) and brakes:
   // the held target is the measured joints, re-latched on every tick while any joint is faster
   // than MotorOptions::brake_rest_rad_s, then held. The position servos thus act as dampers,
@@ -63,13 +69,14 @@ class MotorController {
   Eigen::Isometry3d CommandedTcp() const;
 
  private:
-  enum class Program { kIdle, kJoints, kGrasp, kGripper };
+  enum class Program { kIdle, kJoints, kGrasp, kGripper, kPutBack };
   bool Settled(const io::Observation& obs) const;
   void Brake(const io::Observation& obs);  // one tick of the brake (Stop)
 
   const geometry::RobotModel& model_;
   MotorOptions options_;
   GraspExecutor grasp_;
+  PutBackExecutor put_back_;
   Program program_ = Program::kIdle;
   std::string label_ = "idle";
   double start_s_ = 0.0;

@@ -302,7 +302,7 @@ operators::InteractionSpec ReadInteraction(const JsonReader& root, const std::ve
     const JsonReader& s = steps[i];
     s.ExpectObject({"operator", "arrive", "say", "request", "leave", "return", "place", "pose", "sensor", "case",
                     "points_at", "delay_s", "concurrent", "stop", "mistake", "corrects",
-                    "you_are_wrong", "stop_at_rad_s"});
+                    "you_are_wrong", "once_lifted_m", "stop_at_rad_s"});
     operators::ScriptStep st;
     const JsonReader who = s.At("operator");
     st.operator_id = who.String();

@@ -11,6 +11,7 @@ namespace {
 using operators::ScriptStep;
 
 const NumberRange kStopSpeedRange{0.0, 3.2, true, false};  // rad/s: above 0, at most the fastest joint's limit
+const NumberRange kLiftRange{0.0, 0.3, true, false};       // m: above 0, at most 0.3 (the carry is 0.2 higher)
 
 const sim::ObjectInstance* ObjectCalled(const std::vector<sim::ObjectInstance>& objects,
                                         const std::map<std::string, std::string>& words, const std::string& word) {
@@ -109,6 +110,7 @@ void ReadScriptMistakes(const JsonReader& s, const std::vector<sim::ObjectInstan
       }
     }
   }
+  if (s.Has("once_lifted_m") && !s.Has("you_are_wrong")) s.At("once_lifted_m").Fail("only a `you_are_wrong` step has `once_lifted_m`");
   if (const auto w = s.Find("you_are_wrong")) {
     if (!w->Bool()) w->Fail("expected true");
     if (st->kind != ScriptStep::Kind::kSay) w->Fail("only a `say` step has `you_are_wrong`");
@@ -127,6 +129,10 @@ void ReadScriptMistakes(const JsonReader& s, const std::vector<sim::ObjectInstan
         w->Fail("a `concurrent` \"you are wrong\" is said during the grasp of the request it follows: the step "
                 "before must be a request of operator `" + st->operator_id + "` with an object");
       }
+    }
+    if (const auto h = s.Find("once_lifted_m")) {
+      if (!st->concurrent) h->Fail("only a `concurrent` \"you are wrong\" (said during a grasp) waits until the object is lifted");
+      st->once_lifted_m = h->Number(kLiftRange);
     }
     const std::vector<std::string> said = Words(st->text);
     if (std::find(said.begin(), said.end(), "wrong") == said.end() || std::find(said.begin(), said.end(), "you") == said.end()) {

@@ -11,6 +11,7 @@ gtest_discover_tests(agent_geometry_tests DISCOVERY_TIMEOUT 60)
 add_executable(agent_motion_tests
   motion/trajectory_test.cc
   motion/grasp_executor_test.cc
+  motion/put_back_executor_test.cc
   agent_test.cc
 )
 target_link_libraries(agent_motion_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)

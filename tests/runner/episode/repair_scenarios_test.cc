@@ -1,5 +1,5 @@
 // The repair scenarios end to end (scenarios/dialogue/mistakes_and_repair.json, stop_mid_motion.json,
-// stop_at_full_speed.json, wrong_during_grasp.json;
+// stop_at_full_speed.json, wrong_during_grasp.json, wrong_while_carried.json;
 // docs/dialogue.md "Mistakes and repair"): the people's scripted mistakes are repaired, judged
 // by the testbench from the world (grasp contacts, the objects handed over, the arm's joint
 // speeds), with the oracle's questions and no wrong knowledge at the end.
@@ -79,6 +79,33 @@ TEST(RepairScenarios, YouAreWrongDuringAGraspHaltsItAndTheGraspIsShownAgain) {
   // The halted grasp never closed: the one grasp is the one after the lesson shown again.
   ASSERT_EQ(r["grasps"].size(), 1u);
   EXPECT_GT(r["grasps"][0]["time_s"].get<double>(), m["made_s"].get<double>());
+  ASSERT_EQ(r["handovers"].size(), 1u);
+  EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
+}
+
+// Said once the robot carries the object away (0.1 m above its rest, ground truth): halted, put
+// back where it was taken, the grasp shown again, taken again and handed over.
+TEST(RepairScenarios, YouAreWrongWhileCarriedPutsTheObjectBackAndTheGraspIsShownAgain) {
+  const EpisodeOutput out = RunDialogue("wrong_while_carried.json");
+  const json& r = out.result;
+  ExpectRepaired(out, 1);
+  EXPECT_EQ(r["metrics"]["questions_by_type"]["repair"], 1);
+  ASSERT_EQ(r["mistakes"].size(), 1u);
+  const json& m = r["mistakes"][0];
+  EXPECT_EQ(m["during_grasp"], true);
+  EXPECT_LE(m["halt_s"].get<double>(), 0.1);
+  EXPECT_EQ(m["request_achieved"], true);
+  bool put_back = false;
+  for (const json& t : r["transcript"]) {
+    put_back = put_back || t["text"] == "I see, I stop, put the screwdriver back and forget how you showed me to take it.";
+  }
+  EXPECT_TRUE(put_back) << r["transcript"].dump(1);
+  // Two grasps: the one carried when the words came, and the one after the lesson shown again,
+  // of the screwdriver where the robot put it down.
+  ASSERT_EQ(r["grasps"].size(), 2u);
+  EXPECT_LT(r["grasps"][0]["time_s"].get<double>(), m["made_s"].get<double>());
+  EXPECT_GT(r["grasps"][1]["time_s"].get<double>(), m["made_s"].get<double>());
+  EXPECT_EQ(r["grasps"][1]["held"], true);
   ASSERT_EQ(r["handovers"].size(), 1u);
   EXPECT_EQ(r["handovers"][0]["object"], "screwdriver_1");
 }

@@ -182,6 +182,23 @@ TEST(MistakeReader, YouAreWrongDuringAGraspFollowsTheRequestItInterrupts) {
   FailsAt(bad, "script[4].you_are_wrong", "during the grasp of the request it follows");
 }
 
+// Or once the object is lifted that much (the fingers closed on it): only beside a concurrent one.
+TEST(MistakeReader, YouAreWrongDuringAGraspMayWaitUntilTheObjectIsLifted) {
+  Json j = Base();
+  j["script"][2] = {{"operator", "h1"}, {"say", "you are wrong"}, {"you_are_wrong", true}, {"concurrent", true},
+                    {"once_lifted_m", 0.1}};
+  EXPECT_DOUBLE_EQ(ParseScenario(j.dump(), "mistakes.json", kAssets).interaction->script[2].once_lifted_m, 0.1);
+  Json bad = j;
+  bad["script"][2]["once_lifted_m"] = 0.0;
+  FailsAt(bad, "script[2].once_lifted_m", "");
+  bad = j;
+  bad["script"][2].erase("concurrent");
+  FailsAt(bad, "script[2].once_lifted_m", "only a `concurrent`");
+  bad = j;
+  bad["script"][1]["once_lifted_m"] = 0.1;
+  FailsAt(bad, "script[1].once_lifted_m", "only a `you_are_wrong` step");
+}
+
 TEST(MistakeReader, BinaryExitsTwoNamingFileAndKey) {
   Json j = Base();
   j["script"][1]["mistake"] = {{"wrong_part", "blade"}};
@@ -195,7 +212,8 @@ TEST(MistakeReader, BinaryExitsTwoNamingFileAndKey) {
 
 TEST(MistakeReader, TheRepairScenariosParse) {
   for (const char* name : {"dialogue/mistakes_and_repair.json", "dialogue/stop_mid_motion.json",
-                           "dialogue/stop_at_full_speed.json", "dialogue/wrong_during_grasp.json"}) {
+                           "dialogue/stop_at_full_speed.json", "dialogue/wrong_during_grasp.json",
+                           "dialogue/wrong_while_carried.json"}) {
     const std::string path = std::string(irl::test_support::SourceDir()) + "/scenarios/" + name;
     EXPECT_NO_THROW(ReadScenario(path, irl::test_support::AssetsDir())) << path;
   }
