@@ -273,7 +273,7 @@ void IrlAgent::HandleAnswer(const language::ParsedUtterance& u, double now, io::
         RebuildTree();
         return;
       }
-      const bool authorised = u.intent == language::Intent::kCommand;
+      const bool authorised = u.intent == language::Intent::kCommand || NamesAuthorisedPart(u);
       const bool prohibited = u.intent == language::Intent::kNo;
       if (!authorised && !prohibited) return reask();
       if (!o || !percepts_.thumb_B || !percepts_.index_B) {

@@ -201,10 +201,17 @@ class IrlAgent : public SkillContext {
   std::optional<language::ParsedUtterance> Understand(const io::Speech& s, double now, io::AgentOutput& out);
   void AskTargeted(double now, io::AgentOutput& out);
   bool AnswersPending(const language::ParsedUtterance& u) const;  // a complete answer to pending_
+  // To a demonstration: a part named with no verb, no "not" ("it here by the handle"), the
+  // authorised area "take it here by the handle" with its verb lost.
+  bool NamesAuthorisedPart(const language::ParsedUtterance& u) const;
   // A request for a known skill or task with as many arguments as it has parameters (fewer:
   // IncompleteRequest, "give" with its object lost).
   bool CompleteRequest(const language::ParsedUtterance& u) const;
   bool IncompleteRequest(const language::ParsedUtterance& u) const;
+  // Object words alone after a failed hearing of a request without its object: the two heard as
+  // one complete request (speech_repair.cc), or nothing.
+  std::optional<language::ParsedUtterance> CompletedByObjects(const language::ParsedUtterance& u,
+                                                              const language::UtteranceParser& listening);
   // Some object in view has no word yet: a word outside the vocabulary may name it.
   bool MayNameNewObject() const;
   // To "please point at the X": the fingertip on an object without a word, and words that hold

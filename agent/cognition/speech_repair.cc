@@ -6,7 +6,8 @@
 //      so are its sure words alone when the agent awaits an answer and they make a complete
 //      one (a goal statement to "what is the goal", a known skill to "what is the next step",
 //      the awaited object's word to "point at", an authorised / prohibited area or the end
-//      to a demonstration): "take it gift by the handle" is an authorised area;
+//      to a demonstration): "take it gift by the handle" is an authorised area, and so is
+//      "it here by the handle" (its verb lost: a part named, no "not", shows where to take it);
 //   2. else the agent asks to repeat ("Sorry, I did not understand. Can you repeat?"), at
 //      most kMaxRepeats times;
 //   3. then it asks a targeted question (impasse unclear_word): the first word it did not get
@@ -43,6 +44,10 @@
 // dropped), are repaired like a hearing not understood (the question pending about who the
 // person is excepted: it is answered at the keyboard). With no
 // question pending, a late answer ("not here", "yes") is ignored (word_learning.cc).
+//
+// A hearing of object words alone ("wrench"), with no question pending, after a hearing of a
+// known task's request without its object ("give", the object lost), is that request's missing
+// part: the two are heard as one ("give wrench") when they make a complete request of known words.
 //
 // A person's reply to a targeted question is heard as one more hearing: the one word fills
 // its position if it is in the vocabulary (sure if heard with confidence, else doubtful);
@@ -167,6 +172,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     const bool partial = pending_ && pending_->type != ImpasseType::kUnknownHuman && !question && !AnswersPending(u);
     const bool incomplete = !pending_ && IncompleteRequest(u);
     if (!partial && !incomplete) {
+      if (std::optional<language::ParsedUtterance> c = CompletedByObjects(u, listening)) u = *c;
       repair_.reset();
       return u;
     }
@@ -259,6 +265,34 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   return std::nullopt;
 }
 
+std::optional<language::ParsedUtterance> IrlAgent::CompletedByObjects(const language::ParsedUtterance& u,
+                                                                     const language::UtteranceParser& listening) {
+  // Object words alone, no question pending, after a request heard without its object.
+  if (pending_ || !repair_ || u.intent != language::Intent::kInformation || !u.verb.empty() || u.objects.empty() ||
+      !u.kind.empty() || !u.unknown_words.empty() || !u.location.empty() || !u.part.empty()) {
+    return std::nullopt;
+  }
+  for (auto h = repair_->hearings.rbegin(); h != repair_->hearings.rend(); ++h) {
+    std::string before;
+    for (const std::string& w : h->words) before += (before.empty() ? "" : " ") + w;
+    if (!IncompleteRequest(listening.Parse(before, 1.0))) continue;
+    const std::string text = before + " " + u.text;
+    const language::ParsedUtterance m = listening.Parse(text, 1.0);
+    if (!CompleteRequest(m) || !m.unknown_words.empty()) return std::nullopt;
+    Trace({{"understood", text}, {"intent", language::IntentName(m.intent)}, {"from", "combined hearings"}});
+    return m;
+  }
+  return std::nullopt;
+}
+
+bool IrlAgent::NamesAuthorisedPart(const language::ParsedUtterance& u) const {
+  if (!pending_ || u.intent != language::Intent::kInformation || u.part.empty() || !u.location.empty() ||
+      !u.kind.empty() || !u.unknown_words.empty()) {
+    return false;
+  }
+  return std::all_of(u.objects.begin(), u.objects.end(), [&](const std::string& o) { return o == pending_->about; });
+}
+
 bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
   if (!pending_) return false;
   using language::Intent;
@@ -276,7 +310,8 @@ bool IrlAgent::AnswersPending(const language::ParsedUtterance& u) const {
       return u.verb.empty() && std::find(u.objects.begin(), u.objects.end(), pending_->about) != u.objects.end();
     case ImpasseType::kMissingAffordance:
     case ImpasseType::kUncertainPrediction:
-      return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes;
+      return u.intent == Intent::kCommand || u.intent == Intent::kNo || u.intent == Intent::kYes ||
+             NamesAuthorisedPart(u);
     case ImpasseType::kUnknownWord: {  // "a task, the goal is ...", the goal alone, "a task", "an object, ..."
       if (u.intent == Intent::kGoalStatement) return true;
       if (u.intent == Intent::kRepeat || u.kind.empty()) return false;

@@ -82,6 +82,7 @@ add_executable(agent_cognition_tests
   cognition/explainer_test.cc
   cognition/agent_state_test.cc
   cognition/bin_state_test.cc
+  cognition/speech_repair_test.cc
 )
 target_link_libraries(agent_cognition_tests PRIVATE irl_agent GTest::gtest_main irl_test_paths)
 gtest_discover_tests(agent_cognition_tests DISCOVERY_TIMEOUT 60)
