@@ -201,10 +201,17 @@ class IrlAgent : public SkillContext {
   std::optional<language::ParsedUtterance> Understand(const io::Speech& s, double now, io::AgentOutput& out);
   void AskTargeted(double now, io::AgentOutput& out);
   bool AnswersPending(const language::ParsedUtterance& u) const;  // a complete answer to pending_
+  // To a demonstration: a part named with no verb, no "not" ("it here by the handle"), the
+  // authorised area "take it here by the handle" with its verb lost.
+  bool NamesAuthorisedPart(const language::ParsedUtterance& u) const;
   // A request for a known skill or task with as many arguments as it has parameters (fewer:
   // IncompleteRequest, "give" with its object lost).
   bool CompleteRequest(const language::ParsedUtterance& u) const;
   bool IncompleteRequest(const language::ParsedUtterance& u) const;
+  // Object words alone after a failed hearing of a request without its object: the two heard as
+  // one complete request (speech_repair.cc), or nothing.
+  std::optional<language::ParsedUtterance> CompletedByObjects(const language::ParsedUtterance& u,
+                                                              const language::UtteranceParser& listening);
   // Some object in view has no word yet: a word outside the vocabulary may name it.
   bool MayNameNewObject() const;
   // To "please point at the X": the fingertip on an object without a word, and words that hold
@@ -249,6 +256,9 @@ class IrlAgent : public SkillContext {
   // A grasp rejected while it ran is asked for again once the arm is back at the observation
   // pose with a fresh scene; true while that question is still to come (the tree waits).
   bool AskRegrasp(double now, io::AgentOutput& out);
+  // Before that, the object the fingers closed on is put back where the grasp took it (once at
+  // rest); true while it is under way.
+  bool PutBack(double now, io::AgentOutput& out);
   void Act(const io::Observation& obs, io::AgentOutput& out);
   void StartRequest(const Request& r, double now, io::AgentOutput& out);
   void RebuildTree();
@@ -375,6 +385,7 @@ class IrlAgent : public SkillContext {
   std::string last_grasp_part_;    // the part word of the affordance used by the last grasp
   std::string last_grasp_human_;
   std::string regrasp_object_;     // a grasp rejected while it ran, to be shown again ("" if none)
+  bool put_back_ = false;          // ... and the object it took is to be put back first
 
   int action_stage_ = 0;           // progress inside a multi-tick action
   Eigen::Vector3d target_B_{0, 0, 0};  // MoveTo target (TCP), m
