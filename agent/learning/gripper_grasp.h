@@ -122,7 +122,7 @@ struct GripperGraspOptions {
   // Where along the object's major axis the authorised demonstrated pinches were
   // (PinchOnShapeAxis); none: no position term.
   std::vector<double> pinch_axis_positions;
-  double position_weight = 0.5;       // weight of the chord centre's nearness to their mean
+  double position_weight = 1.0;       // weight of the chord centre's nearness to their mean
   double position_tolerance = 0.25;   // s of that nearness, in half lengths, before their spread
   double end_contrast_full = 0.1;     // |end_contrast| from which the object's ends are told apart
 };
