@@ -163,6 +163,7 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   }
   language::ParsedUtterance u = open ? listening.ParseOpen(s.text, s.confidence) : listening.Parse(s);
   Trace({{"heard", s.text}, {"intent", language::IntentName(u.intent)}});
+  const std::vector<std::string> heard_words = language::Lexicon::Words(s.text);
   std::string reason = u.repeat_reason;
   if (u.intent != language::Intent::kRepeat) {
     // Parsed, but not what is expected: no complete answer to the question pending ("putin"
@@ -185,7 +186,6 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
     // wrench not yet pointed at): the question about the word costs what a request to repeat
     // would when it was misheard (the denial repeats the request), and nothing more otherwise.
     const bool confident = s.confidence >= min_conf;
-    const std::vector<std::string> heard_words = language::Lexicon::Words(s.text);
     if (!pending_ && s.confidence >= floor_conf) {
       language::ParsedUtterance o = listening.ParseOpen(s.text, confident ? s.confidence : 1.0);
       const bool request = !o.unknown_words.empty() && (o.intent == language::Intent::kCommand ||
@@ -232,10 +232,10 @@ std::optional<language::ParsedUtterance> IrlAgent::Understand(const io::Speech& 
   }
   if (!repair_) repair_.emplace(SpeechRepair{});
   SpeechRepair& r = *repair_;
-  r.hearings.push_back({language::Lexicon::Words(s.text), s.confidence});
+  r.hearings.push_back({heard_words, s.confidence});
   r.merged = language::MergeHearings(listening.lexicon(), r.hearings, min_conf, floor_conf);
   // The sure words alone, then with the doubtful ones, may make what is expected.
-  const bool repair_words = MayBeTakeBack(language::Lexicon::Words(s.text));
+  const bool repair_words = MayBeTakeBack(heard_words);
   for (const bool with_doubtful : {false, true}) {
     if (with_doubtful && repair_words) break;
     const std::string text = language::HeardText(r.merged, with_doubtful);
